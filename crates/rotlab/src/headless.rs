@@ -194,58 +194,10 @@ impl Headless {
     fn read_back(&self) -> Result<image::RgbaImage, String> {
         let rs = &self.render_state;
         let [w, h] = self.size_px;
-        let row = (w * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = rs.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("rotlab headless readback"),
-            size: u64::from(row) * u64::from(h),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let mut encoder = rs.device.create_command_encoder(&Default::default());
-        encoder.copy_texture_to_buffer(
-            self.target.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(row),
-                    rows_per_image: None,
-                },
-            },
-            self.target.size(),
-        );
-        let submission = rs.queue.submit(Some(encoder.finish()));
-        let (tx, rx) = std::sync::mpsc::channel();
-        buffer
-            .slice(..)
-            .map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
-        rs.device
-            .poll(wgpu::PollType::Wait {
-                submission_index: Some(submission),
-                timeout: Some(Duration::from_secs(30)),
-            })
-            .map_err(|e| format!("the GPU did not finish: {e}"))?;
-        rx.recv()
-            .map_err(|e| e.to_string())?
-            .map_err(|e| format!("could not read the frame back: {e}"))?;
-        let data = buffer
-            .slice(..)
-            .get_mapped_range()
-            .map_err(|e| format!("could not read the frame back: {e}"))?;
-        let bgra = matches!(
-            rs.target_format,
-            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
-        );
-        let mut pixels = Vec::with_capacity((w * h * 4) as usize);
-        for line in data.chunks_exact(row as usize) {
-            for px in line[..(w * 4) as usize].chunks_exact(4) {
-                if bgra {
-                    pixels.extend_from_slice(&[px[2], px[1], px[0], 255]);
-                } else {
-                    pixels.extend_from_slice(&[px[0], px[1], px[2], 255]);
-                }
-            }
+        let mut pixels = rotrender::read_texture_rgba(&rs.device, &rs.queue, &self.target)?;
+        // A window is opaque whatever alpha egui leaves behind, and so is the saved image.
+        for px in pixels.chunks_exact_mut(4) {
+            px[3] = 255;
         }
         image::RgbaImage::from_raw(w, h, pixels).ok_or_else(|| "bad image size".to_owned())
     }

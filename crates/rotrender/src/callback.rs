@@ -1,9 +1,10 @@
-//! The figure inside an egui panel, through egui_wgpu's paint callback: the renderer lives
-//! in the callback resources (created once); `prepare` writes this frame's data and records
-//! the offscreen pass; `paint` only draws the finished figure.
+//! The figure inside an egui panel, through egui_wgpu's paint callback, as in egui's
+//! `custom3d_wgpu` example: the renderer lives in the callback resources (created once);
+//! `prepare` writes this frame's data and records the offscreen pass; `paint` only draws.
 
 use crate::camera::OrbitCamera;
-use crate::gpu::{SceneRenderer, ViewId};
+use crate::pipelines::best_sample_count;
+use crate::renderer::{SceneRenderer, ViewId};
 use crate::scene::Scene;
 use egui_wgpu::wgpu;
 
@@ -29,19 +30,9 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(slot) = resources.get_mut::<RendererSlot>() {
             let (format, samples) = (slot.target_format, slot.sample_count);
-            let renderer = slot
-                .renderer
-                .get_or_insert_with(|| SceneRenderer::new(device, format, samples));
-            renderer.prepare(
-                device,
-                queue,
-                encoder,
-                self.view,
-                &self.scene,
-                &self.camera,
-                self.size_px,
-                self.frame,
-            );
+            slot.renderer
+                .get_or_insert_with(|| SceneRenderer::new(device, format, samples))
+                .prepare(device, queue, encoder, self);
         }
         Vec::new()
     }
@@ -70,14 +61,14 @@ struct RendererSlot {
     renderer: Option<SceneRenderer>,
 }
 
-/// Makes room for a [`SceneRenderer`] in egui_wgpu's callback resources, once; the renderer
-/// itself is created by the first figure's `prepare`.
+/// Makes room for the figure renderer in egui_wgpu's callback resources, once; the
+/// renderer itself is created by the first figure's `prepare`.
 pub fn install(render_state: &egui_wgpu::RenderState) {
     let mut renderer = render_state.renderer.write();
     if renderer.callback_resources.get::<RendererSlot>().is_none() {
         renderer.callback_resources.insert(RendererSlot {
             target_format: render_state.target_format,
-            sample_count: SceneRenderer::best_sample_count(&render_state.adapter),
+            sample_count: best_sample_count(&render_state.adapter),
             renderer: None,
         });
     }

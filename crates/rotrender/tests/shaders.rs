@@ -46,15 +46,15 @@ fn the_renderer_includes_every_shader_file() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .filter(|n| n.ends_with(".wgsl"))
         .collect();
-    let included: std::collections::BTreeSet<String> = rotrender::gpu::SHADERS
+    let included: std::collections::BTreeSet<String> = rotrender::SHADERS
         .iter()
         .map(|(n, _)| n.to_string())
         .collect();
     assert_eq!(
         on_disk, included,
-        "shaders/ and rotrender::gpu::SHADERS disagree"
+        "shaders/ and rotrender::SHADERS disagree"
     );
-    for (name, source) in rotrender::gpu::SHADERS {
+    for (name, source) in rotrender::SHADERS {
         let disk = std::fs::read_to_string(shader_dir().join(name)).unwrap();
         assert_eq!(
             disk, source,
