@@ -1,8 +1,8 @@
 //! The app shell: the essay's chapters as a list (sidebar on wide screens, a menu on
 //! narrow ones), keyboard navigation, light and dark themes, an about box.
 
-use crate::lesson::{Lesson, LessonContext};
-use crate::lessons;
+use crate::lesson::{AnyLesson, LessonContext};
+use crate::lessons::{self, LessonGroup};
 use egui::{RichText, Ui};
 
 /// Below this width (points) the layout switches to the phone layout.
@@ -24,7 +24,8 @@ pub struct GpuInfo {
 }
 
 pub struct RotlabApp {
-    lessons: Vec<Box<dyn Lesson>>,
+    groups: Vec<LessonGroup>,
+    /// Index of the current lesson, counting through the groups in order.
     current: usize,
     dark: bool,
     theme_applied: Option<bool>,
@@ -47,7 +48,7 @@ impl RotlabApp {
             }
         });
         let mut app = Self {
-            lessons: lessons::all(),
+            groups: lessons::groups(),
             current: 0,
             dark: options.dark,
             theme_applied: None,
@@ -71,16 +72,43 @@ impl RotlabApp {
     /// Every lesson id, in order.
     #[must_use]
     pub fn lesson_ids() -> Vec<&'static str> {
-        lessons::all().iter().map(|l| l.id()).collect()
+        let groups = lessons::groups();
+        groups
+            .iter()
+            .flat_map(|g| g.lessons.iter().map(|l| l.id()))
+            .collect()
+    }
+
+    /// Every lesson, in order, with the heading it is listed under.
+    fn lessons(&self) -> impl Iterator<Item = (&'static str, &dyn AnyLesson)> {
+        self.groups
+            .iter()
+            .flat_map(|g| g.lessons.iter().map(move |l| (g.heading, l.as_ref())))
+    }
+
+    fn lesson_count(&self) -> usize {
+        self.groups.iter().map(|g| g.lessons.len()).sum()
+    }
+
+    fn lesson_mut(&mut self, index: usize) -> &mut dyn AnyLesson {
+        self.groups
+            .iter_mut()
+            .flat_map(|g| g.lessons.iter_mut())
+            .nth(index)
+            .expect("a lesson index below lesson_count()")
+            .as_mut()
     }
 
     #[must_use]
-    pub fn current_lesson(&self) -> &dyn Lesson {
-        self.lessons[self.current].as_ref()
+    pub fn current_lesson(&self) -> &dyn AnyLesson {
+        self.lessons()
+            .nth(self.current)
+            .expect("the current index is below lesson_count()")
+            .1
     }
 
-    pub fn current_lesson_mut(&mut self) -> &mut dyn Lesson {
-        self.lessons[self.current].as_mut()
+    pub fn current_lesson_mut(&mut self) -> &mut dyn AnyLesson {
+        self.lesson_mut(self.current)
     }
 
     #[must_use]
@@ -100,9 +128,8 @@ impl RotlabApp {
     /// Opens a lesson by id. Unknown ids change nothing and return an error.
     pub fn select(&mut self, id: &str) -> Result<(), String> {
         let index = self
-            .lessons
-            .iter()
-            .position(|l| l.id() == id)
+            .lessons()
+            .position(|(_, l)| l.id() == id)
             .ok_or_else(|| format!("there is no lesson called '{id}'"))?;
         self.current = index;
         Ok(())
@@ -144,7 +171,7 @@ impl RotlabApp {
     }
 
     fn step(&mut self, delta: isize) {
-        let n = self.lessons.len() as isize;
+        let n = self.lesson_count() as isize;
         self.current = (self.current as isize + delta).rem_euclid(n) as usize;
     }
 
@@ -169,7 +196,7 @@ impl RotlabApp {
             });
             self.theme_applied = Some(self.dark);
         }
-        crate::figure::set_gpu_available(&ctx, self.gpu.is_some());
+        crate::widgets::set_gpu_available(&ctx, self.gpu.is_some());
         self.handle_keys(&ctx);
 
         let narrow = ui.available_width() < NARROW_WIDTH;
@@ -191,14 +218,13 @@ impl RotlabApp {
                 ui.separator();
             }
             let mut cx = LessonContext {
-                dark: self.dark,
                 narrow,
                 open_request: None,
             };
             egui::ScrollArea::vertical()
                 .auto_shrink([false, false])
                 .show(ui, |ui| {
-                    let lesson = &mut self.lessons[self.current];
+                    let lesson = self.lesson_mut(self.current);
                     ui.horizontal_wrapped(|ui| {
                         ui.heading(lesson.title());
                         let section = lesson.section();
@@ -303,20 +329,22 @@ impl RotlabApp {
     }
 
     fn lesson_list(&mut self, ui: &mut Ui) {
-        let mut group = "";
-        for i in 0..self.lessons.len() {
-            let lesson = &self.lessons[i];
-            let g = lessons::group(lesson.id());
-            if g != group {
-                group = g;
+        let mut heading = "";
+        let mut clicked = None;
+        for (i, (group, lesson)) in self.lessons().enumerate() {
+            if group != heading {
+                heading = group;
                 ui.add_space(6.0);
-                ui.label(RichText::new(group).weak().small());
+                ui.label(RichText::new(heading).weak().small());
             }
             let label = format!("{}  {}", lesson.section(), lesson.title());
             if ui.selectable_label(self.current == i, label).clicked() {
-                self.current = i;
-                ui.close();
+                clicked = Some(i);
             }
+        }
+        if let Some(i) = clicked {
+            self.current = i;
+            ui.close();
         }
     }
 

@@ -55,8 +55,8 @@
 //! or `{"result": n}` (norm). `mul P Q` is the Hamilton product P·Q; `inv` is q*/|q|² (zero is an
 //! error).
 
-use rotmath::gimbal::{analyze, GimbalAnalysis};
-use rotmath::interp::{slerp, Arc};
+use rotmath::{analyze_gimbal, GimbalAnalysis};
+use rotmath::{slerp, Arc};
 use rotmath::{Euler, EulerOrder, Frame, Mat3, Quat, Vec3};
 use serde_json::{json, Value};
 
@@ -357,7 +357,7 @@ fn convert(args: &[String]) -> Result<String, String> {
         Some(t) => (t, euler.angles),
         None => (euler.angles_deg(), euler.angles),
     };
-    let g = analyze(&euler);
+    let g = analyze_gimbal(&euler);
     let (axis, ang) = q.to_axis_angle();
 
     if p.has("--json") {
@@ -532,7 +532,7 @@ fn quat_cmd(args: &[String]) -> Result<String, String> {
         .collect::<Result<_, _>>()?;
     let result: Value = match op.as_str() {
         "mul" => quat_value(qs[0].mul(qs[1]))?,
-        "conj" => quat_value(qs[0].conj())?,
+        "conj" => quat_value(qs[0].conjugate())?,
         "inv" => quat_value(qs[0].inverse().map_err(|e| format!("inv: {e}"))?)?,
         _ => {
             let n = qs[0].norm();

@@ -1,13 +1,17 @@
-//! The `Lesson` trait: one module per lesson, each owning its state and its figures
-//! (like egui_demo_lib's demos).
+//! What a lesson is. As in egui_demo_lib, a lesson struct *is* its state: it derives `Default`
+//! (the essay's starting figure), `Serialize` and `Deserialize` with `#[serde(default)]`, and
+//! marks what is transient (error messages, caches, a running benchmark) `#[serde(skip)]`.
+//! The trait itself is only metadata and `ui`; links and storage get the state from serde, for
+//! every lesson at once, through [`AnyLesson`].
+//!
+//! A figure's camera is part of the state: a link reproduces the view as well as the numbers.
 
+use serde::{de::DeserializeOwned, Serialize};
 use serde_json::Value;
 
-/// What the app tells a lesson about the frame it is drawn in.
+/// What the app tells a lesson about the frame it is drawn in, and what the lesson asks back.
 #[derive(Clone, Debug, Default)]
 pub struct LessonContext {
-    /// Dark theme in use.
-    pub dark: bool,
     /// Phone-sized layout: stack figures and controls vertically.
     pub narrow: bool,
     /// A request from the lesson to open another lesson (by id), optionally in a given state:
@@ -25,28 +29,38 @@ pub trait Lesson {
     fn section(&self) -> &'static str;
     /// Draws the lesson (text, controls, figures) and handles its input.
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext);
-    /// The lesson's state, for URLs and persistence.
+    /// Checks a state that came from outside (a link, storage, a test): serde checks the
+    /// types, this checks what serde cannot (a zero axis, `t` outside [0, 1]).
+    fn validate(&self) -> Result<(), String> {
+        Ok(())
+    }
+}
+
+/// A lesson together with its serde state, as the app holds it. Implemented for every
+/// [`Lesson`] that is `Default + Serialize + DeserializeOwned`: nothing to write per lesson.
+pub trait AnyLesson: Lesson {
+    /// The lesson's state as JSON, for URLs and persistence.
     fn state(&self) -> Value;
-    /// Restores a state produced by [`Lesson::state`]; on error the lesson is unchanged.
+    /// Restores a state produced by [`AnyLesson::state`] (missing keys take their defaults);
+    /// on error the lesson is unchanged.
     fn set_state(&mut self, state: Value) -> Result<(), String>;
     /// Back to the essay's starting figure.
     fn reset(&mut self);
 }
 
-/// Implements `state`, `set_state` and `reset` for a lesson whose state is one serde type
-/// in a field named `state` with a `Default` that is the essay's starting figure.
-#[macro_export]
-macro_rules! serde_state {
-    () => {
-        fn state(&self) -> serde_json::Value {
-            serde_json::to_value(&self.state).unwrap_or(serde_json::Value::Null)
-        }
-        fn set_state(&mut self, state: serde_json::Value) -> Result<(), String> {
-            self.state = serde_json::from_value(state).map_err(|e| e.to_string())?;
-            Ok(())
-        }
-        fn reset(&mut self) {
-            self.state = Default::default();
-        }
-    };
+impl<T: Lesson + Default + Serialize + DeserializeOwned> AnyLesson for T {
+    fn state(&self) -> Value {
+        serde_json::to_value(self).unwrap_or(Value::Null)
+    }
+
+    fn set_state(&mut self, state: Value) -> Result<(), String> {
+        let lesson: T = serde_json::from_value(state).map_err(|e| e.to_string())?;
+        lesson.validate()?;
+        *self = lesson;
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        *self = T::default();
+    }
 }

@@ -5,7 +5,6 @@
 
 pub mod app;
 pub mod cli;
-pub mod figure;
 pub mod lesson;
 pub mod lessons;
 pub mod widgets;

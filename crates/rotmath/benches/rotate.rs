@@ -8,7 +8,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use rotmath::batch::{
+use rotmath::{
     rotate_aos_matrix, rotate_aos_quat_literal, rotate_aos_quat_optimized, rotate_soa,
     rotate_soa_into, rotate_soa_portable, soa_kernel_name, PointsSoa,
 };

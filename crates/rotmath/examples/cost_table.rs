@@ -6,7 +6,7 @@ fn main() {
         "{:<58} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5}",
         "operation", "storage", "mul", "add", "div", "sqrt", "trig"
     );
-    for r in rotmath::count::cost_table() {
+    for r in rotmath::cost_table() {
         let c = r.counts;
         println!(
             "{:<58} {:>7} {:>5} {:>5} {:>5} {:>5} {:>5}",

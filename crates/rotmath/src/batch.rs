@@ -147,7 +147,7 @@ pub fn soa_kernel_name() -> &'static str {
 /// ```
 /// # use rotmath::{batch::{rotate_soa, PointsSoa}, Mat3};
 /// let mut pts = PointsSoa::from_aos(&[[1.0, 0.0, 0.0]; 5]);
-/// rotate_soa(&Mat3::rot_z(std::f32::consts::FRAC_PI_2), &mut pts);
+/// rotate_soa(&Mat3::from_rotation_z(std::f32::consts::FRAC_PI_2), &mut pts);
 /// assert!((pts.y[4] - 1.0).abs() < 1e-6);
 /// ```
 pub fn rotate_soa(m: &Mat3<f32>, pts: &mut PointsSoa) {

@@ -4,9 +4,9 @@
 //! Run any generic formula on it inside [`count_ops`] to get the [`OpCounts`]:
 //!
 //! ```
-//! use rotmath::count::{count_ops, Counted};
+//! use rotmath::{count_ops, Counted};
 //! use rotmath::{Mat3, Vec3};
-//! let m = Mat3::<Counted>::identity();
+//! let m = Mat3::<Counted>::IDENTITY;
 //! let v = Vec3::new(Counted(1.0), Counted(2.0), Counted(3.0));
 //! let (r, ops) = count_ops(|| m.mul_vec3(v));
 //! assert_eq!(r.y.0, 2.0);
@@ -24,7 +24,7 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 use serde::{Deserialize, Serialize};
 
 use crate::euler::{Euler, EulerOrder, Frame};
-use crate::interp::{slerp, slerp_essay, Arc};
+use crate::interp::{slerp, Arc};
 use crate::quat::Quat;
 use crate::scalar::Scalar;
 use crate::vec::Vec3;
@@ -249,7 +249,7 @@ fn c(v: f64) -> Counted {
 ///    it, Euler → quaternion, matrix → quaternion (Shepperd).
 ///
 /// ```
-/// let t = rotmath::count::cost_table();
+/// let t = rotmath::cost_table();
 /// assert_eq!(t[0].name, "matrix × vector");
 /// assert_eq!((t[0].counts.mul, t[0].counts.add), (9, 6));
 /// ```
@@ -312,7 +312,7 @@ pub fn cost_table() -> Vec<CostRow> {
     push(
         "slerp (the essay's formula)",
         4,
-        count_ops(|| slerp_essay(q, q2, c(0.3))).1,
+        count_ops(|| crate::essay::slerp(q, q2, c(0.3))).1,
     );
     push("Euler → quaternion", 3, count_ops(|| e.to_quat()).1);
     push(

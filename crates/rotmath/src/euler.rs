@@ -21,84 +21,11 @@ use core::str::FromStr;
 
 use serde::{Deserialize, Serialize};
 
+use crate::axis::Axis;
 use crate::error::RotError;
 use crate::mat::Mat3;
 use crate::quat::Quat;
 use crate::scalar::{euler_singular_threshold, Scalar};
-use crate::vec::Vec3;
-
-/// A coordinate axis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum Axis {
-    /// x (left ↔ right in the essay).
-    X,
-    /// y (forward ↔ back in the essay: the aircraft's nose).
-    Y,
-    /// z (up ↕ down in the essay).
-    Z,
-}
-
-impl Axis {
-    /// All three, in order.
-    pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
-
-    /// 0, 1 or 2.
-    #[must_use]
-    #[inline]
-    pub const fn index(self) -> usize {
-        match self {
-            Axis::X => 0,
-            Axis::Y => 1,
-            Axis::Z => 2,
-        }
-    }
-
-    /// The axis with this index, if 0, 1 or 2.
-    #[must_use]
-    pub const fn from_index(i: usize) -> Option<Axis> {
-        match i {
-            0 => Some(Axis::X),
-            1 => Some(Axis::Y),
-            2 => Some(Axis::Z),
-            _ => None,
-        }
-    }
-
-    /// `'X'`, `'Y'` or `'Z'`.
-    #[must_use]
-    pub const fn letter(self) -> char {
-        match self {
-            Axis::X => 'X',
-            Axis::Y => 'Y',
-            Axis::Z => 'Z',
-        }
-    }
-
-    /// The unit vector along this axis.
-    #[must_use]
-    pub fn unit<S: Scalar>(self) -> Vec3<S> {
-        match self {
-            Axis::X => Vec3::X,
-            Axis::Y => Vec3::Y,
-            Axis::Z => Vec3::Z,
-        }
-    }
-
-    /// The axis that is neither `a` nor `b` (for `a ≠ b`).
-    const fn third(a: Axis, b: Axis) -> Axis {
-        match 3 - a.index() - b.index() {
-            0 => Axis::X,
-            1 => Axis::Y,
-            _ => Axis::Z,
-        }
-    }
-}
-
-impl fmt::Display for Axis {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.letter())
-    }
-}
 
 /// Which frame the Euler turns are taken in (see the [module docs](self)).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -271,10 +198,10 @@ impl From<EulerOrder> for String {
 /// # use rotmath::{Euler, EulerOrder, Frame, Mat3};
 /// let (a, b, c) = (0.1_f64, 0.2, 0.3);
 /// let m = Euler::new(EulerOrder::ZYX, Frame::Intrinsic, [a, b, c]).to_mat3();
-/// let want = Mat3::rot_z(a) * Mat3::rot_y(b) * Mat3::rot_x(c);
+/// let want = Mat3::from_rotation_z(a) * Mat3::from_rotation_y(b) * Mat3::from_rotation_x(c);
 /// assert!(m.max_abs_diff(&want) < 1e-15);
 /// let m = Euler::new(EulerOrder::ZYX, Frame::Extrinsic, [a, b, c]).to_mat3();
-/// let want = Mat3::rot_x(c) * Mat3::rot_y(b) * Mat3::rot_z(a);
+/// let want = Mat3::from_rotation_x(c) * Mat3::from_rotation_y(b) * Mat3::from_rotation_z(a);
 /// assert!(m.max_abs_diff(&want) < 1e-15);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -487,9 +414,9 @@ impl<S: Scalar> Euler<S> {
     pub fn to_mat3_by_products(&self) -> Mat3<S> {
         let (order, t) = self.intrinsic_form();
         let [a0, a1, a2] = order.axes();
-        let r0 = Mat3::rot_axis(a0, t[0]);
-        let r1 = Mat3::rot_axis(a1, t[1]);
-        let r2 = Mat3::rot_axis(a2, t[2]);
+        let r0 = Mat3::from_rotation(a0, t[0]);
+        let r1 = Mat3::from_rotation(a1, t[1]);
+        let r2 = Mat3::from_rotation(a2, t[2]);
         r0.mul_mat3(&r1).mul_mat3(&r2)
     }
 

@@ -31,7 +31,7 @@ use crate::vec::Vec3;
 /// value at an exact lock comes out around 1e-8 — well below the tolerance.
 pub const LOCK_TOLERANCE: f64 = 1e-6;
 
-/// The result of [`analyze`].
+/// The result of [`analyze_gimbal`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GimbalAnalysis {
     /// `jacobian[r][c]`: component r (x, y, z) of the angular velocity, in the fixed frame,
@@ -136,19 +136,19 @@ pub fn symmetric_eigen3(m: [[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
 /// # use rotmath::{gimbal, Euler};
 /// use std::f64::consts::FRAC_PI_2;
 /// // The essay's R(α, β, γ) = Rz(γ)Ry(β)Rx(α) with β = π/2: locked, α and γ coupled.
-/// let g = gimbal::analyze(&Euler::essay_zyx(0.3, FRAC_PI_2, 0.2));
+/// let g = gimbal::analyze_gimbal(&Euler::essay_zyx(0.3, FRAC_PI_2, 0.2));
 /// assert!(g.locked);
 /// assert_eq!(g.coupled, Some([0, 2]));
 /// // ... but α = π/2 does not lock (contrary to the essay): all three freedoms remain.
-/// let g = gimbal::analyze(&Euler::essay_zyx(FRAC_PI_2, 0.0, 0.2));
+/// let g = gimbal::analyze_gimbal(&Euler::essay_zyx(FRAC_PI_2, 0.0, 0.2));
 /// assert!(!g.locked && (g.min_singular_value - 1.0).abs() < 1e-12);
 /// ```
 #[must_use]
-pub fn analyze(euler: &Euler<f64>) -> GimbalAnalysis {
+pub fn analyze_gimbal(euler: &Euler<f64>) -> GimbalAnalysis {
     let (order, t) = euler.intrinsic_form();
     let [a0, a1, a2] = order.axes();
-    let r0 = Mat3::rot_axis(a0, t[0]);
-    let r01 = r0.mul_mat3(&Mat3::rot_axis(a1, t[1]));
+    let r0 = Mat3::from_rotation(a0, t[0]);
+    let r01 = r0.mul_mat3(&Mat3::from_rotation(a1, t[1]));
     let intrinsic_cols: [Vec3<f64>; 3] =
         [a0.unit(), r0.mul_vec3(a1.unit()), r01.mul_vec3(a2.unit())];
     // Column i belongs to the i-th listed angle; extrinsic lists the intrinsic angles backwards.

@@ -67,8 +67,8 @@ mod tests {
         assert_eq!(Mat3::from(gm), m);
         let v = Vec3::new(1.0_f64, -2.0, 3.5);
         assert_eq!(Vec3::from(glam::DVec3::from(v)), v);
-        let mf: glam::Mat3 = Mat3::<f32>::rot_x(0.5).into();
-        assert_eq!(Mat3::from(mf), Mat3::<f32>::rot_x(0.5));
+        let mf: glam::Mat3 = Mat3::<f32>::from_rotation_x(0.5).into();
+        assert_eq!(Mat3::from(mf), Mat3::<f32>::from_rotation_x(0.5));
         let vf: glam::Vec3 = Vec3::new(1.0_f32, 2.0, 3.0).into();
         assert_eq!(Vec3::from(vf), Vec3::new(1.0, 2.0, 3.0));
         let dq: glam::DQuat = Quat::new(1.0, 0.0, 0.0, 0.0).into();

@@ -68,24 +68,6 @@ pub fn slerp<S: Scalar>(a: Quat<S>, b: Quat<S>, t: S, arc: Arc) -> Quat<S> {
     a.scale(c) + p_hat.scale(s)
 }
 
-/// The essay's formula exactly as written (§3.7), with `cos θ = q_a·q_b`:
-/// `q = sin((1−t)θ)/sin θ · q_a + sin(tθ)/sin θ · q_b`.
-///
-/// No sign check (so when `q_a·q_b < 0` it takes the long way, a turn of more than 180°) and a
-/// division by `sin θ` (so `q_a = ±q_b` gives 0/0 = NaN). Kept for the lesson that shows both.
-///
-/// ```
-/// # use rotmath::{interp::slerp_essay, Quat};
-/// let q = Quat::<f64>::IDENTITY;
-/// assert!(slerp_essay(q, q, 0.5).w.is_nan());
-/// ```
-#[must_use]
-pub fn slerp_essay<S: Scalar>(a: Quat<S>, b: Quat<S>, t: S) -> Quat<S> {
-    let theta = a.dot(b).acos();
-    let sin_theta = theta.sin();
-    a.scale(((S::ONE - t) * theta).sin() / sin_theta) + b.scale((t * theta).sin() / sin_theta)
-}
-
 /// Component-wise linear interpolation `(1 − t) a + t b`, **not** normalized and with no sign
 /// check: the raw coefficient lerp the essay warns about.
 #[must_use]

@@ -4,16 +4,19 @@
 //! Rotation* (`shared/essay.md`), written the way the essay derives it — and corrected where the
 //! essay is wrong (see `docs/errata.md`).
 //!
-//! * [`scalar`]: the [`Scalar`] trait; every formula is generic over it, so the same code runs in
-//!   `f32`, `f64` and the counting scalar [`count::Counted`].
-//! * [`count`]: operation counting ([`count::count_ops`], [`count::cost_table`]).
-//! * [`vec`], [`mat`]: [`Vec2`], [`Vec3`], [`Mat2`] (§2.1), [`Mat3`] (§2.2, §2.3.2).
-//! * [`euler`]: [`Axis`], [`EulerOrder`] (all 12), [`Frame`], [`Euler`] (§2.3).
-//! * [`gimbal`]: gimbal-lock analysis from the Jacobian (§2.4).
-//! * [`quat`]: [`Quat`] (§3): Hamilton product, conjugate, norm, inverse, rotation, matrices.
-//! * [`interp`]: slerp, the essay's slerp, nlerp, lerp, Euler lerp (§3.7).
-//! * [`batch`]: rotating many points (SoA and AoS) for the cost lesson's benchmark.
-//! * [`glam_interop`]: `From` conversions to and from glam.
+//! Every name is at the crate root (`rotmath::Quat`, `rotmath::slerp`), as in glam; the modules
+//! are private. The essay's own formulas, wrong ones included, are in the one public module
+//! [`essay`], so [`Quat`] and [`Mat3`] hold only the truth.
+//!
+//! * [`Scalar`]: every formula is generic over it, so the same code runs in `f32`, `f64` and the
+//!   operation-counting [`Counted`] ([`count_ops`], [`cost_table`]).
+//! * [`Vec2`], [`Vec3`], [`Mat2`] (§2.1), [`Mat3`] (§2.2, §2.3.2), [`Axis`].
+//! * [`EulerOrder`] (all 12), [`Frame`], [`Euler`] (§2.3); [`analyze_gimbal`] (§2.4, from the
+//!   Jacobian).
+//! * [`Quat`] (§3): Hamilton product, conjugate, norm, inverse, rotation, matrices.
+//! * [`slerp`], [`nlerp`], [`lerp`], [`euler_lerp`] (§3.7).
+//! * [`rotate_soa`] and friends: rotating many points for the cost lesson's benchmark.
+//! * `From` conversions to and from glam.
 //!
 //! Conventions: column vectors, column-major matrices (`M = [x⃗ y⃗ z⃗]`, columns are the images of
 //! the basis vectors), right-handed rotations (positive angle = anticlockwise looking down the
@@ -38,24 +41,33 @@
 // bad input is rejected without a panic.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod batch;
-pub mod count;
-pub mod error;
-pub mod euler;
-pub mod gimbal;
-pub mod glam_interop;
-pub mod interp;
-pub mod mat;
-pub mod quat;
-pub mod scalar;
-pub mod vec;
+mod axis;
+mod batch;
+mod count;
+mod error;
+pub mod essay;
+mod euler;
+mod gimbal;
+mod glam_interop;
+mod interp;
+mod mat;
+mod quat;
+mod scalar;
+mod vec;
 
-pub use count::{count_ops, CostRow, Counted, OpCounts};
+pub use axis::Axis;
+pub use batch::{
+    rotate_aos_matrix, rotate_aos_quat_literal, rotate_aos_quat_optimized, rotate_soa,
+    rotate_soa_into, rotate_soa_portable, soa_kernel_name, PointsSoa,
+};
+pub use count::{cost_table, count_ops, CostRow, Counted, OpCounts};
 pub use error::RotError;
-pub use euler::{Axis, Euler, EulerOrder, Frame};
-pub use gimbal::{analyze, GimbalAnalysis, LOCK_TOLERANCE};
-pub use interp::{angular_distance, euler_lerp, lerp, nlerp, slerp, slerp_essay, Arc};
-pub use mat::{Mat2, Mat3, Transform2Kind};
-pub use quat::{LiteralRotation, Quat};
+pub use euler::{Euler, EulerOrder, Frame};
+pub use gimbal::{analyze_gimbal, symmetric_eigen3, GimbalAnalysis, LOCK_TOLERANCE};
+pub use interp::{angular_distance, euler_lerp, lerp, nlerp, slerp, Arc};
+pub use mat::{
+    Mat2, Mat3, Transform2Kind, CLASSIFY_TOLERANCE, ROTATION_TOLERANCE, ROTATION_TOLERANCE_F32,
+};
+pub use quat::{basis_product_table, LiteralRotation, Quat};
 pub use scalar::Scalar;
 pub use vec::{Vec2, Vec3};

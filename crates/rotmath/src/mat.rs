@@ -7,8 +7,8 @@ use core::ops::Mul;
 
 use serde::{Deserialize, Serialize};
 
+use crate::axis::Axis;
 use crate::error::RotError;
-use crate::euler::Axis;
 use crate::scalar::Scalar;
 use crate::vec::{Vec2, Vec3};
 
@@ -17,7 +17,7 @@ use crate::vec::{Vec2, Vec3};
 /// column lengths).
 pub const CLASSIFY_TOLERANCE: f64 = 1e-6;
 
-/// Tolerance of [`Mat3::check_rotation`] for `f64` (and [`Counted`](crate::count::Counted)):
+/// Tolerance of [`Mat3::check_rotation`] for `f64` (and [`Counted`](crate::Counted)):
 /// every entry of MᵀM − I and the determinant's distance from +1 must be at most `1e-6`.
 pub const ROTATION_TOLERANCE: f64 = 1e-6;
 
@@ -46,7 +46,7 @@ pub enum Transform2Kind {
 /// ```
 /// # use rotmath::{Mat2, Vec2};
 /// // The essay's 30° example: (1, 0) turns to (cos 30°, sin 30°) = (0.8660…, 0.5).
-/// let r = Mat2::rotation(30f64.to_radians());
+/// let r = Mat2::from_angle(30f64.to_radians());
 /// let b = r.mul_vec2(Vec2::new(1.0, 0.0));
 /// assert!((b.x - 0.8660254037844386).abs() < 1e-15 && (b.y - 0.5).abs() < 1e-15);
 /// ```
@@ -65,13 +65,6 @@ impl<S: Scalar> Mat2<S> {
         x_axis: Vec2::X,
         y_axis: Vec2::Y,
     };
-
-    /// The identity.
-    #[must_use]
-    #[inline]
-    pub fn identity() -> Self {
-        Self::IDENTITY
-    }
 
     /// `M = [x⃗ y⃗]` from the images of the basis vectors (any two vectors: this covers
     /// rotations, scales, shears and reflections).
@@ -97,7 +90,7 @@ impl<S: Scalar> Mat2<S> {
     /// `R(θ) = [[cos θ, −sin θ], [sin θ, cos θ]]`, anticlockwise by θ radians (essay §2.1).
     #[must_use]
     #[inline]
-    pub fn rotation(theta: S) -> Self {
+    pub fn from_angle(theta: S) -> Self {
         let (s, c) = theta.sin_cos();
         Self::from_cols(Vec2::new(c, s), Vec2::new(-s, c))
     }
@@ -163,7 +156,7 @@ impl<S: Scalar> Mat2<S> {
     /// // Essay Figure 3: x' turned 30°, y' turned 45° → a shear.
     /// let m = Mat2::from_cols(r(30.0), r(90.0 + 45.0));
     /// assert_eq!(m.classify(), Transform2Kind::Shear);
-    /// assert_eq!(Mat2::rotation(0.3_f64).classify(), Transform2Kind::Rotation);
+    /// assert_eq!(Mat2::from_angle(0.3_f64).classify(), Transform2Kind::Rotation);
     /// ```
     #[must_use]
     pub fn classify(&self) -> Transform2Kind {
@@ -233,13 +226,6 @@ impl<S: Scalar> Mat3<S> {
         y_axis: Vec3::Y,
         z_axis: Vec3::Z,
     };
-
-    /// The identity `M₀`.
-    #[must_use]
-    #[inline]
-    pub fn identity() -> Self {
-        Self::IDENTITY
-    }
 
     /// `M = [x⃗ y⃗ z⃗]` from the images of the three basis vectors.
     #[must_use]
@@ -391,7 +377,7 @@ impl<S: Scalar> Mat3<S> {
     /// its columns are x⃗_r = (1,0,0), y⃗_r = (0, cos θ, sin θ), z⃗_r = (0, −sin θ, cos θ).
     #[must_use]
     #[inline]
-    pub fn rot_x(theta: S) -> Self {
+    pub fn from_rotation_x(theta: S) -> Self {
         let (s, c) = theta.sin_cos();
         let (o, l) = (S::ZERO, S::ONE);
         Self::from_cols(Vec3::new(l, o, o), Vec3::new(o, c, s), Vec3::new(o, -s, c))
@@ -400,7 +386,7 @@ impl<S: Scalar> Mat3<S> {
     /// Rotation by θ about the Y axis: `Ry(θ) = [[cos θ, 0, sin θ], [0, 1, 0], [−sin θ, 0, cos θ]]`.
     #[must_use]
     #[inline]
-    pub fn rot_y(theta: S) -> Self {
+    pub fn from_rotation_y(theta: S) -> Self {
         let (s, c) = theta.sin_cos();
         let (o, l) = (S::ZERO, S::ONE);
         Self::from_cols(Vec3::new(c, o, -s), Vec3::new(o, l, o), Vec3::new(s, o, c))
@@ -409,20 +395,21 @@ impl<S: Scalar> Mat3<S> {
     /// Rotation by θ about the Z axis: `Rz(θ) = [[cos θ, −sin θ, 0], [sin θ, cos θ, 0], [0, 0, 1]]`.
     #[must_use]
     #[inline]
-    pub fn rot_z(theta: S) -> Self {
+    pub fn from_rotation_z(theta: S) -> Self {
         let (s, c) = theta.sin_cos();
         let (o, l) = (S::ZERO, S::ONE);
         Self::from_cols(Vec3::new(c, s, o), Vec3::new(-s, c, o), Vec3::new(o, o, l))
     }
 
-    /// [`rot_x`](Self::rot_x), [`rot_y`](Self::rot_y) or [`rot_z`](Self::rot_z) by axis.
+    /// [`from_rotation_x`](Self::from_rotation_x), [`from_rotation_y`](Self::from_rotation_y) or
+    /// [`from_rotation_z`](Self::from_rotation_z) by axis.
     #[must_use]
     #[inline]
-    pub fn rot_axis(axis: Axis, theta: S) -> Self {
+    pub fn from_rotation(axis: Axis, theta: S) -> Self {
         match axis {
-            Axis::X => Self::rot_x(theta),
-            Axis::Y => Self::rot_y(theta),
-            Axis::Z => Self::rot_z(theta),
+            Axis::X => Self::from_rotation_x(theta),
+            Axis::Y => Self::from_rotation_y(theta),
+            Axis::Z => Self::from_rotation_z(theta),
         }
     }
 
@@ -446,10 +433,10 @@ impl<S: Scalar> Mat3<S> {
     ///
     /// ```
     /// # use rotmath::{Mat3, RotError};
-    /// assert!(Mat3::rot_x(0.5_f64).check_rotation().is_ok());
+    /// assert!(Mat3::from_rotation_x(0.5_f64).check_rotation().is_ok());
     /// let mirror = Mat3::from_rows([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]);
     /// assert!(matches!(mirror.check_rotation(), Err(RotError::NotProperRotation { .. })));
-    /// let scaled = Mat3::rot_x(0.5_f64).scale(2.0);
+    /// let scaled = Mat3::from_rotation_x(0.5_f64).scale(2.0);
     /// assert!(matches!(scaled.check_rotation(), Err(RotError::NotOrthonormal { .. })));
     /// ```
     pub fn check_rotation(&self) -> Result<(), RotError> {
@@ -530,7 +517,7 @@ impl<S: Scalar> Mat3<S> {
     #[must_use]
     pub fn rotation_2d_about(theta: S, c: Vec2<S>) -> Self {
         Self::translation_2d(c)
-            .mul_mat3(&Self::from_mat2_homogeneous(&Mat2::rotation(theta)))
+            .mul_mat3(&Self::from_mat2_homogeneous(&Mat2::from_angle(theta)))
             .mul_mat3(&Self::translation_2d(-c))
     }
 

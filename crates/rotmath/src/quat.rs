@@ -53,7 +53,7 @@ pub struct LiteralRotation<S> {
 /// `'1'`, `'i'`, `'j'`, `'k'`. Computed with the Hamilton product, not typed in.
 ///
 /// ```
-/// let t = rotmath::quat::basis_product_table();
+/// let t = rotmath::basis_product_table();
 /// assert_eq!(t[0][1], (1, 'k'));  // i·j = k
 /// assert_eq!(t[1][0], (-1, 'k')); // j·i = −k
 /// assert_eq!(t[0][0], (-1, '1')); // i·i = −1
@@ -76,24 +76,14 @@ pub fn basis_product_table() -> [[(i8, char); 3]; 3] {
     t
 }
 
-impl Quat<f64> {
-    /// Same as the free function [`basis_product_table`].
-    #[must_use]
-    pub fn basis_product_table() -> [[(i8, char); 3]; 3] {
-        basis_product_table()
-    }
-}
-
 impl<S: Scalar> Quat<S> {
-    /// The real quaternion 1 (the identity rotation).
-    pub const ONE: Self = Self {
+    /// The real quaternion 1: the identity rotation.
+    pub const IDENTITY: Self = Self {
         w: S::ONE,
         x: S::ZERO,
         y: S::ZERO,
         z: S::ZERO,
     };
-    /// The identity rotation, same as [`ONE`](Self::ONE).
-    pub const IDENTITY: Self = Self::ONE;
     /// The zero quaternion (not a rotation).
     pub const ZERO: Self = Self {
         w: S::ZERO,
@@ -194,7 +184,7 @@ impl<S: Scalar> Quat<S> {
     /// The conjugate `q* = a − bi − cj − dk` (essay §3.3.2).
     #[must_use]
     #[inline]
-    pub fn conj(self) -> Self {
+    pub fn conjugate(self) -> Self {
         Self::new(self.w, -self.x, -self.y, -self.z)
     }
 
@@ -295,7 +285,7 @@ impl<S: Scalar> Quat<S> {
         }
         let n2 = self.norm_squared();
         if n2.is_finite() && n2 >= S::from_f64(1e-30) {
-            return Ok(self.conj().scale(S::ONE / n2));
+            return Ok(self.conjugate().scale(S::ONE / n2));
         }
         let m = self.max_abs();
         if !(m > S::ZERO) {
@@ -303,7 +293,9 @@ impl<S: Scalar> Quat<S> {
         }
         // q⁻¹ = (q/m)* / |q/m|² / m
         let s = self.scale(S::ONE / m);
-        Ok(s.conj().scale(S::ONE / s.norm_squared()).scale(S::ONE / m))
+        Ok(s.conjugate()
+            .scale(S::ONE / s.norm_squared())
+            .scale(S::ONE / m))
     }
 
     /// `cos(θ/2) + sin(θ/2)(n_x i + n_y j + n_z k)` for an axis already of unit length
@@ -324,21 +316,11 @@ impl<S: Scalar> Quat<S> {
         Ok(Self::from_unit_axis_angle(n, angle))
     }
 
-    fn checked_axis(axis: Vec3<S>) -> Result<Vec3<S>, RotError> {
+    pub(crate) fn checked_axis(axis: Vec3<S>) -> Result<Vec3<S>, RotError> {
         if !axis.is_finite() {
             return Err(RotError::NonFinite { what: "the axis" });
         }
         axis.normalize().map_err(|_| RotError::ZeroAxis)
-    }
-
-    /// **The mistake the half angle fixes**: `cos θ + (h/|h|) sin θ`, built with the *full*
-    /// angle (the essay's first attempt in §3.4). Used as `q p q*` it turns by **2θ**, because
-    /// `q` acts once from the left and once from the right. For the lesson only.
-    pub fn from_axis_angle_full_angle_mistake(axis: Vec3<S>, angle: S) -> Result<Self, RotError> {
-        finite(angle, "the angle")?;
-        let n = Self::checked_axis(axis)?;
-        let (s, c) = angle.sin_cos();
-        Ok(Self::new(c, n.x * s, n.y * s, n.z * s))
     }
 
     /// Rotates `v` literally as `r = q p q*` with `p = 0 + v` (two full Hamilton products,
@@ -355,7 +337,7 @@ impl<S: Scalar> Quat<S> {
     pub fn rotate_literal(self, v: Vec3<S>) -> LiteralRotation<S> {
         let p = Self::pure(v);
         let qp = self.mul(p);
-        let qpq_conj = qp.mul(self.conj());
+        let qpq_conj = qp.mul(self.conjugate());
         LiteralRotation {
             p,
             qp,
@@ -541,7 +523,7 @@ impl<S: Scalar> Quat<S> {
     /// distance 0.
     #[must_use]
     pub fn angle_to(self, other: Self) -> S {
-        let r = self.conj().mul(other);
+        let r = self.conjugate().mul(other);
         let v = r.vector();
         let vl = Quat::new(S::ZERO, v.x, v.y, v.z).norm();
         S::from_f64(2.0) * vl.atan2(r.w.abs())

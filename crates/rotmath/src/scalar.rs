@@ -1,7 +1,7 @@
 //! The scalar trait every formula in this crate is written against.
 //!
 //! The formulas are generic so that exactly the same code runs in `f32` (what a GPU or game uses),
-//! `f64` (what the command line and the tests use) and [`Counted`](crate::count::Counted)
+//! `f64` (what the command line and the tests use) and [`Counted`](crate::Counted)
 //! (an `f64` that tallies the arithmetic it performs, for the cost lesson).
 
 use core::fmt::Debug;
@@ -9,9 +9,9 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 
 /// A real number type the rotation formulas can run on.
 ///
-/// Implemented for `f32`, `f64` and [`Counted`](crate::count::Counted).
+/// Implemented for `f32`, `f64` and [`Counted`](crate::Counted).
 ///
-/// What [`Counted`](crate::count::Counted) counts: `*` (mul), `+`/`-` (add), `/` (div),
+/// What [`Counted`](crate::Counted) counts: `*` (mul), `+`/`-` (add), `/` (div),
 /// [`sqrt`](Scalar::sqrt) (sqrt) and each of `sin`, `cos`, `atan2`, `asin`, `acos` (trig; `sin_cos`
 /// counts 2). Negation, [`abs`](Scalar::abs), comparisons and [`from_f64`](Scalar::from_f64)
 /// constants are free (a sign flip or a load, not arithmetic).

@@ -2,10 +2,10 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use rotmath::count::{cost_table, OpCounts};
-use rotmath::gimbal::analyze;
-use rotmath::interp::{angular_distance, euler_lerp, lerp, nlerp, slerp, slerp_essay, Arc};
-use rotmath::quat::basis_product_table;
+use rotmath::analyze_gimbal;
+use rotmath::basis_product_table;
+use rotmath::{angular_distance, euler_lerp, lerp, nlerp, slerp, Arc};
+use rotmath::{cost_table, OpCounts};
 use rotmath::{Euler, EulerOrder, Frame, Mat2, Mat3, Quat, Vec2, Vec3};
 
 /// §2.1: a 2×2 matrix always fixes the origin, so it can neither translate nor rotate about
@@ -13,7 +13,7 @@ use rotmath::{Euler, EulerOrder, Frame, Mat2, Mat3, Quat, Vec2, Vec3};
 #[test]
 fn essay_erratum_2_1_a_2x2_matrix_cannot_rotate_about_another_point() {
     let matrices = [
-        Mat2::rotation(0.5),
+        Mat2::from_angle(0.5),
         Mat2::from_rows([[1.0, 0.7], [0.0, 1.0]]),
         Mat2::from_rows([[3.0, -1.0], [2.0, 5.0]]),
     ];
@@ -38,7 +38,7 @@ fn essay_erratum_2_1_a_2x2_matrix_cannot_rotate_about_another_point() {
     );
     // and it is p ↦ c + R(p − c), i.e. T(c)·R·T(−c)
     let p = Vec2::new(-0.5, 4.0);
-    let want = c + Mat2::rotation(FRAC_PI_2).mul_vec2(p - c);
+    let want = c + Mat2::from_angle(FRAC_PI_2).mul_vec2(p - c);
     assert!((about_c.transform_point_2d(p) - want).length() < 1e-14);
     // "translate the axes with the matrix": translation is not linear either: T(0) ≠ 0
     let t = Mat3::translation_2d(Vec2::new(1.0, 2.0));
@@ -74,7 +74,7 @@ fn essay_erratum_2_2_basis_vectors_are_transposed_relative_to_the_matrix() {
 #[test]
 fn essay_erratum_2_3_2_z_r_is_mislabelled_x_r() {
     let t = 0.8_f64;
-    let m = Mat3::rot_x(t);
+    let m = Mat3::from_rotation_x(t);
     let labelled_x_r = Vec3::new(0.0, -t.sin(), t.cos());
     assert_eq!(
         m.mul_vec3(Vec3::Z),
@@ -116,17 +116,17 @@ fn essay_erratum_2_3_3_alpha_is_pitch_beta_is_roll_gamma_is_yaw() {
 fn essay_erratum_2_4_only_the_middle_angle_locks() {
     for odd in [-3.0, -1.0, 1.0, 3.0] {
         let q = odd * FRAC_PI_2;
-        let alpha = analyze(&Euler::essay_zyx(q, 0.0, 0.4));
+        let alpha = analyze_gimbal(&Euler::essay_zyx(q, 0.0, 0.4));
         assert!(
             !alpha.locked && (alpha.min_singular_value - 1.0).abs() < 1e-12,
             "α = {odd}π/2"
         );
-        let gamma = analyze(&Euler::essay_zyx(0.4, 0.0, q));
+        let gamma = analyze_gimbal(&Euler::essay_zyx(0.4, 0.0, q));
         assert!(
             !gamma.locked && (gamma.min_singular_value - 1.0).abs() < 1e-12,
             "γ = {odd}π/2"
         );
-        let beta = analyze(&Euler::essay_zyx(0.4, q, 0.2));
+        let beta = analyze_gimbal(&Euler::essay_zyx(0.4, q, 0.2));
         assert!(
             beta.locked && beta.min_singular_value < 1e-7,
             "β = {odd}π/2"
@@ -135,9 +135,9 @@ fn essay_erratum_2_4_only_the_middle_angle_locks() {
         assert_eq!(beta.coupled, Some([0, 2]));
     }
     // β = +π/2: only α − γ matters; β = −π/2: only α + γ matters.
-    let plus = analyze(&Euler::essay_zyx(0.4, FRAC_PI_2, 0.2));
+    let plus = analyze_gimbal(&Euler::essay_zyx(0.4, FRAC_PI_2, 0.2));
     assert_eq!(plus.coupled_sum, Some(false));
-    let minus = analyze(&Euler::essay_zyx(0.4, -FRAC_PI_2, 0.2));
+    let minus = analyze_gimbal(&Euler::essay_zyx(0.4, -FRAC_PI_2, 0.2));
     assert_eq!(minus.coupled_sum, Some(true));
     let m = |a, g| Euler::essay_zyx(a, -FRAC_PI_2, g).to_mat3();
     assert!(
@@ -153,7 +153,7 @@ fn essay_erratum_2_4_only_the_middle_angle_locks() {
 /// 3 (smallest singular value ≈ δ/√2).
 #[test]
 fn essay_erratum_2_4_gimbal_lock_can_always_be_left_by_turning_the_middle_angle() {
-    let at = analyze(&Euler::essay_zyx(0.4, FRAC_PI_2, 0.2));
+    let at = analyze_gimbal(&Euler::essay_zyx(0.4, FRAC_PI_2, 0.2));
     assert!(at.locked);
     assert!(
         (at.singular_values[1] - 1.0).abs() < 1e-12,
@@ -164,7 +164,7 @@ fn essay_erratum_2_4_gimbal_lock_can_always_be_left_by_turning_the_middle_angle(
     let dot: f64 = mid.iter().zip(outer).map(|(a, b)| a * b).sum();
     assert!(dot.abs() < 1e-15);
     for delta in [1e-3, 1e-2, 0.1] {
-        let g = analyze(&Euler::essay_zyx(0.4, FRAC_PI_2 - delta, 0.2));
+        let g = analyze_gimbal(&Euler::essay_zyx(0.4, FRAC_PI_2 - delta, 0.2));
         assert!(!g.locked);
         assert!((g.min_singular_value - delta / 2f64.sqrt()).abs() < 1e-2 * delta);
     }
@@ -323,7 +323,7 @@ fn essay_erratum_3_7_essay_slerp_goes_the_long_way_and_fails_for_equal_inputs() 
         (angular_distance(a, b) - 0.5).abs() < 1e-15,
         "the rotations are 0.5 rad apart"
     );
-    let mid_essay = slerp_essay(a, b, 0.5);
+    let mid_essay = rotmath::essay::slerp(a, b, 0.5);
     let mid_right = slerp(a, b, 0.5, Arc::Shortest);
     assert!((angular_distance(a, mid_right) - 0.25).abs() < 1e-12);
     // halfway along the essay's path it has turned (2π − 0.5)/2 = 2.89 rad the other way
@@ -340,11 +340,11 @@ fn essay_erratum_3_7_essay_slerp_goes_the_long_way_and_fails_for_equal_inputs() 
         Quat::new(0.6, 0.0, 0.8, 0.0),
     ] {
         assert_eq!(q.dot(q), 1.0);
-        assert!(slerp_essay(q, q, 0.3).w.is_nan());
+        assert!(rotmath::essay::slerp(q, q, 0.3).w.is_nan());
     }
     // q_a = −q_b (the same rotation): θ = π, sin θ ≈ 1.2e-16: the result is rounding noise
     let q = Quat::from_axis_angle(Vec3::new(1.0, 1.0, 0.0), 0.7_f64).unwrap();
-    let bad = slerp_essay(q, -q, 0.3);
+    let bad = rotmath::essay::slerp(q, -q, 0.3);
     assert!(
         !(bad.is_finite() && (bad.norm() - 1.0).abs() < 1e-3),
         "{bad:?}"

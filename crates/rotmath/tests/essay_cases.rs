@@ -2,7 +2,7 @@
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 
-use rotmath::quat::basis_product_table;
+use rotmath::basis_product_table;
 use rotmath::{Euler, Mat2, Mat3, Quat, Transform2Kind, Vec2, Vec3};
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -13,13 +13,13 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 
 #[test]
 fn s2_1_rotating_1_0_by_45_degrees_is_cos_sin() {
-    let b = Mat2::rotation(FRAC_PI_4).mul_vec2(Vec2::new(1.0, 0.0));
+    let b = Mat2::from_angle(FRAC_PI_4).mul_vec2(Vec2::new(1.0, 0.0));
     assert!(close(b.x, FRAC_PI_4.cos(), 1e-16) && close(b.y, FRAC_PI_4.sin(), 1e-16));
 }
 
 #[test]
 fn s2_1_thirty_degree_example_gives_0_866_and_0_5() {
-    let b = Mat2::rotation(30f64.to_radians()).mul_vec2(Vec2::new(1.0, 0.0));
+    let b = Mat2::from_angle(30f64.to_radians()).mul_vec2(Vec2::new(1.0, 0.0));
     assert!(close(b.x, 0.8660254037844386, 1e-15), "{b:?}");
     assert!(close(b.y, 0.5, 1e-15));
     assert!(close(b.x, 3f64.sqrt() / 2.0, 1e-15));
@@ -35,10 +35,10 @@ fn s2_1_matrix_is_built_from_basis_images_and_identity_does_nothing() {
     let v = Vec2::new(0.7, -1.3);
     let want = Vec2::new(x.x * v.x + y.x * v.y, x.y * v.x + y.y * v.y);
     assert_eq!(m.mul_vec2(v), want);
-    assert_eq!(Mat2::identity().mul_vec2(v), v);
+    assert_eq!(Mat2::IDENTITY.mul_vec2(v), v);
     // R(θ) = [[cos, −sin], [sin, cos]]
     let t = 0.6_f64;
-    let r = Mat2::rotation(t);
+    let r = Mat2::from_angle(t);
     assert_eq!(
         r,
         Mat2::from_rows([[t.cos(), -t.sin()], [t.sin(), t.cos()]])
@@ -52,7 +52,7 @@ fn s2_1_figure_3_axes_turned_by_30_and_45_degrees_is_a_shear() {
     let m = Mat2::from_cols(d(30.0), d(90.0 + 45.0));
     assert_eq!(m.classify(), Transform2Kind::Shear);
     assert_eq!(
-        Mat2::rotation(0.5).scale_for_test(2.0).classify(),
+        Mat2::from_angle(0.5).scale_for_test(2.0).classify(),
         Transform2Kind::RotationWithScale
     );
     assert_eq!(
@@ -77,7 +77,7 @@ impl ScaleForTest for Mat2<f64> {
 #[test]
 fn s2_1_composition_is_right_to_left_and_does_not_commute() {
     let shear = Mat2::from_rows([[1.0, 1.0], [0.0, 1.0]]);
-    let rot = Mat2::rotation(FRAC_PI_2);
+    let rot = Mat2::from_angle(FRAC_PI_2);
     let v = Vec2::new(0.0, 1.0);
     // T1 = shear, then T2 = rot: T2·T1·v
     let composed = rot.mul_mat2(&shear).mul_vec2(v);
@@ -94,19 +94,19 @@ fn s2_3_2_elementary_matrices_are_the_essays() {
     let t = 0.9_f64;
     let (s, c) = t.sin_cos();
     assert_eq!(
-        Mat3::rot_x(t),
+        Mat3::from_rotation_x(t),
         Mat3::from_rows([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
     );
     assert_eq!(
-        Mat3::rot_y(t),
+        Mat3::from_rotation_y(t),
         Mat3::from_rows([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
     );
     assert_eq!(
-        Mat3::rot_z(t),
+        Mat3::from_rotation_z(t),
         Mat3::from_rows([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
     );
     // Rx's columns: x_r = (1,0,0), y_r = (0, cos, sin), z_r = (0, −sin, cos)
-    let m = Mat3::rot_x(t);
+    let m = Mat3::from_rotation_x(t);
     assert_eq!(m.col(0), Vec3::new(1.0, 0.0, 0.0));
     assert_eq!(m.col(1), Vec3::new(0.0, c, s));
     assert_eq!(m.col(2), Vec3::new(0.0, -s, c));
@@ -133,7 +133,8 @@ fn s2_3_3_composed_matrix_written_out_equals_the_product() {
         let want = essay_r(a, b, g);
         assert!(e.to_mat3().max_abs_diff(&want) < 1e-15);
         assert!(e.to_mat3_by_products().max_abs_diff(&want) < 1e-15);
-        let product = Mat3::rot_z(g) * Mat3::rot_y(b) * Mat3::rot_x(a);
+        let product =
+            Mat3::from_rotation_z(g) * Mat3::from_rotation_y(b) * Mat3::from_rotation_x(a);
         assert!(product.max_abs_diff(&want) < 1e-15);
     }
 }
@@ -164,7 +165,7 @@ fn s2_4_locked_matrix_depends_only_on_alpha_minus_gamma() {
 #[test]
 fn s3_2_2_basic_quaternion_derivations() {
     let (one, i, j, k) = (
-        Quat::<f64>::ONE,
+        Quat::<f64>::IDENTITY,
         Quat::<f64>::I,
         Quat::<f64>::J,
         Quat::<f64>::K,
@@ -190,7 +191,6 @@ fn s3_2_2_basic_quaternion_derivations() {
             [(1, 'j'), (-1, 'i'), (-1, '1')]
         ]
     );
-    assert_eq!(Quat::basis_product_table(), t);
 }
 
 // §3.3 ------------------------------------------------------------------------------------
@@ -209,25 +209,25 @@ fn s3_3_1_product_formula_as_written() {
 #[test]
 fn s3_3_3_q_times_conjugate_is_the_sum_of_squares() {
     let q = Quat::new(1.5, -2.0, 0.5, 3.0);
-    let p = q * q.conj();
+    let p = q * q.conjugate();
     assert_eq!(
         p,
         Quat::new(1.5f64.powi(2) + 4.0 + 0.25 + 9.0, 0.0, 0.0, 0.0)
     );
     assert_eq!(q.norm_squared(), p.w);
     assert!(close(q.norm(), p.w.sqrt(), 1e-15));
-    assert_eq!(q.conj(), Quat::new(1.5, 2.0, -0.5, -3.0));
+    assert_eq!(q.conjugate(), Quat::new(1.5, 2.0, -0.5, -3.0));
 }
 
 #[test]
 fn s3_3_5_inverse_is_conjugate_over_norm_squared() {
     let q = Quat::new(1.5, -2.0, 0.5, 3.0);
     let inv = q.inverse().unwrap();
-    assert_eq!(inv, q.conj().scale(1.0 / q.norm_squared()));
+    assert_eq!(inv, q.conjugate().scale(1.0 / q.norm_squared()));
     let one = q * inv;
-    assert!((one - Quat::ONE).norm() < 1e-15);
+    assert!((one - Quat::IDENTITY).norm() < 1e-15);
     let one = inv * q;
-    assert!((one - Quat::ONE).norm() < 1e-15);
+    assert!((one - Quat::IDENTITY).norm() < 1e-15);
 }
 
 // §3.4 ------------------------------------------------------------------------------------
@@ -283,7 +283,7 @@ fn s3_4_half_angle_is_needed() {
         .unwrap()
         .rotate_literal(v)
         .result;
-    let wrong = Quat::from_axis_angle_full_angle_mistake(axis, theta)
+    let wrong = rotmath::essay::quat_from_axis_full_angle(axis, theta)
         .unwrap()
         .rotate_literal(v)
         .result;
@@ -296,7 +296,7 @@ fn s3_4_half_angle_is_needed() {
 
 #[test]
 fn s3_5_storage_counts() {
-    let rows = rotmath::count::cost_table();
+    let rows = rotmath::cost_table();
     let storage = |n: &str| rows.iter().find(|r| r.name == n).map(|r| r.storage);
     assert_eq!(storage("matrix × vector"), Some(9));
     assert_eq!(storage("quat × quat"), Some(4));

@@ -1,7 +1,7 @@
 //! Every formula checked against glam 0.34's independent implementation.
 
 use glam::{DMat3, DQuat, DVec3, EulerRot};
-use rotmath::interp::{slerp, Arc};
+use rotmath::{slerp, Arc};
 use rotmath::{Euler, EulerOrder, Frame, Mat3, Quat, Vec3};
 
 const ANGLES: [[f64; 3]; 6] = [
@@ -67,9 +67,21 @@ fn same_rotation(a: Quat<f64>, b: DQuat, tol: f64) -> bool {
 #[test]
 fn axis_rotations_match_glam() {
     for t in [-3.0, -1.2, 0.0, 0.4, 1.0, 2.9, std::f64::consts::FRAC_PI_2] {
-        assert!(close_m(&Mat3::rot_x(t), DMat3::from_rotation_x(t), 1e-15));
-        assert!(close_m(&Mat3::rot_y(t), DMat3::from_rotation_y(t), 1e-15));
-        assert!(close_m(&Mat3::rot_z(t), DMat3::from_rotation_z(t), 1e-15));
+        assert!(close_m(
+            &Mat3::from_rotation_x(t),
+            DMat3::from_rotation_x(t),
+            1e-15
+        ));
+        assert!(close_m(
+            &Mat3::from_rotation_y(t),
+            DMat3::from_rotation_y(t),
+            1e-15
+        ));
+        assert!(close_m(
+            &Mat3::from_rotation_z(t),
+            DMat3::from_rotation_z(t),
+            1e-15
+        ));
     }
 }
 

@@ -1,9 +1,9 @@
 //! Property tests (proptest, 256 cases each).
 
 use proptest::prelude::*;
-use rotmath::count::{count_ops, Counted};
-use rotmath::interp::{angular_distance, slerp, Arc};
-use rotmath::{Euler, EulerOrder, Frame, Mat3, Quat, Vec3};
+use rotmath::{angular_distance, slerp, Arc};
+use rotmath::{count_ops, Counted};
+use rotmath::{Euler, EulerOrder, Frame, Quat, Vec3};
 
 fn cfg() -> ProptestConfig {
     ProptestConfig {
@@ -177,7 +177,7 @@ proptest! {
 
     #[test]
     fn gimbal_lock_only_from_the_middle_angle(e in euler_away_from_lock(1e-2)) {
-        let g = rotmath::gimbal::analyze(&e);
+        let g = rotmath::analyze_gimbal(&e);
         prop_assert!(!g.locked);
         prop_assert!(g.min_singular_value > 1e-3);
         prop_assert!(g.margin_deg >= 1e-2f64.to_degrees() - 1e-9);
@@ -190,7 +190,7 @@ proptest! {
     #[test]
     fn gimbal_lock_at_the_middle_angle_couples_first_and_third(o in order(), f in frame(), a in -3.0..3.0f64, c in -3.0..3.0f64, k in 0usize..2) {
         let lock = if o.is_proper() { [0.0, std::f64::consts::PI][k] } else { [1.0, -1.0][k] * std::f64::consts::FRAC_PI_2 };
-        let g = rotmath::gimbal::analyze(&Euler::new(o, f, [a, lock, c]));
+        let g = rotmath::analyze_gimbal(&Euler::new(o, f, [a, lock, c]));
         prop_assert!(g.locked);
         prop_assert_eq!(g.coupled, Some([0, 2]));
         prop_assert!(g.margin_deg < 1e-9);
@@ -199,7 +199,7 @@ proptest! {
 
     #[test]
     fn batch_paths_agree_with_the_matrix(q in unit_quat(), pts in proptest::collection::vec((-5.0..5.0f32, -5.0..5.0f32, -5.0..5.0f32), 0..70)) {
-        use rotmath::batch::*;
+        use rotmath::*;
         let aos: Vec<[f32; 3]> = pts.iter().map(|&(x, y, z)| [x, y, z]).collect();
         let qf: Quat<f32> = q.cast();
         let m = qf.to_mat3();
@@ -216,7 +216,10 @@ proptest! {
         let mut dst = PointsSoa::default();
         rotate_soa_into(&m, &PointsSoa::from_aos(&aos), &mut dst);
         for i in 0..aos.len() {
-            let want = Mat3::<f64>::from(glam::DMat3::from(q.to_mat3())).mul_vec3(Vec3::new(aos[i][0] as f64, aos[i][1] as f64, aos[i][2] as f64));
+            // The expected point comes from glam's own quaternion rotation, not from rotmath.
+            let gq = glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+            let p = gq * glam::DVec3::new(aos[i][0] as f64, aos[i][1] as f64, aos[i][2] as f64);
+            let want = Vec3::new(p.x, p.y, p.z);
             for got in [a[i], b[i], c[i], soa.to_aos()[i], dst.to_aos()[i], portable.to_aos()[i]] {
                 let d = Vec3::new(got[0] as f64, got[1] as f64, got[2] as f64) - want;
                 prop_assert!(d.length() < 1e-4, "{:?} vs {:?}", got, want);

@@ -1,8 +1,8 @@
 //! No panics on any input, and clear errors from the fallible constructors.
 
 use proptest::prelude::*;
-use rotmath::interp::{angular_distance, euler_lerp, lerp, nlerp, slerp, slerp_essay, Arc};
-use rotmath::{gimbal, Euler, EulerOrder, Frame, Mat2, Mat3, Quat, RotError, Vec3};
+use rotmath::{analyze_gimbal, Euler, EulerOrder, Frame, Mat2, Mat3, Quat, RotError, Vec3};
+use rotmath::{angular_distance, euler_lerp, lerp, nlerp, slerp, Arc};
 
 fn any_f64() -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -32,7 +32,7 @@ proptest! {
         let _ = (q.normalize(), q.inverse(), q.norm(), q.to_mat3(), q.to_mat3_general());
         let _ = (q.to_axis_angle(), q.canonical(), q.angle_to(p), q * p, q.rotate(a));
         let _ = (q.rotate_literal(a), q.is_same_rotation(p, t));
-        let _ = (Quat::from_axis_angle(a, t), Quat::from_axis_angle_full_angle_mistake(a, t));
+        let _ = (Quat::from_axis_angle(a, t), rotmath::essay::quat_from_axis_full_angle(a, t));
         let _ = (Quat::from_mat3(&m), Quat::from_mat3_unchecked(&m));
         let _ = (a.normalize(), m.check_rotation(), m.orthonormalize(), m.determinant(), m.col(i), m.row(i), m.get(i, i));
         let _ = Mat2::from_rows([[v[0], v[1]], [v[2], v[3]]]).classify();
@@ -40,16 +40,16 @@ proptest! {
             let e = Euler::new(order, frame, [v[0], v[1], t]);
             let _ = (e.to_mat3(), e.to_mat3_by_products(), e.to_quat());
             let _ = (Euler::from_mat3(&m, order, frame), Euler::from_quat(q, order, frame));
-            let g = gimbal::analyze(&e);
+            let g = analyze_gimbal(&e);
             let _ = (g.dof(), g.column(i));
             let _ = euler_lerp(&e, &Euler::new(EulerOrder::ALL[(i + 3) % 12], frame, [v[3], v[4], v[5]]), t);
         }
-        let _ = (slerp(q, p, t, Arc::Shortest), slerp(q, p, t, Arc::Long), slerp_essay(q, p, t));
+        let _ = (slerp(q, p, t, Arc::Shortest), slerp(q, p, t, Arc::Long), rotmath::essay::slerp(q, p, t));
         let _ = (nlerp(q, p, t), lerp(q, p, t), angular_distance(q, p));
-        let mut pts = rotmath::batch::PointsSoa { x: vec![v[0] as f32; i], y: vec![v[1] as f32; i / 2], z: vec![v[2] as f32; i + 1] };
-        rotmath::batch::rotate_soa(&m.cast(), &mut pts);
-        let mut dst = rotmath::batch::PointsSoa::default();
-        rotmath::batch::rotate_soa_into(&m.cast(), &pts, &mut dst);
+        let mut pts = rotmath::PointsSoa { x: vec![v[0] as f32; i], y: vec![v[1] as f32; i / 2], z: vec![v[2] as f32; i + 1] };
+        rotmath::rotate_soa(&m.cast(), &mut pts);
+        let mut dst = rotmath::PointsSoa::default();
+        rotmath::rotate_soa_into(&m.cast(), &pts, &mut dst);
         prop_assert_eq!(dst.len(), i / 2);
     }
 
@@ -63,7 +63,7 @@ proptest! {
         let inv = q.inverse().unwrap();
         prop_assert!(inv.is_finite());
         let one = q.scale(1.0 / s) * inv.scale(s);
-        prop_assert!((one - Quat::ONE).norm() < 1e-14);
+        prop_assert!((one - Quat::IDENTITY).norm() < 1e-14);
         prop_assert!(Vec3::new(w * s, x * s, s).normalize().is_ok());
     }
 }
@@ -90,7 +90,7 @@ fn errors_are_the_right_kind_and_read_well() {
     for bad in ["XYY", "XY", "XYZX", "ABC", "", "Z Y X"] {
         assert!(EulerOrder::parse(bad).is_err(), "{bad}");
     }
-    let scaled = Mat3::<f64>::identity().scale(2.0);
+    let scaled = Mat3::<f64>::IDENTITY.scale(2.0);
     match Quat::from_mat3(&scaled) {
         Err(RotError::NotOrthonormal {
             max_deviation,
@@ -130,7 +130,7 @@ fn errors_are_the_right_kind_and_read_well() {
             .orthonormalize()
             .is_err()
     );
-    let nearly = Mat3::rot_x(0.4_f64).add_mat3(&Mat3::from_rows([
+    let nearly = Mat3::from_rotation_x(0.4_f64).add_mat3(&Mat3::from_rows([
         [1e-4, 0.0, 0.0],
         [0.0, 0.0, 2e-4],
         [0.0, 0.0, 0.0],
@@ -161,7 +161,7 @@ fn serde_round_trips_the_lesson_state_types() {
         serde_json::to_string(&q).unwrap(),
         r#"{"w":0.5,"x":-0.5,"y":0.5,"z":0.5}"#
     );
-    let m = Mat3::rot_z(0.3_f64);
+    let m = Mat3::from_rotation_z(0.3_f64);
     assert_eq!(
         serde_json::from_str::<Mat3<f64>>(&serde_json::to_string(&m).unwrap()).unwrap(),
         m
@@ -172,6 +172,6 @@ fn serde_round_trips_the_lesson_state_types() {
         v
     );
     assert_eq!(serde_json::to_string(&rotmath::Axis::Y).unwrap(), r#""Y""#);
-    let costs = serde_json::to_value(rotmath::count::cost_table()).unwrap();
+    let costs = serde_json::to_value(rotmath::cost_table()).unwrap();
     assert_eq!(costs[0]["counts"]["mul"], 9);
 }

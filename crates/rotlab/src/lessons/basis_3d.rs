@@ -1,9 +1,9 @@
 //! Basis vectors in three dimensions (essay §2.2, §2.3.2, Figure 5): turn the basis about
 //! x, y or z; the matrix's columns are the images of the basis vectors.
 
-use crate::figure::{figure, figure_size};
 use crate::lesson::{Lesson, LessonContext};
 use crate::widgets;
+use crate::widgets::Figure;
 use egui::RichText;
 use glam::Vec3;
 use rotmath::{Axis, Mat3};
@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct State {
+pub struct Basis3d {
     pub axis: Axis,
     pub theta_deg: f64,
     /// The point carried along, v = (x, y, z).
@@ -20,7 +20,7 @@ pub struct State {
     pub camera: OrbitCamera,
 }
 
-impl Default for State {
+impl Default for Basis3d {
     /// Figure 5: a turn about the x axis.
     fn default() -> Self {
         Self {
@@ -32,22 +32,11 @@ impl Default for State {
     }
 }
 
-#[derive(Default)]
-pub struct Basis3d {
-    pub state: State,
-}
-
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(Basis3d::default())
-}
-
 impl Basis3d {
     /// The matrix shown: R_axis(θ), from rotmath.
     #[must_use]
     pub fn matrix(&self) -> Mat3<f64> {
-        Mat3::rot_axis(self.state.axis, self.state.theta_deg.to_radians())
+        Mat3::from_rotation(self.axis, self.theta_deg.to_radians())
     }
 
     fn scene(&self, dark: bool) -> Scene {
@@ -64,9 +53,9 @@ impl Basis3d {
         );
         scene.axis_triad(Vec3::ZERO, g, 1.0, colors::AXES, ["x_r", "y_r", "z_r"]);
         // The circle each moving basis vector sweeps, and the arc it has swept so far.
-        let axis_index = self.state.axis.index();
+        let axis_index = self.axis.index();
         let axis = glam::Vec3::AXES[axis_index];
-        let theta = self.state.theta_deg.to_radians() as f32;
+        let theta = self.theta_deg.to_radians() as f32;
         // The plane the two moving basis vectors turn in, at right angles to the axis.
         let others: Vec<usize> = (0..3).filter(|&i| i != axis_index).collect();
         let tint = colors::AXES_FAINT[axis_index];
@@ -95,7 +84,7 @@ impl Basis3d {
                 colors::AXES[i],
             );
         }
-        let p = self.state.point;
+        let p = self.point;
         let v = Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
         let mv = g * v;
         scene.arrow(Vec3::ZERO, v, 0.018, colors::VECTOR);
@@ -157,27 +146,20 @@ impl Lesson for Basis3d {
              Pick an axis and turn: the two other basis vectors sweep a circle in the plane at right angles to it.",
         );
         ui.add_space(6.0);
-        let scene = self.scene(cx.dark);
+        let scene = self.scene(ui.visuals().dark_mode);
         let narrow = cx.narrow;
         widgets::figure_and_controls(
             ui,
             narrow,
             self,
             |ui, me| {
-                let size = figure_size(ui, 460.0);
-                figure(
-                    ui,
-                    &mut me.state.camera,
-                    scene,
-                    size,
-                    "3D view of the rotated basis vectors",
-                );
+                Figure::new(scene, "3D view of the rotated basis vectors")
+                    .max_height(460.0)
+                    .show(ui, &mut me.camera);
             },
             |ui, me| me.controls(ui),
         );
     }
-
-    crate::serde_state!();
 }
 
 impl Basis3d {
@@ -187,16 +169,16 @@ impl Basis3d {
             for axis in Axis::ALL {
                 let text = RichText::new(format!("{} axis", axis.letter()))
                     .color(widgets::axis_color(axis.index()));
-                if ui.selectable_label(self.state.axis == axis, text).clicked() {
-                    self.state.axis = axis;
+                if ui.selectable_label(self.axis == axis, text).clicked() {
+                    self.axis = axis;
                 }
             }
         });
-        widgets::angle(ui, "θ", &mut self.state.theta_deg, -180.0..=180.0);
+        widgets::AngleField::new(&mut self.theta_deg, "θ", -180.0..=180.0).show(ui);
         ui.add_space(8.0);
-        let letter = self.state.axis.letter().to_ascii_lowercase();
+        let letter = self.axis.letter().to_ascii_lowercase();
         ui.label(RichText::new(format!("R_{letter}(θ) =")).strong());
-        let symbolic: Vec<Vec<String>> = SYMBOLIC[self.state.axis.index()]
+        let symbolic: Vec<Vec<String>> = SYMBOLIC[self.axis.index()]
             .iter()
             .map(|r| r.iter().map(|s| (*s).to_owned()).collect())
             .collect();
@@ -215,7 +197,7 @@ impl Basis3d {
                 .small()
                 .weak(),
         );
-        if self.state.axis == Axis::X {
+        if self.axis == Axis::X {
             widgets::erratum(
                 ui,
                 "§2.3.2 writes the image of z₀ as \"x_r = (0, −sin θ, cos θ)\".",
@@ -226,28 +208,37 @@ impl Basis3d {
         ui.add_space(10.0);
         ui.label(RichText::new("Carry a point along: v").strong());
         ui.horizontal(|ui| {
-            let [x, y, z] = &mut self.state.point;
-            widgets::number(ui, "x", x);
-            widgets::number(ui, "y", y);
-            widgets::number(ui, "z", z);
+            let [x, y, z] = &mut self.point;
+            widgets::NumberField::new(x, "x")
+                .label()
+                .max_decimals(3)
+                .show(ui);
+            widgets::NumberField::new(y, "y")
+                .label()
+                .max_decimals(3)
+                .show(ui);
+            widgets::NumberField::new(z, "z")
+                .label()
+                .max_decimals(3)
+                .show(ui);
         });
         let m = self.matrix();
-        let [vx, vy, vz] = self.state.point;
+        let [vx, vy, vz] = self.point;
         let mv = m.mul_vec3(rotmath::Vec3::new(vx, vy, vz));
         ui.label("M v = v_x·x_r + v_y·y_r + v_z·z_r:");
         let rows: Vec<Vec<String>> = (0..3)
             .map(|r| {
                 let terms = format!(
                     "{}·{} + {}·{} + {}·{}",
-                    widgets::num(m.get(r, 0)),
-                    widgets::num(vx),
-                    widgets::num(m.get(r, 1)),
-                    widgets::num(vy),
-                    widgets::num(m.get(r, 2)),
-                    widgets::num(vz)
+                    widgets::fmt_fixed(m.get(r, 0), 3),
+                    widgets::fmt_fixed(vx, 3),
+                    widgets::fmt_fixed(m.get(r, 1), 3),
+                    widgets::fmt_fixed(vy, 3),
+                    widgets::fmt_fixed(m.get(r, 2), 3),
+                    widgets::fmt_fixed(vz, 3)
                 );
                 let value = [mv.x, mv.y, mv.z][r];
-                vec![terms, "=".to_owned(), widgets::num(value)]
+                vec![terms, "=".to_owned(), widgets::fmt_fixed(value, 3)]
             })
             .collect();
         widgets::matrix(ui, "basis-mv", &rows, None);

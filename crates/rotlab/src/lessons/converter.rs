@@ -3,15 +3,14 @@
 //! others, with copy buttons in common notations. The conversion itself is [`convert_input`],
 //! computed the same way as `rotlab convert` (rotmath, f64, canonical quaternion sign).
 
-use super::quaternions::part2_widgets::{self as w, fmt};
-use crate::figure::{figure, figure_size};
 use crate::lesson::{Lesson, LessonContext};
+use crate::widgets::Figure;
+use crate::widgets::{self as w, fmt};
 use egui::{RichText, Ui};
-use rotmath::gimbal::{analyze, GimbalAnalysis};
+use rotmath::{analyze_gimbal, GimbalAnalysis};
 use rotmath::{Euler, EulerOrder, Frame, Mat3, Quat, Vec3};
 use rotrender::{OrbitCamera, Scene};
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 
 /// Which representation is typed in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -221,7 +220,7 @@ pub fn convert_input(input: &ConverterInput) -> Result<Conversion, ConvertError>
                     .into());
             }
             let e = Euler::new(input.euler_order, input.euler_frame, angles);
-            input_euler = Some((e, analyze(&e)));
+            input_euler = Some((e, analyze_gimbal(&e)));
             e.to_quat()
         }
         InputKind::Quaternion => {
@@ -289,7 +288,7 @@ pub fn convert_input(input: &ConverterInput) -> Result<Conversion, ConvertError>
         axis,
         angle,
         rotvec: axis * angle,
-        gimbal: analyze(&euler),
+        gimbal: analyze_gimbal(&euler),
         euler,
         input_euler,
     })
@@ -391,24 +390,30 @@ fn frame_name(f: Frame) -> &'static str {
     }
 }
 
+#[derive(Serialize, Deserialize)]
+#[serde(default)]
 pub struct Converter {
+    /// What is typed; serialized as its own keys (`kind`, `euler_text`, …).
+    #[serde(flatten)]
     state: ConverterInput,
-    camera: OrbitCamera,
+    pub camera: OrbitCamera,
+    /// The last input that converted, so the figure and the results stay while a typo is fixed.
+    #[serde(skip)]
     last_good: Option<Conversion>,
+    #[serde(skip)]
     copied: Option<&'static str>,
 }
 
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    let state = ConverterInput::default();
-    let last_good = convert_input(&state).ok();
-    Box::new(Converter {
-        state,
-        camera: OrbitCamera::with_distance(4.4),
-        last_good,
-        copied: None,
-    })
+impl Default for Converter {
+    fn default() -> Self {
+        let state = ConverterInput::default();
+        Self {
+            last_good: convert_input(&state).ok(),
+            state,
+            camera: OrbitCamera::with_distance(4.4),
+            copied: None,
+        }
+    }
 }
 
 fn order_combo(ui: &mut Ui, id: &str, label: &str, order: &mut EulerOrder) {
@@ -814,22 +819,24 @@ impl Lesson for Converter {
     }
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label("Type one representation of a rotation; all the others follow, computed with rotmath in f64 exactly as `rotlab convert` does.");
-        let dark = cx.dark;
+        let dark = ui.visuals().dark_mode;
         let mut result = convert_input(&self.state);
+        if let Ok(conv) = &result {
+            // A state that came from a link or storage shows its own figure from the first frame.
+            self.last_good = Some(conv.clone());
+        }
         crate::widgets::figure_and_controls(
             ui,
             cx.narrow,
             self,
             |ui, this| {
-                let size = figure_size(ui, 360.0);
                 let scene = this.scene(dark);
-                figure(
-                    ui,
-                    &mut this.camera,
+                Figure::new(
                     scene,
-                    size,
                     "The aircraft turned by the converted rotation, with its axis",
-                );
+                )
+                .max_height(360.0)
+                .show(ui, &mut this.camera);
             },
             |ui, this| {
                 this.input(ui);
@@ -843,22 +850,6 @@ impl Lesson for Converter {
             },
         );
         self.results(ui, cx, &result);
-    }
-    fn state(&self) -> Value {
-        serde_json::to_value(&self.state).unwrap_or(Value::Null)
-    }
-    fn set_state(&mut self, state: Value) -> Result<(), String> {
-        let s: ConverterInput = serde_json::from_value(state).map_err(|e| e.to_string())?;
-        self.state = s;
-        if let Ok(conv) = convert_input(&self.state) {
-            self.last_good = Some(conv);
-        }
-        Ok(())
-    }
-    fn reset(&mut self) {
-        self.state = ConverterInput::default();
-        self.last_good = convert_input(&self.state).ok();
-        self.copied = None;
     }
 }
 

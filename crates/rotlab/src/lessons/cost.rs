@@ -2,23 +2,22 @@
 //! formulas on a counting number type, a live benchmark on the reader's machine (split across
 //! frames so the page stays responsive), and f32 drift of matrices and quaternions.
 
-use super::quaternions::part2_widgets::{self as w, fmt, fmt_sci, Field};
 use crate::lesson::{Lesson, LessonContext};
+use crate::widgets::{self as w, fmt, fmt_sci, Edit};
 use egui::{Color32, RichText, Ui};
-use rotmath::batch::{
+use rotmath::{cost_table, CostRow, OpCounts};
+use rotmath::{
     rotate_aos_matrix, rotate_aos_quat_literal, rotate_aos_quat_optimized, rotate_soa, PointsSoa,
 };
-use rotmath::count::{cost_table, CostRow, OpCounts};
 use rotmath::{Mat3, Quat, Vec3};
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 use std::time::Duration;
 use web_time::Instant;
 
 /// The lesson's state (serialized for links and the errata page).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Serialize, Deserialize)]
 #[serde(default)]
-pub struct State {
+pub struct Cost {
     /// How many points the benchmark rotates.
     pub bench_n: f64,
     /// Drift: how many small rotations are composed.
@@ -27,15 +26,30 @@ pub struct State {
     pub drift_step_deg: f64,
     /// Drift: also show the runs renormalized after every step.
     pub renormalize: bool,
+    #[serde(skip)]
+    table: Vec<CostRow>,
+    #[serde(skip)]
+    bench: Bench,
+    #[serde(skip)]
+    drift: Option<((usize, u64, bool), Drift)>,
+    #[serde(skip)]
+    n_error: Option<String>,
+    #[serde(skip)]
+    drift_error: Option<String>,
 }
 
-impl Default for State {
+impl Default for Cost {
     fn default() -> Self {
         Self {
             bench_n: 100_000.0,
             drift_steps: 10_000.0,
             drift_step_deg: 1.0,
             renormalize: false,
+            table: cost_table(),
+            bench: Bench::Idle,
+            drift: None,
+            n_error: None,
+            drift_error: None,
         }
     }
 }
@@ -44,29 +58,7 @@ impl Default for State {
 pub const BENCH_N: std::ops::RangeInclusive<f64> = 1_000.0..=10_000_000.0;
 pub const DRIFT_STEPS: std::ops::RangeInclusive<f64> = 100.0..=100_000.0;
 
-impl State {
-    fn validate(&self) -> Result<(), String> {
-        for (v, what) in [
-            (self.bench_n, "bench_n"),
-            (self.drift_steps, "drift_steps"),
-            (self.drift_step_deg, "drift_step_deg"),
-        ] {
-            if !v.is_finite() {
-                return Err(format!("{what} must be a finite number"));
-            }
-        }
-        if !BENCH_N.contains(&self.bench_n) {
-            return Err("bench_n must be from 1000 to 10 000 000".into());
-        }
-        if !DRIFT_STEPS.contains(&self.drift_steps) {
-            return Err("drift_steps must be from 100 to 100 000".into());
-        }
-        if !(self.drift_step_deg > 0.0 && self.drift_step_deg <= 90.0) {
-            return Err("drift_step_deg must be above 0 and at most 90".into());
-        }
-        Ok(())
-    }
-}
+impl Cost {}
 
 // ---------------------------------------------------------------------------------------------
 // The benchmark
@@ -393,7 +385,7 @@ pub fn drift(steps: usize, step_deg: f64, renormalize: bool) -> Drift {
         &[false]
     };
     for &renorm in runs {
-        let mut m = Mat3::<f32>::identity();
+        let mut m = Mat3::<f32>::IDENTITY;
         let mut q = Quat::<f32>::IDENTITY;
         let (mut ms, mut qs) = (Vec::new(), Vec::new());
         for k in 1..=steps {
@@ -422,28 +414,6 @@ pub fn drift(steps: usize, step_deg: f64, renormalize: bool) -> Drift {
 // ---------------------------------------------------------------------------------------------
 // The lesson
 
-pub struct Cost {
-    state: State,
-    table: Vec<CostRow>,
-    bench: Bench,
-    drift: Option<((usize, u64, bool), Drift)>,
-    n_error: Option<String>,
-    drift_error: Option<String>,
-}
-
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(Cost {
-        state: State::default(),
-        table: cost_table(),
-        bench: Bench::Idle,
-        drift: None,
-        n_error: None,
-        drift_error: None,
-    })
-}
-
 fn row<'a>(table: &'a [CostRow], name: &str) -> Option<&'a CostRow> {
     table.iter().find(|r| r.name == name)
 }
@@ -468,7 +438,7 @@ impl Cost {
         ui.label(
             RichText::new(
                 "Counted by running rotmath's own formulas once on a number type that tallies every operation \
-                 (rotmath::count::Counted) — not typed in.",
+                 (rotmath::Counted) — not typed in.",
             )
             .strong(),
         );
@@ -578,28 +548,20 @@ impl Cost {
         w::section(ui, "Measured: rotating N points on this machine");
         ui.horizontal_wrapped(|ui| {
             ui.label("N =");
-            let old = self.state.bench_n;
-            let slider = egui::Slider::new(&mut self.state.bench_n, BENCH_N)
+            let old = self.bench_n;
+            let slider = egui::Slider::new(&mut self.bench_n, BENCH_N)
                 .logarithmic(true)
                 .show_value(false)
                 .smart_aim(false);
             ui.add(slider).accessible_name("Number of points slider");
-            let f = w::num_field(
-                ui,
-                &mut self.state.bench_n,
-                "Number of points",
-                "",
-                1000.0,
-                Some(BENCH_N),
-            );
-            self.state.bench_n = self
-                .state
-                .bench_n
-                .round()
-                .clamp(*BENCH_N.start(), *BENCH_N.end());
-            if f == Field::Rejected {
+            let f = w::NumberField::new(&mut self.bench_n, "Number of points")
+                .speed(1000.0)
+                .range(BENCH_N)
+                .show(ui);
+            self.bench_n = self.bench_n.round().clamp(*BENCH_N.start(), *BENCH_N.end());
+            if f == Edit::Rejected {
                 self.n_error = Some(w::NOT_A_NUMBER.to_owned());
-            } else if self.state.bench_n != old {
+            } else if self.bench_n != old {
                 self.n_error = None;
             }
             for (label, n) in [("1e3", 1e3), ("1e5", 1e5), ("1e6", 1e6), ("1e7", 1e7)] {
@@ -608,7 +570,7 @@ impl Cost {
                     .on_hover_text(format!("N = {label}"))
                     .clicked()
                 {
-                    self.state.bench_n = n;
+                    self.bench_n = n;
                     self.n_error = None;
                 }
             }
@@ -620,8 +582,7 @@ impl Cost {
         ui.horizontal(|ui| {
             if !running {
                 if ui.button("Run benchmark").clicked() {
-                    self.bench =
-                        Bench::Running(Box::new(BenchRun::new(self.state.bench_n as usize)));
+                    self.bench = Bench::Running(Box::new(BenchRun::new(self.bench_n as usize)));
                 }
             } else if ui.button("Cancel benchmark").clicked() {
                 if let Bench::Running(run) = &self.bench {
@@ -733,43 +694,35 @@ impl Cost {
         );
         ui.horizontal_wrapped(|ui| {
             ui.label("steps");
-            let old = self.state.drift_steps;
-            let f = w::num_field(
-                ui,
-                &mut self.state.drift_steps,
-                "Drift steps",
-                "",
-                100.0,
-                Some(DRIFT_STEPS),
-            );
-            self.state.drift_steps = self.state.drift_steps.round();
+            let old = self.drift_steps;
+            let f = w::NumberField::new(&mut self.drift_steps, "Drift steps")
+                .speed(100.0)
+                .range(DRIFT_STEPS)
+                .show(ui);
+            self.drift_steps = self.drift_steps.round();
             ui.label("angle per step");
-            let f2 = w::num_field(
-                ui,
-                &mut self.state.drift_step_deg,
-                "Drift step angle",
-                "",
-                0.05,
-                Some(0.001..=90.0),
-            );
+            let f2 = w::NumberField::new(&mut self.drift_step_deg, "Drift step angle")
+                .speed(0.05)
+                .range(0.001..=90.0)
+                .show(ui);
             ui.label("°");
-            if f.or(f2) == Field::Rejected {
+            if f.or(f2) == Edit::Rejected {
                 self.drift_error = Some(w::NOT_A_NUMBER.to_owned());
-            } else if self.state.drift_steps != old || f2 == Field::Changed {
+            } else if self.drift_steps != old || f2 == Edit::Changed {
                 self.drift_error = None;
             }
-            ui.checkbox(&mut self.state.renormalize, "Renormalize after every step");
+            ui.checkbox(&mut self.renormalize, "Renormalize after every step");
         });
         if let Some(e) = &self.drift_error {
             w::inline_error(ui, e);
         }
         let key = (
-            self.state.drift_steps as usize,
-            self.state.drift_step_deg.to_bits(),
-            self.state.renormalize,
+            self.drift_steps as usize,
+            self.drift_step_deg.to_bits(),
+            self.renormalize,
         );
         if self.drift.as_ref().map(|(k, _)| *k) != Some(key) {
-            self.drift = Some((key, drift(key.0, self.state.drift_step_deg, key.2)));
+            self.drift = Some((key, drift(key.0, self.drift_step_deg, key.2)));
         }
         let Some((_, d)) = &self.drift else { return };
         let faded = |c: Color32| c.gamma_multiply(0.55);
@@ -787,7 +740,7 @@ impl Cost {
                 width: 2.0,
             },
         ];
-        if self.state.renormalize {
+        if self.renormalize {
             series.push(w::Series {
                 name: "matrix, renormalized",
                 color: faded(w::palette::ORANGE),
@@ -811,7 +764,7 @@ impl Cost {
                 x_label: "steps composed",
                 y_label: "error (log scale)",
                 log_y: true,
-                x_range: [0.0, self.state.drift_steps],
+                x_range: [0.0, self.drift_steps],
                 y_range: None,
                 marker_x: None,
             },
@@ -819,11 +772,11 @@ impl Cost {
         let last = |v: &[[f64; 2]]| v.last().map_or(f64::NAN, |p| p[1]);
         let mut lines = vec![format!(
             "After {} steps: matrix error {}, quaternion error {}.",
-            fmt(self.state.drift_steps),
+            fmt(self.drift_steps),
             fmt_sci(last(&d.matrix)),
             fmt_sci(last(&d.quat))
         )];
-        if self.state.renormalize {
+        if self.renormalize {
             lines.push(format!(
                 "Renormalized every step: matrix {}, quaternion {}. Renormalizing a quaternion takes a square root and a few \
                  multiplications; a matrix needs Gram–Schmidt (normalize, subtract projections, a cross \
@@ -839,6 +792,27 @@ impl Cost {
 }
 
 impl Lesson for Cost {
+    fn validate(&self) -> Result<(), String> {
+        for (v, what) in [
+            (self.bench_n, "bench_n"),
+            (self.drift_steps, "drift_steps"),
+            (self.drift_step_deg, "drift_step_deg"),
+        ] {
+            if !v.is_finite() {
+                return Err(format!("{what} must be a finite number"));
+            }
+        }
+        if !BENCH_N.contains(&self.bench_n) {
+            return Err("bench_n must be from 1000 to 10 000 000".into());
+        }
+        if !DRIFT_STEPS.contains(&self.drift_steps) {
+            return Err("drift_steps must be from 100 to 100 000".into());
+        }
+        if !(self.drift_step_deg > 0.0 && self.drift_step_deg <= 90.0) {
+            return Err("drift_step_deg must be above 0 and at most 90".into());
+        }
+        Ok(())
+    }
     fn id(&self) -> &'static str {
         "cost"
     }
@@ -857,22 +831,5 @@ impl Lesson for Cost {
         self.claims(ui, cx.narrow);
         self.benchmark(ui, cx.narrow);
         self.drift_section(ui);
-    }
-    fn state(&self) -> Value {
-        serde_json::to_value(&self.state).unwrap_or(Value::Null)
-    }
-    fn set_state(&mut self, state: Value) -> Result<(), String> {
-        let s: State = serde_json::from_value(state).map_err(|e| e.to_string())?;
-        s.validate()?;
-        self.state = s;
-        self.n_error = None;
-        self.drift_error = None;
-        Ok(())
-    }
-    fn reset(&mut self) {
-        self.state = State::default();
-        self.bench = Bench::Idle;
-        self.n_error = None;
-        self.drift_error = None;
     }
 }

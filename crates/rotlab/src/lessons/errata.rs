@@ -1,9 +1,10 @@
 //! Errata: each mistake found in the essay (docs/errata.md), what it says, what is true, and a
 //! button that opens the lesson in the state that demonstrates it.
 
-use super::quaternions::part2_widgets as w;
 use crate::lesson::{Lesson, LessonContext};
+use crate::widgets as w;
 use egui::{RichText, Ui};
+use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
 /// One mistake.
@@ -26,11 +27,9 @@ fn state<T: serde::Serialize>(s: T) -> Option<Value> {
 #[must_use]
 pub fn errata() -> Vec<Erratum> {
     use super::{quaternions, rotating_vectors, slerp};
-    let slerp_euler = slerp::State {
-        show: [true, false, false, true],
-        follow: slerp::Method::EulerLerp,
-        ..slerp::State::far_apart()
-    };
+    let mut slerp_euler = slerp::Slerp::far_apart();
+    slerp_euler.show = [true, false, false, true];
+    slerp_euler.follow = slerp::Method::EulerLerp;
     vec![
         Erratum {
             number: 1,
@@ -118,7 +117,7 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![(
                 "Show the two tables side by side",
                 "quaternions",
-                state(quaternions::State::essay_table()),
+                state(quaternions::Quaternions::essay_table()),
             )],
         },
         Erratum {
@@ -131,7 +130,7 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![(
                 "Open the 16-term expansion",
                 "quaternions",
-                state(quaternions::State::default()),
+                state(quaternions::Quaternions::default()),
             )],
         },
         Erratum {
@@ -144,7 +143,7 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![(
                 "Show v perpendicular to the axis",
                 "rotating-vectors",
-                state(rotating_vectors::State::perpendicular()),
+                state(rotating_vectors::RotatingVectors::perpendicular()),
             )],
         },
         Erratum {
@@ -165,8 +164,8 @@ pub fn errata() -> Vec<Erratum> {
             in_fact: "When q_a·q_b < 0 it turns by more than 180° (negate q_b first for the short way). When q_a = q_b, \
                       sin θ = 0 and it gives 0/0 = NaN (fall back to lerp for tiny θ).",
             links: vec![
-                ("Show the long way (q_a·q_b < 0)", "slerp", state(slerp::State::far_apart())),
-                ("Show NaN for equal ends", "slerp", state(slerp::State::equal())),
+                ("Show the long way (q_a·q_b < 0)", "slerp", state(slerp::Slerp::far_apart())),
+                ("Show NaN for equal ends", "slerp", state(slerp::Slerp::equal())),
             ],
         },
         Erratum {
@@ -177,7 +176,7 @@ pub fn errata() -> Vec<Erratum> {
                          unexpected jumps\"",
             in_fact: "Normalized, it follows slerp's great circle smoothly; only its speed varies (fastest in the middle) and \
                       the raw lerp is shorter than unit length.",
-            links: vec![("Show lerp beside slerp", "slerp", state(slerp::State::lerp_smooth()))],
+            links: vec![("Show lerp beside slerp", "slerp", state(slerp::Slerp::lerp_smooth()))],
         },
         Erratum {
             number: 14,
@@ -192,14 +191,18 @@ pub fn errata() -> Vec<Erratum> {
     ]
 }
 
+/// The errata page has no state of its own: its buttons open other lessons.
+#[derive(Serialize, Deserialize)]
+#[serde(default)]
 pub struct Errata {
+    #[serde(skip)]
     errata: Vec<Erratum>,
 }
 
-/// This page, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(Errata { errata: errata() })
+impl Default for Errata {
+    fn default() -> Self {
+        Self { errata: errata() }
+    }
 }
 
 impl Lesson for Errata {
@@ -265,11 +268,4 @@ impl Lesson for Errata {
             "Not covered here: the essay's citations and bibliography.",
         );
     }
-    fn state(&self) -> Value {
-        Value::Null
-    }
-    fn set_state(&mut self, _state: Value) -> Result<(), String> {
-        Ok(())
-    }
-    fn reset(&mut self) {}
 }

@@ -1,9 +1,9 @@
 //! Euler angles (essay §2.3, Figure 4): yaw, pitch and roll on the aircraft, in any of the
 //! 12 orders, intrinsic or extrinsic; order matters; a step-through of the three turns.
 
-use crate::figure::{figure, figure_size};
 use crate::lesson::{Lesson, LessonContext};
 use crate::widgets;
+use crate::widgets::Figure;
 use egui::RichText;
 use glam::Vec3;
 use rotmath::{Axis, Euler, EulerOrder, Frame, Mat3};
@@ -41,7 +41,7 @@ impl Attitude {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct State {
+pub struct EulerAngles {
     pub attitude: Attitude,
     pub order: EulerOrder,
     pub frame: Frame,
@@ -69,7 +69,7 @@ fn aircraft_camera() -> OrbitCamera {
     }
 }
 
-impl Default for State {
+impl Default for EulerAngles {
     fn default() -> Self {
         Self {
             attitude: Attitude {
@@ -89,17 +89,6 @@ impl Default for State {
             other_camera: aircraft_camera(),
         }
     }
-}
-
-#[derive(Default)]
-pub struct EulerAngles {
-    pub state: State,
-}
-
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(EulerAngles::default())
 }
 
 /// Engine presets, checked against each engine's documentation (see docs/sources.md for the
@@ -131,26 +120,26 @@ fn axis_word(axis: Axis) -> &'static str {
 impl EulerAngles {
     fn euler(&self, order: EulerOrder) -> Euler<f64> {
         let degrees = if order.is_proper() {
-            self.state.proper_deg
+            self.proper_deg
         } else {
-            self.state.attitude.in_order(order)
+            self.attitude.in_order(order)
         };
         let angles = degrees.map(f64::to_radians);
-        Euler::new(order, self.state.frame, angles)
+        Euler::new(order, self.frame, angles)
     }
 
     /// The composed matrix for the chosen order and frame, from rotmath.
     #[must_use]
     pub fn matrix(&self) -> Mat3<f64> {
-        self.euler(self.state.order).to_mat3()
+        self.euler(self.order).to_mat3()
     }
 
     /// The elementary turns as (axis, angle) in the order they act on the aircraft for the
     /// chosen reading, and whether each turns about moving (true) or fixed axes.
     fn elementary_turns(&self) -> [(Axis, f64); 3] {
-        let (order, angles) = self.euler(self.state.order).intrinsic_form();
+        let (order, angles) = self.euler(self.order).intrinsic_form();
         let axes = order.axes();
-        match self.state.reading {
+        match self.reading {
             // R = R_A(a)·R_B(b)·R_C(c): about moving axes, A first.
             Frame::Intrinsic => [
                 (axes[0], angles[0]),
@@ -176,7 +165,7 @@ impl EulerAngles {
                 glam::DVec3::from(Axis::unit::<f64>(*axis)),
                 angle * t,
             );
-            q = match self.state.reading {
+            q = match self.reading {
                 Frame::Intrinsic => q * r,
                 Frame::Extrinsic => r * q,
             };
@@ -214,12 +203,12 @@ impl Lesson for EulerAngles {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext) {
-        if self.state.playing {
+        if self.playing {
             let dt = ui.input(|i| f64::from(i.stable_dt)).min(0.1);
-            self.state.step += dt * 0.8;
-            if self.state.step >= 3.0 {
-                self.state.step = 3.0;
-                self.state.playing = false;
+            self.step += dt * 0.8;
+            if self.step >= 3.0 {
+                self.step = 3.0;
+                self.playing = false;
             }
             ui.ctx().request_repaint();
         }
@@ -229,22 +218,17 @@ impl Lesson for EulerAngles {
              changes the result.",
         );
         ui.add_space(6.0);
-        let q = self.partial(self.state.step);
-        let scene = self.scene(cx.dark, q);
+        let q = self.partial(self.step);
+        let scene = self.scene(ui.visuals().dark_mode, q);
         let narrow = cx.narrow;
         widgets::figure_and_controls(
             ui,
             narrow,
             self,
             |ui, me| {
-                let size = figure_size(ui, 420.0);
-                figure(
-                    ui,
-                    &mut me.state.camera,
-                    scene,
-                    size,
-                    "3D view of the aircraft turned by the Euler angles",
-                );
+                Figure::new(scene, "3D view of the aircraft turned by the Euler angles")
+                    .max_height(420.0)
+                    .show(ui, &mut me.camera);
             },
             |ui, me| me.controls(ui),
         );
@@ -259,16 +243,14 @@ impl Lesson for EulerAngles {
              here are named by what they do.",
         );
     }
-
-    crate::serde_state!();
 }
 
 impl EulerAngles {
     fn controls(&mut self, ui: &mut egui::Ui) {
         let mut changed = false;
-        if self.state.order.is_proper() {
+        if self.order.is_proper() {
             // An axis repeats (e.g. ZXZ): the angles are simply first, second and third.
-            let axes = self.state.order.axes();
+            let axes = self.order.axes();
             for (k, axis) in axes.iter().enumerate() {
                 let label = format!(
                     "{} angle (about {})",
@@ -276,65 +258,76 @@ impl EulerAngles {
                     axis.letter().to_ascii_lowercase()
                 );
                 changed |=
-                    widgets::angle(ui, &label, &mut self.state.proper_deg[k], -180.0..=180.0);
+                    widgets::AngleField::new(&mut self.proper_deg[k], &label, -180.0..=180.0)
+                        .show(ui)
+                        .changed();
             }
         } else {
-            let a = &mut self.state.attitude;
-            changed |= widgets::angle(ui, "Yaw (about z, up)", &mut a.yaw_deg, -180.0..=180.0);
-            changed |= widgets::angle(ui, "Pitch (about x, wing)", &mut a.pitch_deg, -90.0..=90.0);
-            changed |= widgets::angle(ui, "Roll (about y, nose)", &mut a.roll_deg, -180.0..=180.0);
+            let a = &mut self.attitude;
+            changed |=
+                widgets::AngleField::new(&mut a.yaw_deg, "Yaw (about z, up)", -180.0..=180.0)
+                    .show(ui)
+                    .changed();
+            changed |=
+                widgets::AngleField::new(&mut a.pitch_deg, "Pitch (about x, wing)", -90.0..=90.0)
+                    .show(ui)
+                    .changed();
+            changed |=
+                widgets::AngleField::new(&mut a.roll_deg, "Roll (about y, nose)", -180.0..=180.0)
+                    .show(ui)
+                    .changed();
         }
         ui.horizontal_wrapped(|ui| {
             let name = ui.label("Order").id;
             egui::ComboBox::from_id_salt("euler-order")
-                .selected_text(self.state.order.to_string())
+                .selected_text(self.order.to_string())
                 .show_ui(ui, |ui| {
                     for order in EulerOrder::ALL.into_iter().filter(|o| !o.is_proper()) {
                         changed |= ui
-                            .selectable_value(&mut self.state.order, order, order.to_string())
+                            .selectable_value(&mut self.order, order, order.to_string())
                             .changed();
                     }
                 })
                 .response
                 .labelled_by(name);
             changed |= ui
-                .selectable_value(&mut self.state.frame, Frame::Intrinsic, "intrinsic")
+                .selectable_value(&mut self.frame, Frame::Intrinsic, "intrinsic")
                 .changed();
             changed |= ui
-                .selectable_value(&mut self.state.frame, Frame::Extrinsic, "extrinsic")
+                .selectable_value(&mut self.frame, Frame::Extrinsic, "extrinsic")
                 .changed();
         });
         ui.horizontal_wrapped(|ui| {
             ui.label("Presets:");
             for (i, (name, order, frame, note)) in PRESETS.into_iter().enumerate() {
                 if ui
-                    .selectable_label(self.state.preset == Some(i), name)
+                    .selectable_label(self.preset == Some(i), name)
                     .on_hover_text(note)
                     .clicked()
                 {
-                    self.state.order = order;
-                    self.state.frame = frame;
-                    self.state.preset = Some(i);
+                    self.order = order;
+                    self.frame = frame;
+                    self.preset = Some(i);
                     changed = true;
                 }
             }
         });
-        if let Some((name, order, frame, note)) = self.state.preset.and_then(|i| PRESETS.get(i)) {
-            if *order == self.state.order && *frame == self.state.frame {
+        if let Some((name, order, frame, note)) = self.preset.and_then(|i| PRESETS.get(i)) {
+            if *order == self.order && *frame == self.frame {
                 ui.label(RichText::new(format!("{name}: {note} In that engine's own axis letters; its axes are not the essay's (sources: docs/sources.md).")).small());
             } else {
-                self.state.preset = None;
+                self.preset = None;
             }
         }
         if changed {
-            self.state.step = 3.0;
-            self.state.playing = false;
+            self.step = 3.0;
+            self.playing = false;
         }
 
         ui.add_space(6.0);
-        let (order, _) = self.euler(self.state.order).intrinsic_form();
+        let (order, _) = self.euler(self.order).intrinsic_form();
         let proper = order.is_proper();
-        let extrinsic = self.state.frame == Frame::Extrinsic;
+        let extrinsic = self.frame == Frame::Extrinsic;
         let product: Vec<String> = order
             .axes()
             .iter()
@@ -364,7 +357,7 @@ impl EulerAngles {
         ui.label(format!(
             "Read on moving axes: {}. Read on fixed axes: the same turns in reverse order.",
             {
-                let (order, angles) = self.euler(self.state.order).intrinsic_form();
+                let (order, angles) = self.euler(self.order).intrinsic_form();
                 order
                     .axes()
                     .iter()
@@ -378,26 +371,18 @@ impl EulerAngles {
         ui.add_space(6.0);
         ui.label(RichText::new("Step through the three turns").strong());
         ui.horizontal_wrapped(|ui| {
-            ui.selectable_value(
-                &mut self.state.reading,
-                Frame::Intrinsic,
-                "moving (body) axes",
-            );
-            ui.selectable_value(
-                &mut self.state.reading,
-                Frame::Extrinsic,
-                "fixed (world) axes",
-            );
+            ui.selectable_value(&mut self.reading, Frame::Intrinsic, "moving (body) axes");
+            ui.selectable_value(&mut self.reading, Frame::Extrinsic, "fixed (world) axes");
         });
         ui.horizontal(|ui| {
-            let label = if self.state.playing { "Pause" } else { "Play" };
+            let label = if self.playing { "Pause" } else { "Play" };
             if ui.button(label).clicked() {
-                if !self.state.playing && self.state.step >= 3.0 {
-                    self.state.step = 0.0;
+                if !self.playing && self.step >= 3.0 {
+                    self.step = 0.0;
                 }
-                self.state.playing = !self.state.playing;
+                self.playing = !self.playing;
             }
-            ui.add(egui::Slider::new(&mut self.state.step, 0.0..=3.0).text("step"));
+            ui.add(egui::Slider::new(&mut self.step, 0.0..=3.0).text("step"));
         });
         ui.label(format!("In this reading: {}.", words.join(", then ")));
     }
@@ -407,23 +392,23 @@ impl EulerAngles {
         ui.horizontal(|ui| {
             let name = ui.label("Compare with").id;
             egui::ComboBox::from_id_salt("euler-other-order")
-                .selected_text(self.state.other_order.to_string())
+                .selected_text(self.other_order.to_string())
                 .show_ui(ui, |ui| {
                     for order in EulerOrder::ALL.into_iter().filter(|o| !o.is_proper()) {
-                        ui.selectable_value(&mut self.state.other_order, order, order.to_string());
+                        ui.selectable_value(&mut self.other_order, order, order.to_string());
                     }
                 })
                 .response
                 .labelled_by(name);
         });
         let m1 = self.matrix();
-        let m2 = self.euler(self.state.other_order).to_mat3();
-        let q1 = glam::DQuat::from(self.euler(self.state.order).to_quat());
-        let q2 = glam::DQuat::from(self.euler(self.state.other_order).to_quat());
+        let m2 = self.euler(self.other_order).to_mat3();
+        let q1 = glam::DQuat::from(self.euler(self.order).to_quat());
+        let q2 = glam::DQuat::from(self.euler(self.other_order).to_quat());
         let apart = q1.angle_between(q2).to_degrees();
-        let s1 = self.scene(cx.dark, q1);
-        let s2 = self.scene(cx.dark, q2);
-        let (o1, o2) = (self.state.order, self.state.other_order);
+        let s1 = self.scene(ui.visuals().dark_mode, q1);
+        let s2 = self.scene(ui.visuals().dark_mode, q2);
+        let (o1, o2) = (self.order, self.other_order);
         let cols = if cx.narrow { 1 } else { 2 };
         ui.columns(cols, |c| {
             let (left, right) = if cols == 2 {
@@ -439,20 +424,15 @@ impl EulerAngles {
                         order: EulerOrder,
                         m: &Mat3<f64>| {
                 ui.label(RichText::new(order.to_string()).strong());
-                let size = figure_size(ui, 300.0);
-                figure(
-                    ui,
-                    cam,
-                    scene,
-                    size,
-                    &format!("3D view of the aircraft in order {order}"),
-                );
+                Figure::new(scene, &format!("3D view of the aircraft in order {order}"))
+                    .max_height(300.0)
+                    .show(ui, cam);
                 widgets::matrix3(ui, &format!("euler-compare-{k}"), m);
             };
-            draw(left, 0, &mut self.state.camera.clone(), s1, o1, &m1);
+            draw(left, 0, &mut self.camera.clone(), s1, o1, &m1);
             match right {
-                Some(ui) => draw(ui, 1, &mut self.state.other_camera, s2, o2, &m2),
-                None => draw(left, 1, &mut self.state.other_camera, s2, o2, &m2),
+                Some(ui) => draw(ui, 1, &mut self.other_camera, s2, o2, &m2),
+                None => draw(left, 1, &mut self.other_camera, s2, o2, &m2),
             }
         });
         ui.label(format!(

@@ -1,18 +1,18 @@
 //! Gimbal lock (essay §2.4): a three-ring gimbal driven by Euler angles loses a degree of
 //! freedom when its middle angle reaches the lock value, measured by rotmath's Jacobian.
 
-use crate::figure::{figure, figure_size};
 use crate::lesson::{Lesson, LessonContext};
 use crate::widgets;
+use crate::widgets::Figure;
 use egui::RichText;
 use glam::{Quat, Vec3};
-use rotmath::{gimbal, Euler, EulerOrder, Frame, GimbalAnalysis, Mat3};
+use rotmath::{analyze_gimbal, Euler, EulerOrder, Frame, GimbalAnalysis, Mat3};
 use rotrender::{colors, OrbitCamera, Scene};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct State {
+pub struct GimbalLock {
     pub order: EulerOrder,
     pub frame: Frame,
     /// The three angles in degrees, in the order's letter order.
@@ -22,7 +22,7 @@ pub struct State {
     pub camera: OrbitCamera,
 }
 
-impl Default for State {
+impl Default for GimbalLock {
     /// The essay's R(α, β, γ) = Rz(γ)·Ry(β)·Rx(α) is intrinsic ZYX with angles (γ, β, α).
     fn default() -> Self {
         Self {
@@ -44,17 +44,6 @@ pub struct Escape {
     pub reachable: f64,
 }
 
-#[derive(Default)]
-pub struct GimbalLock {
-    pub state: State,
-}
-
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(GimbalLock::default())
-}
-
 /// The radians of a turn asked for by "try to escape".
 const ESCAPE_TURN_DEG: f64 = 5.0;
 
@@ -69,16 +58,12 @@ fn axis_name(letter: char) -> &'static str {
 impl GimbalLock {
     #[must_use]
     pub fn euler(&self) -> Euler<f64> {
-        Euler::new(
-            self.state.order,
-            self.state.frame,
-            self.state.angles_deg.map(f64::to_radians),
-        )
+        Euler::new(self.order, self.frame, self.angles_deg.map(f64::to_radians))
     }
 
     #[must_use]
     pub fn analysis(&self) -> GimbalAnalysis {
-        gimbal::analyze(&self.euler())
+        analyze_gimbal(&self.euler())
     }
 
     #[must_use]
@@ -139,7 +124,7 @@ impl GimbalLock {
         for (c, name) in names.iter().enumerate() {
             let w = analysis.column(c);
             let w = Vec3::new(w[0] as f32, w[1] as f32, w[2] as f32);
-            let idx = self.state.order.axes()[c].index();
+            let idx = self.order.axes()[c].index();
             let offset = Vec3::new(0.0, 0.0, 0.0);
             scene.arrow(offset, offset + w * 0.45, 0.02, colors::AXES_FAINT[idx]);
             scene.label(offset + w * 0.55, *name, colors::AXES[idx]);
@@ -168,21 +153,16 @@ impl Lesson for GimbalLock {
         );
         ui.add_space(6.0);
         let analysis = self.analysis();
-        let scene = self.scene(cx.dark, &analysis);
+        let scene = self.scene(ui.visuals().dark_mode, &analysis);
         let narrow = cx.narrow;
         widgets::figure_and_controls(
             ui,
             narrow,
             self,
             |ui, me| {
-                let size = figure_size(ui, 480.0);
-                figure(
-                    ui,
-                    &mut me.state.camera,
-                    scene,
-                    size,
-                    "3D view of a three-ring gimbal holding the aircraft",
-                );
+                Figure::new(scene, "3D view of a three-ring gimbal holding the aircraft")
+                    .max_height(480.0)
+                    .show(ui, &mut me.camera);
                 ui.label(
                     RichText::new(
                         "Faint arrows from the centre: the turn each angle makes (the Jacobian's columns). \
@@ -199,36 +179,34 @@ impl Lesson for GimbalLock {
         ui.add_space(10.0);
         apollo_note(ui);
     }
-
-    crate::serde_state!();
 }
 
 impl GimbalLock {
     fn controls(&mut self, ui: &mut egui::Ui, analysis: &GimbalAnalysis) {
         ui.horizontal_wrapped(|ui| {
             let name = ui.label("Order").id;
-            let current = self.state.order;
+            let current = self.order;
             egui::ComboBox::from_id_salt("gimbal-order")
                 .selected_text(current.to_string())
                 .show_ui(ui, |ui| {
                     for order in EulerOrder::ALL {
-                        ui.selectable_value(&mut self.state.order, order, order.to_string());
+                        ui.selectable_value(&mut self.order, order, order.to_string());
                     }
                 })
                 .response
                 .labelled_by(name);
-            ui.selectable_value(&mut self.state.frame, Frame::Intrinsic, "intrinsic");
-            ui.selectable_value(&mut self.state.frame, Frame::Extrinsic, "extrinsic");
+            ui.selectable_value(&mut self.frame, Frame::Intrinsic, "intrinsic");
+            ui.selectable_value(&mut self.frame, Frame::Extrinsic, "extrinsic");
             if ui
                 .button("Essay's order")
                 .on_hover_text("R = Rz(γ)·Ry(β)·Rx(α): intrinsic ZYX")
                 .clicked()
             {
-                self.state.order = EulerOrder::ZYX;
-                self.state.frame = Frame::Intrinsic;
+                self.order = EulerOrder::ZYX;
+                self.frame = Frame::Intrinsic;
             }
         });
-        let axes = self.state.order.axes();
+        let axes = self.order.axes();
         let mut changed = false;
         for (k, axis) in axes.iter().enumerate() {
             let letter = axis.letter();
@@ -238,28 +216,26 @@ impl GimbalLock {
                 letter,
                 axis_name(letter)
             );
-            changed |= widgets::angle(ui, &label, &mut self.state.angles_deg[k], -180.0..=180.0);
+            changed |= widgets::AngleField::new(&mut self.angles_deg[k], &label, -180.0..=180.0)
+                .show(ui)
+                .changed();
         }
-        let lock_value = if self.state.order.is_proper() {
-            0.0
-        } else {
-            90.0
-        };
+        let lock_value = if self.order.is_proper() { 0.0 } else { 90.0 };
         ui.horizontal(|ui| {
             if ui
                 .button(format!("Middle angle to {lock_value}°"))
                 .clicked()
             {
-                self.state.angles_deg[1] = lock_value;
+                self.angles_deg[1] = lock_value;
                 changed = true;
             }
             if ui.button("Middle angle to 45°").clicked() {
-                self.state.angles_deg[1] = 45.0;
+                self.angles_deg[1] = 45.0;
                 changed = true;
             }
         });
         if changed {
-            self.state.escape = None;
+            self.escape = None;
         }
 
         ui.add_space(6.0);
@@ -311,9 +287,9 @@ impl GimbalLock {
             .on_hover_text("Ask for a small turn in the direction the angles reach least")
             .clicked()
         {
-            self.state.escape = Some(self.escape(analysis));
+            self.escape = Some(self.escape(analysis));
         }
-        if let Some(escape) = self.state.escape.clone() {
+        if let Some(escape) = self.escape.clone() {
             let [x, y, z] = escape.axis;
             ui.label(format!(
                 "Asked for a turn about ({x:.2}, {y:.2}, {z:.2}). The best any small change of the three angles \
@@ -368,23 +344,31 @@ impl GimbalLock {
             return;
         };
         let q = turn.mul(self.euler().to_quat());
-        let back = Euler::from_quat(q, self.state.order, self.state.frame);
-        self.state.angles_deg = back.angles_deg();
-        self.state.escape = None;
+        let back = Euler::from_quat(q, self.order, self.frame);
+        self.angles_deg = back.angles_deg();
+        self.escape = None;
     }
 
     /// At the lock in the essay's order, the matrix depends on one angle only (§2.4).
     fn essay_form(&self, ui: &mut egui::Ui) {
-        if self.state.order != EulerOrder::ZYX || self.state.frame != Frame::Intrinsic {
+        if self.order != EulerOrder::ZYX || self.frame != Frame::Intrinsic {
             return;
         }
-        let [gamma, beta, alpha] = self.state.angles_deg;
+        let [gamma, beta, alpha] = self.angles_deg;
         let rows = |theta: f64, sign: f64| -> Vec<Vec<String>> {
             let (s, c) = theta.to_radians().sin_cos();
             vec![
-                vec!["0".into(), widgets::num(sign * s), widgets::num(sign * c)],
-                vec!["0".into(), widgets::num(c), widgets::num(-s)],
-                vec![widgets::num(-sign), "0".into(), "0".into()],
+                vec![
+                    "0".into(),
+                    widgets::fmt_fixed(sign * s, 3),
+                    widgets::fmt_fixed(sign * c, 3),
+                ],
+                vec![
+                    "0".into(),
+                    widgets::fmt_fixed(c, 3),
+                    widgets::fmt_fixed(-s, 3),
+                ],
+                vec![widgets::fmt_fixed(-sign, 3), "0".into(), "0".into()],
             ]
         };
         if (beta - 90.0).abs() < 1e-9 {
@@ -470,7 +454,7 @@ fn lock_table() -> &'static [LockRow] {
                         (-40f64).to_radians(),
                     ];
                     a[k] = v.to_radians();
-                    gimbal::analyze(&Euler::new(order, Frame::Intrinsic, a)).min_singular_value
+                    analyze_gimbal(&Euler::new(order, Frame::Intrinsic, a)).min_singular_value
                 };
                 let lock_values: Vec<&str> = [
                     (-90.0, "−90°"),

@@ -1,10 +1,7 @@
-//! The lessons, in the essay's order, then the tools. One module per lesson, each owning
-//! its state and figures behind the [`Lesson`] trait.
+//! The lessons, in the essay's order, then the tools: one file per lesson, and the list below
+//! is the whole registry. A new lesson is a new file and one line in [`groups`].
 
-use crate::lesson::Lesson;
-
-mod upcoming;
-pub use upcoming::Upcoming;
+use crate::lesson::AnyLesson;
 
 pub mod basis_3d;
 pub mod converter;
@@ -17,29 +14,41 @@ pub mod rotating_vectors;
 pub mod rotation_2d;
 pub mod slerp;
 
-/// Every lesson, in order.
-#[must_use]
-pub fn all() -> Vec<Box<dyn Lesson>> {
-    vec![
-        rotation_2d::lesson(),
-        basis_3d::lesson(),
-        euler_angles::lesson(),
-        gimbal_lock::lesson(),
-        quaternions::lesson(),
-        rotating_vectors::lesson(),
-        cost::lesson(),
-        slerp::lesson(),
-        converter::lesson(),
-        errata::lesson(),
-    ]
+/// Lessons listed under one heading.
+pub struct LessonGroup {
+    /// The heading in the lesson list.
+    pub heading: &'static str,
+    pub lessons: Vec<Box<dyn AnyLesson>>,
 }
 
-/// The heading a lesson is listed under.
+/// Every lesson, grouped as the lesson list shows them, in order.
 #[must_use]
-pub fn group(id: &str) -> &'static str {
-    match id {
-        "rotation-2d" | "basis-3d" | "euler-angles" | "gimbal-lock" => "ROTATION MATRICES (§2)",
-        "quaternions" | "rotating-vectors" | "cost" | "slerp" => "QUATERNIONS (§3)",
-        _ => "TOOLS",
-    }
+pub fn groups() -> Vec<LessonGroup> {
+    vec![
+        LessonGroup {
+            heading: "ROTATION MATRICES (§2)",
+            lessons: vec![
+                Box::<rotation_2d::Rotation2d>::default(),
+                Box::<basis_3d::Basis3d>::default(),
+                Box::<euler_angles::EulerAngles>::default(),
+                Box::<gimbal_lock::GimbalLock>::default(),
+            ],
+        },
+        LessonGroup {
+            heading: "QUATERNIONS (§3)",
+            lessons: vec![
+                Box::<quaternions::Quaternions>::default(),
+                Box::<rotating_vectors::RotatingVectors>::default(),
+                Box::<cost::Cost>::default(),
+                Box::<slerp::Slerp>::default(),
+            ],
+        },
+        LessonGroup {
+            heading: "TOOLS",
+            lessons: vec![
+                Box::<converter::Converter>::default(),
+                Box::<errata::Errata>::default(),
+            ],
+        },
+    ]
 }

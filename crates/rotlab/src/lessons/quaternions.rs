@@ -2,15 +2,11 @@
 //! follows from it step by step, the multiplication table (computed, read row × column), and
 //! a calculator that expands q₁q₂ into its 16 terms.
 
-#[path = "part2_widgets.rs"]
-pub mod part2_widgets;
-
 use crate::lesson::{Lesson, LessonContext};
+use crate::widgets::{self as w, fmt, fmt_quat, Edit};
 use egui::{RichText, Sense, Ui};
-use part2_widgets::{self as w, fmt, fmt_quat, Field};
 use rotmath::Quat;
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 
 /// One line of the derivation: the equation and the rule that gives it.
 struct Line {
@@ -111,9 +107,9 @@ const DERIVATION: &[Line] = &[
 const UNITS: [&str; 4] = ["1", "i", "j", "k"];
 
 /// The lesson's state (serialized for links and the errata page).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Serialize, Deserialize)]
 #[serde(default)]
-pub struct State {
+pub struct Quaternions {
     /// How many derivation lines are shown, minus one.
     pub step: usize,
     /// The calculator's first factor `[w, x, y, z]`.
@@ -122,20 +118,29 @@ pub struct State {
     pub q2: [f64; 4],
     /// Show the essay's Table 1 beside the computed one.
     pub show_essay_table: bool,
+    #[serde(skip)]
+    field_error: [Option<String>; 2],
+    #[serde(skip)]
+    last_good: [Option<LastGood>; 2],
+    #[serde(skip)]
+    hovered: Option<(usize, usize)>,
 }
 
-impl Default for State {
+impl Default for Quaternions {
     fn default() -> Self {
         Self {
             step: 0,
             q1: [1.0, 2.0, 3.0, 4.0],
             q2: [5.0, 6.0, 7.0, 8.0],
             show_essay_table: false,
+            field_error: [None, None],
+            last_good: [None, None],
+            hovered: None,
         }
     }
 }
 
-impl State {
+impl Quaternions {
     /// Every step of the derivation shown and the essay's table beside the computed one: the
     /// state the errata page opens to show that Table 1 is transposed.
     #[must_use]
@@ -145,16 +150,6 @@ impl State {
             show_essay_table: true,
             ..Self::default()
         }
-    }
-
-    fn validate(&self) -> Result<(), String> {
-        if self.q1.iter().chain(&self.q2).any(|v| !v.is_finite()) {
-            return Err("the quaternions must have finite components".into());
-        }
-        if self.step >= DERIVATION.len() {
-            return Err(format!("step must be below {}", DERIVATION.len()));
-        }
-        Ok(())
     }
 }
 
@@ -166,30 +161,12 @@ struct LastGood {
     inverse: Quat<f64>,
 }
 
-pub struct Quaternions {
-    state: State,
-    field_error: [Option<String>; 2],
-    last_good: [Option<LastGood>; 2],
-    hovered: Option<(usize, usize)>,
-}
-
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(Quaternions {
-        state: State::default(),
-        field_error: [None, None],
-        last_good: [None, None],
-        hovered: None,
-    })
-}
-
 fn q(a: [f64; 4]) -> Quat<f64> {
     Quat::from_array(a)
 }
 
 fn unit(i: usize) -> Quat<f64> {
-    [Quat::ONE, Quat::I, Quat::J, Quat::K][i.min(3)]
+    [Quat::IDENTITY, Quat::I, Quat::J, Quat::K][i.min(3)]
 }
 
 /// `±1`, `±i`, … for a quaternion that is a signed unit.
@@ -224,41 +201,36 @@ impl Quaternions {
         ui.horizontal_wrapped(|ui| {
             let last = DERIVATION.len() - 1;
             if ui
-                .add_enabled(self.state.step > 0, egui::Button::new("Previous step"))
+                .add_enabled(self.step > 0, egui::Button::new("Previous step"))
                 .clicked()
             {
-                self.state.step -= 1;
+                self.step -= 1;
             }
             if ui
-                .add_enabled(self.state.step < last, egui::Button::new("Next step"))
+                .add_enabled(self.step < last, egui::Button::new("Next step"))
                 .clicked()
             {
-                self.state.step += 1;
+                self.step += 1;
             }
             if ui
-                .add_enabled(self.state.step < last, egui::Button::new("Show all steps"))
+                .add_enabled(self.step < last, egui::Button::new("Show all steps"))
                 .clicked()
             {
-                self.state.step = last;
+                self.step = last;
             }
             ui.label(
-                RichText::new(format!(
-                    "step {} of {}",
-                    self.state.step + 1,
-                    DERIVATION.len()
-                ))
-                .weak(),
+                RichText::new(format!("step {} of {}", self.step + 1, DERIVATION.len())).weak(),
             );
         });
-        let hidden = DERIVATION.len() - 1 - self.state.step;
+        let hidden = DERIVATION.len() - 1 - self.step;
         if hidden > 0 {
             w::note(
                 ui,
                 &format!("{hidden} more lines: press Next step to derive ij = k, jk = i, ki = j and their reverses."),
             );
         }
-        for (n, line) in DERIVATION.iter().enumerate().take(self.state.step + 1) {
-            let current = n == self.state.step;
+        for (n, line) in DERIVATION.iter().enumerate().take(self.step + 1) {
+            let current = n == self.step;
             let frame = egui::Frame::new()
                 .inner_margin(egui::Margin::symmetric(6, 3))
                 .corner_radius(4.0)
@@ -296,7 +268,7 @@ impl Quaternions {
     fn table(&mut self, ui: &mut Ui) {
         w::section(ui, "The multiplication table");
         ui.label("Read row × column: the row's unit is on the left. Row i, column j is i·j = k. Hover a cell to see the product both ways round.");
-        let table = Quat::basis_product_table();
+        let table = rotmath::basis_product_table();
         let cell_text = |(s, c): (i8, char)| {
             let name = if c == '1' {
                 "1".to_owned()
@@ -310,7 +282,7 @@ impl Quaternions {
             }
         };
         let mut hovered = None;
-        let show_essay = self.state.show_essay_table;
+        let show_essay = self.show_essay_table;
         ui.horizontal_wrapped(|ui| {
             ui.vertical(|ui| {
                 ui.label(RichText::new("Computed with rotmath").weak());
@@ -414,7 +386,7 @@ impl Quaternions {
             cell_text(table[c][r])
         ));
         ui.checkbox(
-            &mut self.state.show_essay_table,
+            &mut self.show_essay_table,
             "Show the essay's Table 1 beside it",
         );
         crate::widgets::erratum(
@@ -427,17 +399,13 @@ impl Quaternions {
 
     fn quat_input(&mut self, ui: &mut Ui, idx: usize) {
         let name = ["q₁", "q₂"][idx];
-        let values = if idx == 0 {
-            &mut self.state.q1
-        } else {
-            &mut self.state.q2
-        };
+        let values = if idx == 0 { &mut self.q1 } else { &mut self.q2 };
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(format!("{name} =")).strong());
             match w::quat_fields(ui, name, values) {
-                Field::Rejected => self.field_error[idx] = Some(w::NOT_A_NUMBER.to_owned()),
-                Field::Changed => self.field_error[idx] = None,
-                Field::Same => {}
+                Edit::Rejected => self.field_error[idx] = Some(w::NOT_A_NUMBER.to_owned()),
+                Edit::Changed => self.field_error[idx] = None,
+                Edit::Same => {}
             }
         });
         if let Some(e) = &self.field_error[idx] {
@@ -455,11 +423,11 @@ impl Quaternions {
             .on_hover_text("Exchange q₁ and q₂")
             .clicked()
         {
-            std::mem::swap(&mut self.state.q1, &mut self.state.q2);
+            std::mem::swap(&mut self.q1, &mut self.q2);
             self.field_error.swap(0, 1);
             self.last_good.swap(0, 1);
         }
-        let (q1, q2) = (q(self.state.q1), q(self.state.q2));
+        let (q1, q2) = (q(self.q1), q(self.q2));
         let coef1 = ["a₁", "b₁", "c₁", "d₁"];
         let coef2 = ["a₂", "b₂", "c₂", "d₂"];
         let a1 = q1.to_array();
@@ -618,11 +586,7 @@ impl Quaternions {
         w::section(ui, "Conjugate, norm, normalization, inverse (§3.3.2–3.3.5)");
         let mut show = |ui: &mut Ui, idx: usize| {
             let name = ["q₁", "q₂"][idx];
-            let qq = q(if idx == 0 {
-                self.state.q1
-            } else {
-                self.state.q2
-            });
+            let qq = q(if idx == 0 { self.q1 } else { self.q2 });
             let row = |ui: &mut Ui, key: String, value: String, weak: bool| {
                 ui.horizontal_wrapped(|ui| {
                     w::math_sized(ui, &key, 14.0, Some(ui.visuals().weak_text_color()));
@@ -635,11 +599,11 @@ impl Quaternions {
                 });
             };
             ui.label(RichText::new(format!("{name} = {}", fmt_quat(qq))).strong());
-            row(ui, format!("{name}* ="), fmt_quat(qq.conj()), false);
+            row(ui, format!("{name}* ="), fmt_quat(qq.conjugate()), false);
             row(
                 ui,
                 format!("{name}{name}* ="),
-                fmt_quat(qq.mul(qq.conj())),
+                fmt_quat(qq.mul(qq.conjugate())),
                 false,
             );
             row(
@@ -710,6 +674,15 @@ fn fmt_dec4(v: f64) -> String {
 }
 
 impl Lesson for Quaternions {
+    fn validate(&self) -> Result<(), String> {
+        if self.q1.iter().chain(&self.q2).any(|v| !v.is_finite()) {
+            return Err("the quaternions must have finite components".into());
+        }
+        if self.step >= DERIVATION.len() {
+            return Err(format!("step must be below {}", DERIVATION.len()));
+        }
+        Ok(())
+    }
     fn id(&self) -> &'static str {
         "quaternions"
     }
@@ -735,20 +708,5 @@ impl Lesson for Quaternions {
         }
         self.calculator(ui, cx.narrow);
         self.properties(ui, cx.narrow);
-    }
-    fn state(&self) -> Value {
-        serde_json::to_value(&self.state).unwrap_or(Value::Null)
-    }
-    fn set_state(&mut self, state: Value) -> Result<(), String> {
-        let s: State = serde_json::from_value(state).map_err(|e| e.to_string())?;
-        s.validate()?;
-        self.state = s;
-        self.field_error = [None, None];
-        Ok(())
-    }
-    fn reset(&mut self) {
-        self.state = State::default();
-        self.field_error = [None, None];
-        self.hovered = None;
     }
 }

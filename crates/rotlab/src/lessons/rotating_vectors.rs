@@ -2,21 +2,20 @@
 //! angle, q p leaving the pure quaternions, q p q* coming back, the matrix of §3.4 filled in,
 //! and the double cover (q and −q).
 
-use super::quaternions::part2_widgets::{self as w, fmt, fmt_quat, fmt_sci, fmt_vec, Field};
-use crate::figure::{figure, figure_size};
 use crate::lesson::{Lesson, LessonContext};
+use crate::widgets::Figure;
+use crate::widgets::{self as w, fmt, fmt_quat, fmt_sci, fmt_vec, Edit};
 use egui::{RichText, Ui};
 use rotmath::{Mat3, Quat, Vec3};
 use rotrender::{colors, OrbitCamera, Scene};
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 
 const STEPS: usize = 5;
 
 /// The lesson's state (serialized for links and the errata page).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct State {
+pub struct RotatingVectors {
     /// The rotation axis as typed (any nonzero length; normalized for use).
     pub axis: [f64; 3],
     /// The rotation angle θ in degrees.
@@ -29,9 +28,19 @@ pub struct State {
     pub full_angle: bool,
     /// Use −q instead of q.
     pub negate: bool,
+    pub camera: OrbitCamera,
+    #[serde(skip)]
+    axis_error: Option<String>,
+    #[serde(skip)]
+    angle_error: Option<String>,
+    #[serde(skip)]
+    v_error: Option<String>,
+    /// The axis handle on the sphere is being dragged (instead of the view).
+    #[serde(skip)]
+    dragging_axis: bool,
 }
 
-impl Default for State {
+impl Default for RotatingVectors {
     fn default() -> Self {
         Self {
             axis: [1.0, 1.0, 1.0],
@@ -40,11 +49,16 @@ impl Default for State {
             step: STEPS - 1,
             full_angle: false,
             negate: false,
+            camera: OrbitCamera::with_distance(3.6),
+            axis_error: None,
+            angle_error: None,
+            v_error: None,
+            dragging_axis: false,
         }
     }
 }
 
-impl State {
+impl RotatingVectors {
     /// v perpendicular to the axis (axis z, v = x): q p is still a pure quaternion, which the
     /// essay says cannot happen. The state the errata page opens.
     #[must_use]
@@ -58,26 +72,13 @@ impl State {
         }
     }
 
-    fn validate(&self) -> Result<(), String> {
-        if self.axis.iter().chain(&self.v).any(|c| !c.is_finite()) || !self.angle_deg.is_finite() {
-            return Err("every number must be finite".into());
-        }
-        if axis_unit(self.axis).is_none() {
-            return Err("the axis is the zero vector, which has no direction".into());
-        }
-        if self.step >= STEPS {
-            return Err(format!("step must be below {STEPS}"));
-        }
-        Ok(())
-    }
-
     /// The rotation quaternion this state uses (half angle unless `full_angle`, negated if
     /// `negate`).
     fn q(&self) -> Quat<f64> {
         let axis = v3(self.axis);
         let theta = self.angle_deg.to_radians();
         let q = if self.full_angle {
-            Quat::from_axis_angle_full_angle_mistake(axis, theta)
+            rotmath::essay::quat_from_axis_full_angle(axis, theta)
         } else {
             Quat::from_axis_angle(axis, theta)
         }
@@ -137,16 +138,6 @@ pub fn glam_matrix(q: Quat<f64>) -> Mat3<f64> {
     Mat3::from(m)
 }
 
-pub struct RotatingVectors {
-    state: State,
-    camera: OrbitCamera,
-    axis_error: Option<String>,
-    angle_error: Option<String>,
-    v_error: Option<String>,
-    /// The axis handle on the sphere is being dragged (instead of the view).
-    dragging_axis: bool,
-}
-
 /// The point of the unit sphere under `pointer` (relative to the figure's top-left corner) as
 /// `camera` sees it: the front intersection of the view ray, or the closest point of the ray
 /// to the centre, pushed onto the sphere, when the ray misses.
@@ -172,22 +163,9 @@ fn sphere_point(camera: &OrbitCamera, pointer: egui::Vec2, size: egui::Vec2) -> 
     (p != glam::Vec3::ZERO).then_some(p)
 }
 
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(RotatingVectors {
-        state: State::default(),
-        camera: OrbitCamera::with_distance(3.6),
-        axis_error: None,
-        angle_error: None,
-        v_error: None,
-        dragging_axis: false,
-    })
-}
-
 impl RotatingVectors {
     fn scene(&self, dark: bool) -> Scene {
-        let s = &self.state;
+        let s = self;
         let n = axis_unit(s.axis).unwrap_or(Vec3::Z);
         let v = v3(s.v);
         let theta = s.angle_deg.to_radians();
@@ -259,7 +237,7 @@ impl RotatingVectors {
     fn drag_axis(&mut self, resp: &egui::Response, before: OrbitCamera) {
         let rect = resp.rect;
         if resp.drag_started() {
-            let n = axis_unit(self.state.axis).unwrap_or(Vec3::Z);
+            let n = axis_unit(self.axis).unwrap_or(Vec3::Z);
             let handle = before.project(g(n), rect.width(), rect.height());
             let press = resp.ctx.input(|i| i.pointer.press_origin());
             self.dragging_axis = match (handle, press) {
@@ -274,7 +252,7 @@ impl RotatingVectors {
                     let round = |v: f32| (f64::from(v) * 1000.0).round() / 1000.0;
                     let axis = [round(a.x), round(a.y), round(a.z)];
                     if axis_unit(axis).is_some() {
-                        self.state.axis = axis;
+                        self.axis = axis;
                         self.axis_error = None;
                     }
                 }
@@ -287,13 +265,13 @@ impl RotatingVectors {
 
     fn controls(&mut self, ui: &mut Ui) {
         ui.label(RichText::new("Axis").strong());
-        let old = self.state.axis;
-        let f = w::vec3_fields(ui, "Axis", &mut self.state.axis, 0.01);
-        if f == Field::Rejected {
+        let old = self.axis;
+        let f = w::vec3_fields(ui, "Axis", &mut self.axis, 0.01);
+        if f == Edit::Rejected {
             self.axis_error = Some(w::NOT_A_NUMBER.to_owned());
-        } else if f == Field::Changed {
-            if axis_unit(self.state.axis).is_none() {
-                self.state.axis = old;
+        } else if f == Edit::Changed {
+            if axis_unit(self.axis).is_none() {
+                self.axis = old;
                 self.axis_error = Some(
                     "The zero vector has no direction, so it cannot be an axis; the previous axis is kept.".into(),
                 );
@@ -314,7 +292,7 @@ impl RotatingVectors {
                     .on_hover_text(format!("Axis {name}"))
                     .clicked()
                 {
-                    self.state.axis = a;
+                    self.axis = a;
                     self.axis_error = None;
                 }
             }
@@ -322,14 +300,17 @@ impl RotatingVectors {
         if let Some(e) = &self.axis_error {
             w::inline_error(ui, e);
         }
-        let n = axis_unit(self.state.axis).unwrap_or(Vec3::Z);
+        let n = axis_unit(self.axis).unwrap_or(Vec3::Z);
         ui.label(RichText::new(format!("unit axis û = {}", fmt_vec(n.to_array()))).weak());
 
         ui.add_space(4.0);
-        match w::angle_field(ui, "Angle θ", &mut self.state.angle_deg, -360.0..=360.0) {
-            Field::Rejected => self.angle_error = Some(w::NOT_A_NUMBER.to_owned()),
-            Field::Changed => self.angle_error = None,
-            Field::Same => {}
+        match w::AngleField::new(&mut self.angle_deg, "Angle θ", -360.0..=360.0)
+            .max_decimals(4)
+            .show(ui)
+        {
+            Edit::Rejected => self.angle_error = Some(w::NOT_A_NUMBER.to_owned()),
+            Edit::Changed => self.angle_error = None,
+            Edit::Same => {}
         }
         if let Some(e) = &self.angle_error {
             w::inline_error(ui, e);
@@ -337,10 +318,10 @@ impl RotatingVectors {
 
         ui.add_space(4.0);
         ui.label(RichText::new("Vector v (p = xi + yj + zk)").strong());
-        match w::vec3_fields(ui, "Vector v", &mut self.state.v, 0.01) {
-            Field::Rejected => self.v_error = Some(w::NOT_A_NUMBER.to_owned()),
-            Field::Changed => self.v_error = None,
-            Field::Same => {}
+        match w::vec3_fields(ui, "Vector v", &mut self.v, 0.01) {
+            Edit::Rejected => self.v_error = Some(w::NOT_A_NUMBER.to_owned()),
+            Edit::Changed => self.v_error = None,
+            Edit::Same => {}
         }
         let mut make_perp = false;
         ui.horizontal(|ui| {
@@ -350,13 +331,13 @@ impl RotatingVectors {
                 .clicked();
         });
         if make_perp {
-            let v = v3(self.state.v);
+            let v = v3(self.v);
             let mut perp = v - n * n.dot(v);
             if perp.length() < 1e-9 {
                 let helper = if n.x.abs() < 0.9 { Vec3::X } else { Vec3::Y };
                 perp = n.cross(helper).normalize().unwrap_or(Vec3::X);
             }
-            self.state.v = perp.to_array();
+            self.v = perp.to_array();
             self.v_error = None;
         }
         if let Some(e) = &self.v_error {
@@ -365,11 +346,11 @@ impl RotatingVectors {
 
         ui.add_space(6.0);
         ui.checkbox(
-            &mut self.state.full_angle,
+            &mut self.full_angle,
             "Build q with the full angle θ (the mistake)",
         )
         .on_hover_text("q = cos θ + û sin θ instead of cos(θ/2) + û sin(θ/2)");
-        if self.state.full_angle {
+        if self.full_angle {
             ui.label(
                 RichText::new(
                     "With the full angle, q acts once from the left and once from the right, so v turns by 2θ (pink), \
@@ -378,9 +359,9 @@ impl RotatingVectors {
                 .color(w::palette::PINK),
             );
         }
-        ui.checkbox(&mut self.state.negate, "Use −q")
+        ui.checkbox(&mut self.negate, "Use −q")
             .on_hover_text("Negate all four components of q");
-        if self.state.negate {
+        if self.negate {
             ui.label(
                 "−q rotates v to the same r: the matrix below does not change, because each of its entries \
                  is a product of two components of q and the signs cancel.",
@@ -389,7 +370,7 @@ impl RotatingVectors {
     }
 
     fn steps(&mut self, ui: &mut Ui) {
-        let s = self.state.clone();
+        let s = self.clone();
         let q = s.q();
         let v = v3(s.v);
         let n = axis_unit(s.axis).unwrap_or(Vec3::Z);
@@ -403,27 +384,24 @@ impl RotatingVectors {
         w::section(ui, "r = q p q*, one step at a time");
         ui.horizontal_wrapped(|ui| {
             if ui
-                .add_enabled(self.state.step > 0, egui::Button::new("Previous step"))
+                .add_enabled(self.step > 0, egui::Button::new("Previous step"))
                 .clicked()
             {
-                self.state.step -= 1;
+                self.step -= 1;
             }
             if ui
-                .add_enabled(self.state.step + 1 < STEPS, egui::Button::new("Next step"))
+                .add_enabled(self.step + 1 < STEPS, egui::Button::new("Next step"))
                 .clicked()
             {
-                self.state.step += 1;
+                self.step += 1;
             }
             if ui
-                .add_enabled(
-                    self.state.step + 1 < STEPS,
-                    egui::Button::new("Show all steps"),
-                )
+                .add_enabled(self.step + 1 < STEPS, egui::Button::new("Show all steps"))
                 .clicked()
             {
-                self.state.step = STEPS - 1;
+                self.step = STEPS - 1;
             }
-            ui.label(RichText::new(format!("step {} of {STEPS}", self.state.step + 1)).weak());
+            ui.label(RichText::new(format!("step {} of {STEPS}", self.step + 1)).weak());
         });
         let step_box = |ui: &mut Ui, current: bool, add: &mut dyn FnMut(&mut Ui)| {
             egui::Frame::new()
@@ -436,7 +414,7 @@ impl RotatingVectors {
                 })
                 .show(ui, |ui| add(ui));
         };
-        let cur = self.state.step;
+        let cur = self.step;
         step_box(ui, cur == 0, &mut |ui| {
             ui.label(RichText::new("1. The vector as a pure quaternion (real part 0)").strong());
             w::math(ui, &format!("p = 0 + xi + yj + zk = {}", fmt_quat(lit.p)));
@@ -540,7 +518,7 @@ impl RotatingVectors {
     }
 
     fn matrix(&mut self, ui: &mut Ui, narrow: bool) {
-        let s = &self.state;
+        let s = self;
         let q = s.q();
         w::section(ui, "The same rotation as a matrix (end of §3.4)");
         ui.label("Collecting the terms of q p q* for x, y and z gives a matrix; here a, b, c, d are q's w, x, y, z.");
@@ -615,6 +593,18 @@ impl RotatingVectors {
 }
 
 impl Lesson for RotatingVectors {
+    fn validate(&self) -> Result<(), String> {
+        if self.axis.iter().chain(&self.v).any(|c| !c.is_finite()) || !self.angle_deg.is_finite() {
+            return Err("every number must be finite".into());
+        }
+        if axis_unit(self.axis).is_none() {
+            return Err("the axis is the zero vector, which has no direction".into());
+        }
+        if self.step >= STEPS {
+            return Err(format!("step must be below {STEPS}"));
+        }
+        Ok(())
+    }
     fn id(&self) -> &'static str {
         "rotating-vectors"
     }
@@ -629,22 +619,15 @@ impl Lesson for RotatingVectors {
             "Hamilton rotates a vector v by turning it into a pure quaternion p and sandwiching it: r = q p q*, \
              with q = cos(θ/2) + û sin(θ/2) for a turn by θ about the unit axis û.",
         );
-        let dark = cx.dark;
+        let dark = ui.visuals().dark_mode;
         crate::widgets::figure_and_controls(
             ui,
             cx.narrow,
             self,
             |ui, this| {
-                let size = figure_size(ui, 420.0);
                 let scene = this.scene(dark);
                 let before = this.camera;
-                let resp = figure(
-                    ui,
-                    &mut this.camera,
-                    scene,
-                    size,
-                    "The unit sphere with the axis, the vector p (purple), its image r (orange) and the arc between them",
-                );
+                let resp = Figure::new(scene, "The unit sphere with the axis, the vector p (purple), its image r (orange) and the arc between them").max_height(420.0).show(ui, &mut this.camera);
                 this.drag_axis(&resp, before);
                 ui.label(
                     RichText::new(
@@ -658,23 +641,5 @@ impl Lesson for RotatingVectors {
         );
         self.steps(ui);
         self.matrix(ui, cx.narrow);
-    }
-    fn state(&self) -> Value {
-        serde_json::to_value(&self.state).unwrap_or(Value::Null)
-    }
-    fn set_state(&mut self, state: Value) -> Result<(), String> {
-        let s: State = serde_json::from_value(state).map_err(|e| e.to_string())?;
-        s.validate()?;
-        self.state = s;
-        self.axis_error = None;
-        self.angle_error = None;
-        self.v_error = None;
-        Ok(())
-    }
-    fn reset(&mut self) {
-        self.state = State::default();
-        self.axis_error = None;
-        self.angle_error = None;
-        self.v_error = None;
     }
 }

@@ -1,9 +1,9 @@
 //! Rotation in two dimensions (essay §2.1, Figures 1–3): rotate a vector, rotate the axes
 //! instead, give each axis its own angle (a shear), and compose two transforms both ways.
 
-use crate::figure::color32;
 use crate::lesson::{Lesson, LessonContext};
 use crate::widgets;
+use crate::widgets::color32;
 use egui::{vec2, Align2, Color32, FontId, Painter, Pos2, Rect, RichText, Sense, Stroke, Ui};
 use rotmath::{Mat2, Transform2Kind, Vec2};
 use rotrender::colors;
@@ -37,7 +37,7 @@ impl Simple {
 
     fn matrix(self) -> Mat2<f64> {
         match self {
-            Simple::Rotate90 => Mat2::rotation(std::f64::consts::FRAC_PI_2),
+            Simple::Rotate90 => Mat2::from_angle(std::f64::consts::FRAC_PI_2),
             Simple::ShearX => Mat2::from_rows([[1.0, 1.0], [0.0, 1.0]]),
             Simple::StretchX => Mat2::from_rows([[2.0, 0.0], [0.0, 1.0]]),
             Simple::MirrorY => Mat2::from_rows([[-1.0, 0.0], [0.0, 1.0]]),
@@ -47,7 +47,7 @@ impl Simple {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct State {
+pub struct Rotation2d {
     /// Figure 1: the angle (1, 0) is turned by.
     pub theta_deg: f64,
     /// Figure 2: the angle of the rotated axes, and the vector's coordinates in them.
@@ -63,7 +63,7 @@ pub struct State {
     pub t2: Simple,
 }
 
-impl Default for State {
+impl Default for Rotation2d {
     fn default() -> Self {
         let (s30, c30) = 30f64.to_radians().sin_cos();
         let (s45, c45) = 45f64.to_radians().sin_cos();
@@ -81,23 +81,12 @@ impl Default for State {
     }
 }
 
-#[derive(Default)]
-pub struct Rotation2d {
-    pub state: State,
-}
-
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(Rotation2d::default())
-}
-
 impl Rotation2d {
     /// Figure 3's matrix M = [x y].
     #[must_use]
     pub fn shear_matrix(&self) -> Mat2<f64> {
-        let [a, b] = self.state.x_image;
-        let [c, d] = self.state.y_image;
+        let [a, b] = self.x_image;
+        let [c, d] = self.y_image;
         Mat2::from_cols(Vec2::new(a, b), Vec2::new(c, d))
     }
 }
@@ -268,8 +257,6 @@ impl Lesson for Rotation2d {
         ui.add_space(8.0);
         self.composition(ui, narrow);
     }
-
-    crate::serde_state!();
 }
 
 fn section(
@@ -303,7 +290,7 @@ impl Rotation2d {
         );
         let painter = ui.painter_at(plot.rect);
         plot.lattice(&painter, [0.5, 0.0], [0.0, 0.5], 3, faint(ui));
-        let theta = self.state.theta_deg.to_radians();
+        let theta = self.theta_deg.to_radians();
         // The unit circle and the arc marking θ.
         painter.circle_stroke(plot.to_screen([0.0, 0.0]), plot.scale, faint(ui));
         let steps = 48;
@@ -326,12 +313,16 @@ impl Rotation2d {
             ui.visuals().text_color(),
         );
         plot.arrow(&painter, [0.0, 0.0], [1.0, 0.0], x_color(), "(1, 0)");
-        let r = Mat2::rotation(theta).mul_vec2(Vec2::new(1.0, 0.0));
+        let r = Mat2::from_angle(theta).mul_vec2(Vec2::new(1.0, 0.0));
         plot.arrow(&painter, [0.0, 0.0], [r.x, r.y], result_color(), "");
         painter.text(
             plot.to_screen([r.x, r.y]) + vec2(0.0, -14.0),
             Align2::CENTER_BOTTOM,
-            format!("({}, {})", widgets::num(r.x), widgets::num(r.y)),
+            format!(
+                "({}, {})",
+                widgets::fmt_fixed(r.x, 3),
+                widgets::fmt_fixed(r.y, 3)
+            ),
             FontId::proportional(14.0),
             result_color(),
         );
@@ -339,12 +330,12 @@ impl Rotation2d {
 
     fn controls1(&mut self, ui: &mut Ui) {
         ui.label("The vector (1, 0) on the unit circle, turned anticlockwise by θ, lands on (cos θ, sin θ).");
-        widgets::angle(ui, "θ", &mut self.state.theta_deg, -180.0..=180.0);
-        let (s, c) = self.state.theta_deg.to_radians().sin_cos();
+        widgets::AngleField::new(&mut self.theta_deg, "θ", -180.0..=180.0).show(ui);
+        let (s, c) = self.theta_deg.to_radians().sin_cos();
         ui.label(format!(
             "cos θ = {}    sin θ = {}",
-            widgets::num(c),
-            widgets::num(s)
+            widgets::fmt_fixed(c, 3),
+            widgets::fmt_fixed(s, 3)
         ));
         ui.label("R(θ) =");
         ui.horizontal(|ui| {
@@ -358,13 +349,19 @@ impl Rotation2d {
                 Some(&[x_color(), y_color()]),
             );
             ui.label("=");
-            let m = Mat2::rotation(self.state.theta_deg.to_radians());
+            let m = Mat2::from_angle(self.theta_deg.to_radians());
             widgets::matrix(
                 ui,
                 "r2d-num",
                 &[
-                    vec![widgets::num(m.get(0, 0)), widgets::num(m.get(0, 1))],
-                    vec![widgets::num(m.get(1, 0)), widgets::num(m.get(1, 1))],
+                    vec![
+                        widgets::fmt_fixed(m.get(0, 0), 3),
+                        widgets::fmt_fixed(m.get(0, 1), 3),
+                    ],
+                    vec![
+                        widgets::fmt_fixed(m.get(1, 0), 3),
+                        widgets::fmt_fixed(m.get(1, 1), 3),
+                    ],
                 ],
                 Some(&[x_color(), y_color()]),
             );
@@ -382,10 +379,10 @@ impl Rotation2d {
         );
         let painter = ui.painter_at(plot.rect);
         plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 3, faint(ui));
-        let r = Mat2::rotation(self.state.frame_deg.to_radians());
+        let r = Mat2::from_angle(self.frame_deg.to_radians());
         let xp = r.mul_vec2(Vec2::new(1.0, 0.0));
         let yp = r.mul_vec2(Vec2::new(0.0, 1.0));
-        if self.state.show_axes {
+        if self.show_axes {
             plot.lattice(
                 &painter,
                 [xp.x, xp.y],
@@ -408,7 +405,7 @@ impl Rotation2d {
                 "y'",
             );
         }
-        let [a, b] = self.state.coords;
+        let [a, b] = self.coords;
         plot.arrow(&painter, [0.0, 0.0], [a, b], vector_color(), "v");
         let rv = r.mul_vec2(Vec2::new(a, b));
         plot.arrow(&painter, [0.0, 0.0], [rv.x, rv.y], result_color(), "Rv");
@@ -419,30 +416,31 @@ impl Rotation2d {
             "Instead of moving each point, turn the axes. A vector keeps its coordinates in the turned axes (x', y'); \
              read in the original axes, those coordinates give the rotated vector.",
         );
-        widgets::angle(
-            ui,
-            "axes turned by",
-            &mut self.state.frame_deg,
-            -180.0..=180.0,
-        );
+        widgets::AngleField::new(&mut self.frame_deg, "axes turned by", -180.0..=180.0).show(ui);
         ui.horizontal(|ui| {
-            let [a, b] = &mut self.state.coords;
-            widgets::number(ui, "coordinates  a", a);
-            widgets::number(ui, "b", b);
+            let [a, b] = &mut self.coords;
+            widgets::NumberField::new(a, "coordinates  a")
+                .label()
+                .max_decimals(3)
+                .show(ui);
+            widgets::NumberField::new(b, "b")
+                .label()
+                .max_decimals(3)
+                .show(ui);
         });
         ui.horizontal(|ui| {
-            ui.selectable_value(&mut self.state.show_axes, true, "rotate the axes");
-            ui.selectable_value(&mut self.state.show_axes, false, "rotate the vector");
+            ui.selectable_value(&mut self.show_axes, true, "rotate the axes");
+            ui.selectable_value(&mut self.show_axes, false, "rotate the vector");
         });
-        let r = Mat2::rotation(self.state.frame_deg.to_radians());
-        let [a, b] = self.state.coords;
+        let r = Mat2::from_angle(self.frame_deg.to_radians());
+        let [a, b] = self.coords;
         let rv = r.mul_vec2(Vec2::new(a, b));
         ui.label(format!(
             "v = ({}, {}) in the turned axes is ({}, {}) in the original ones.",
-            widgets::num(a),
-            widgets::num(b),
-            widgets::num(rv.x),
-            widgets::num(rv.y)
+            widgets::fmt_fixed(a, 3),
+            widgets::fmt_fixed(b, 3),
+            widgets::fmt_fixed(rv.x, 3),
+            widgets::fmt_fixed(rv.y, 3)
         ));
         widgets::erratum(
             ui,
@@ -467,8 +465,8 @@ impl Rotation2d {
         let drag_id = response.id.with("tip");
         if response.drag_started() {
             if let Some(p) = response.interact_pointer_pos() {
-                let dx = plot.to_screen(self.state.x_image).distance(p);
-                let dy = plot.to_screen(self.state.y_image).distance(p);
+                let dx = plot.to_screen(self.x_image).distance(p);
+                let dy = plot.to_screen(self.y_image).distance(p);
                 let pick = if dx.min(dy) > 30.0 {
                     0u8
                 } else if dx <= dy {
@@ -484,8 +482,8 @@ impl Rotation2d {
             if let Some(p) = response.interact_pointer_pos() {
                 let w = plot.to_world(p).map(|c| (c * 100.0).round() / 100.0);
                 match pick {
-                    1 => self.state.x_image = w,
-                    2 => self.state.y_image = w,
+                    1 => self.x_image = w,
+                    2 => self.y_image = w,
                     _ => {}
                 }
             }
@@ -493,7 +491,7 @@ impl Rotation2d {
         let painter = ui.painter_at(plot.rect);
         plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 3, faint(ui));
         let m = self.shear_matrix();
-        let (xi, yi) = (self.state.x_image, self.state.y_image);
+        let (xi, yi) = (self.x_image, self.y_image);
         plot.lattice(
             &painter,
             xi,
@@ -505,7 +503,7 @@ impl Rotation2d {
         letter_f(
             &plot,
             &painter,
-            &Mat2::identity(),
+            &Mat2::IDENTITY,
             Stroke::new(2.0, ui.visuals().weak_text_color()),
         );
         letter_f(&plot, &painter, &m, Stroke::new(3.0, vector_color()));
@@ -526,16 +524,28 @@ impl Rotation2d {
              Turning the two axes by different angles shears the plane (the essay's Figure 3: 30° and 45°).",
         );
         ui.horizontal(|ui| {
-            let [a, b] = &mut self.state.x_image;
+            let [a, b] = &mut self.x_image;
             ui.label(RichText::new("image of (1, 0):").color(x_color()));
-            widgets::number(ui, "x", a);
-            widgets::number(ui, "y", b);
+            widgets::NumberField::new(a, "x")
+                .label()
+                .max_decimals(3)
+                .show(ui);
+            widgets::NumberField::new(b, "y")
+                .label()
+                .max_decimals(3)
+                .show(ui);
         });
         ui.horizontal(|ui| {
-            let [a, b] = &mut self.state.y_image;
+            let [a, b] = &mut self.y_image;
             ui.label(RichText::new("image of (0, 1):").color(y_color()));
-            widgets::number(ui, "x", a);
-            widgets::number(ui, "y", b);
+            widgets::NumberField::new(a, "x")
+                .label()
+                .max_decimals(3)
+                .show(ui);
+            widgets::NumberField::new(b, "y")
+                .label()
+                .max_decimals(3)
+                .show(ui);
         });
         let m = self.shear_matrix();
         ui.horizontal(|ui| {
@@ -544,12 +554,21 @@ impl Rotation2d {
                 ui,
                 "r2d-shear",
                 &[
-                    vec![widgets::num(m.get(0, 0)), widgets::num(m.get(0, 1))],
-                    vec![widgets::num(m.get(1, 0)), widgets::num(m.get(1, 1))],
+                    vec![
+                        widgets::fmt_fixed(m.get(0, 0), 3),
+                        widgets::fmt_fixed(m.get(0, 1), 3),
+                    ],
+                    vec![
+                        widgets::fmt_fixed(m.get(1, 0), 3),
+                        widgets::fmt_fixed(m.get(1, 1), 3),
+                    ],
                 ],
                 Some(&[x_color(), y_color()]),
             );
-            ui.label(format!("det M = {}", widgets::num(m.determinant())));
+            ui.label(format!(
+                "det M = {}",
+                widgets::fmt_fixed(m.determinant(), 3)
+            ));
         });
         let (text, color) = match m.classify() {
             Transform2Kind::Rotation => ("a rotation", color32(colors::Y)),
@@ -571,13 +590,13 @@ impl Rotation2d {
         ui.horizontal(|ui| {
             if ui.button("Make it a rotation (30°)").clicked() {
                 let (s, c) = 30f64.to_radians().sin_cos();
-                self.state.x_image = [c, s];
-                self.state.y_image = [-s, c];
+                self.x_image = [c, s];
+                self.y_image = [-s, c];
             }
             if ui.button("Essay's shear (30°, 45°)").clicked() {
-                let d = State::default();
-                self.state.x_image = d.x_image;
-                self.state.y_image = d.y_image;
+                let d = Rotation2d::default();
+                self.x_image = d.x_image;
+                self.y_image = d.y_image;
             }
         });
     }
@@ -586,7 +605,7 @@ impl Rotation2d {
         ui.label(RichText::new("4. Order matters").strong().size(17.0));
         ui.label("Apply T₁ then T₂: the matrix is T₂T₁ (right to left). Swapping the order usually changes the result.");
         ui.horizontal_wrapped(|ui| {
-            for (label, slot) in [("T₁", &mut self.state.t1), ("T₂", &mut self.state.t2)] {
+            for (label, slot) in [("T₁", &mut self.t1), ("T₂", &mut self.t2)] {
                 let name = ui.label(label).id;
                 egui::ComboBox::from_id_salt(label)
                     .selected_text(slot.name())
@@ -599,7 +618,7 @@ impl Rotation2d {
                     .labelled_by(name);
             }
         });
-        let (t1, t2) = (self.state.t1.matrix(), self.state.t2.matrix());
+        let (t1, t2) = (self.t1.matrix(), self.t2.matrix());
         let both = [
             ("T₂T₁: T₁ first", t2.mul_mat2(&t1)),
             ("T₁T₂: T₂ first", t1.mul_mat2(&t2)),
@@ -616,7 +635,7 @@ impl Rotation2d {
                 letter_f(
                     &plot,
                     &painter,
-                    &Mat2::identity(),
+                    &Mat2::IDENTITY,
                     Stroke::new(2.0, ui.visuals().weak_text_color()),
                 );
                 letter_f(&plot, &painter, m, Stroke::new(3.0, vector_color()));
@@ -624,8 +643,14 @@ impl Rotation2d {
                     ui,
                     &format!("r2d-comp-{k}"),
                     &[
-                        vec![widgets::num(m.get(0, 0)), widgets::num(m.get(0, 1))],
-                        vec![widgets::num(m.get(1, 0)), widgets::num(m.get(1, 1))],
+                        vec![
+                            widgets::fmt_fixed(m.get(0, 0), 3),
+                            widgets::fmt_fixed(m.get(0, 1), 3),
+                        ],
+                        vec![
+                            widgets::fmt_fixed(m.get(1, 0), 3),
+                            widgets::fmt_fixed(m.get(1, 1), 3),
+                        ],
                     ],
                     None,
                 );

@@ -3,15 +3,14 @@
 //! shortest and the long arc, and what the essay's formula does when the quaternions are far
 //! apart or nearly equal.
 
-use super::quaternions::part2_widgets::{self as w, fmt, fmt_quat, Field};
-use crate::figure::{figure, figure_size};
 use crate::lesson::{Lesson, LessonContext};
+use crate::widgets::Figure;
+use crate::widgets::{self as w, fmt, fmt_quat, Edit};
 use egui::{Color32, RichText, Ui};
-use rotmath::interp::{euler_lerp, lerp, nlerp, slerp, slerp_essay, Arc};
+use rotmath::{euler_lerp, lerp, nlerp, slerp, Arc};
 use rotmath::{Euler, EulerOrder, Frame, Quat, Vec3};
 use rotrender::{OrbitCamera, Scene};
 use serde::{Deserialize, Serialize};
-use serde_json::Value;
 
 /// The four interpolations.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -59,7 +58,7 @@ impl Method {
 /// The lesson's state (serialized for links and the errata page).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
-pub struct State {
+pub struct Slerp {
     /// Start orientation: yaw, pitch, roll in degrees.
     pub from: [f64; 3],
     /// End orientation: yaw, pitch, roll in degrees.
@@ -72,9 +71,14 @@ pub struct State {
     pub follow: Method,
     /// Which paths are drawn (slerp, nlerp, lerp, Euler lerp).
     pub show: [bool; 4],
+    pub camera: OrbitCamera,
+    #[serde(skip)]
+    playing: bool,
+    #[serde(skip)]
+    errors: [Option<String>; 3],
 }
 
-impl Default for State {
+impl Default for Slerp {
     fn default() -> Self {
         Self {
             from: [0.0, 0.0, 0.0],
@@ -83,11 +87,14 @@ impl Default for State {
             arc: Arc::Shortest,
             follow: Method::Slerp,
             show: [true; 4],
+            camera: OrbitCamera::with_distance(3.8),
+            playing: false,
+            errors: [None, None, None],
         }
     }
 }
 
-impl State {
+impl Slerp {
     /// Across the ±180° yaw seam: q_a·q_b < 0, so the essay's formula takes the long way.
     #[must_use]
     pub fn far_apart() -> Self {
@@ -119,16 +126,6 @@ impl State {
             ..Self::default()
         }
     }
-
-    fn validate(&self) -> Result<(), String> {
-        if self.from.iter().chain(&self.to).any(|v| !v.is_finite()) || !self.t.is_finite() {
-            return Err("every angle and t must be a finite number".into());
-        }
-        if !(0.0..=1.0).contains(&self.t) {
-            return Err("t must be from 0 to 1".into());
-        }
-        Ok(())
-    }
 }
 
 /// The Euler convention used for the inputs: intrinsic Z, X′, Y″ — yaw about z (up), pitch
@@ -153,7 +150,7 @@ pub fn quat(deg: [f64; 3]) -> Quat<f64> {
 
 /// Each method's quaternion at `t` (lerp un-normalized, as computed).
 #[must_use]
-pub fn interpolate(s: &State, method: Method, t: f64) -> Quat<f64> {
+pub fn interpolate(s: &Slerp, method: Method, t: f64) -> Quat<f64> {
     let (a, b) = (quat(s.from), quat(s.to));
     match method {
         Method::Slerp => slerp(a, b, t, s.arc),
@@ -179,7 +176,7 @@ fn g(v: Vec3<f64>) -> glam::Vec3 {
 
 /// Angular speed (degrees of rotation per unit t) against t, from finite differences.
 #[must_use]
-pub fn angular_speed(s: &State, method: Method, samples: usize) -> Vec<[f64; 2]> {
+pub fn angular_speed(s: &Slerp, method: Method, samples: usize) -> Vec<[f64; 2]> {
     let n = samples.max(2);
     let qs: Vec<Quat<f64>> = (0..=n)
         .map(|i| display(interpolate(s, method, i as f64 / n as f64)))
@@ -195,27 +192,9 @@ pub fn angular_speed(s: &State, method: Method, samples: usize) -> Vec<[f64; 2]>
 
 const DURATION_S: f64 = 4.0;
 
-pub struct Slerp {
-    state: State,
-    camera: OrbitCamera,
-    playing: bool,
-    errors: [Option<String>; 3],
-}
-
-/// This lesson, boxed for the lesson list.
-#[must_use]
-pub fn lesson() -> Box<dyn Lesson> {
-    Box::new(Slerp {
-        state: State::default(),
-        camera: OrbitCamera::with_distance(3.8),
-        playing: false,
-        errors: [None, None, None],
-    })
-}
-
 impl Slerp {
     fn scene(&self, dark: bool) -> Scene {
-        let s = &self.state;
+        let s = self;
         let mut scene = Scene::themed(dark);
         for (i, name) in ["x", "y", "z"].iter().enumerate() {
             let c = rotrender::colors::AXES_FAINT[i];
@@ -256,24 +235,26 @@ impl Slerp {
 
     fn orientation_fields(&mut self, ui: &mut Ui, which: usize) {
         let (name, values) = if which == 0 {
-            ("A (t = 0)", &mut self.state.from)
+            ("A (t = 0)", &mut self.from)
         } else {
-            ("B (t = 1)", &mut self.state.to)
+            ("B (t = 1)", &mut self.to)
         };
         ui.label(RichText::new(format!("Orientation {name}")).strong());
-        let mut out = Field::Same;
+        let mut out = Edit::Same;
         ui.horizontal_wrapped(|ui| {
             for (i, part) in ["yaw", "pitch", "roll"].iter().enumerate() {
                 ui.label(*part);
                 let label = format!("{} {part}", if which == 0 { "A" } else { "B" });
-                out = out.or(w::num_field(ui, &mut values[i], &label, "", 0.5, None));
+                out = out.or(w::NumberField::new(&mut values[i], &label)
+                    .speed(0.5)
+                    .show(ui));
                 ui.label("°");
             }
         });
         match out {
-            Field::Rejected => self.errors[which] = Some(w::NOT_A_NUMBER.to_owned()),
-            Field::Changed => self.errors[which] = None,
-            Field::Same => {}
+            Edit::Rejected => self.errors[which] = Some(w::NOT_A_NUMBER.to_owned()),
+            Edit::Changed => self.errors[which] = None,
+            Edit::Same => {}
         }
         if let Some(e) = &self.errors[which] {
             w::inline_error(ui, e);
@@ -293,15 +274,15 @@ impl Slerp {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("presets").weak());
             let presets = [
-                ("Start", State::default()),
-                ("Across ±180° yaw", State::far_apart()),
-                ("Equal ends", State::equal()),
+                ("Start", Slerp::default()),
+                ("Across ±180° yaw", Slerp::far_apart()),
+                ("Equal ends", Slerp::equal()),
                 (
                     "Half turn",
-                    State {
+                    Slerp {
                         from: [0.0; 3],
                         to: [180.0, 0.0, 0.0],
-                        ..State::default()
+                        ..Slerp::default()
                     },
                 ),
             ];
@@ -311,8 +292,8 @@ impl Slerp {
                     .on_hover_text(format!("Preset: {name}"))
                     .clicked()
                 {
-                    self.state.from = p.from;
-                    self.state.to = p.to;
+                    self.from = p.from;
+                    self.to = p.to;
                     self.errors = [None, None, None];
                 }
             }
@@ -325,23 +306,27 @@ impl Slerp {
                 .on_hover_text("Play or pause the animation")
                 .clicked()
             {
-                if !self.playing && self.state.t >= 1.0 {
-                    self.state.t = 0.0;
+                if !self.playing && self.t >= 1.0 {
+                    self.t = 0.0;
                 }
                 self.playing = !self.playing;
             }
-            let old = self.state.t;
-            let slider = egui::Slider::new(&mut self.state.t, 0.0..=1.0)
+            let old = self.t;
+            let slider = egui::Slider::new(&mut self.t, 0.0..=1.0)
                 .show_value(false)
                 .smart_aim(false);
             let r = ui.add(slider).accessible_name("t slider");
             if r.dragged() {
                 self.playing = false;
             }
-            let f = w::num_field(ui, &mut self.state.t, "t", "t = ", 0.005, Some(0.0..=1.0));
-            if f == Field::Rejected {
+            let f = w::NumberField::new(&mut self.t, "t")
+                .prefix("t = ")
+                .speed(0.005)
+                .range(0.0..=1.0)
+                .show(ui);
+            if f == Edit::Rejected {
                 self.errors[2] = Some(w::NOT_A_NUMBER.to_owned());
-            } else if self.state.t != old {
+            } else if self.t != old {
                 self.errors[2] = None;
             }
         });
@@ -350,30 +335,27 @@ impl Slerp {
         }
         ui.horizontal_wrapped(|ui| {
             ui.label("slerp takes");
-            ui.radio_value(&mut self.state.arc, Arc::Shortest, "the shortest arc");
-            ui.radio_value(&mut self.state.arc, Arc::Long, "the long arc");
+            ui.radio_value(&mut self.arc, Arc::Shortest, "the shortest arc");
+            ui.radio_value(&mut self.arc, Arc::Long, "the long arc");
         });
         ui.horizontal_wrapped(|ui| {
             ui.label("The aircraft follows");
             for m in Method::ALL {
-                ui.radio_value(&mut self.state.follow, m, m.name());
+                ui.radio_value(&mut self.follow, m, m.name());
             }
         });
         ui.horizontal_wrapped(|ui| {
             ui.label("Paths:");
             for m in Method::ALL {
                 let i = m.index();
-                ui.checkbox(
-                    &mut self.state.show[i],
-                    RichText::new(m.name()).color(m.color()),
-                )
-                .on_hover_text(format!("Show the {} path", m.name()));
+                ui.checkbox(&mut self.show[i], RichText::new(m.name()).color(m.color()))
+                    .on_hover_text(format!("Show the {} path", m.name()));
             }
         });
     }
 
     fn numbers(&mut self, ui: &mut Ui, narrow: bool) {
-        let s = self.state.clone();
+        let s = self.clone();
         let (a, b) = (quat(s.from), quat(s.to));
         w::section(ui, "The four interpolations at this t");
         w::math(ui, &format!("q_a = {}", fmt_quat(a)));
@@ -473,7 +455,7 @@ impl Slerp {
     }
 
     fn essay_formula(&mut self, ui: &mut Ui, narrow: bool) {
-        let s = self.state.clone();
+        let s = self.clone();
         let (a, b) = (quat(s.from), quat(s.to));
         w::section(ui, "The essay's formula, as written");
         w::math(
@@ -482,7 +464,7 @@ impl Slerp {
         );
         let dot = a.dot(b);
         let theta = dot.clamp(-1.0, 1.0).acos();
-        let essay = slerp_essay(a, b, s.t);
+        let essay = rotmath::essay::slerp(a, b, s.t);
         let shortest = a.angle_to(b).to_degrees();
         let rows = vec![
             (
@@ -542,6 +524,15 @@ impl Slerp {
 }
 
 impl Lesson for Slerp {
+    fn validate(&self) -> Result<(), String> {
+        if self.from.iter().chain(&self.to).any(|v| !v.is_finite()) || !self.t.is_finite() {
+            return Err("every angle and t must be a finite number".into());
+        }
+        if !(0.0..=1.0).contains(&self.t) {
+            return Err("t must be from 0 to 1".into());
+        }
+        Ok(())
+    }
     fn id(&self) -> &'static str {
         "slerp"
     }
@@ -554,8 +545,8 @@ impl Lesson for Slerp {
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         if self.playing {
             let dt = f64::from(ui.input(|i| i.stable_dt)).min(0.1);
-            self.state.t = (self.state.t + dt / DURATION_S).min(1.0);
-            if self.state.t >= 1.0 {
+            self.t = (self.t + dt / DURATION_S).min(1.0);
+            if self.t >= 1.0 {
                 self.playing = false;
             } else {
                 ui.ctx().request_repaint();
@@ -565,21 +556,14 @@ impl Lesson for Slerp {
             "Turning the aircraft from orientation A to B: each curve is the path of its nose (the rotated +y axis) on \
              the unit sphere, one colour per method; the dots are where each method is at t.",
         );
-        let dark = cx.dark;
+        let dark = ui.visuals().dark_mode;
         crate::widgets::figure_and_controls(
             ui,
             cx.narrow,
             self,
             |ui, this| {
-                let size = figure_size(ui, 440.0);
                 let scene = this.scene(dark);
-                figure(
-                    ui,
-                    &mut this.camera,
-                    scene,
-                    size,
-                    "The aircraft between orientations A and B with the nose paths of slerp, nlerp, lerp and Euler lerp",
-                );
+                Figure::new(scene, "The aircraft between orientations A and B with the nose paths of slerp, nlerp, lerp and Euler lerp").max_height(440.0).show(ui, &mut this.camera);
                 ui.horizontal_wrapped(|ui| {
                     for m in Method::ALL {
                         ui.label(
@@ -594,21 +578,5 @@ impl Lesson for Slerp {
         );
         self.numbers(ui, cx.narrow);
         self.essay_formula(ui, cx.narrow);
-    }
-    fn state(&self) -> Value {
-        serde_json::to_value(&self.state).unwrap_or(Value::Null)
-    }
-    fn set_state(&mut self, state: Value) -> Result<(), String> {
-        let s: State = serde_json::from_value(state).map_err(|e| e.to_string())?;
-        s.validate()?;
-        self.state = s;
-        self.playing = false;
-        self.errors = [None, None, None];
-        Ok(())
-    }
-    fn reset(&mut self) {
-        self.state = State::default();
-        self.playing = false;
-        self.errors = [None, None, None];
     }
 }

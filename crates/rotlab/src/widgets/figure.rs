@@ -1,8 +1,10 @@
-//! A 3D figure inside the UI: orbit with drag, zoom with wheel or pinch, double-click to
-//! reset; axis labels drawn by egui on top so they stay crisp.
+//! The 3D figure as a widget, and the one layout every figure lesson uses: figure beside its
+//! controls on a wide screen, stacked on a phone.
 
-use egui::{Align2, Color32, FontId, Response, Sense, Ui, Vec2};
+use egui::{Align2, FontId, Response, Sense, Ui, Vec2};
 use rotrender::{OrbitCamera, Scene, SceneCallback};
+
+use super::colour::color32;
 
 /// Whether a wgpu renderer was installed; without it figures show an explanation instead.
 pub fn set_gpu_available(ctx: &egui::Context, available: bool) {
@@ -13,16 +15,44 @@ fn gpu_available(ctx: &egui::Context) -> bool {
     ctx.data(|d| d.get_temp(egui::Id::unique("rotlab-gpu")).unwrap_or(false))
 }
 
-/// Converts a renderer colour (sRGB floats) to egui's.
-#[must_use]
-pub fn color32(c: [f32; 4]) -> Color32 {
-    let b = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
-    Color32::from_rgba_unmultiplied(b(c[0]), b(c[1]), b(c[2]), b(c[3]))
+/// A 3D figure: a [`Scene`] drawn by the GPU at the width available, 4:3 up to a maximum
+/// height. The user orbits the [`OrbitCamera`] by dragging, zooms with the wheel or a pinch and
+/// double-clicks to reset it; the axis labels are painted by egui on top, so they stay crisp.
+///
+/// ```ignore
+/// Figure::new(scene, "3D view of the rotated basis vectors").max_height(460.0).show(ui, &mut self.camera);
+/// ```
+#[must_use = "call .show(ui, camera)"]
+pub struct Figure<'a> {
+    scene: Scene,
+    description: &'a str,
+    max_height: f32,
 }
 
-/// Shows `scene` in a `size` rectangle, seen by `camera` (which the user may orbit and zoom).
-/// `description` is the figure's accessible name.
-pub fn figure(
+impl<'a> Figure<'a> {
+    /// `description` is the figure's accessible name.
+    pub fn new(scene: Scene, description: &'a str) -> Self {
+        Self {
+            scene,
+            description,
+            max_height: 460.0,
+        }
+    }
+
+    /// The tallest the figure may be (points); it is 4:3 below that.
+    pub fn max_height(mut self, max_height: f32) -> Self {
+        self.max_height = max_height;
+        self
+    }
+
+    pub fn show(self, ui: &mut Ui, camera: &mut OrbitCamera) -> Response {
+        let w = ui.available_width().max(120.0);
+        let size = Vec2::new(w, (w * 0.75).min(self.max_height).max(160.0));
+        show_figure(ui, camera, self.scene, size, self.description)
+    }
+}
+
+fn show_figure(
     ui: &mut Ui,
     camera: &mut OrbitCamera,
     mut scene: Scene,
@@ -100,9 +130,23 @@ pub fn figure(
     response
 }
 
-/// A 3D figure's size for the available width: 4:3, at most `max_height` tall.
-#[must_use]
-pub fn figure_size(ui: &Ui, max_height: f32) -> Vec2 {
-    let w = ui.available_width().max(120.0);
-    Vec2::new(w, (w * 0.75).min(max_height).max(160.0))
+/// Lays out `figure` and `controls` side by side on wide screens, stacked on narrow ones.
+/// Both closures get `state` in turn (so each may borrow the lesson mutably).
+pub fn figure_and_controls<T: ?Sized>(
+    ui: &mut Ui,
+    narrow: bool,
+    state: &mut T,
+    figure: impl FnOnce(&mut Ui, &mut T),
+    controls: impl FnOnce(&mut Ui, &mut T),
+) {
+    if narrow {
+        figure(ui, state);
+        ui.add_space(8.0);
+        controls(ui, state);
+    } else {
+        ui.columns(2, |cols| {
+            figure(&mut cols[0], state);
+            controls(&mut cols[1], state);
+        });
+    }
 }

@@ -1,0 +1,108 @@
+//! Numbers as the lessons print them: one formatter, one minus sign (U+2212 "−", which lines up
+//! with "+" where a hyphen does not), never "−0", NaN and ∞ spelled out. Matrix cells keep a
+//! fixed number of decimals so columns line up; prose trims trailing zeros.
+
+use rotmath::Quat;
+
+/// The one formatter: `decimals` decimals, trailing zeros trimmed when `trim`.
+fn format_number(v: f64, decimals: usize, trim: bool) -> String {
+    if v.is_nan() {
+        return "NaN".to_owned();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "∞" } else { "−∞" }.to_owned();
+    }
+    let mut s = format!("{v:.decimals$}");
+    if trim && s.contains('.') {
+        while s.ends_with('0') {
+            s.pop();
+        }
+        if s.ends_with('.') {
+            s.pop();
+        }
+    }
+    // "-0", "-0.000": a tiny negative number rounds to zero, and zero has no sign.
+    if s.starts_with('-') && s[1..].bytes().all(|b| b == b'0' || b == b'.') {
+        s.remove(0);
+    }
+    s.replace('-', "−")
+}
+
+/// Fixed decimals, for matrix cells and tables: `fmt_fixed(-0.5, 3)` is `−0.500`.
+#[must_use]
+pub fn fmt_fixed(v: f64, decimals: usize) -> String {
+    format_number(v, decimals, false)
+}
+
+/// At most `decimals` decimals, trailing zeros trimmed: `fmt_dec(0.50, 3)` is `0.5`.
+#[must_use]
+pub fn fmt_dec(v: f64, decimals: usize) -> String {
+    format_number(v, decimals, true)
+}
+
+/// At most 3 decimals, trimmed (see [`fmt_dec`]).
+#[must_use]
+pub fn fmt(v: f64) -> String {
+    fmt_dec(v, 3)
+}
+
+/// A small number in scientific notation (`1.1e−16`), exactly `0` for zero.
+#[must_use]
+pub fn fmt_sci(v: f64) -> String {
+    if v == 0.0 {
+        return "0".to_owned();
+    }
+    if !v.is_finite() || (v.abs() >= 1e-3 && v.abs() < 1e4) {
+        return fmt_dec(v, 4);
+    }
+    format!("{v:.1e}").replace('-', "−")
+}
+
+/// `w + xi + yj + zk` with signs folded in: `−60 + 12i − 3j + 24k`.
+#[must_use]
+pub fn fmt_quat(q: Quat<f64>) -> String {
+    fmt_quat_with(q, fmt)
+}
+
+/// [`fmt_quat`] with a chosen number format.
+#[must_use]
+pub fn fmt_quat_with(q: Quat<f64>, f: impl Fn(f64) -> String) -> String {
+    let mut s = f(q.w);
+    for (v, unit) in [(q.x, "i"), (q.y, "j"), (q.z, "k")] {
+        let t = f(v);
+        match t.strip_prefix('−') {
+            Some(rest) => s.push_str(&format!(" − {rest}{unit}")),
+            None => s.push_str(&format!(" + {t}{unit}")),
+        }
+    }
+    s
+}
+
+/// `(x, y, z)`.
+#[must_use]
+pub fn fmt_vec(v: [f64; 3]) -> String {
+    format!("({}, {}, {})", fmt(v[0]), fmt(v[1]), fmt(v[2]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formats_numbers_for_reading() {
+        assert_eq!(fmt(-60.0), "−60");
+        assert_eq!(fmt(0.70712), "0.707");
+        assert_eq!(fmt(-0.0001), "0");
+        assert_eq!(fmt(f64::NAN), "NaN");
+        assert_eq!(fmt(f64::NEG_INFINITY), "−∞");
+        assert_eq!(fmt_fixed(-0.5, 3), "−0.500");
+        assert_eq!(fmt_fixed(-0.0001, 3), "0.000");
+        assert_eq!(fmt_fixed(2.0, 3), "2.000");
+        assert_eq!(fmt_sci(1.1e-16), "1.1e−16");
+        assert_eq!(fmt_sci(f64::NAN), "NaN");
+        assert_eq!(
+            fmt_quat(Quat::new(-60.0, 12.0, -3.0, 24.0)),
+            "−60 + 12i − 3j + 24k"
+        );
+    }
+}

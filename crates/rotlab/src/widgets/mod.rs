@@ -1,0 +1,21 @@
+//! rotlab's toolbox, shared by every lesson: number fields, number formatting, matrices,
+//! charts, colours, text pieces and the 3D figure. The names are flat (`widgets::NumberField`,
+//! `widgets::fmt`); the files are one per kind of widget.
+
+mod chart;
+mod colour;
+mod field;
+mod figure;
+mod format;
+mod matrix;
+mod text;
+
+pub use chart::{bar_chart, line_chart, Bar, ChartAxes, Series};
+pub use colour::{axis_color, axis_colors, color32, palette, rgba};
+pub use field::{quat_fields, vec3_fields, AngleField, Edit, NumberField, NOT_A_NUMBER};
+pub use figure::{figure_and_controls, set_gpu_available, Figure};
+pub use format::{fmt, fmt_dec, fmt_fixed, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec};
+pub use matrix::{matrix, matrix3};
+pub use text::{
+    badge, erratum, inline_error, kv_rows, math, math_sized, note, section, with_mono_size,
+};

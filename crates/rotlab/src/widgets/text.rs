@@ -1,0 +1,123 @@
+//! Text pieces shared by the lessons: formulas (with raised superscripts), notes, section
+//! headings, key–value rows, errors, badges, and the "essay says / in fact" box.
+
+use egui::{Color32, FontId, Response, RichText, Ui};
+
+/// An inline message in the error colour.
+/// Messages from rotmath may contain `ᵀ`, which no bundled font has: it is written `^T`.
+pub fn inline_error(ui: &mut Ui, msg: &str) {
+    let msg = msg.replace('ᵀ', "^T");
+    ui.label(RichText::new(msg).color(ui.visuals().error_fg_color));
+}
+
+/// A formula in the monospace font (which, unlike the body font, has ⁻, ‖, → and ∈), with
+/// `^{…}` drawn as a raised superscript (for ᵀ, which no bundled font has).
+pub fn math(ui: &mut Ui, text: &str) -> Response {
+    math_sized(ui, text, 15.0, None)
+}
+
+/// [`math`] at a given size and colour.
+pub fn math_sized(ui: &mut Ui, text: &str, size: f32, color: Option<Color32>) -> Response {
+    let color = color.unwrap_or_else(|| ui.visuals().text_color());
+    let mut job = egui::text::LayoutJob::default();
+    let normal = egui::TextFormat {
+        font_id: FontId::monospace(size),
+        color,
+        ..Default::default()
+    };
+    let sup = egui::TextFormat {
+        font_id: FontId::monospace(size * 0.7),
+        color,
+        valign: egui::Align::TOP,
+        ..Default::default()
+    };
+    let mut rest = text;
+    while let Some(start) = rest.find("^{") {
+        job.append(&rest[..start], 0.0, normal.clone());
+        let after = &rest[start + 2..];
+        let end = after.find('}').unwrap_or(after.len());
+        job.append(&after[..end], 0.0, sup.clone());
+        rest = after.get(end + 1..).unwrap_or("");
+    }
+    job.append(rest, 0.0, normal);
+    ui.label(job)
+}
+
+/// Runs `add` with the monospace text style at `size` points (to fit a matrix on a phone).
+pub fn with_mono_size<R>(ui: &mut Ui, size: f32, add: impl FnOnce(&mut Ui) -> R) -> R {
+    ui.scope(|ui| {
+        ui.style_mut()
+            .text_styles
+            .insert(egui::TextStyle::Monospace, FontId::monospace(size));
+        add(ui)
+    })
+    .inner
+}
+
+/// Rows of `key  value` that wrap onto two lines when the width runs out.
+pub fn kv_rows(ui: &mut Ui, id: &str, narrow: bool, rows: &[(String, String)]) {
+    if narrow {
+        for (k, v) in rows {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(k);
+                ui.label(RichText::new(v).monospace());
+            });
+        }
+    } else {
+        egui::Grid::new(id).spacing([12.0, 4.0]).show(ui, |ui| {
+            for (k, v) in rows {
+                ui.label(k);
+                ui.label(RichText::new(v).monospace());
+                ui.end_row();
+            }
+        });
+    }
+}
+
+/// A one-line note in a weak colour.
+pub fn note(ui: &mut Ui, msg: &str) {
+    ui.label(RichText::new(msg).weak());
+}
+
+/// A section heading inside a lesson.
+pub fn section(ui: &mut Ui, title: &str) {
+    ui.add_space(10.0);
+    ui.label(RichText::new(title).strong().size(18.0));
+    ui.add_space(2.0);
+}
+
+/// "The essay says … / In fact …": a correction, with where to read the proof.
+pub fn erratum(ui: &mut Ui, essay_says: &str, in_fact: &str) {
+    egui::Frame::new()
+        .fill(ui.visuals().faint_bg_color)
+        .stroke(egui::Stroke::new(1.0, ui.visuals().warn_fg_color))
+        .corner_radius(6.0)
+        .inner_margin(8.0)
+        .show(ui, |ui| {
+            ui.label(
+                RichText::new("The essay says")
+                    .strong()
+                    .color(ui.visuals().warn_fg_color),
+            );
+            ui.label(RichText::new(essay_says).italics());
+            ui.label(RichText::new("In fact").strong());
+            ui.label(in_fact);
+            ui.label(
+                RichText::new("Proof and test: docs/errata.md")
+                    .small()
+                    .weak(),
+            );
+        });
+}
+
+/// A short badge, e.g. "rotation" or "shear".
+pub fn badge(ui: &mut Ui, text: &str, color: Color32) {
+    egui::Frame::new()
+        .fill(color.gamma_multiply(0.18))
+        .stroke(egui::Stroke::new(1.0, color))
+        .corner_radius(10.0)
+        .inner_margin(egui::Margin::symmetric(8, 2))
+        .show(ui, |ui| {
+            ui.label(RichText::new(text).color(color).strong());
+        });
+}
