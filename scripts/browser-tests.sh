@@ -5,45 +5,36 @@
 #   bash scripts/browser-tests.sh
 #
 # Installs what is missing, non-interactively: chromium (apt), the npm packages pinned in
-# web/package-lock.json (npm ci), and whatever scripts/web.sh needs to build. Exits non-zero
-# when a test fails. Screenshots land in test-results/browser/ (ignored by git).
+# scripts/package-lock.json (npm ci), and whatever scripts/web.sh needs to build. Needs Node.js
+# 20 or newer (playwright-core). Exits non-zero when a test fails. Screenshots land in
+# test-results/browser/ (ignored by git).
 #
-# Environment: CHROMIUM (default /usr/bin/chromium); ROTLAB_SKIP_BUILD=1 tests the web/dist
+# Environment: CHROMIUM (default /usr/bin/chromium); ROTLAB_SKIP_BUILD=1 tests the dist/
 # already built; ROTLAB_TEST_RESULTS moves the screenshots.
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" # say, die, apt_install, need_node, ...; cd "$ROOT"
 
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-
-say() { printf 'browser-tests.sh: %s\n' "$*" >&2; }
-die() { say "error: $*"; exit 1; }
+DIST="$ROOT/dist"
 
 export CHROMIUM="${CHROMIUM:-/usr/bin/chromium}"
 if [ ! -x "$CHROMIUM" ]; then
-  command -v apt-get >/dev/null || die "no chromium at $CHROMIUM and no apt-get to install it (set CHROMIUM=/path/to/chromium)"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  say "installing chromium (apt-get install -y chromium)"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq chromium
+  [ "$CHROMIUM" = /usr/bin/chromium ] || die "no chromium at $CHROMIUM (CHROMIUM=$CHROMIUM)"
+  apt_install chromium
 fi
 say "using $("$CHROMIUM" --version 2>/dev/null | head -n 1)"
 
 if [ "${ROTLAB_SKIP_BUILD:-}" = 1 ]; then
-  [ -f web/dist/index.html ] || die "ROTLAB_SKIP_BUILD=1 but web/dist is not built"
-  say "testing the web/dist already built (ROTLAB_SKIP_BUILD=1)"
+  [ -f "$DIST/index.html" ] || die "ROTLAB_SKIP_BUILD=1 but $DIST is not built (bash scripts/web.sh build)"
+  say "testing the $DIST already built (ROTLAB_SKIP_BUILD=1)"
 else
   bash scripts/web.sh build # also installs Node.js when it is missing
 fi
 
-major="$(node -p 'process.versions.node.split(".")[0]')"
-[ "$major" -ge 20 ] || die "playwright-core needs Node.js 20 or newer, found $(node --version) (Debian 12's apt package is 18: install a newer Node.js first)"
-
-say "installing playwright-core and binaryen as pinned (npm ci in web/)"
-(cd web && npm ci --no-audit --no-fund --loglevel=error)
+need_node 20
+need_npm_packages
 
 log="$(mktemp -t rotlab-server.XXXXXX)"
-node web/serve.mjs --port 0 --quiet >"$log" 2>&1 &
+node scripts/serve.mjs --root "$DIST" --port 0 --quiet >"$log" 2>&1 &
 server=$!
 cleanup() {
   kill "$server" 2>/dev/null || true
@@ -60,6 +51,8 @@ for _ in $(seq 100); do
   sleep 0.1
 done
 [ -n "$url" ] || { cat "$log" >&2; die "the server did not say where it listens"; }
-say "server at $url; running node --test tests/browser/"
 
-ROTLAB_URL="$url" node --test tests/browser/
+# The files, not the folder: Node 21 and later read `node --test DIR` as a glob and find nothing.
+tests=(tests/browser/*.test.mjs)
+say "server at $url; running node --test ${tests[*]}"
+ROTLAB_URL="$url" node --test "${tests[@]}"

@@ -9,18 +9,7 @@
 # the wasm target and wasm-bindgen-cli. Then: formatting, clippy (warnings are errors),
 # every cargo test (math, CLI, shaders, kittest image and UI tests), and the browser tests.
 set -euo pipefail
-
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-say() { printf '\ntest.sh: %s\n' "$*" >&2; }
-
-apt_install() {
-  local sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  say "installing $* (apt-get)"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "$@"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" # say, step, die, apt_install; cd "$ROOT"
 
 # lavapipe, and force wgpu onto it: without WGPU_BACKEND=vulkan wgpu silently falls back to
 # GL (llvmpipe) and renders different pixels.
@@ -34,19 +23,19 @@ export ROTLAB_EXPECT_BACKEND=Vulkan
 
 for component in rustfmt clippy; do
   if ! cargo "${component/rustfmt/fmt}" --version >/dev/null 2>&1; then
-    say "adding the Rust component $component"
+    step "adding the Rust component $component"
     rustup component add "$component"
   fi
 done
 
-say "cargo fmt --check"
+step "cargo fmt --check"
 cargo fmt --all -- --check
 
-say "cargo clippy (all targets, warnings are errors)"
+step "cargo clippy (all targets, warnings are errors)"
 cargo clippy --workspace --all-targets -- -D warnings
 
-say "cargo test (math, command line, shaders, image tests, UI tests)"
+step "cargo test (math, command line, shaders, image tests, UI tests)"
 cargo test --workspace
 
-say "browser tests (headless chromium, WebGL2 and WebGPU)"
+step "browser tests (headless chromium, WebGL2 and WebGPU)"
 bash scripts/browser-tests.sh

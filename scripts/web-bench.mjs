@@ -15,7 +15,7 @@ import { brotliCompressSync, constants, gzipSync } from 'node:zlib';
 import {
   BACKENDS,
   CHROMIUM,
-  REPO,
+  DIST,
   dataset,
   launch,
   openPage,
@@ -31,7 +31,6 @@ const opt = (name, fallback) => {
 };
 const RUNS = Number(opt('--runs', '5'));
 const JSON_OUT = opt('--json', null);
-const DIST = path.join(REPO, 'web', 'dist');
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);

@@ -3,9 +3,15 @@
 #
 #   bash scripts/web.sh            build, then serve at http://127.0.0.1:8080/ (Ctrl-C stops)
 #   bash scripts/web.sh serve      the same
-#   bash scripts/web.sh build      only build, into web/dist/
+#   bash scripts/web.sh build      only build, into dist/ (ignored by git)
+#   bash scripts/web.sh page       only copy web/ into the dist/ already built, and compress it
+#                                  (after editing the page: no compiling)
 #
-# Environment: PORT (default 8080) and ROTLAB_HOST (default 127.0.0.1) for the server;
+# The build is wasm-bindgen's output (rotlab.js, rotlab_bg.wasm) and a copy of the page folder
+# web/ (every file in it but hidden ones); each text or wasm file of 1 KiB or more also gets a
+# gzip and a brotli copy (scripts/compress.mjs).
+#
+# Environment: PORT (default 8080) and ROTLAB_HOST (default 127.0.0.1) for scripts/serve.mjs;
 # CARGO_TARGET_DIR as cargo reads it; WASM_PROFILE (default wasm-release, see Cargo.toml);
 # WASM_OPT=-Oz (or -Os, ...) also runs binaryen's wasm-opt at that level. It is off by default:
 # measured on this app it makes the module 10% smaller raw but 4-5% LARGER after gzip and brotli
@@ -13,19 +19,15 @@
 #
 # On a fresh Debian machine with Rust (rustup) installed it fetches what is missing and says so:
 # the wasm32-unknown-unknown target, wasm-bindgen-cli at the exact wasm-bindgen version in
-# Cargo.lock, Node.js (apt) and the npm packages in web/package-lock.json (binaryen's wasm-opt,
-# playwright-core for the browser tests).
+# Cargo.lock, Node.js (apt) and the npm packages in scripts/package-lock.json (binaryen's
+# wasm-opt, playwright-core for the browser tests).
 set -euo pipefail
-
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$ROOT"
-
-say() { printf 'web.sh: %s\n' "$*" >&2; }
-die() { say "error: $*"; exit 1; }
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" # say, die, need_node, need_npm_packages; cd "$ROOT"
 
 TARGET=wasm32-unknown-unknown
 PROFILE="${WASM_PROFILE:-wasm-release}"
-DIST="$ROOT/web/dist"
+DIST="$ROOT/dist"
+WASM_OPT_BIN="$ROOT/scripts/node_modules/.bin/wasm-opt"
 TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}"
 
 need_rust() {
@@ -57,33 +59,37 @@ need_wasm_bindgen() {
     || die "wasm-bindgen $want is installed but another one comes first on PATH: $WASM_BINDGEN"
 }
 
-need_node() {
-  if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
-    command -v apt-get >/dev/null || die "Node.js 18 or newer (with npm) is needed: install it, then run this again"
-    local sudo=""
-    [ "$(id -u)" -eq 0 ] || sudo="sudo"
-    say "installing Node.js and npm (apt-get install -y nodejs npm)"
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq nodejs npm
-  fi
-  local major
-  major="$(node -p 'process.versions.node.split(".")[0]')"
-  [ "$major" -ge 18 ] || die "Node.js 18 or newer is needed, found $(node --version)"
+# The build's own tools (scripts/compress.mjs, scripts/serve.mjs, npm's binaryen) run on Node 18,
+# Debian 12's: only the browser tests (playwright-core) need 20.
+NODE_MIN=18
+
+# The page folder, web/, into the build: every entry but hidden ones, so a new file there ships
+# without a list to keep. Old build layouts left web/dist and web/node_modules (both ignored by
+# git): they are skipped, with a warning.
+copy_page() {
+  local entry name
+  for entry in web/*; do
+    name="${entry#web/}"
+    case "$name" in
+      dist | node_modules)
+        say "warning: not copying web/$name/, left from the old layout (builds go to dist/, npm packages to scripts/node_modules/ now): delete it with rm -rf web/$name"
+        continue
+        ;;
+      rotlab.js | rotlab_bg.wasm) die "web/$name would replace wasm-bindgen's output of that name in the build: rename it" ;;
+    esac
+    cp -R "$entry" "$DIST/"
+  done
 }
 
-# npm ci only when node_modules does not match package-lock.json.
-need_npm_packages() {
-  local stamp="web/node_modules/.package-lock.json"
-  if [ ! -f "$stamp" ] || [ web/package-lock.json -nt "$stamp" ] || [ ! -x web/node_modules/.bin/wasm-opt ]; then
-    say "installing the web tools pinned in web/package-lock.json (npm ci in web/)"
-    (cd web && npm ci --no-audit --no-fund --loglevel=error)
-  fi
+compress() {
+  say "compressing (gzip and brotli copies for the server)"
+  node scripts/compress.mjs "$DIST"
 }
 
 build() {
   need_rust
   need_wasm_bindgen
-  need_node
+  need_node "$NODE_MIN"
   need_npm_packages
 
   say "compiling rotlab for $TARGET (cargo build --profile $PROFILE)"
@@ -98,29 +104,54 @@ build() {
     --out-dir "$DIST" --out-name rotlab "$wasm"
 
   if [ -n "${WASM_OPT:-}" ]; then
-    say "optimizing the module (binaryen's wasm-opt $WASM_OPT, $(web/node_modules/.bin/wasm-opt --version); several minutes)"
-    web/node_modules/.bin/wasm-opt "$WASM_OPT" --enable-bulk-memory --enable-nontrapping-float-to-int \
+    say "optimizing the module (binaryen's wasm-opt $WASM_OPT, $("$WASM_OPT_BIN" --version); several minutes)"
+    "$WASM_OPT_BIN" "$WASM_OPT" --enable-bulk-memory --enable-nontrapping-float-to-int \
       --enable-sign-ext --enable-mutable-globals --enable-reference-types --enable-multivalue \
       "$DIST/rotlab_bg.wasm" -o "$DIST/rotlab_bg.opt.wasm"
     mv "$DIST/rotlab_bg.opt.wasm" "$DIST/rotlab_bg.wasm"
   fi
 
-  cp web/index.html web/main.js web/style.css web/favicon.svg "$DIST/"
-  say "compressing (gzip and brotli copies for the server)"
-  node web/compress.mjs "$DIST"
+  say "copying the page folder web/ into the build"
+  copy_page
+  compress
   say "built $DIST"
 }
 
+# Only the page: after editing web/, without compiling again.
+page() {
+  [ -f "$DIST/rotlab.js" ] && [ -f "$DIST/rotlab_bg.wasm" ] \
+    || die "no build in $DIST to copy the page into: run bash scripts/web.sh build first"
+  need_node "$NODE_MIN"
+  say "replacing the page in $DIST with web/ (the module stays)"
+  find "$DIST" -mindepth 1 -maxdepth 1 ! -name rotlab.js ! -name rotlab_bg.wasm -exec rm -rf {} +
+  copy_page
+  compress
+  say "updated $DIST"
+}
+
+# Before building, so that a bad setting fails at once rather than after the compile.
+check_server_env() {
+  if [ "${ROTLAB_HOST+set}" = set ] && [ -z "${ROTLAB_HOST//[[:space:]]/}" ]; then
+    die "ROTLAB_HOST is set but empty: give the address to listen on (127.0.0.1, the default, for this machine only; 0.0.0.0 for every interface), or unset it"
+  fi
+}
+
 serve() {
-  need_node
-  say "serving web/dist; open http://${ROTLAB_HOST:-127.0.0.1}:${PORT:-8080}/ in a browser (Ctrl-C stops)"
+  need_node "$NODE_MIN"
+  say "serving $DIST (Ctrl-C stops); the server prints the address it listens on"
   say "the same app natively: cargo run --release -p rotlab (a window; see the README for machines without a GPU)"
-  exec node web/serve.mjs
+  exec node scripts/serve.mjs --root "$DIST"
 }
 
 case "${1:-serve}" in
   build) build ;;
-  serve) build && serve ;;
+  page) page ;;
+  serve)
+    # Not `build && serve`: set -e does not apply inside a function called left of &&.
+    check_server_env
+    build
+    serve
+    ;;
   -h | --help | help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0" ;;
-  *) die "unknown command '$1': use build or serve (default)" ;;
+  *) die "unknown command '$1': use build, page or serve (default)" ;;
 esac

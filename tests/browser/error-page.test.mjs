@@ -21,7 +21,20 @@ after(async () => {
   await server?.close();
 });
 
-/** Loads `url` and returns the error box's text once it shows. */
+/** The one console.error a failure may cause: the page's own account of it, as main.js's
+ * fail() logs it (`rotlab: MESSAGE (DETAIL)`), from what the error box shows. Anything else
+ * in openPage's list (another console error, an uncaught error, a request to another origin,
+ * a failed request, an HTTP error) fails the test. */
+async function expectedProblems(page) {
+  const [message, detail] = await page.evaluate(() => [
+    document.getElementById('error-message').textContent,
+    document.getElementById('error-detail').textContent,
+  ]);
+  return [`console.error: rotlab: ${message}${detail ? ` (${detail})` : ''}`];
+}
+
+/** Loads `url` and returns the error box's text once it shows; fails on any problem the page
+ * reports beyond its own account of the failure. */
 async function errorText(context, url, name) {
   const { page, problems } = await openPage(context, server.url);
   await page.goto(url);
@@ -32,10 +45,9 @@ async function errorText(context, url, name) {
   assert.equal(await page.evaluate(() => document.documentElement.dataset.state), 'error');
   assert.equal(await page.evaluate(() => document.documentElement.dataset.firstFrameMs), undefined, 'no frame was drawn');
   await screenshot(page, `error/${name}`);
-  // The one console.error allowed is the page's own account of the failure.
-  const others = problems.filter((p) => !p.startsWith('console.error: rotlab: ') && !p.startsWith('console.error: panicked'));
+  assert.deepEqual(problems, await expectedProblems(page), `${name}: the page reports its own account of the failure and nothing else`);
   await page.close();
-  return { message, text, others };
+  return { message, text };
 }
 
 test('with WebGPU and WebGL2 both unavailable the error page explains', async () => {
@@ -67,9 +79,10 @@ test('a forced backend the browser lacks, or an unknown one, is explained', asyn
 test('a lost WebGL context stops the app with a message, not a frozen canvas', async () => {
   const browser = await launch(BASE_FLAGS);
   try {
-    const { page } = await openPage(browser.context, server.url);
+    const { page, problems } = await openPage(browser.context, server.url);
     await page.goto(`${server.url}?backend=webgl`);
     await waitForFirstFrame(page);
+    assert.deepEqual(problems, [], 'no problem before the context is lost');
     await page.evaluate(() =>
       document.getElementById('rotlab-canvas').getContext('webgl2').getExtension('WEBGL_lose_context').loseContext(),
     );
@@ -77,6 +90,7 @@ test('a lost WebGL context stops the app with a message, not a frozen canvas', a
     assert.match(await page.locator('#error-title').innerText(), /rotlab stopped/);
     assert.match(await page.locator('#error-message').innerText(), /graphics context/);
     await screenshot(page, 'error/context-lost');
+    assert.deepEqual(problems, await expectedProblems(page), 'the page reports its own account of the loss and nothing else');
   } finally {
     await browser.close();
   }

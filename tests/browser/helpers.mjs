@@ -10,9 +10,13 @@ import { decodePng } from './png.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 export const REPO = path.resolve(here, '..', '..');
-// playwright-core is pinned in web/package.json (with binaryen); resolve it from there.
-const requireFromWeb = createRequire(path.join(REPO, 'web', 'package.json'));
-export const { chromium } = requireFromWeb('playwright-core');
+/** The web build (scripts/web.sh build). */
+export const DIST = path.join(REPO, 'dist');
+/** The static server, scripts/serve.mjs. */
+export const SERVER = path.join(REPO, 'scripts', 'serve.mjs');
+// playwright-core is pinned in scripts/package.json (with binaryen); resolve it from there.
+const requireFromScripts = createRequire(path.join(REPO, 'scripts', 'package.json'));
+export const { chromium } = requireFromScripts('playwright-core');
 
 export const CHROMIUM = process.env.CHROMIUM ?? '/usr/bin/chromium';
 export const RESULTS = process.env.ROTLAB_TEST_RESULTS ?? path.join(REPO, 'test-results', 'browser');
@@ -45,13 +49,14 @@ export const BACKENDS = [
 ];
 
 /** The page's base URL: $ROTLAB_URL (scripts/browser-tests.sh starts the server), or a server
- * on a free port started here from web/dist. */
-export async function startServer() {
-  if (process.env.ROTLAB_URL) {
+ * on a free port started here, in this process, from `root` (default dist/). `root` given,
+ * $ROTLAB_URL is not used. */
+export async function startServer({ root } = {}) {
+  if (process.env.ROTLAB_URL && root === undefined) {
     return { url: process.env.ROTLAB_URL.replace(/\/?$/, '/'), close: async () => {} };
   }
-  const { createRotlabServer } = await import(path.join(REPO, 'web', 'serve.mjs'));
-  const server = createRotlabServer({ root: path.join(REPO, 'web', 'dist') });
+  const { createRotlabServer } = await import(SERVER);
+  const server = createRotlabServer({ root: root ?? DIST });
   await new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(0, '127.0.0.1', resolve);

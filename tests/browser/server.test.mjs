@@ -1,32 +1,84 @@
-// web/serve.mjs: types, compression, caching and security headers, and nothing outside web/dist.
+// scripts/serve.mjs: types, compression, caching and security headers; nothing outside the root
+// (symbolic links followed), no hidden paths, 400 for malformed targets, no empty host.
 
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { mkdir, mkdtemp, readFile, rm, symlink, writeFile } from 'node:fs/promises';
 import { request } from 'node:http';
-import { startServer } from './helpers.mjs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { REPO, SERVER, startServer } from './helpers.mjs';
 
 let server;
+let scratch; // temporary folders for the roots made here
 before(async () => {
   server = await startServer();
+  scratch = await mkdtemp(path.join(tmpdir(), 'rotlab-server-test-'));
 });
 after(async () => {
   await server?.close();
+  if (scratch) await rm(scratch, { recursive: true, force: true });
 });
 
-/** A raw request (fetch would decode and normalise), returning status, headers and length. */
-function get(pathname, { method = 'GET', headers = {} } = {}) {
-  const url = new URL(server.url);
+/** A raw request (fetch would decode and normalise), returning status, headers, length and body. */
+function get(pathname, { method = 'GET', headers = {}, base = server.url } = {}) {
+  const url = new URL(base);
   return new Promise((resolve, reject) => {
-    const req = request({ host: url.hostname, port: url.port, path: pathname, method, headers }, (res) => {
-      let bytes = 0;
-      res.on('data', (chunk) => {
-        bytes += chunk.length;
+    const host = url.hostname.replace(/^\[(.*)\]$/, '$1'); // [::1] → ::1
+    const req = request({ host, port: url.port, path: pathname, method, headers }, (res) => {
+      const chunks = [];
+      res.on('data', (chunk) => chunks.push(chunk));
+      res.on('end', () => {
+        const body = Buffer.concat(chunks);
+        resolve({ status: res.statusCode, headers: res.headers, bytes: body.length, body: body.toString() });
       });
-      res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, bytes }));
     });
     req.on('error', reject);
     req.end();
   });
+}
+
+/** Makes the files (name → text; a `{ link }` value makes a symbolic link) under a new folder. */
+async function makeTree(name, files) {
+  const dir = path.join(scratch, name);
+  for (const [file, content] of Object.entries(files)) {
+    const full = path.join(dir, file);
+    await mkdir(path.dirname(full), { recursive: true });
+    if (typeof content === 'string') await writeFile(full, content);
+    else await symlink(content.link, full);
+  }
+  return dir;
+}
+
+/** scripts/serve.mjs as its own process, without the caller's PORT and ROTLAB_HOST. */
+function runServer(args, env = {}) {
+  const base = { ...process.env };
+  delete base.PORT;
+  delete base.ROTLAB_HOST;
+  const child = spawn(process.execPath, [SERVER, ...args], { env: { ...base, ...env }, stdio: ['ignore', 'pipe', 'pipe'] });
+  const out = { stdout: '', stderr: '' };
+  child.stdout.on('data', (d) => (out.stdout += d));
+  child.stderr.on('data', (d) => (out.stderr += d));
+  const exited = new Promise((resolve) => child.on('exit', (code, signal) => resolve({ code, signal, ...out })));
+  return {
+    exited,
+    /** The URL from the "serving" line, once printed; throws if the server exits first. */
+    async url() {
+      for (let i = 0; i < 200; i++) {
+        const m = out.stdout.match(/^rotlab: serving .* at (http:\S+)$/m);
+        if (m) return m[1];
+        if (child.exitCode !== null) break;
+        await new Promise((r) => setTimeout(r, 25));
+      }
+      throw new Error(`the server did not start:\n${out.stdout}${out.stderr}`);
+    },
+    /** Stops it (SIGTERM) and returns its exit and output. */
+    async stop() {
+      if (child.exitCode === null) child.kill('SIGTERM');
+      return exited;
+    },
+  };
 }
 
 test('the page and its files have the right types and strict headers', async () => {
@@ -51,6 +103,25 @@ test('the page and its files have the right types and strict headers', async () 
   assert.equal((await get('/style.css')).headers['content-type'], 'text/css; charset=utf-8');
 });
 
+/** The directives of a policy, in order. */
+const directives = (policy) => policy.split(';').map((d) => d.trim()).filter(Boolean);
+
+test("index.html's CSP <meta> is the header's policy, less what only a header can carry", async () => {
+  const header = directives((await get('/')).headers['content-security-policy']);
+  // frame-ancestors (and report-uri, sandbox) are ignored in a <meta>, with a console error.
+  const expected = header.filter((d) => !/^(frame-ancestors|report-uri|sandbox)\b/.test(d));
+  assert.ok(expected.length >= 8, `the header has its directives: ${header.join('; ')}`);
+  const pages = {
+    'web/index.html': await readFile(path.join(REPO, 'web', 'index.html'), 'utf8'),
+    'the page served': (await get('/')).body,
+  };
+  for (const [what, html] of Object.entries(pages)) {
+    const metas = [...html.matchAll(/<meta\s+http-equiv="Content-Security-Policy"\s+content="([^"]*)"\s*\/?>/gi)];
+    assert.equal(metas.length, 1, `${what} has one CSP <meta>`);
+    assert.deepEqual(directives(metas[0][1]), expected, `${what}: the <meta> policy, directive by directive, is the header's`);
+  }
+});
+
 test('compressed copies go to clients that accept them, with Vary', async () => {
   const raw = await get('/rotlab_bg.wasm');
   const br = await get('/rotlab_bg.wasm', { headers: { 'Accept-Encoding': 'gzip, deflate, br' } });
@@ -73,7 +144,7 @@ test('an unchanged file is answered 304', async () => {
   assert.equal(again.bytes, 0);
 });
 
-test('nothing outside web/dist, no hidden files, only GET and HEAD', async () => {
+test('nothing outside the build, no hidden files, only GET and HEAD', async () => {
   for (const p of ['/../package.json', '/%2e%2e/package.json', '/..%2fpackage.json', '/%2e%2e%2f%2e%2e%2fCargo.toml', '/nope.html', '/.gitignore']) {
     assert.equal((await get(p)).status, 404, p);
   }
@@ -82,4 +153,121 @@ test('nothing outside web/dist, no hidden files, only GET and HEAD', async () =>
   assert.equal(head.status, 200);
   assert.equal(head.bytes, 0);
   assert.ok(head.headers['content-security-policy']);
+});
+
+test('a symbolic link inside the root to a file outside it is not followed', async () => {
+  await makeTree('outside', { 'secret.txt': 'secret\n', 'dir/secret.txt': 'secret\n' });
+  const root = await makeTree('links', {
+    'index.html': '<!DOCTYPE html>\n',
+    'inside.txt': 'inside\n',
+    'out.txt': { link: '../outside/secret.txt' },
+    'out-abs.txt': { link: path.join(scratch, 'outside', 'secret.txt') },
+    outdir: { link: '../outside/dir' },
+    'alias.txt': { link: 'inside.txt' }, // stays inside: served
+    'inside.txt.gz': { link: '../outside/secret.txt' }, // a "compressed copy" that leads out
+  });
+  const s = await startServer({ root });
+  try {
+    for (const p of ['/out.txt', '/out-abs.txt', '/outdir/secret.txt']) {
+      const res = await get(p, { base: s.url });
+      assert.equal(res.status, 404, `${p} (a link out of the root): ${res.body}`);
+    }
+    const alias = await get('/alias.txt', { base: s.url });
+    assert.equal(alias.status, 200, 'a link to a file inside the root is served');
+    assert.equal(alias.body, 'inside\n');
+    const gz = await get('/inside.txt', { base: s.url, headers: { 'Accept-Encoding': 'gzip' } });
+    assert.equal(gz.status, 200);
+    assert.equal(gz.headers['content-encoding'], undefined, 'no compressed copy that is a link out of the root');
+    assert.equal(gz.body, 'inside\n');
+  } finally {
+    await s.close();
+  }
+  // The root itself may be a link: what counts is what lies under its real path.
+  const linkedRoot = path.join(scratch, 'linked-root');
+  await symlink(root, linkedRoot);
+  const t = await startServer({ root: linkedRoot });
+  try {
+    assert.equal((await get('/inside.txt', { base: t.url })).status, 200, 'served from a root that is a link');
+    assert.equal((await get('/out.txt', { base: t.url })).status, 404, 'and still nothing out of it');
+  } finally {
+    await t.close();
+  }
+});
+
+test('no path with any segment that starts with a dot', async () => {
+  const root = await makeTree('hidden', {
+    'index.html': '<!DOCTYPE html>\n',
+    '.git/config': '[core]\n',
+    '.git/index.html': 'hidden\n',
+    'sub/.hidden/file.txt': 'hidden\n',
+    'sub/file.txt': 'visible\n',
+    visible: { link: '.git' }, // a link whose real path is hidden
+  });
+  const s = await startServer({ root });
+  try {
+    for (const p of ['/.git/config', '/.git/', '/.git/index.html', '/%2egit/config', '/sub/.hidden/file.txt', '/sub/%2Ehidden/file.txt', '/visible/config']) {
+      const res = await get(p, { base: s.url });
+      assert.equal(res.status, 404, `${p}: ${res.body}`);
+    }
+    assert.equal((await get('/sub/file.txt', { base: s.url })).status, 200);
+    assert.equal((await get('/', { base: s.url })).status, 200);
+  } finally {
+    await s.close();
+  }
+});
+
+test('a malformed request target is answered 400 and logged in one line, even with --quiet', async () => {
+  const root = await makeTree('malformed', { 'index.html': '<!DOCTYPE html>\n' });
+  const s = runServer(['--root', root, '--port', '0', '--quiet']);
+  const base = await s.url();
+  const targets = ['//[', '/%zz'];
+  let stderr;
+  try {
+    for (const p of targets) {
+      const res = await get(p, { base });
+      assert.equal(res.status, 400, `${p}: ${res.body}`);
+      assert.equal(res.body, 'bad request\n');
+    }
+    assert.equal((await get('/', { base })).status, 200, 'and the server goes on serving');
+  } finally {
+    ({ stderr } = await s.stop());
+  }
+  const lines = stderr.split('\n').filter(Boolean);
+  assert.equal(lines.length, targets.length, `one line per bad request on stderr, got:\n${stderr}`);
+  for (const [i, p] of targets.entries()) {
+    assert.ok(lines[i].startsWith(`rotlab server: GET ${p} 400 `), `the line names the request: ${lines[i]}`);
+  }
+  assert.doesNotMatch(stderr, /^\s+at /m, 'no stack trace');
+});
+
+test('an empty host or port is refused, not read as every interface or any port', async () => {
+  const root = await makeTree('empty-host', { 'index.html': '<!DOCTYPE html>\n' });
+  for (const [args, env, message] of [
+    [['--port', '0'], { ROTLAB_HOST: '' }, /ROTLAB_HOST is empty/],
+    [['--port', '0', '--host', ''], {}, /--host is empty/],
+    [['--port', '0'], { ROTLAB_HOST: '  ' }, /ROTLAB_HOST is empty/],
+    [[], { PORT: '' }, /PORT must be a whole number/],
+  ]) {
+    const s = runServer(['--root', root, ...args], env);
+    // It should exit at once; a server that starts instead prints its "serving" line.
+    const result = await Promise.race([s.exited, s.url().then(() => null, () => s.exited)]);
+    if (!result) await s.stop();
+    assert.ok(result, `${JSON.stringify({ args, env })}: the server should refuse to start, but it is running`);
+    assert.equal(result.code, 2, `exit status for ${JSON.stringify({ args, env })}`);
+    assert.match(result.stderr, message);
+    assert.equal(result.stdout, '', 'it never says it is serving');
+  }
+});
+
+test('the address printed is the one bound', async () => {
+  const root = await makeTree('bound', { 'index.html': '<!DOCTYPE html>\n' });
+  const s = runServer(['--root', root, '--port', '0', '--host', 'localhost']);
+  try {
+    const url = await s.url();
+    // 'localhost' resolves to 127.0.0.1 or ::1: the line gives the one the socket has.
+    assert.match(url, /^http:\/\/(127\.0\.0\.1|\[::1\]):[1-9][0-9]*\/$/);
+    assert.equal((await get('/', { base: url })).status, 200, `served at ${url}`);
+  } finally {
+    await s.stop();
+  }
 });

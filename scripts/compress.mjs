@@ -1,8 +1,9 @@
 #!/usr/bin/env node
 // Writes FILE.gz (gzip -9) and FILE.br (brotli, quality 11) beside each text or wasm file in a
-// folder, for web/serve.mjs to send to browsers that accept them, and prints the sizes.
+// folder and its subfolders, for scripts/serve.mjs to send to browsers that accept them, and
+// prints the sizes.
 //
-//   node web/compress.mjs [DIR]        (default web/dist)
+//   node scripts/compress.mjs [DIR]        (default dist/, what scripts/web.sh builds)
 
 import { readdir, readFile, writeFile, rm } from 'node:fs/promises';
 import path from 'node:path';
@@ -10,11 +11,22 @@ import { fileURLToPath } from 'node:url';
 import { constants, gzipSync, brotliCompressSync } from 'node:zlib';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-const dir = path.resolve(process.argv[2] ?? path.join(here, 'dist'));
+const dir = path.resolve(process.argv[2] ?? path.join(here, '..', 'dist'));
 const COMPRESSIBLE = new Set(['.wasm', '.js', '.html', '.css', '.svg', '.json']);
 
+/** Every plain file below `folder`, as paths relative to `dir`, sorted. */
+async function files(folder) {
+  const found = [];
+  for (const entry of await readdir(folder, { withFileTypes: true })) {
+    const full = path.join(folder, entry.name);
+    if (entry.isDirectory()) found.push(...(await files(full)));
+    else if (entry.isFile()) found.push(path.relative(dir, full));
+  }
+  return found.sort();
+}
+
 const kb = (n) => `${(n / 1024).toFixed(1)} KiB`;
-const names = (await readdir(dir)).sort();
+const names = await files(dir);
 for (const name of names.filter((n) => n.endsWith('.gz') || n.endsWith('.br'))) {
   await rm(path.join(dir, name)); // stale variants of an earlier build
 }
