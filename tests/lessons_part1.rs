@@ -41,7 +41,7 @@ fn gimbal_lock_button_locks_and_the_matrix_collapses_to_one_angle() {
     assert!(h
         .query_by_label_contains(&format!("θ = α − γ = {theta:.1}°"))
         .is_some());
-    assert!(gimbal::analyze(&e).locked);
+    assert!(gimbal::analyze_gimbal(&e).locked);
 }
 
 #[test]

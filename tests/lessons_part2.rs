@@ -10,7 +10,7 @@ use egui_kittest::Harness;
 use rotlab::lessons::quaternions::part2_widgets::{fmt, fmt_quat};
 use rotlab::lessons::{converter, cost, rotating_vectors, slerp};
 use rotlab::RotlabApp;
-use rotmath::interp::{self, Arc};
+use rotmath::Arc;
 use rotmath::{Mat3, Quat, Vec3};
 use serde_json::{json, Value};
 
@@ -85,7 +85,7 @@ fn quaternions_derivation_steps_forward_and_back() {
 #[test]
 fn quaternions_table_is_rotmaths_and_hover_shows_both_orders() {
     let mut h = app("quaternions", DESKTOP, false);
-    let t = rotmath::quat::basis_product_table();
+    let t = rotmath::basis_product_table();
     assert_eq!(t[2][1], (-1, 'i'), "k·j = −i");
     assert_shows(&h, "i·j = k, j·i = −k");
     // the k row, j column holds −i (the first "−i" label is the table's)
@@ -223,7 +223,7 @@ fn rotating_vectors_full_angle_turns_twice_and_minus_q_is_the_same() {
     h.run();
     assert_eq!(state(&h)["full_angle"], json!(true));
     let n = Vec3::new(1.0, 1.0, 1.0);
-    let wrong = Quat::from_axis_angle_full_angle_mistake(n, 120f64.to_radians()).unwrap();
+    let wrong = rotmath::essay::quat_from_axis_full_angle(n, 120f64.to_radians()).unwrap();
     let twice = Quat::from_axis_angle(n, 240f64.to_radians()).unwrap();
     let v = Vec3::new(0.8, 0.0, 0.6);
     assert!((wrong.rotate_literal(v).result - twice.rotate(v)).length() < 1e-12);
@@ -326,7 +326,7 @@ fn rotating_vectors_dragging_the_handle_turns_the_axis_not_the_view() {
 #[test]
 fn cost_table_shows_rotmaths_counts_and_the_essays_claim() {
     let h = app("cost", DESKTOP, false);
-    let table = rotmath::count::cost_table();
+    let table = rotmath::cost_table();
     for row in &table {
         assert_shows(&h, row.name);
     }
@@ -449,14 +449,17 @@ fn slerp_values_are_rotmaths_and_slerp_speed_is_constant() {
     let s = state(&h);
     assert_eq!(s["t"], json!(0.5));
     let (a, b) = slerp_quats(&s);
-    assert_shows(&h, &fmt_quat(interp::slerp(a, b, 0.5, Arc::Shortest)));
-    assert_shows(&h, &fmt_quat(interp::nlerp(a, b, 0.5)));
-    assert_shows(&h, &fmt_quat(interp::lerp(a, b, 0.5)));
+    assert_shows(&h, &fmt_quat(rotmath::slerp(a, b, 0.5, Arc::Shortest)));
+    assert_shows(&h, &fmt_quat(rotmath::nlerp(a, b, 0.5)));
+    assert_shows(&h, &fmt_quat(rotmath::lerp(a, b, 0.5)));
     assert_shows(
         &h,
         &format!(
             "|q| = {}",
-            rotlab::lessons::quaternions::part2_widgets::fmt_dec(interp::lerp(a, b, 0.5).norm(), 4)
+            rotlab::lessons::quaternions::part2_widgets::fmt_dec(
+                rotmath::lerp(a, b, 0.5).norm(),
+                4
+            )
         ),
     );
     let st: slerp::State = serde_json::from_value(s).unwrap();
@@ -465,7 +468,7 @@ fn slerp_values_are_rotmaths_and_slerp_speed_is_constant() {
         .iter()
         .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
     assert!(hi - lo < 1e-6, "slerp's speed is constant");
-    let total = interp::angular_distance(a, b).to_degrees();
+    let total = rotmath::angular_distance(a, b).to_degrees();
     assert!((lo - total).abs() < 1e-6);
     let lerp_speed = slerp::angular_speed(&st, slerp::Method::Lerp, 200);
     let (llo, lhi) = lerp_speed
@@ -493,12 +496,12 @@ fn slerp_far_apart_preset_shows_the_long_way() {
         &format!("only {}° apart", fmt(a.angle_to(b).to_degrees())),
     );
     // the essay's formula at t = ½ is rotmath's slerp along the long arc
-    let essay = interp::slerp_essay(a, b, 0.5);
-    assert!(essay.is_same_rotation(interp::slerp(a, b, 0.5, Arc::Long), 1e-9));
+    let essay = rotmath::essay::slerp(a, b, 0.5);
+    assert!(essay.is_same_rotation(rotmath::slerp(a, b, 0.5, Arc::Long), 1e-9));
     assert_shows(&h, &fmt_quat(essay));
     click(&mut h, "the long arc");
     assert_eq!(state(&h)["arc"], json!("Long"));
-    assert_shows(&h, &fmt_quat(interp::slerp(a, b, 0.5, Arc::Long)));
+    assert_shows(&h, &fmt_quat(rotmath::slerp(a, b, 0.5, Arc::Long)));
 }
 
 #[test]
@@ -508,8 +511,8 @@ fn slerp_equal_ends_make_the_essays_formula_nan() {
     h.run();
     let (a, b) = slerp_quats(&state(&h));
     assert_eq!(a, b);
-    assert!(interp::slerp_essay(a, b, 0.5).w.is_nan());
-    assert_eq!(interp::slerp(a, b, 0.5, Arc::Shortest), a);
+    assert!(rotmath::essay::slerp(a, b, 0.5).w.is_nan());
+    assert_eq!(rotmath::slerp(a, b, 0.5, Arc::Shortest), a);
     assert_shows(&h, "NaN: the two quaternions are equal");
     assert_shows(&h, "NaN + NaNi + NaNj + NaNk");
 }
@@ -728,7 +731,7 @@ fn converter_orthonormalizes_a_nearly_orthonormal_matrix() {
         ..Default::default()
     };
     let conv = converter::convert_input(&input).expect("orthonormalized matrix is a rotation");
-    assert!(conv.matrix.max_abs_diff(&Mat3::identity()) < 1e-12);
+    assert!(conv.matrix.max_abs_diff(&Mat3::IDENTITY) < 1e-12);
     assert!(!shows(&h, "not orthonormal"));
     // a mirror gets no such button
     h.get_by_label("Matrix text")

@@ -81,7 +81,7 @@ fn dragging_a_slider_changes_the_state_and_the_frame() {
     let end = theta(&h);
     assert!(end > start + 10.0, "the angle grew: {start} → {end}");
     // The matrix shown is the one rotmath computes for the new angle.
-    let expected = rotmath::Mat3::rot_x(end.to_radians());
+    let expected = rotmath::Mat3::from_rotation_x(end.to_radians());
     for (r, c) in [(1, 1), (1, 2), (2, 1)] {
         let shown = rotlab::widgets::num(expected.get(r, c));
         assert!(
