@@ -14,6 +14,9 @@
 //! * [`interp`]: slerp, the essay's slerp, nlerp, lerp, Euler lerp (§3.7).
 //! * [`batch`]: rotating many points (SoA and AoS) for the cost lesson's benchmark.
 //! * [`glam_interop`]: `From` conversions to and from glam.
+//! * [`convert`]: the one conversion pipeline of `rotlab convert` and the Converter page — a
+//!   strict number parser ([`parse_number`], [`parse_list`]) and one representation in
+//!   ([`RotationInput`]), every representation out ([`Conversion`]).
 //!
 //! Conventions: column vectors, column-major matrices (`M = [x⃗ y⃗ z⃗]`, columns are the images of
 //! the basis vectors), right-handed rotations (positive angle = anticlockwise looking down the
@@ -39,6 +42,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod batch;
+mod convert;
 pub mod count;
 pub mod error;
 pub mod euler;
@@ -50,6 +54,10 @@ pub mod quat;
 pub mod scalar;
 pub mod vec;
 
+pub use convert::{
+    convert, parse_list, parse_number, AngleUnit, Conversion, ConvertError, EulerTarget, ListError,
+    ListSyntax, NumberError, RotationInput,
+};
 pub use count::{count_ops, CostRow, Counted, OpCounts};
 pub use error::RotError;
 pub use euler::{Axis, Euler, EulerOrder, Frame};
