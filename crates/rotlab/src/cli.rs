@@ -55,9 +55,10 @@
 //! or `{"result": n}` (norm). `mul P Q` is the Hamilton product P·Q; `inv` is q*/|q|² (zero is an
 //! error).
 
-use rotmath::gimbal::{analyze, GimbalAnalysis};
-use rotmath::interp::{slerp, Arc};
-use rotmath::{Euler, EulerOrder, Frame, Mat3, Quat, Vec3};
+use rotmath::{
+    slerp, AngleUnit, Arc, Euler, EulerOrder, EulerTarget, Frame, GimbalAnalysis, ListError,
+    ListSyntax, Mat3, Quat, RotationInput, Vec3,
+};
 use serde_json::{json, Value};
 
 const USAGE: &str = "usage:
@@ -160,49 +161,20 @@ fn one_line(s: &str) -> String {
     }
 }
 
+/// One number (rotmath's strict parser), the error naming the flag.
 fn parse_num(s: &str, what: &str) -> Result<f64, String> {
-    let t = s.trim();
-    if t.is_empty() {
-        return Err(format!("{what}: a number is missing (empty value)"));
-    }
-    let v: f64 = t
-        .parse()
-        .map_err(|_| format!("{what}: '{}' is not a number", one_line(t)))?;
-    if v.is_nan() {
-        return Err(format!("{what}: NaN is not allowed"));
-    }
-    if v.is_infinite() {
-        let lower = t.to_ascii_lowercase();
-        return Err(if lower.contains("inf") {
-            format!("{what}: infinity is not allowed")
-        } else {
-            format!(
-                "{what}: '{}' overflows (too large for a 64-bit float)",
-                one_line(t)
-            )
-        });
-    }
-    Ok(v)
+    rotmath::parse_number(s).map_err(|e| format!("{what}: {e}"))
 }
 
+/// Exactly `n` comma-separated numbers (rotmath's strict parser), the error naming the flag and
+/// the expected `shape`.
 fn parse_list(s: &str, n: usize, what: &str, shape: &str) -> Result<Vec<f64>, String> {
-    let parts: Vec<&str> = s.split(',').collect();
-    if parts.len() != n {
-        return Err(format!(
-            "{what} needs {n} comma-separated numbers ({shape}), got {}",
-            parts.len()
-        ));
-    }
-    parts.iter().map(|p| parse_num(p, what)).collect()
-}
-
-fn angle(v: f64, radians: bool, what: &str) -> Result<f64, String> {
-    let r = if radians { v } else { v.to_radians() };
-    if r.is_finite() {
-        Ok(r)
-    } else {
-        Err(format!("{what}: angle out of range"))
-    }
+    rotmath::parse_list(s, n, ListSyntax::Commas).map_err(|e| match e {
+        ListError::Count { found, .. } => {
+            format!("{what} needs {n} comma-separated numbers ({shape}), got {found}")
+        }
+        e => format!("{what}: {e}"),
+    })
 }
 
 fn parse_quat(s: &str, what: &str) -> Result<Quat<f64>, String> {
@@ -288,8 +260,12 @@ fn convert(args: &[String]) -> Result<String, String> {
     } else {
         Frame::Intrinsic
     };
-    let mut input_euler = None;
-    let (q, kind) = match input {
+    let unit = if radians {
+        AngleUnit::Radians
+    } else {
+        AngleUnit::Degrees
+    };
+    let (rotation, kind) = match input {
         "--euler" => {
             let Some((order_s, angles_s)) = value.split_once(':') else {
                 return Err(format!(
@@ -299,18 +275,18 @@ fn convert(args: &[String]) -> Result<String, String> {
             };
             let order = parse_order(order_s, "--euler")?;
             let a = parse_list(angles_s, 3, "--euler", "ORDER:A,B,C")?;
-            let mut angles = [0.0; 3];
-            for (dst, v) in angles.iter_mut().zip(a.iter()) {
-                *dst = angle(*v, radians, "--euler")?;
-            }
-            let e = Euler::new(order, frame, angles);
-            input_euler = Some((e, [a[0], a[1], a[2]]));
-            (e.to_quat(), "euler")
+            let angles = [a[0], a[1], a[2]];
+            (
+                RotationInput::Euler {
+                    order,
+                    frame,
+                    angles,
+                    unit,
+                },
+                "euler",
+            )
         }
-        "--quat" => {
-            let q = parse_quat(value, "--quat")?;
-            (q.normalize().map_err(|e| format!("--quat: {e}"))?, "quat")
-        }
+        "--quat" => (RotationInput::Quat(parse_quat(value, "--quat")?), "quat"),
         "--axis-angle" => {
             let Some((axis_s, angle_s)) = value.split_once(':') else {
                 return Err(format!(
@@ -319,10 +295,9 @@ fn convert(args: &[String]) -> Result<String, String> {
                 ));
             };
             let a = parse_list(axis_s, 3, "--axis-angle", "X,Y,Z:ANGLE")?;
-            let ang = angle(parse_num(angle_s, "--axis-angle")?, radians, "--axis-angle")?;
-            let q = Quat::from_axis_angle(Vec3::new(a[0], a[1], a[2]), ang)
-                .map_err(|e| format!("--axis-angle: {e}"))?;
-            (q, "axis_angle")
+            let angle = parse_num(angle_s, "--axis-angle")?;
+            let axis = Vec3::new(a[0], a[1], a[2]);
+            (RotationInput::AxisAngle { axis, angle, unit }, "axis_angle")
         }
         _ => {
             let v = parse_list(
@@ -332,33 +307,20 @@ fn convert(args: &[String]) -> Result<String, String> {
                 "M00,M01,M02,M10,M11,M12,M20,M21,M22, row by row",
             )?;
             let m = Mat3::from_rows([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]);
-            (
-                Quat::from_mat3(&m).map_err(|e| format!("--matrix: {e}"))?,
-                "matrix",
-            )
+            (RotationInput::Matrix(m), "matrix")
         }
     };
-    let q = q
-        .normalize()
-        .map_err(|e| format!("{input}: {e}"))?
-        .canonical();
-    let m = q.to_mat3();
-    // The Euler triple reported: the input itself (its angles exactly as typed), or extracted.
-    let (euler, typed) = match (input_euler, to_order) {
-        (Some((e, typed)), None) => (e, Some(typed)),
-        (Some((e, _)), Some(o)) => (Euler::from_mat3(&m, o, e.frame), None),
-        (None, o) => (
-            Euler::from_mat3(&m, o.unwrap_or(EulerOrder::ZYX), frame),
-            None,
-        ),
+    // The Euler triple reported: Euler input without --to-order as typed, anything else
+    // extracted for --to-order (default ZYX) in the frame of --extrinsic.
+    let target = match (to_order, rotation) {
+        (Some(o), _) => EulerTarget::Extract(o, frame),
+        (None, RotationInput::Euler { order, .. }) => EulerTarget::PreferTyped(order, frame),
+        (None, _) => EulerTarget::Extract(EulerOrder::ZYX, frame),
     };
-    let (angles_deg, angles_rad) = match typed {
-        Some(t) if radians => (euler.angles_deg(), t),
-        Some(t) => (t, euler.angles),
-        None => (euler.angles_deg(), euler.angles),
-    };
-    let g = analyze(&euler);
-    let (axis, ang) = q.to_axis_angle();
+    let c = rotmath::convert(&rotation, target).map_err(|e| format!("{input}: {e}"))?;
+    let (q, m, euler, g) = (c.quat, c.matrix, c.euler, c.gimbal);
+    let (angles_deg, angles_rad) = (c.euler_deg, c.euler.angles);
+    let (axis, ang) = (c.axis, c.angle);
 
     if p.has("--json") {
         let rows = m.to_rows();
