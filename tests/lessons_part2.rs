@@ -690,11 +690,15 @@ fn converter_rejects_bad_text_and_keeps_the_last_good_result() {
     h.run();
     assert_eq!(state(&h)["kind"], json!("Quaternion"));
     for (text, message) in [
-        ("nan, 0, 0, 0", "NaN is not a number you can rotate by"),
+        ("nan, 0, 0, 0", "Quaternion: NaN is not allowed"),
         ("0, 0, 0, 0", "the quaternion is zero"),
         ("1 2 3", "expected 4 numbers, found 3"),
         ("1, 2, x, 4", "'x' is not a number"),
-        ("inf 0 0 0", "infinite"),
+        ("inf 0 0 0", "Quaternion: infinity is not allowed"),
+        (
+            "1e999 0 0 0",
+            "'1e999' overflows (too large for a 64-bit float)",
+        ),
     ] {
         h.get_by_label("Quaternion text")
             .set_text_value_accesskit(text);

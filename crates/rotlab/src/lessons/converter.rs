@@ -1,14 +1,17 @@
 //! The converter: type or paste one representation of a rotation (Euler angles in any of the
 //! 12 orders, a quaternion, axis–angle, a rotation vector or a 3×3 matrix) and read all the
-//! others, with copy buttons in common notations. The conversion itself is [`convert_input`],
-//! computed the same way as `rotlab convert` (rotmath, f64, canonical quaternion sign).
+//! others, with copy buttons in common notations. [`convert_input`] reads the text fields with
+//! rotmath's strict parser and converts with rotmath's pipeline ([`rotmath::convert`]), the one
+//! `rotlab convert` uses, so the two cannot disagree.
 
 use super::quaternions::part2_widgets::{self as w, fmt};
 use crate::figure::{figure, figure_size};
 use crate::lesson::{Lesson, LessonContext};
 use egui::{RichText, Ui};
-use rotmath::gimbal::{analyze, GimbalAnalysis};
-use rotmath::{Euler, EulerOrder, Frame, Mat3, Quat, Vec3};
+pub use rotmath::{AngleUnit, Conversion, ConvertError};
+use rotmath::{
+    EulerOrder, EulerTarget, Frame, GimbalAnalysis, ListSyntax, Mat3, Quat, RotationInput, Vec3,
+};
 use rotrender::{OrbitCamera, Scene};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -41,23 +44,6 @@ impl InputKind {
             InputKind::AxisAngle => "Axis–angle",
             InputKind::RotationVector => "Rotation vector",
             InputKind::Matrix => "Matrix",
-        }
-    }
-}
-
-/// Degrees or radians.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum AngleUnit {
-    #[default]
-    Degrees,
-    Radians,
-}
-
-impl AngleUnit {
-    fn to_radians(self, v: f64) -> f64 {
-        match self {
-            AngleUnit::Degrees => v.to_radians(),
-            AngleUnit::Radians => v,
         }
     }
 }
@@ -125,173 +111,64 @@ impl ConverterInput {
     }
 }
 
-/// Why the input is not a rotation, and (for a nearly orthonormal matrix) the nearest rotation.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ConvertError {
-    pub message: String,
-    /// For a matrix with orthonormality error below 0.1 and a positive determinant: the
-    /// Gram–Schmidt rotation (`Mat3::orthonormalize`).
-    pub near_rotation: Option<Mat3<f64>>,
+/// `N` numbers typed in a text field (rotmath's strict parser, [`ListSyntax::Free`]), the error
+/// naming the field.
+fn numbers<const N: usize>(text: &str, what: &str) -> Result<[f64; N], ConvertError> {
+    let v = rotmath::parse_list(text, N, ListSyntax::Free).map_err(|e| ConvertError {
+        message: format!("{what}: {e}"),
+        near_rotation: None,
+    })?;
+    Ok(std::array::from_fn(|i| v[i]))
 }
 
-impl From<String> for ConvertError {
-    fn from(message: String) -> Self {
-        Self {
-            message,
-            near_rotation: None,
-        }
-    }
-}
-
-/// Every representation of one rotation.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Conversion {
-    /// Unit quaternion, canonical sign (w ≥ 0).
-    pub quat: Quat<f64>,
-    /// The typed quaternion normalized, before the sign was made canonical.
-    pub typed_quat: Option<Quat<f64>>,
-    /// |q| of a typed quaternion.
-    pub typed_norm: Option<f64>,
-    pub matrix: Mat3<f64>,
-    /// Unit axis and angle (radians, 0..=π).
-    pub axis: Vec3<f64>,
-    pub angle: f64,
-    /// axis × angle, radians.
-    pub rotvec: Vec3<f64>,
-    /// The Euler angles in the output order and frame.
-    pub euler: Euler<f64>,
-    pub gimbal: GimbalAnalysis,
-    /// The typed Euler angles and their analysis.
-    pub input_euler: Option<(Euler<f64>, GimbalAnalysis)>,
-}
-
-/// Parses exactly `n` numbers from text like `1, 2, 3`, `1 2 3`, `[1,2,3]`, `(1; 2; 3)` or
-/// scientific notation (`1e-3`); the Unicode minus `−` is accepted. NaN, ∞ and the wrong count
-/// are errors naming `what`.
-pub fn parse_numbers(text: &str, n: usize, what: &str) -> Result<Vec<f64>, String> {
-    let cleaned: String = text
-        .chars()
-        .map(|c| match c {
-            '[' | ']' | '(' | ')' | '{' | '}' | ',' | ';' => ' ',
-            '−' => '-',
-            c => c,
-        })
-        .collect();
-    let tokens: Vec<&str> = cleaned.split_whitespace().collect();
-    if tokens.is_empty() {
-        return Err(format!(
-            "{what}: type {n} number{}",
-            if n == 1 { "" } else { "s" }
-        ));
-    }
-    let mut out = Vec::with_capacity(tokens.len());
-    for t in &tokens {
-        let v: f64 = t
-            .parse()
-            .map_err(|_| format!("{what}: '{t}' is not a number"))?;
-        if v.is_nan() {
-            return Err(format!("{what}: NaN is not a number you can rotate by"));
-        }
-        if v.is_infinite() {
-            return Err(format!("{what}: '{t}' is infinite or too large"));
-        }
-        out.push(v);
-    }
-    if out.len() != n {
-        return Err(format!("{what}: expected {n} numbers, found {}", out.len()));
-    }
-    Ok(out)
-}
-
-/// Converts what is typed into every representation (the converter's core, also used by the
-/// tests against `rotlab convert`). Same steps as the command line: build the quaternion with
-/// rotmath, normalize, make the sign canonical, take its matrix; Euler angles typed in are
-/// kept as typed when the output order and frame are the input's.
+/// Converts what is typed into every representation (also used by the tests against
+/// `rotlab convert`): the text fields are read with rotmath's strict parser, then rotmath's
+/// pipeline does the rest. Euler angles typed in are kept as typed when the output order and
+/// frame are the input's.
 pub fn convert_input(input: &ConverterInput) -> Result<Conversion, ConvertError> {
-    let mut typed_quat = None;
-    let mut typed_norm = None;
-    let mut input_euler = None;
-    let q = match input.kind {
+    let (rotation, what) = match input.kind {
         InputKind::Euler => {
-            let a = parse_numbers(&input.euler_text, 3, "Euler angles")?;
-            let angles = [0, 1, 2].map(|i| input.euler_unit.to_radians(a[i]));
-            if angles.iter().any(|v| !v.is_finite()) {
-                return Err("Euler angles: too large to convert to radians"
-                    .to_owned()
-                    .into());
-            }
-            let e = Euler::new(input.euler_order, input.euler_frame, angles);
-            input_euler = Some((e, analyze(&e)));
-            e.to_quat()
+            let angles = numbers(&input.euler_text, "Euler angles")?;
+            let (order, frame, unit) = (input.euler_order, input.euler_frame, input.euler_unit);
+            let e = RotationInput::Euler {
+                order,
+                frame,
+                angles,
+                unit,
+            };
+            (e, "Euler angles")
         }
         InputKind::Quaternion => {
-            let a = parse_numbers(&input.quat_text, 4, "Quaternion")?;
+            let [a, b, c, d] = numbers(&input.quat_text, "Quaternion")?;
             let q = match input.quat_order {
-                QuatOrder::WFirst => Quat::new(a[0], a[1], a[2], a[3]),
-                QuatOrder::WLast => Quat::new(a[3], a[0], a[1], a[2]),
+                QuatOrder::WFirst => Quat::new(a, b, c, d),
+                QuatOrder::WLast => Quat::new(d, a, b, c),
             };
-            let unit = q.normalize().map_err(|e| format!("Quaternion: {e}"))?;
-            typed_norm = Some(q.norm());
-            typed_quat = Some(unit);
-            unit
+            (RotationInput::Quat(q), "Quaternion")
         }
         InputKind::AxisAngle => {
-            let a = parse_numbers(&input.axis_text, 3, "Axis")?;
-            let ang = parse_numbers(&input.angle_text, 1, "Angle")?[0];
-            let ang = input.angle_unit.to_radians(ang);
-            Quat::from_axis_angle(Vec3::new(a[0], a[1], a[2]), ang)
-                .map_err(|e| format!("Axis–angle: {e}"))?
+            let [x, y, z] = numbers(&input.axis_text, "Axis")?;
+            let [angle] = numbers(&input.angle_text, "Angle")?;
+            let (axis, unit) = (Vec3::new(x, y, z), input.angle_unit);
+            (RotationInput::AxisAngle { axis, angle, unit }, "Axis–angle")
         }
         InputKind::RotationVector => {
-            let a = parse_numbers(&input.rotvec_text, 3, "Rotation vector")?;
-            let v = Vec3::new(a[0], a[1], a[2]);
-            let angle = v.length();
-            if !angle.is_finite() {
-                return Err("Rotation vector: too large".to_owned().into());
-            }
-            if angle == 0.0 {
-                Quat::IDENTITY
-            } else {
-                Quat::from_axis_angle(v, angle).map_err(|e| format!("Rotation vector: {e}"))?
-            }
+            let [x, y, z] = numbers(&input.rotvec_text, "Rotation vector")?;
+            (
+                RotationInput::RotationVector(Vec3::new(x, y, z)),
+                "Rotation vector",
+            )
         }
         InputKind::Matrix => {
-            let a = parse_numbers(&input.matrix_text, 9, "Matrix")?;
+            let a: [f64; 9] = numbers(&input.matrix_text, "Matrix")?;
             let m = Mat3::from_rows([[a[0], a[1], a[2]], [a[3], a[4], a[5]], [a[6], a[7], a[8]]]);
-            match Quat::from_mat3(&m) {
-                Ok(q) => q,
-                Err(e) => {
-                    let near = if m.orthonormality_error() < 0.1 && m.determinant() > 0.0 {
-                        m.orthonormalize().ok()
-                    } else {
-                        None
-                    };
-                    return Err(ConvertError {
-                        message: format!("Matrix: {e}"),
-                        near_rotation: near,
-                    });
-                }
-            }
+            (RotationInput::Matrix(m), "Matrix")
         }
     };
-    let quat = q.normalize().map_err(|e| e.to_string())?.canonical();
-    let matrix = quat.to_mat3();
-    let (axis, angle) = quat.to_axis_angle();
-    let euler = match input_euler {
-        Some((e, _)) if e.order == input.out_order && e.frame == input.out_frame => e,
-        _ => Euler::from_mat3(&matrix, input.out_order, input.out_frame),
-    };
-    Ok(Conversion {
-        quat,
-        typed_quat,
-        typed_norm,
-        matrix,
-        axis,
-        angle,
-        rotvec: axis * angle,
-        gimbal: analyze(&euler),
-        euler,
-        input_euler,
+    let target = EulerTarget::PreferTyped(input.out_order, input.out_frame);
+    rotmath::convert(&rotation, target).map_err(|e| ConvertError {
+        message: format!("{what}: {}", e.message),
+        ..e
     })
 }
 
@@ -859,35 +736,5 @@ impl Lesson for Converter {
         self.state = ConverterInput::default();
         self.last_good = convert_input(&self.state).ok();
         self.copied = None;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn parses_the_usual_ways_of_writing_numbers() {
-        for t in ["1, 2, 3", "1 2 3", "[1,2,3]", "(1; 2; 3)", "1e0 2.0e0 3"] {
-            assert_eq!(
-                parse_numbers(t, 3, "v").unwrap(),
-                vec![1.0, 2.0, 3.0],
-                "{t}"
-            );
-        }
-        assert_eq!(
-            parse_numbers("−1, 0, 0", 3, "v").unwrap(),
-            vec![-1.0, 0.0, 0.0]
-        );
-        assert!(parse_numbers("nan, 0, 0", 3, "v")
-            .unwrap_err()
-            .contains("NaN"));
-        assert!(parse_numbers("inf 0 0", 3, "v").is_err());
-        assert!(parse_numbers("1 2", 3, "v")
-            .unwrap_err()
-            .contains("expected 3"));
-        assert!(parse_numbers("1 two 3", 3, "v")
-            .unwrap_err()
-            .contains("'two'"));
     }
 }
