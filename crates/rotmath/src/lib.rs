@@ -17,6 +17,9 @@
 //! * [`slerp`], [`nlerp`], [`lerp`], [`euler_lerp`] (§3.7).
 //! * [`rotate_soa`] and friends: rotating many points for the cost lesson's benchmark.
 //! * `From` conversions to and from glam.
+//! * [`convert`]: the one conversion pipeline of `rotlab convert` and the Converter page — a
+//!   strict number parser ([`parse_number`], [`parse_list`]) and one representation in
+//!   ([`RotationInput`]), every representation out ([`Conversion`]).
 //!
 //! Conventions: column vectors, column-major matrices (`M = [x⃗ y⃗ z⃗]`, columns are the images of
 //! the basis vectors), right-handed rotations (positive angle = anticlockwise looking down the
@@ -43,6 +46,7 @@
 
 mod axis;
 mod batch;
+mod convert;
 mod count;
 mod error;
 pub mod essay;
@@ -59,6 +63,10 @@ pub use axis::Axis;
 pub use batch::{
     rotate_aos_matrix, rotate_aos_quat_literal, rotate_aos_quat_optimized, rotate_soa,
     rotate_soa_into, rotate_soa_portable, soa_kernel_name, PointsSoa,
+};
+pub use convert::{
+    convert, parse_list, parse_number, AngleUnit, Conversion, ConvertError, EulerTarget, ListError,
+    ListSyntax, NumberError, RotationInput,
 };
 pub use count::{cost_table, count_ops, CostRow, Counted, OpCounts};
 pub use error::RotError;
