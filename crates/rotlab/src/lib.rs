@@ -4,6 +4,7 @@
 //! (the egui app and its lessons) ← the native `main` and the web entry.
 
 pub mod app;
+pub mod benchmark;
 pub mod cli;
 pub mod lesson;
 pub mod lessons;

@@ -145,7 +145,7 @@ pub fn soa_kernel_name() -> &'static str {
 /// rounding can change the last bit of a result compared with the portable build.
 ///
 /// ```
-/// # use rotmath::{batch::{rotate_soa, PointsSoa}, Mat3};
+/// # use rotmath::{rotate_soa, Mat3, PointsSoa};
 /// let mut pts = PointsSoa::from_aos(&[[1.0, 0.0, 0.0]; 5]);
 /// rotate_soa(&Mat3::from_rotation_z(std::f32::consts::FRAC_PI_2), &mut pts);
 /// assert!((pts.y[4] - 1.0).abs() < 1e-6);

@@ -133,14 +133,14 @@ pub fn symmetric_eigen3(m: [[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
 /// Analyzes an Euler triple for gimbal lock (see the [module docs](self)).
 ///
 /// ```
-/// # use rotmath::{gimbal, Euler};
+/// # use rotmath::{analyze_gimbal, Euler};
 /// use std::f64::consts::FRAC_PI_2;
 /// // The essay's R(α, β, γ) = Rz(γ)Ry(β)Rx(α) with β = π/2: locked, α and γ coupled.
-/// let g = gimbal::analyze_gimbal(&Euler::essay_zyx(0.3, FRAC_PI_2, 0.2));
+/// let g = analyze_gimbal(&Euler::essay_zyx(0.3, FRAC_PI_2, 0.2));
 /// assert!(g.locked);
 /// assert_eq!(g.coupled, Some([0, 2]));
 /// // ... but α = π/2 does not lock (contrary to the essay): all three freedoms remain.
-/// let g = gimbal::analyze_gimbal(&Euler::essay_zyx(FRAC_PI_2, 0.0, 0.2));
+/// let g = analyze_gimbal(&Euler::essay_zyx(FRAC_PI_2, 0.0, 0.2));
 /// assert!(!g.locked && (g.min_singular_value - 1.0).abs() < 1e-12);
 /// ```
 #[must_use]

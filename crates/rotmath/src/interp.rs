@@ -32,7 +32,7 @@ pub enum Arc {
 /// quaternions (normalize first).
 ///
 /// ```
-/// # use rotmath::{interp::{slerp, Arc}, Quat, Vec3};
+/// # use rotmath::{slerp, Arc, Quat, Vec3};
 /// let a = Quat::<f64>::IDENTITY;
 /// let b = Quat::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), 1.0).unwrap();
 /// let h = slerp(a, b, 0.5, Arc::Shortest);
@@ -113,4 +113,35 @@ pub fn euler_lerp<S: Scalar>(e0: &Euler<S>, e1: &Euler<S>, t: S) -> Euler<S> {
 #[must_use]
 pub fn angular_distance<S: Scalar>(a: Quat<S>, b: Quat<S>) -> S {
     a.angle_to(b)
+}
+
+/// The angular speed of a path of rotations `q(t)`, `t` from 0 to 1, by finite differences
+/// over `samples` equal steps: `[t, radians per unit t]` at each step's midpoint. Each `q(t)` is
+/// normalized first (so lerp's unnormalized values measure the rotation they stand for; a zero
+/// stands for the identity).
+///
+/// ```
+/// # use rotmath::{angular_speed, slerp, Arc, Quat, Vec3};
+/// let a = Quat::<f64>::IDENTITY;
+/// let b = Quat::from_axis_angle(Vec3::Z, 1.0).unwrap();
+/// let speed = angular_speed(|t| slerp(a, b, t, Arc::Shortest), 50);
+/// assert!(speed.iter().all(|p| (p[1] - 1.0).abs() < 1e-9)); // slerp: constant speed
+/// ```
+#[must_use]
+pub fn angular_speed(path: impl Fn(f64) -> Quat<f64>, samples: usize) -> Vec<[f64; 2]> {
+    let n = samples.max(2);
+    let qs: Vec<Quat<f64>> = (0..=n)
+        .map(|i| {
+            path(i as f64 / n as f64)
+                .normalize()
+                .unwrap_or(Quat::IDENTITY)
+        })
+        .collect();
+    qs.windows(2)
+        .enumerate()
+        .map(|(i, p)| {
+            let t = (i as f64 + 0.5) / n as f64;
+            [t, p[0].angle_to(p[1]) * n as f64]
+        })
+        .collect()
 }

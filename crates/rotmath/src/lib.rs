@@ -48,6 +48,7 @@ mod axis;
 mod batch;
 mod convert;
 mod count;
+mod drift;
 mod error;
 pub mod essay;
 mod euler;
@@ -69,10 +70,11 @@ pub use convert::{
     ListSyntax, NumberError, RotationInput,
 };
 pub use count::{cost_table, count_ops, CostRow, Counted, OpCounts};
+pub use drift::Drift;
 pub use error::RotError;
 pub use euler::{Euler, EulerOrder, Frame};
 pub use gimbal::{analyze_gimbal, symmetric_eigen3, GimbalAnalysis, LOCK_TOLERANCE};
-pub use interp::{angular_distance, euler_lerp, lerp, nlerp, slerp, Arc};
+pub use interp::{angular_distance, angular_speed, euler_lerp, lerp, nlerp, slerp, Arc};
 pub use mat::{
     Mat2, Mat3, Transform2Kind, CLASSIFY_TOLERANCE, ROTATION_TOLERANCE, ROTATION_TOLERANCE_F32,
 };

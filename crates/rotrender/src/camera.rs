@@ -92,11 +92,58 @@ impl OrbitCamera {
         let ndc = clip.xyz() / clip.w;
         Some([(ndc.x + 1.0) * 0.5 * width, (1.0 - ndc.y) * 0.5 * height])
     }
+
+    /// The point of the unit sphere at the origin under the pixel `pointer` of a `width` ×
+    /// `height` viewport (origin top left): the front intersection of the view ray or, when the
+    /// ray misses, the ray's closest point to the centre pushed onto the sphere. `None` for a
+    /// degenerate ray. (For dragging a handle on a sphere.)
+    #[must_use]
+    pub fn unproject_to_unit_sphere(
+        &self,
+        pointer: [f32; 2],
+        width: f32,
+        height: f32,
+    ) -> Option<Vec3> {
+        let inv = self.view_proj(width / height).inverse();
+        let x = pointer[0] / width * 2.0 - 1.0;
+        let y = 1.0 - pointer[1] / height * 2.0;
+        let near = inv.project_point3(Vec3::new(x, y, 0.0));
+        let far = inv.project_point3(Vec3::new(x, y, 1.0));
+        let d = (far - near).normalize_or_zero();
+        if d == Vec3::ZERO || !near.is_finite() {
+            return None;
+        }
+        let b = near.dot(d);
+        let c = near.length_squared() - 1.0;
+        let disc = b * b - c;
+        let p = if disc >= 0.0 {
+            near + d * (-b - disc.sqrt())
+        } else {
+            near - d * b
+        };
+        let p = p.normalize_or_zero();
+        (p != Vec3::ZERO).then_some(p)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_centre_of_the_view_picks_the_front_of_the_sphere() {
+        let cam = OrbitCamera::default();
+        let p = cam
+            .unproject_to_unit_sphere([100.0, 50.0], 200.0, 100.0)
+            .unwrap();
+        // The front point faces the camera: it is the unit vector towards the eye.
+        let eye = cam
+            .view_proj(2.0)
+            .inverse()
+            .project_point3(Vec3::new(0.0, 0.0, 0.0));
+        assert!((p.length() - 1.0).abs() < 1e-5);
+        assert!(p.dot(eye.normalize()) > 0.999, "{p:?} vs {eye:?}");
+    }
 
     #[test]
     fn target_projects_to_the_centre() {

@@ -8,101 +8,8 @@ use egui::{RichText, Sense, Ui};
 use rotmath::Quat;
 use serde::{Deserialize, Serialize};
 
-/// One line of the derivation: the equation and the rule that gives it.
-struct Line {
-    eq: &'static str,
-    rule: &'static str,
-    /// A product this line concludes, checked with rotmath: indices into [1, i, j, k].
-    check: Option<(usize, usize)>,
-}
-
-const DERIVATION: &[Line] = &[
-    Line {
-        eq: "i² = j² = k² = ijk = −1",
-        rule: "Hamilton's definition (§3.1)",
-        check: None,
-    },
-    Line {
-        eq: "ijk = k²",
-        rule: "both sides equal −1",
-        check: None,
-    },
-    Line {
-        eq: "ijk·k = k²·k",
-        rule: "multiply both sides by k on the right",
-        check: None,
-    },
-    Line {
-        eq: "ij(−1) = (−1)k",
-        rule: "group (associativity, §3.2.3); k·k = k² = −1",
-        check: None,
-    },
-    Line {
-        eq: "ij = k",
-        rule: "divide both sides by −1 (reals commute, §3.2.1)",
-        check: Some((1, 2)),
-    },
-    Line {
-        eq: "ijk = i²",
-        rule: "both sides equal −1",
-        check: None,
-    },
-    Line {
-        eq: "i·ijk = i·i²",
-        rule: "multiply both sides by i on the left",
-        check: None,
-    },
-    Line {
-        eq: "(−1)jk = i(−1)",
-        rule: "i·i = i² = −1",
-        check: None,
-    },
-    Line {
-        eq: "jk = i",
-        rule: "divide both sides by −1",
-        check: Some((2, 3)),
-    },
-    Line {
-        eq: "k·k = k·ij",
-        rule: "multiply ij = k by k on the left",
-        check: None,
-    },
-    Line {
-        eq: "kij·j = k²·j",
-        rule: "multiply both sides by j on the right",
-        check: None,
-    },
-    Line {
-        eq: "ki(−1) = (−1)j",
-        rule: "j·j = j² = −1 and k² = −1",
-        check: None,
-    },
-    Line {
-        eq: "ki = j",
-        rule: "divide both sides by −1",
-        check: Some((3, 1)),
-    },
-    Line {
-        eq: "ji = j(jk) = j²k = −k",
-        rule: "substitute i = jk, then j² = −1",
-        check: Some((2, 1)),
-    },
-    Line {
-        eq: "kj = (ij)j = ij² = −i",
-        rule: "substitute k = ij, then j² = −1",
-        check: Some((3, 2)),
-    },
-    Line {
-        eq: "ik = i(ij) = i²j = −j",
-        rule: "substitute k = ij, then i² = −1",
-        check: Some((1, 3)),
-    },
-    Line {
-        eq: "ij = k, jk = i, ki = j  but  ji = −k, kj = −i, ik = −j",
-        rule: "the order matters: quaternion multiplication does not commute",
-        check: None,
-    },
-];
+mod derivation;
+use derivation::DERIVATION;
 
 const UNITS: [&str; 4] = ["1", "i", "j", "k"];
 
@@ -138,6 +45,35 @@ impl Default for Quaternions {
             hovered: None,
         }
     }
+}
+
+const UNIT_NAMES: [&str; 3] = ["i", "j", "k"];
+
+/// A 3×3 table of the units i, j, k: a corner label, the column units, the row units, and each
+/// cell drawn by `cell(ui, row, column)` inside the same tinted frame.
+fn unit_table(ui: &mut Ui, id: &str, corner: &str, mut cell: impl FnMut(&mut Ui, usize, usize)) {
+    let unit = |name: &str| RichText::new(name).strong().monospace().size(17.0);
+    egui::Grid::new(id)
+        .spacing([4.0, 4.0])
+        .min_col_width(44.0)
+        .show(ui, |ui| {
+            ui.label(RichText::new(corner).small().weak());
+            for c in UNIT_NAMES {
+                ui.label(unit(c));
+            }
+            ui.end_row();
+            for (r, row_unit) in UNIT_NAMES.iter().enumerate() {
+                ui.label(unit(row_unit));
+                for c in 0..3 {
+                    egui::Frame::new()
+                        .fill(ui.visuals().faint_bg_color)
+                        .inner_margin(egui::Margin::symmetric(10, 4))
+                        .corner_radius(4.0)
+                        .show(ui, |ui| cell(ui, r, c));
+                }
+                ui.end_row();
+            }
+        });
 }
 
 impl Quaternions {
@@ -286,88 +222,32 @@ impl Quaternions {
         ui.horizontal_wrapped(|ui| {
             ui.vertical(|ui| {
                 ui.label(RichText::new("Computed with rotmath").weak());
-                egui::Grid::new("quat-table")
-                    .spacing([4.0, 4.0])
-                    .min_col_width(44.0)
-                    .show(ui, |ui| {
-                        ui.label(RichText::new("row × col").small().weak());
-                        for c in ["i", "j", "k"] {
-                            ui.label(RichText::new(c).strong().monospace().size(17.0));
-                        }
-                        ui.end_row();
-                        for r in 0..3 {
-                            ui.label(
-                                RichText::new(["i", "j", "k"][r])
-                                    .strong()
-                                    .monospace()
-                                    .size(17.0),
-                            );
-                            for c in 0..3 {
-                                let text = cell_text(table[r][c]);
-                                let reverse = cell_text(table[c][r]);
-                                let names = ["i", "j", "k"];
-                                let tip = format!(
-                                    "{}·{} = {text}, {}·{} = {reverse}",
-                                    names[r], names[c], names[c], names[r]
-                                );
-                                let resp = egui::Frame::new()
-                                    .fill(ui.visuals().faint_bg_color)
-                                    .inner_margin(egui::Margin::symmetric(10, 4))
-                                    .corner_radius(4.0)
-                                    .show(ui, |ui| {
-                                        ui.add(
-                                            egui::Label::new(
-                                                RichText::new(&text).monospace().size(17.0),
-                                            )
-                                            .sense(Sense::hover()),
-                                        )
-                                    })
-                                    .inner;
-                                let resp = resp.on_hover_text(&tip);
-                                if resp.hovered() {
-                                    hovered = Some((r, c));
-                                }
-                            }
-                            ui.end_row();
-                        }
-                    });
+                unit_table(ui, "quat-table", "row × col", |ui, r, c| {
+                    let text = cell_text(table[r][c]);
+                    let reverse = cell_text(table[c][r]);
+                    let tip = format!(
+                        "{}·{} = {text}, {}·{} = {reverse}",
+                        UNIT_NAMES[r], UNIT_NAMES[c], UNIT_NAMES[c], UNIT_NAMES[r]
+                    );
+                    let label = egui::Label::new(RichText::new(&text).monospace().size(17.0))
+                        .sense(Sense::hover());
+                    if ui.add(label).on_hover_text(&tip).hovered() {
+                        hovered = Some((r, c));
+                    }
+                });
             });
             if show_essay {
                 ui.add_space(24.0);
                 ui.vertical(|ui| {
                     ui.label(RichText::new("The essay's Table 1, as printed").weak());
                     let essay = [["−1", "−k", "j"], ["k", "−1", "−i"], ["−j", "i", "−1"]];
-                    egui::Grid::new("quat-essay-table")
-                        .spacing([4.0, 4.0])
-                        .min_col_width(44.0)
-                        .show(ui, |ui| {
-                            ui.label(RichText::new("×").small().weak());
-                            for c in ["i", "j", "k"] {
-                                ui.label(RichText::new(c).strong().monospace().size(17.0));
-                            }
-                            ui.end_row();
-                            for r in 0..3 {
-                                ui.label(
-                                    RichText::new(["i", "j", "k"][r])
-                                        .strong()
-                                        .monospace()
-                                        .size(17.0),
-                                );
-                                for c in 0..3 {
-                                    let differs = essay[r][c] != cell_text(table[r][c]);
-                                    let mut t = RichText::new(essay[r][c]).monospace().size(17.0);
-                                    if differs {
-                                        t = t.color(ui.visuals().warn_fg_color);
-                                    }
-                                    egui::Frame::new()
-                                        .fill(ui.visuals().faint_bg_color)
-                                        .inner_margin(egui::Margin::symmetric(10, 4))
-                                        .corner_radius(4.0)
-                                        .show(ui, |ui| ui.label(t));
-                                }
-                                ui.end_row();
-                            }
-                        });
+                    unit_table(ui, "quat-essay-table", "×", |ui, r, c| {
+                        let mut t = RichText::new(essay[r][c]).monospace().size(17.0);
+                        if essay[r][c] != cell_text(table[r][c]) {
+                            t = t.color(ui.visuals().warn_fg_color);
+                        }
+                        ui.label(t);
+                    });
                 });
             }
         });
@@ -375,7 +255,7 @@ impl Quaternions {
             self.hovered = hovered;
         }
         let (r, c) = self.hovered.unwrap_or((0, 1));
-        let names = ["i", "j", "k"];
+        let names = UNIT_NAMES;
         ui.label(format!(
             "{}·{} = {}, {}·{} = {}",
             names[r],

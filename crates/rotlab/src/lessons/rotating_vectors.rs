@@ -107,60 +107,11 @@ fn g(v: Vec3<f64>) -> glam::Vec3 {
     glam::Vec3::new(v.x as f32, v.y as f32, v.z as f32)
 }
 
-/// The matrix of §3.4 (final form), evaluated here entry by entry from the essay's formula,
-/// with a, b, c, d = w, x, y, z.
-#[must_use]
-pub fn essay_matrix(q: Quat<f64>) -> Mat3<f64> {
-    let (a, b, c, d) = (q.w, q.x, q.y, q.z);
-    Mat3::from_rows([
-        [
-            1.0 - 2.0 * (c * c + d * d),
-            2.0 * (b * c - a * d),
-            2.0 * (a * c + b * d),
-        ],
-        [
-            2.0 * (a * d + b * c),
-            1.0 - 2.0 * (b * b + d * d),
-            2.0 * (c * d - a * b),
-        ],
-        [
-            2.0 * (b * d - a * c),
-            2.0 * (a * b + c * d),
-            1.0 - 2.0 * (b * b + c * c),
-        ],
-    ])
-}
-
 /// glam's matrix of the same quaternion, as an independent check.
 #[must_use]
 pub fn glam_matrix(q: Quat<f64>) -> Mat3<f64> {
     let m = glam::DMat3::from_quat(glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w));
     Mat3::from(m)
-}
-
-/// The point of the unit sphere under `pointer` (relative to the figure's top-left corner) as
-/// `camera` sees it: the front intersection of the view ray, or the closest point of the ray
-/// to the centre, pushed onto the sphere, when the ray misses.
-fn sphere_point(camera: &OrbitCamera, pointer: egui::Vec2, size: egui::Vec2) -> Option<glam::Vec3> {
-    let inv = camera.view_proj(size.x / size.y).inverse();
-    let x = pointer.x / size.x * 2.0 - 1.0;
-    let y = 1.0 - pointer.y / size.y * 2.0;
-    let near = inv.project_point3(glam::Vec3::new(x, y, 0.0));
-    let far = inv.project_point3(glam::Vec3::new(x, y, 1.0));
-    let d = (far - near).normalize_or_zero();
-    if d == glam::Vec3::ZERO || !near.is_finite() {
-        return None;
-    }
-    let b = near.dot(d);
-    let c = near.length_squared() - 1.0;
-    let disc = b * b - c;
-    let p = if disc >= 0.0 {
-        near + d * (-b - disc.sqrt())
-    } else {
-        near - d * b
-    };
-    let p = p.normalize_or_zero();
-    (p != glam::Vec3::ZERO).then_some(p)
 }
 
 impl RotatingVectors {
@@ -248,7 +199,11 @@ impl RotatingVectors {
         if self.dragging_axis && resp.dragged() {
             self.camera = before;
             if let Some(p) = resp.interact_pointer_pos() {
-                if let Some(a) = sphere_point(&before, p - rect.min, rect.size()) {
+                if let Some(a) = before.unproject_to_unit_sphere(
+                    (p - rect.min).into(),
+                    rect.width(),
+                    rect.height(),
+                ) {
                     let round = |v: f32| (f64::from(v) * 1000.0).round() / 1000.0;
                     let axis = [round(a.x), round(a.y), round(a.z)];
                     if axis_unit(axis).is_some() {
@@ -530,7 +485,7 @@ impl RotatingVectors {
         .iter()
         .map(|r| r.iter().map(|c| (*c).to_owned()).collect())
         .collect();
-        let m = essay_matrix(q);
+        let m = rotmath::essay::matrix_from_quat(q);
         let show = |ui: &mut Ui| {
             ui.horizontal(|ui| {
                 w::math(ui, "M =");
@@ -556,7 +511,7 @@ impl RotatingVectors {
         let mv = m.mul_vec3(v);
         let d_rotmath = m.max_abs_diff(&q.to_mat3());
         let d_glam = m.max_abs_diff(&glam_matrix(q));
-        let d_neg = m.max_abs_diff(&essay_matrix(-q));
+        let d_neg = m.max_abs_diff(&rotmath::essay::matrix_from_quat(-q));
         let d_mv = (mv - r)
             .to_array()
             .iter()

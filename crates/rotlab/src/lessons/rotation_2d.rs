@@ -2,9 +2,9 @@
 //! instead, give each axis its own angle (a shear), and compose two transforms both ways.
 
 use crate::lesson::{Lesson, LessonContext};
-use crate::widgets;
 use crate::widgets::color32;
-use egui::{vec2, Align2, Color32, FontId, Painter, Pos2, Rect, RichText, Sense, Stroke, Ui};
+use crate::widgets::{self, letter_f, Plot2d};
+use egui::{vec2, Align2, Color32, FontId, Pos2, RichText, Sense, Stroke, Ui};
 use rotmath::{Mat2, Transform2Kind, Vec2};
 use rotrender::colors;
 use serde::{Deserialize, Serialize};
@@ -88,106 +88,6 @@ impl Rotation2d {
         let [a, b] = self.x_image;
         let [c, d] = self.y_image;
         Mat2::from_cols(Vec2::new(a, b), Vec2::new(c, d))
-    }
-}
-
-/// A square 2D plot: world units to screen points, y up.
-struct Plot {
-    rect: Rect,
-    scale: f32,
-}
-
-impl Plot {
-    fn new(
-        ui: &mut Ui,
-        side: f32,
-        extent: f32,
-        sense: Sense,
-        name: &str,
-    ) -> (Self, egui::Response) {
-        let (rect, response) = ui.allocate_exact_size(vec2(side, side), sense);
-        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, name));
-        let plot = Self {
-            rect,
-            scale: side / (2.0 * extent),
-        };
-        ui.painter()
-            .rect_filled(rect, 6.0, ui.visuals().extreme_bg_color);
-        (plot, response)
-    }
-
-    fn to_screen(&self, v: [f64; 2]) -> Pos2 {
-        self.rect.center() + vec2(v[0] as f32 * self.scale, -(v[1] as f32) * self.scale)
-    }
-
-    fn to_world(&self, p: Pos2) -> [f64; 2] {
-        let d = (p - self.rect.center()) / self.scale;
-        [f64::from(d.x), f64::from(-d.y)]
-    }
-
-    /// Grid lines of the lattice spanned by columns `a`, `b` (integer combinations).
-    fn lattice(&self, painter: &Painter, a: [f64; 2], b: [f64; 2], n: i32, stroke: Stroke) {
-        let n_f = f64::from(n);
-        for i in -n..=n {
-            let t = f64::from(i);
-            let p = |s: f64, u: f64| self.to_screen([s * a[0] + u * b[0], s * a[1] + u * b[1]]);
-            painter.line_segment([p(t, -n_f), p(t, n_f)], stroke);
-            painter.line_segment([p(-n_f, t), p(n_f, t)], stroke);
-        }
-    }
-
-    fn arrow(&self, painter: &Painter, from: [f64; 2], to: [f64; 2], color: Color32, label: &str) {
-        let (a, b) = (self.to_screen(from), self.to_screen(to));
-        let stroke = Stroke::new(3.0, color);
-        let d = b - a;
-        if d.length() > 1.0 {
-            painter.line_segment([a, b], stroke);
-            let dir = d.normalized();
-            let side = vec2(-dir.y, dir.x);
-            let head = 11.0;
-            painter.add(egui::Shape::convex_polygon(
-                vec![
-                    b,
-                    b - dir * head + side * head * 0.45,
-                    b - dir * head - side * head * 0.45,
-                ],
-                color,
-                Stroke::NONE,
-            ));
-        }
-        if !label.is_empty() {
-            let offset = if d.length() > 1.0 {
-                d.normalized() * 14.0
-            } else {
-                vec2(10.0, -10.0)
-            };
-            painter.text(
-                b + offset,
-                Align2::CENTER_CENTER,
-                label,
-                FontId::proportional(15.0),
-                color,
-            );
-        }
-    }
-}
-
-/// The letter F (its stem and two bars) mapped by `m`: asymmetric, so turns, shears and
-/// mirrors are all visible.
-fn letter_f(plot: &Plot, painter: &Painter, m: &Mat2<f64>, stroke: Stroke) {
-    let strokes: [&[[f64; 2]]; 2] = [
-        &[[0.2, 0.2], [0.2, 1.4], [0.9, 1.4]],
-        &[[0.2, 0.8], [0.7, 0.8]],
-    ];
-    for part in strokes {
-        let pts: Vec<Pos2> = part
-            .iter()
-            .map(|p| {
-                let v = m.mul_vec2(Vec2::new(p[0], p[1]));
-                plot.to_screen([v.x, v.y])
-            })
-            .collect();
-        painter.add(egui::Shape::line(pts, stroke));
     }
 }
 
@@ -281,7 +181,7 @@ fn section(
 impl Rotation2d {
     fn figure1(&mut self, ui: &mut Ui, narrow: bool) {
         let side = plot_side(ui, narrow);
-        let (plot, _) = Plot::new(
+        let (plot, _) = Plot2d::new(
             ui,
             side,
             1.4,
@@ -370,7 +270,7 @@ impl Rotation2d {
 
     fn figure2(&mut self, ui: &mut Ui, narrow: bool) {
         let side = plot_side(ui, narrow);
-        let (plot, _) = Plot::new(
+        let (plot, _) = Plot2d::new(
             ui,
             side,
             2.2,
@@ -454,7 +354,7 @@ impl Rotation2d {
 
     fn figure3(&mut self, ui: &mut Ui, narrow: bool) {
         let side = plot_side(ui, narrow);
-        let (plot, response) = Plot::new(
+        let (plot, response) = Plot2d::new(
             ui,
             side,
             2.0,
@@ -629,7 +529,7 @@ impl Rotation2d {
                 let ui = &mut c[if cols == 2 { k } else { 0 }];
                 ui.label(RichText::new(*name).strong());
                 let side = ui.available_width().min(300.0);
-                let (plot, _) = Plot::new(ui, side, 2.4, Sense::hover(), name);
+                let (plot, _) = Plot2d::new(ui, side, 2.4, Sense::hover(), name);
                 let painter = ui.painter_at(plot.rect);
                 plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 3, faint(ui));
                 letter_f(

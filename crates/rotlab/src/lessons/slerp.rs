@@ -177,16 +177,9 @@ fn g(v: Vec3<f64>) -> glam::Vec3 {
 /// Angular speed (degrees of rotation per unit t) against t, from finite differences.
 #[must_use]
 pub fn angular_speed(s: &Slerp, method: Method, samples: usize) -> Vec<[f64; 2]> {
-    let n = samples.max(2);
-    let qs: Vec<Quat<f64>> = (0..=n)
-        .map(|i| display(interpolate(s, method, i as f64 / n as f64)))
-        .collect();
-    qs.windows(2)
-        .enumerate()
-        .map(|(i, p)| {
-            let t = (i as f64 + 0.5) / n as f64;
-            [t, p[0].angle_to(p[1]).to_degrees() * n as f64]
-        })
+    rotmath::angular_speed(|t| interpolate(s, method, t), samples)
+        .into_iter()
+        .map(|[t, v]| [t, v.to_degrees()])
         .collect()
 }
 

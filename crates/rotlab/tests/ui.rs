@@ -2,20 +2,26 @@
 
 mod common;
 
-use common::{app, DESKTOP, PHONE};
+use common::{app, fixed3, state, DESKTOP, PHONE};
 use egui_kittest::kittest::Queryable;
 use rotlab::RotlabApp;
+
+/// A lesson's title, from the registry.
+fn title_of(id: &str) -> &'static str {
+    rotlab::lessons::groups()
+        .iter()
+        .flat_map(|g| g.lessons.iter())
+        .find(|l| l.id() == id)
+        .map(|l| l.title())
+        .expect("a lesson with that id")
+}
 
 #[test]
 fn clicking_the_lesson_list_opens_every_lesson() {
     let mut h = app("rotation-2d", DESKTOP, false);
     let ids = RotlabApp::lesson_ids();
     for id in ids.iter().rev() {
-        let title = rotlab::lessons::all()
-            .into_iter()
-            .find(|l| l.id() == *id)
-            .unwrap()
-            .title();
+        let title = title_of(id);
         h.get_by_label_contains(title).click();
         h.run();
         assert_eq!(h.state().current_lesson().id(), *id);
@@ -48,7 +54,7 @@ fn page_down_and_arrow_keys_change_lesson() {
 #[test]
 fn phone_layout_has_a_menu_instead_of_a_sidebar() {
     let mut h = app("rotation-2d", PHONE, false);
-    let second = rotlab::lessons::all()[1].title();
+    let second = title_of(RotlabApp::lesson_ids()[1]);
     assert!(
         h.query_by_label_contains(second).is_none(),
         "no sidebar on a phone"
@@ -72,7 +78,7 @@ fn dragging_a_slider_changes_the_state_and_the_frame() {
     let start = theta(&h);
     // Drag the θ slider's handle to the right, as a person would with a mouse or a finger.
     let slider = h
-        .get_by_role_and_label(egui::accesskit::Role::Slider, "θ")
+        .get_by_role_and_label(egui::accesskit::Role::Slider, "θ slider")
         .rect();
     h.drag_at(slider.center());
     h.run();
@@ -80,10 +86,10 @@ fn dragging_a_slider_changes_the_state_and_the_frame() {
     h.run();
     let end = theta(&h);
     assert!(end > start + 10.0, "the angle grew: {start} → {end}");
-    // The matrix shown is the one rotmath computes for the new angle.
-    let expected = rotmath::Mat3::from_rotation_x(end.to_radians());
+    // The matrix shown is Rx(θ) for the new angle, computed here by glam.
+    let expected = glam::DMat3::from_rotation_x(end.to_radians());
     for (r, c) in [(1, 1), (1, 2), (2, 1)] {
-        let shown = rotlab::widgets::num(expected.get(r, c));
+        let shown = fixed3(expected.col(c)[r]);
         assert!(
             h.query_all_by_label(&shown).next().is_some(),
             "the matrix shows R[{r}][{c}] = {shown}"
@@ -107,12 +113,45 @@ fn renders_on_the_expected_backend() {
         .state()
         .gpu()
         .expect("a wgpu device was created for the figures");
-    if let Ok(expected) = std::env::var("ROTLAB_EXPECT_BACKEND") {
-        assert!(
+    match std::env::var("ROTLAB_EXPECT_BACKEND") {
+        Ok(expected) => assert!(
             gpu.backend.eq_ignore_ascii_case(&expected),
             "figures render on {} ({}), expected {expected}",
             gpu.backend,
             gpu.adapter
+        ),
+        // Said out loud: a plain `cargo test` does not check the backend.
+        Err(_) => eprintln!(
+            "skipped: ROTLAB_EXPECT_BACKEND is not set, so the backend ({}, {}) is not checked; \
+             scripts/test.sh sets it to Vulkan",
+            gpu.backend, gpu.adapter
+        ),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// every page, phone and dark: draws, and every control is named (kittest checks on each run)
+
+#[test]
+fn every_tool_and_quaternion_page_draws_on_a_phone_and_in_dark() {
+    for id in [
+        "quaternions",
+        "rotating-vectors",
+        "cost",
+        "slerp",
+        "converter",
+        "errata",
+    ] {
+        let mut h = app(id, PHONE, true);
+        h.run();
+        assert_eq!(h.state().current_lesson().id(), id);
+        let before = state(&h);
+        h.state_mut().current_lesson_mut().reset();
+        h.run();
+        assert_eq!(
+            state(&h),
+            before,
+            "{id}: reset returns to the starting figure"
         );
     }
 }

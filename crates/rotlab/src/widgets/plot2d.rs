@@ -1,0 +1,115 @@
+//! A 2D figure drawn with egui's painter: a square plot with y up, arrows with labels, the
+//! lattice of a 2×2 matrix's columns, and the letter F (asymmetric, so every transform shows).
+
+use egui::{vec2, Align2, Color32, FontId, Painter, Pos2, Rect, Sense, Stroke, Ui};
+use rotmath::{Mat2, Vec2};
+
+/// A square 2D plot: world units to screen points, y up, on a tinted square with an accessible
+/// name. Draw on it with the painter through [`Plot2d::to_screen`], or its helpers.
+pub struct Plot2d {
+    pub rect: Rect,
+    /// Screen points per world unit.
+    pub scale: f32,
+}
+
+impl Plot2d {
+    /// Allocates a `side`-point square showing −`extent`..`extent` on both axes.
+    pub fn new(
+        ui: &mut Ui,
+        side: f32,
+        extent: f32,
+        sense: Sense,
+        name: &str,
+    ) -> (Self, egui::Response) {
+        let (rect, response) = ui.allocate_exact_size(vec2(side, side), sense);
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, name));
+        let plot = Self {
+            rect,
+            scale: side / (2.0 * extent),
+        };
+        ui.painter()
+            .rect_filled(rect, 6.0, ui.visuals().extreme_bg_color);
+        (plot, response)
+    }
+
+    pub fn to_screen(&self, v: [f64; 2]) -> Pos2 {
+        self.rect.center() + vec2(v[0] as f32 * self.scale, -(v[1] as f32) * self.scale)
+    }
+
+    pub fn to_world(&self, p: Pos2) -> [f64; 2] {
+        let d = (p - self.rect.center()) / self.scale;
+        [f64::from(d.x), f64::from(-d.y)]
+    }
+
+    /// Grid lines of the lattice spanned by columns `a`, `b` (integer combinations).
+    pub fn lattice(&self, painter: &Painter, a: [f64; 2], b: [f64; 2], n: i32, stroke: Stroke) {
+        let n_f = f64::from(n);
+        for i in -n..=n {
+            let t = f64::from(i);
+            let p = |s: f64, u: f64| self.to_screen([s * a[0] + u * b[0], s * a[1] + u * b[1]]);
+            painter.line_segment([p(t, -n_f), p(t, n_f)], stroke);
+            painter.line_segment([p(-n_f, t), p(n_f, t)], stroke);
+        }
+    }
+
+    pub fn arrow(
+        &self,
+        painter: &Painter,
+        from: [f64; 2],
+        to: [f64; 2],
+        color: Color32,
+        label: &str,
+    ) {
+        let (a, b) = (self.to_screen(from), self.to_screen(to));
+        let stroke = Stroke::new(3.0, color);
+        let d = b - a;
+        if d.length() > 1.0 {
+            painter.line_segment([a, b], stroke);
+            let dir = d.normalized();
+            let side = vec2(-dir.y, dir.x);
+            let head = 11.0;
+            painter.add(egui::Shape::convex_polygon(
+                vec![
+                    b,
+                    b - dir * head + side * head * 0.45,
+                    b - dir * head - side * head * 0.45,
+                ],
+                color,
+                Stroke::NONE,
+            ));
+        }
+        if !label.is_empty() {
+            let offset = if d.length() > 1.0 {
+                d.normalized() * 14.0
+            } else {
+                vec2(10.0, -10.0)
+            };
+            painter.text(
+                b + offset,
+                Align2::CENTER_CENTER,
+                label,
+                FontId::proportional(15.0),
+                color,
+            );
+        }
+    }
+}
+
+/// The letter F (its stem and two bars) mapped by `m`: asymmetric, so turns, shears and
+/// mirrors are all visible.
+pub fn letter_f(plot: &Plot2d, painter: &Painter, m: &Mat2<f64>, stroke: Stroke) {
+    let strokes: [&[[f64; 2]]; 2] = [
+        &[[0.2, 0.2], [0.2, 1.4], [0.9, 1.4]],
+        &[[0.2, 0.8], [0.7, 0.8]],
+    ];
+    for part in strokes {
+        let pts: Vec<Pos2> = part
+            .iter()
+            .map(|p| {
+                let v = m.mul_vec2(Vec2::new(p[0], p[1]));
+                plot.to_screen([v.x, v.y])
+            })
+            .collect();
+        painter.add(egui::Shape::line(pts, stroke));
+    }
+}

@@ -1,0 +1,136 @@
+//! Shared set-up for the app tests: a kittest harness around the real app on wgpu.
+
+#![allow(dead_code)]
+
+use egui_kittest::kittest::Queryable;
+use egui_kittest::{Harness, SnapshotOptions};
+use rotlab::{RotlabApp, StartOptions};
+use rotmath::Mat3;
+use serde_json::Value;
+use std::path::PathBuf;
+
+pub const DESKTOP: [f32; 2] = [1280.0, 800.0];
+pub const PHONE: [f32; 2] = [390.0, 844.0];
+
+/// The app at `lesson`, rendered with wgpu (lavapipe in CI: the README's test command sets
+/// WGPU_BACKEND=vulkan so a silent fallback to GL cannot pass).
+pub fn app(lesson: &str, size: [f32; 2], dark: bool) -> Harness<'static, RotlabApp> {
+    let lesson = lesson.to_owned();
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(size[0], size[1]))
+        .wgpu()
+        .build_eframe(move |cc| {
+            RotlabApp::from_creation_context(
+                cc,
+                StartOptions {
+                    lesson: Some(lesson),
+                    dark,
+                },
+            )
+        });
+    harness.run();
+    harness
+}
+
+/// Reference images live beside the tests, in crates/rotlab/tests/snapshots/.
+///
+/// Tolerance: lavapipe renders bit-identically run to run on one machine, so no pixel may
+/// fail; the per-pixel threshold is kittest's default (0.6, a colour distance far below
+/// any visible change) only to absorb rounding differences between llvmpipe builds.
+pub fn snapshot_options() -> SnapshotOptions {
+    SnapshotOptions::new()
+        .output_path(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots"))
+        .threshold(0.6)
+        .max_failed_pixels(0)
+}
+
+pub type H = Harness<'static, RotlabApp>;
+
+/// The current lesson's state, as links and storage see it.
+pub fn state(h: &H) -> Value {
+    h.state().current_lesson().state()
+}
+
+/// A JSON array of numbers.
+pub fn f64s(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+pub fn shows(h: &H, text: &str) -> bool {
+    h.query_all_by_label_contains(text).next().is_some()
+}
+
+#[track_caller]
+pub fn assert_shows(h: &H, text: &str) {
+    assert!(shows(h, text), "nothing on screen contains {text:?}");
+}
+
+/// Clicks a control through accessibility (works for controls scrolled out of view).
+pub fn click(h: &mut H, label: &str) {
+    h.get_by_label(label).click_accesskit();
+    h.run();
+}
+
+/// A number field (not its visible label, which has the same text).
+pub fn field<'a>(h: &'a H, label: &'a str) -> egui_kittest::Node<'a> {
+    h.get_by_role_and_label(egui::accesskit::Role::SpinButton, label)
+}
+
+/// Sets the current lesson's state as a link would, and runs a frame.
+pub fn set_state(h: &mut H, v: Value) -> Result<(), String> {
+    let r = h.state_mut().current_lesson_mut().set_state(v);
+    h.run();
+    r
+}
+
+/// A matrix entry as the lessons print it, written here independently of the app's formatter:
+/// three decimals, the minus sign U+2212, no "−0.000".
+pub fn fixed3(v: f64) -> String {
+    let s = format!("{:.3}", v);
+    match s.strip_prefix('-') {
+        Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => rest.to_owned(),
+        Some(rest) => format!("\u{2212}{rest}"),
+        None => s,
+    }
+}
+
+/// True if every entry of `m` is shown somewhere as a label, as the lessons print numbers.
+pub fn shows_matrix(h: &H, m: &Mat3<f64>) -> bool {
+    (0..3).all(|r| (0..3).all(|c| h.query_all_by_label(&fixed3(m.get(r, c))).next().is_some()))
+}
+
+/// A number with at most `decimals` decimals and trailing zeros trimmed, the minus sign U+2212,
+/// no "−0": as the lessons print prose numbers, written here independently of the app.
+pub fn trimmed(v: f64, decimals: usize) -> String {
+    let mut s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s = s.trim_end_matches('0').trim_end_matches('.').to_owned();
+    }
+    match s.strip_prefix('-') {
+        Some("0") => "0".to_owned(),
+        Some(rest) => format!("\u{2212}{rest}"),
+        None => s,
+    }
+}
+
+/// `w + xi + yj + zk` with the signs folded in, numbers as [`trimmed`] to 3 decimals.
+pub fn quat_text([w, x, y, z]: [f64; 4]) -> String {
+    let mut s = trimmed(w, 3);
+    for (v, unit) in [(x, "i"), (y, "j"), (z, "k")] {
+        let t = trimmed(v, 3);
+        match t.strip_prefix('\u{2212}') {
+            Some(rest) => s.push_str(&format!(" \u{2212} {rest}{unit}")),
+            None => s.push_str(&format!(" + {t}{unit}")),
+        }
+    }
+    s
+}
+
+/// A glam quaternion as `[w, x, y, z]`.
+pub fn wxyz(q: glam::DQuat) -> [f64; 4] {
+    [q.w, q.x, q.y, q.z]
+}

@@ -1,0 +1,79 @@
+//! The errata page: every entry of docs/errata.md, each button opening its lesson's state.
+
+mod common;
+
+use common::*;
+use egui_kittest::kittest::Queryable;
+use rotlab::lessons::{rotating_vectors, slerp};
+use serde_json::Value;
+
+// ---------------------------------------------------------------------------------------------
+// errata
+
+#[test]
+fn errata_buttons_open_the_lessons_in_their_states() {
+    let mut h = app("errata", DESKTOP, false);
+    let cases: Vec<(&str, &str, Option<Value>)> = vec![
+        (
+            "Show the long way (q_a·q_b < 0)",
+            "slerp",
+            serde_json::to_value(slerp::Slerp::far_apart()).ok(),
+        ),
+        (
+            "Show NaN for equal ends",
+            "slerp",
+            serde_json::to_value(slerp::Slerp::equal()).ok(),
+        ),
+        (
+            "Show v perpendicular to the axis",
+            "rotating-vectors",
+            serde_json::to_value(rotating_vectors::RotatingVectors::perpendicular()).ok(),
+        ),
+        (
+            "Show the two tables side by side",
+            "quaternions",
+            serde_json::to_value(rotlab::lessons::quaternions::Quaternions::essay_table()).ok(),
+        ),
+        ("Show the counts", "cost", None),
+        ("Open: Rotation in two dimensions", "rotation-2d", None),
+    ];
+    for (button, lesson, want) in cases {
+        h.state_mut().select("errata").unwrap();
+        h.run();
+        h.get_by_label(button).click_accesskit();
+        h.run();
+        assert_eq!(h.state().current_lesson().id(), lesson, "{button}");
+        if let Some(want) = want {
+            assert_eq!(state(&h), want, "{button}");
+        }
+    }
+    // and the page that opened shows the mistake
+    h.state_mut().select("errata").unwrap();
+    h.run();
+    h.get_by_label("Show NaN for equal ends").click_accesskit();
+    h.run();
+    assert_shows(&h, "NaN: the two quaternions are equal");
+}
+
+#[test]
+fn errata_lists_every_entry_of_docs_errata_md() {
+    let doc = include_str!("../../../docs/errata.md");
+    let entries = rotlab::lessons::errata::errata();
+    for e in &entries {
+        if e.number > 0 {
+            assert!(
+                doc.contains(&format!("## {}. {}", e.number, e.section)),
+                "docs/errata.md lacks #{}",
+                e.number
+            );
+        }
+    }
+    let numbered = entries.iter().filter(|e| e.number > 0).count();
+    let in_doc = doc
+        .lines()
+        .filter(|l| {
+            l.starts_with("## ") && l[3..].chars().next().is_some_and(|c| c.is_ascii_digit())
+        })
+        .count();
+    assert_eq!(numbered, in_doc, "one page entry per docs/errata.md entry");
+}
