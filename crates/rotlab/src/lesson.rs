@@ -19,14 +19,37 @@ pub struct LessonContext {
     pub open_request: Option<(String, Option<Value>)>,
 }
 
+/// What the lesson list says about a lesson.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LessonInfo {
+    /// Stable id, used in URLs (`#gimbal-lock`) and on the command line (`--lesson gimbal-lock`).
+    pub id: &'static str,
+    /// The title shown in the lesson list.
+    pub title: &'static str,
+    /// The essay section it covers, e.g. "§2.4", or "tool" / "notes".
+    pub section: &'static str,
+}
+
+impl LessonInfo {
+    #[must_use]
+    pub const fn new(id: &'static str, title: &'static str, section: &'static str) -> Self {
+        Self { id, title, section }
+    }
+}
+
 /// One chapter of the essay made interactive.
 pub trait Lesson {
-    /// Stable id, used in URLs (`#gimbal-lock`) and on the command line (`--lesson gimbal-lock`).
-    fn id(&self) -> &'static str;
-    /// The title shown in the lesson list.
-    fn title(&self) -> &'static str;
-    /// The essay section it covers, e.g. "§2.4".
-    fn section(&self) -> &'static str;
+    /// Its id, title and essay section.
+    fn info(&self) -> LessonInfo;
+    fn id(&self) -> &'static str {
+        self.info().id
+    }
+    fn title(&self) -> &'static str {
+        self.info().title
+    }
+    fn section(&self) -> &'static str {
+        self.info().section
+    }
     /// Draws the lesson (text, controls, figures) and handles its input.
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext);
     /// Checks a state that came from outside (a link, storage, a test): serde checks the

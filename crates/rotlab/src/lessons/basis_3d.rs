@@ -1,7 +1,7 @@
 //! Basis vectors in three dimensions (essay §2.2, §2.3.2, Figure 5): turn the basis about
 //! x, y or z; the matrix's columns are the images of the basis vectors.
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets;
 use crate::widgets::Figure;
 use egui::RichText;
@@ -129,14 +129,12 @@ const SYMBOLIC: [[[&str; 3]; 3]; 3] = [
 ];
 
 impl Lesson for Basis3d {
-    fn id(&self) -> &'static str {
-        "basis-3d"
-    }
-    fn title(&self) -> &'static str {
-        "Basis vectors in three dimensions"
-    }
-    fn section(&self) -> &'static str {
-        "§2.2, §2.3.2"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new(
+            "basis-3d",
+            "Basis vectors in three dimensions",
+            "§2.2, §2.3.2",
+        )
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext) {
@@ -146,23 +144,18 @@ impl Lesson for Basis3d {
              Pick an axis and turn: the two other basis vectors sweep a circle in the plane at right angles to it.",
         );
         ui.add_space(6.0);
-        let scene = self.scene(ui.visuals().dark_mode);
-        let narrow = cx.narrow;
-        widgets::figure_and_controls(
-            ui,
-            narrow,
-            self,
-            |ui, me| {
-                Figure::new(scene, "3D view of the rotated basis vectors")
-                    .max_height(460.0)
-                    .show(ui, &mut me.camera);
-            },
-            |ui, me| me.controls(ui),
-        );
+        widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
     }
 }
 
 impl Basis3d {
+    fn figure(&mut self, ui: &mut egui::Ui) {
+        let scene = self.scene(ui.visuals().dark_mode);
+        Figure::new(scene, "3D view of the rotated basis vectors")
+            .max_height(460.0)
+            .show(ui, &mut self.camera);
+    }
+
     fn controls(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             ui.label("Turn about");

@@ -13,7 +13,7 @@ pub use input::{convert_input, ConverterInput, InputKind, QuatOrder};
 pub use rotmath::{AngleUnit, Conversion, ConvertError};
 pub use text::{copy_texts, f6};
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets::Figure;
 use crate::widgets::{self as w, fmt};
 use egui::{RichText, Ui};
@@ -414,6 +414,16 @@ impl Converter {
         }
     }
 
+    fn figure(&mut self, ui: &mut Ui) {
+        let scene = self.scene(ui.visuals().dark_mode);
+        Figure::new(
+            scene,
+            "The aircraft turned by the converted rotation, with its axis",
+        )
+        .max_height(360.0)
+        .show(ui, &mut self.camera);
+    }
+
     fn scene(&self, dark: bool) -> Scene {
         let mut scene = Scene::themed(dark);
         let q = self.last_good.as_ref().map_or(Quat::IDENTITY, |c| c.quat);
@@ -440,47 +450,27 @@ impl Converter {
 }
 
 impl Lesson for Converter {
-    fn id(&self) -> &'static str {
-        "converter"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("converter", "Converter", "tool")
     }
-    fn title(&self) -> &'static str {
-        "Converter"
-    }
-    fn section(&self) -> &'static str {
-        "tool"
-    }
+
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label("Type one representation of a rotation; all the others follow, computed with rotmath in f64 exactly as `rotlab convert` does.");
-        let dark = ui.visuals().dark_mode;
         let mut result = convert_input(&self.state);
         if let Ok(conv) = &result {
             // A state that came from a link or storage shows its own figure from the first frame.
             self.last_good = Some(conv.clone());
         }
-        crate::widgets::figure_and_controls(
-            ui,
-            cx.narrow,
-            self,
-            |ui, this| {
-                let scene = this.scene(dark);
-                Figure::new(
-                    scene,
-                    "The aircraft turned by the converted rotation, with its axis",
-                )
-                .max_height(360.0)
-                .show(ui, &mut this.camera);
-            },
-            |ui, this| {
-                this.input(ui);
-                result = convert_input(&this.state);
-                if let Ok(conv) = &result {
-                    this.last_good = Some(conv.clone());
-                }
-                if let Err(e) = &result {
-                    this.error(ui, e);
-                }
-            },
-        );
+        w::figure_and_controls(ui, cx.narrow, self, Self::figure, |this, ui| {
+            this.input(ui);
+            result = convert_input(&this.state);
+            if let Ok(conv) = &result {
+                this.last_good = Some(conv.clone());
+            }
+            if let Err(e) = &result {
+                this.error(ui, e);
+            }
+        });
         self.results(ui, cx, &result);
     }
 }

@@ -3,7 +3,7 @@
 //! frames so the page stays responsive), and f32 drift of matrices and quaternions.
 
 use crate::benchmark::{BenchResult, BenchRun, Method};
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets::{self as w, fmt, fmt_sci, Edit};
 use egui::{Color32, RichText, Ui};
 use rotmath::Drift;
@@ -477,15 +477,10 @@ impl Lesson for Cost {
         }
         Ok(())
     }
-    fn id(&self) -> &'static str {
-        "cost"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("cost", "Cost: counted, then measured", "§3.5")
     }
-    fn title(&self) -> &'static str {
-        "Cost: counted, then measured"
-    }
-    fn section(&self) -> &'static str {
-        "§3.5"
-    }
+
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label(
             "The essay compares quaternions and Euler-angle matrices by how much work they take. Here the work is \

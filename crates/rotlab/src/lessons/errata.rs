@@ -1,7 +1,7 @@
 //! Errata: each mistake found in the essay (docs/errata.md), what it says, what is true, and a
 //! button that opens the lesson in the state that demonstrates it.
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets as w;
 use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
@@ -206,15 +206,10 @@ impl Default for Errata {
 }
 
 impl Lesson for Errata {
-    fn id(&self) -> &'static str {
-        "errata"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("errata", "Errata", "notes")
     }
-    fn title(&self) -> &'static str {
-        "Errata"
-    }
-    fn section(&self) -> &'static str {
-        "notes"
-    }
+
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label(
             "Mistakes found in the essay while turning it into code. Each one says what the essay says, what is true, \

@@ -1,7 +1,7 @@
 //! Euler angles (essay §2.3, Figure 4): yaw, pitch and roll on the aircraft, in any of the
 //! 12 orders, intrinsic or extrinsic; order matters; a step-through of the three turns.
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets;
 use crate::widgets::Figure;
 use egui::RichText;
@@ -192,14 +192,8 @@ impl EulerAngles {
 }
 
 impl Lesson for EulerAngles {
-    fn id(&self) -> &'static str {
-        "euler-angles"
-    }
-    fn title(&self) -> &'static str {
-        "Euler angles"
-    }
-    fn section(&self) -> &'static str {
-        "§2.3"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("euler-angles", "Euler angles", "§2.3")
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext) {
@@ -218,20 +212,7 @@ impl Lesson for EulerAngles {
              changes the result.",
         );
         ui.add_space(6.0);
-        let q = self.partial(self.step);
-        let scene = self.scene(ui.visuals().dark_mode, q);
-        let narrow = cx.narrow;
-        widgets::figure_and_controls(
-            ui,
-            narrow,
-            self,
-            |ui, me| {
-                Figure::new(scene, "3D view of the aircraft turned by the Euler angles")
-                    .max_height(420.0)
-                    .show(ui, &mut me.camera);
-            },
-            |ui, me| me.controls(ui),
-        );
+        widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
         ui.add_space(10.0);
         self.compare(ui, cx);
         ui.add_space(10.0);
@@ -246,6 +227,13 @@ impl Lesson for EulerAngles {
 }
 
 impl EulerAngles {
+    fn figure(&mut self, ui: &mut egui::Ui) {
+        let scene = self.scene(ui.visuals().dark_mode, self.partial(self.step));
+        Figure::new(scene, "3D view of the aircraft turned by the Euler angles")
+            .max_height(420.0)
+            .show(ui, &mut self.camera);
+    }
+
     fn controls(&mut self, ui: &mut egui::Ui) {
         let mut changed = false;
         if self.order.is_proper() {

@@ -1,7 +1,7 @@
 //! Gimbal lock (essay §2.4): a three-ring gimbal driven by Euler angles loses a degree of
 //! freedom when its middle angle reaches the lock value, measured by rotmath's Jacobian.
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets;
 use crate::widgets::Figure;
 use egui::RichText;
@@ -134,14 +134,8 @@ impl GimbalLock {
 }
 
 impl Lesson for GimbalLock {
-    fn id(&self) -> &'static str {
-        "gimbal-lock"
-    }
-    fn title(&self) -> &'static str {
-        "Gimbal lock"
-    }
-    fn section(&self) -> &'static str {
-        "§2.4"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("gimbal-lock", "Gimbal lock", "§2.4")
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext) {
@@ -153,27 +147,9 @@ impl Lesson for GimbalLock {
         );
         ui.add_space(6.0);
         let analysis = self.analysis();
-        let scene = self.scene(ui.visuals().dark_mode, &analysis);
-        let narrow = cx.narrow;
-        widgets::figure_and_controls(
-            ui,
-            narrow,
-            self,
-            |ui, me| {
-                Figure::new(scene, "3D view of a three-ring gimbal holding the aircraft")
-                    .max_height(480.0)
-                    .show(ui, &mut me.camera);
-                ui.label(
-                    RichText::new(
-                        "Faint arrows from the centre: the turn each angle makes (the Jacobian's columns). \
-                         At the lock two of them lie on one line.",
-                    )
-                    .small()
-                    .weak(),
-                );
-            },
-            |ui, me| me.controls(ui, &analysis),
-        );
+        widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, |me, ui| {
+            me.controls(ui, &analysis)
+        });
         ui.add_space(10.0);
         self.which_angles_lock(ui);
         ui.add_space(10.0);
@@ -182,6 +158,21 @@ impl Lesson for GimbalLock {
 }
 
 impl GimbalLock {
+    fn figure(&mut self, ui: &mut egui::Ui) {
+        let scene = self.scene(ui.visuals().dark_mode, &self.analysis());
+        Figure::new(scene, "3D view of a three-ring gimbal holding the aircraft")
+            .max_height(480.0)
+            .show(ui, &mut self.camera);
+        ui.label(
+            RichText::new(
+                "Faint arrows from the centre: the turn each angle makes (the Jacobian's columns). \
+                 At the lock two of them lie on one line.",
+            )
+            .small()
+            .weak(),
+        );
+    }
+
     fn controls(&mut self, ui: &mut egui::Ui, analysis: &GimbalAnalysis) {
         ui.horizontal_wrapped(|ui| {
             let name = ui.label("Order").id;

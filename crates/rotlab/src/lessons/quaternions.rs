@@ -2,7 +2,7 @@
 //! follows from it step by step, the multiplication table (computed, read row × column), and
 //! a calculator that expands q₁q₂ into its 16 terms.
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets::{self as w, fmt, fmt_quat, Edit};
 use egui::{RichText, Sense, Ui};
 use rotmath::Quat;
@@ -563,15 +563,10 @@ impl Lesson for Quaternions {
         }
         Ok(())
     }
-    fn id(&self) -> &'static str {
-        "quaternions"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("quaternions", "Hamilton's quaternions", "§3.1–3.3")
     }
-    fn title(&self) -> &'static str {
-        "Hamilton's quaternions"
-    }
-    fn section(&self) -> &'static str {
-        "§3.1–3.3"
-    }
+
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label(
             "A quaternion q = a + bi + cj + dk has a real part a and three imaginary parts. \

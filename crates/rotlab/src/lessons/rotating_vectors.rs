@@ -2,7 +2,7 @@
 //! angle, q p leaving the pure quaternions, q p q* coming back, the matrix of §3.4 filled in,
 //! and the double cover (q and −q).
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets::Figure;
 use crate::widgets::{self as w, fmt, fmt_quat, fmt_sci, fmt_vec, Edit};
 use egui::{RichText, Ui};
@@ -216,6 +216,25 @@ impl RotatingVectors {
         if resp.drag_stopped() {
             self.dragging_axis = false;
         }
+    }
+
+    fn figure(&mut self, ui: &mut Ui) {
+        let scene = self.scene(ui.visuals().dark_mode);
+        let before = self.camera;
+        let resp = Figure::new(
+            scene,
+            "The unit sphere with the axis, the vector p (purple), its image r (orange) and the arc between them",
+        )
+        .max_height(420.0)
+        .show(ui, &mut self.camera);
+        self.drag_axis(&resp, before);
+        ui.label(
+            RichText::new(
+                "Purple: p = v. Orange: r = q p q*, reached along the orange arc about the axis. \
+                 Drag the teal handle to turn the axis; drag elsewhere to turn the view.",
+            )
+            .weak(),
+        );
     }
 
     fn controls(&mut self, ui: &mut Ui) {
@@ -560,40 +579,16 @@ impl Lesson for RotatingVectors {
         }
         Ok(())
     }
-    fn id(&self) -> &'static str {
-        "rotating-vectors"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("rotating-vectors", "Rotating a vector with q p q*", "§3.4")
     }
-    fn title(&self) -> &'static str {
-        "Rotating a vector with q p q*"
-    }
-    fn section(&self) -> &'static str {
-        "§3.4"
-    }
+
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label(
             "Hamilton rotates a vector v by turning it into a pure quaternion p and sandwiching it: r = q p q*, \
              with q = cos(θ/2) + û sin(θ/2) for a turn by θ about the unit axis û.",
         );
-        let dark = ui.visuals().dark_mode;
-        crate::widgets::figure_and_controls(
-            ui,
-            cx.narrow,
-            self,
-            |ui, this| {
-                let scene = this.scene(dark);
-                let before = this.camera;
-                let resp = Figure::new(scene, "The unit sphere with the axis, the vector p (purple), its image r (orange) and the arc between them").max_height(420.0).show(ui, &mut this.camera);
-                this.drag_axis(&resp, before);
-                ui.label(
-                    RichText::new(
-                        "Purple: p = v. Orange: r = q p q*, reached along the orange arc about the axis. \
-                         Drag the teal handle to turn the axis; drag elsewhere to turn the view.",
-                    )
-                    .weak(),
-                );
-            },
-            |ui, this| this.controls(ui),
-        );
+        w::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
         self.steps(ui);
         self.matrix(ui, cx.narrow);
     }

@@ -1,7 +1,7 @@
 //! Rotation in two dimensions (essay §2.1, Figures 1–3): rotate a vector, rotate the axes
 //! instead, give each axis its own angle (a shear), and compose two transforms both ways.
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets::color32;
 use crate::widgets::{self, letter_f, Plot2d};
 use egui::{vec2, Align2, Color32, FontId, Pos2, RichText, Sense, Stroke, Ui};
@@ -118,14 +118,8 @@ fn plot_side(ui: &Ui, narrow: bool) -> f32 {
 }
 
 impl Lesson for Rotation2d {
-    fn id(&self) -> &'static str {
-        "rotation-2d"
-    }
-    fn title(&self) -> &'static str {
-        "Rotation in two dimensions"
-    }
-    fn section(&self) -> &'static str {
-        "§2.1"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("rotation-2d", "Rotation in two dimensions", "§2.1")
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
@@ -169,13 +163,7 @@ fn section(
 ) {
     ui.add_space(8.0);
     ui.label(RichText::new(heading).strong().size(17.0));
-    widgets::figure_and_controls(
-        ui,
-        narrow,
-        me,
-        |ui, me| figure(me, ui, narrow),
-        |ui, me| controls(me, ui),
-    );
+    widgets::figure_and_controls(ui, narrow, me, |me, ui| figure(me, ui, narrow), controls);
 }
 
 impl Rotation2d {
@@ -250,21 +238,7 @@ impl Rotation2d {
             );
             ui.label("=");
             let m = Mat2::from_angle(self.theta_deg.to_radians());
-            widgets::matrix(
-                ui,
-                "r2d-num",
-                &[
-                    vec![
-                        widgets::fmt_fixed(m.get(0, 0), 3),
-                        widgets::fmt_fixed(m.get(0, 1), 3),
-                    ],
-                    vec![
-                        widgets::fmt_fixed(m.get(1, 0), 3),
-                        widgets::fmt_fixed(m.get(1, 1), 3),
-                    ],
-                ],
-                Some(&[x_color(), y_color()]),
-            );
+            widgets::matrix2(ui, "r2d-num", &m);
         });
     }
 
@@ -450,21 +424,7 @@ impl Rotation2d {
         let m = self.shear_matrix();
         ui.horizontal(|ui| {
             ui.label("M =");
-            widgets::matrix(
-                ui,
-                "r2d-shear",
-                &[
-                    vec![
-                        widgets::fmt_fixed(m.get(0, 0), 3),
-                        widgets::fmt_fixed(m.get(0, 1), 3),
-                    ],
-                    vec![
-                        widgets::fmt_fixed(m.get(1, 0), 3),
-                        widgets::fmt_fixed(m.get(1, 1), 3),
-                    ],
-                ],
-                Some(&[x_color(), y_color()]),
-            );
+            widgets::matrix2(ui, "r2d-shear", &m);
             ui.label(format!(
                 "det M = {}",
                 widgets::fmt_fixed(m.determinant(), 3)

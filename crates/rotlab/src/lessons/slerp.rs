@@ -3,7 +3,7 @@
 //! shortest and the long arc, and what the essay's formula does when the quaternions are far
 //! apart or nearly equal.
 
-use crate::lesson::{Lesson, LessonContext};
+use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets::Figure;
 use crate::widgets::{self as w, fmt, fmt_quat, Edit};
 use egui::{Color32, RichText, Ui};
@@ -252,6 +252,25 @@ impl Slerp {
         if let Some(e) = &self.errors[which] {
             w::inline_error(ui, e);
         }
+    }
+
+    fn figure(&mut self, ui: &mut Ui) {
+        let scene = self.scene(ui.visuals().dark_mode);
+        Figure::new(
+            scene,
+            "The aircraft between orientations A and B with the nose paths of slerp, nlerp, lerp and Euler lerp",
+        )
+        .max_height(440.0)
+        .show(ui, &mut self.camera);
+        ui.horizontal_wrapped(|ui| {
+            for m in Method::ALL {
+                ui.label(
+                    RichText::new(format!("— {}", m.name()))
+                        .color(m.color())
+                        .strong(),
+                );
+            }
+        });
     }
 
     fn controls(&mut self, ui: &mut Ui) {
@@ -526,15 +545,10 @@ impl Lesson for Slerp {
         }
         Ok(())
     }
-    fn id(&self) -> &'static str {
-        "slerp"
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("slerp", "Spherical linear interpolation", "§3.7")
     }
-    fn title(&self) -> &'static str {
-        "Spherical linear interpolation"
-    }
-    fn section(&self) -> &'static str {
-        "§3.7"
-    }
+
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         if self.playing {
             let dt = f64::from(ui.input(|i| i.stable_dt)).min(0.1);
@@ -549,26 +563,7 @@ impl Lesson for Slerp {
             "Turning the aircraft from orientation A to B: each curve is the path of its nose (the rotated +y axis) on \
              the unit sphere, one colour per method; the dots are where each method is at t.",
         );
-        let dark = ui.visuals().dark_mode;
-        crate::widgets::figure_and_controls(
-            ui,
-            cx.narrow,
-            self,
-            |ui, this| {
-                let scene = this.scene(dark);
-                Figure::new(scene, "The aircraft between orientations A and B with the nose paths of slerp, nlerp, lerp and Euler lerp").max_height(440.0).show(ui, &mut this.camera);
-                ui.horizontal_wrapped(|ui| {
-                    for m in Method::ALL {
-                        ui.label(
-                            RichText::new(format!("— {}", m.name()))
-                                .color(m.color())
-                                .strong(),
-                        );
-                    }
-                });
-            },
-            |ui, this| this.controls(ui),
-        );
+        w::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
         self.numbers(ui, cx.narrow);
         self.essay_formula(ui, cx.narrow);
     }

@@ -130,23 +130,24 @@ fn show_figure(
     response
 }
 
-/// Lays out `figure` and `controls` side by side on wide screens, stacked on narrow ones.
-/// Both closures get `state` in turn (so each may borrow the lesson mutably).
+/// Lays out `figure` and `controls` side by side on wide screens, stacked on narrow ones. Both
+/// get `state` in turn, so each may be a method of the lesson:
+/// `figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls)`.
 pub fn figure_and_controls<T: ?Sized>(
     ui: &mut Ui,
     narrow: bool,
     state: &mut T,
-    figure: impl FnOnce(&mut Ui, &mut T),
-    controls: impl FnOnce(&mut Ui, &mut T),
+    figure: impl FnOnce(&mut T, &mut Ui),
+    controls: impl FnOnce(&mut T, &mut Ui),
 ) {
     if narrow {
-        figure(ui, state);
+        figure(state, ui);
         ui.add_space(8.0);
-        controls(ui, state);
+        controls(state, ui);
     } else {
         ui.columns(2, |cols| {
-            figure(&mut cols[0], state);
-            controls(&mut cols[1], state);
+            figure(state, &mut cols[0]);
+            controls(state, &mut cols[1]);
         });
     }
 }

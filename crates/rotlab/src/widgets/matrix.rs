@@ -43,6 +43,15 @@ pub fn matrix(ui: &mut Ui, id_salt: &str, rows: &[Vec<String>], col_colors: Opti
     });
 }
 
+/// A numeric 2×2 matrix with columns coloured x, y.
+pub fn matrix2(ui: &mut Ui, id_salt: &str, m: &rotmath::Mat2<f64>) {
+    let rows: Vec<Vec<String>> = (0..2)
+        .map(|r| (0..2).map(|c| fmt_fixed(m.get(r, c), 3)).collect())
+        .collect();
+    let [x, y, _] = axis_colors();
+    matrix(ui, id_salt, &rows, Some(&[x, y]));
+}
+
 /// A numeric 3×3 matrix with columns coloured x, y, z.
 pub fn matrix3(ui: &mut Ui, id_salt: &str, m: &rotmath::Mat3<f64>) {
     let rows: Vec<Vec<String>> = (0..3)
