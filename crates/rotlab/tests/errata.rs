@@ -57,23 +57,29 @@ fn errata_buttons_open_the_lessons_in_their_states() {
 
 #[test]
 fn errata_lists_every_entry_of_docs_errata_md() {
+    // One list, numbered once: the page's numbered entries are docs/errata.md's headings, in
+    // order, word for word.
     let doc = include_str!("../../../docs/errata.md");
-    let entries = rotlab::lessons::errata::errata();
-    for e in &entries {
-        if e.number > 0 {
-            assert!(
-                doc.contains(&format!("## {}. {}", e.number, e.section)),
-                "docs/errata.md lacks #{}",
-                e.number
-            );
-        }
-    }
-    let numbered = entries.iter().filter(|e| e.number > 0).count();
-    let in_doc = doc
+    let in_doc: Vec<&str> = doc
         .lines()
         .filter(|l| {
             l.starts_with("## ") && l[3..].chars().next().is_some_and(|c| c.is_ascii_digit())
         })
-        .count();
-    assert_eq!(numbered, in_doc, "one page entry per docs/errata.md entry");
+        .collect();
+    let on_page: Vec<String> = rotlab::lessons::errata::errata()
+        .iter()
+        .filter(|e| e.number > 0)
+        .map(|e| format!("## {}. {} — {}", e.number, e.section, e.title))
+        .collect();
+    assert_eq!(
+        on_page, in_doc,
+        "the page and docs/errata.md list the same errata"
+    );
+    let numbers: Vec<usize> = (1..=on_page.len()).collect();
+    let page_numbers: Vec<usize> = rotlab::lessons::errata::errata()
+        .iter()
+        .filter(|e| e.number > 0)
+        .map(|e| e.number)
+        .collect();
+    assert_eq!(page_numbers, numbers, "numbered 1, 2, 3, … once each");
 }

@@ -2,22 +2,10 @@
 //! `custom3d_wgpu` example: the renderer lives in the callback resources (created once);
 //! `prepare` writes this frame's data and records the offscreen pass; `paint` only draws.
 
-use crate::camera::OrbitCamera;
 use crate::pipelines::best_sample_count;
-use crate::renderer::{SceneRenderer, ViewId};
-use crate::scene::Scene;
+use crate::renderer::SceneRenderer;
+use crate::view::SceneCallback;
 use egui_wgpu::wgpu;
-
-/// One frame of one figure.
-pub struct SceneCallback {
-    pub view: ViewId,
-    pub scene: Scene,
-    pub camera: OrbitCamera,
-    /// The figure's size in physical pixels (prepare is not told the rectangle).
-    pub size_px: [u32; 2],
-    /// The UI frame number (`egui::Context::cumulative_frame_nr`), so unused views are freed.
-    pub frame: u64,
-}
 
 impl egui_wgpu::CallbackTrait for SceneCallback {
     fn prepare(

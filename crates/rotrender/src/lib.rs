@@ -20,10 +20,11 @@ mod readback;
 mod renderer;
 mod scene;
 mod targets;
+mod view;
 
-pub use callback::{install, SceneCallback};
+pub use callback::install;
 pub use camera::OrbitCamera;
 pub use pipelines::SHADERS;
 pub use readback::read_texture_rgba;
-pub use renderer::ViewId;
 pub use scene::{colors, Instance, Label, Line, MeshKind, Scene, ARROW_RADIUS};
+pub use view::{SceneCallback, ViewId};

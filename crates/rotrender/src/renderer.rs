@@ -1,15 +1,12 @@
 //! The renderer kept in egui_wgpu's callback resources: the device-lifetime [`Pipelines`]
 //! plus, per figure on screen, its buffers and size-lifetime [`Targets`].
 
-use crate::callback::SceneCallback;
 use crate::frame::{FrameData, Globals};
 use crate::pipelines::Pipelines;
 use crate::targets::Targets;
+use crate::view::{SceneCallback, ViewId};
 use egui_wgpu::wgpu;
 use std::collections::HashMap;
-
-/// Identifies one 3D figure (a lesson may show several side by side).
-pub type ViewId = u64;
 
 /// A growable vertex buffer: re-created only when the data outgrows it (doubling), so a
 /// steady scene writes into the same buffer every frame.

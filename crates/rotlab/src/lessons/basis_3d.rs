@@ -202,18 +202,9 @@ impl Basis3d {
         ui.label(RichText::new("Carry a point along: v").strong());
         ui.horizontal(|ui| {
             let [x, y, z] = &mut self.point;
-            widgets::NumberField::new(x, "x")
-                .label()
-                .max_decimals(3)
-                .show(ui);
-            widgets::NumberField::new(y, "y")
-                .label()
-                .max_decimals(3)
-                .show(ui);
-            widgets::NumberField::new(z, "z")
-                .label()
-                .max_decimals(3)
-                .show(ui);
+            widgets::coordinate(ui, x, "x");
+            widgets::coordinate(ui, y, "y");
+            widgets::coordinate(ui, z, "z");
         });
         let m = self.matrix();
         let [vx, vy, vz] = self.point;

@@ -20,7 +20,7 @@ use egui::{RichText, Ui};
 use rotmath::{EulerOrder, Frame, GimbalAnalysis, Quat};
 use rotrender::{OrbitCamera, Scene};
 use serde::{Deserialize, Serialize};
-use text::{c, frame_name};
+use text::{c, frame_name, vec6};
 
 #[derive(Serialize, Deserialize)]
 #[serde(default)]
@@ -291,22 +291,15 @@ impl Converter {
         w::math(
             ui,
             &format!(
-                "axis ({}, {}, {})   angle {}° = {} rad",
-                f6(conv.axis.x),
-                f6(conv.axis.y),
-                f6(conv.axis.z),
+                "axis {}   angle {}° = {} rad",
+                vec6(conv.axis),
                 f6(conv.angle.to_degrees()),
                 f6(conv.angle)
             ),
         );
         w::math(
             ui,
-            &format!(
-                "rotation vector (radians) ({}, {}, {})",
-                f6(conv.rotvec.x),
-                f6(conv.rotvec.y),
-                f6(conv.rotvec.z)
-            ),
+            &format!("rotation vector (radians) {}", vec6(conv.rotvec)),
         );
 
         w::section(ui, "As a matrix");

@@ -239,9 +239,7 @@ impl Cost {
                 }
             }
         });
-        if let Some(e) = &self.n_error {
-            w::inline_error(ui, e);
-        }
+        w::field_message(ui, &self.n_error);
         let running = matches!(self.bench, Bench::Running(_));
         ui.horizontal(|ui| {
             if !running {
@@ -377,9 +375,7 @@ impl Cost {
             }
             ui.checkbox(&mut self.renormalize, "Renormalize after every step");
         });
-        if let Some(e) = &self.drift_error {
-            w::inline_error(ui, e);
-        }
+        w::field_message(ui, &self.drift_error);
         let key = (
             self.drift_steps as usize,
             self.drift_step_deg.to_bits(),

@@ -21,34 +21,38 @@ pub struct LessonGroup {
     pub lessons: Vec<Box<dyn AnyLesson>>,
 }
 
+fn group(heading: &'static str, lessons: Vec<Box<dyn AnyLesson>>) -> LessonGroup {
+    LessonGroup { heading, lessons }
+}
+
 /// Every lesson, grouped as the lesson list shows them, in order.
 #[must_use]
 pub fn groups() -> Vec<LessonGroup> {
     vec![
-        LessonGroup {
-            heading: "ROTATION MATRICES (§2)",
-            lessons: vec![
+        group(
+            "ROTATION MATRICES (§2)",
+            vec![
                 Box::<rotation_2d::Rotation2d>::default(),
                 Box::<basis_3d::Basis3d>::default(),
                 Box::<euler_angles::EulerAngles>::default(),
                 Box::<gimbal_lock::GimbalLock>::default(),
             ],
-        },
-        LessonGroup {
-            heading: "QUATERNIONS (§3)",
-            lessons: vec![
+        ),
+        group(
+            "QUATERNIONS (§3)",
+            vec![
                 Box::<quaternions::Quaternions>::default(),
                 Box::<rotating_vectors::RotatingVectors>::default(),
                 Box::<cost::Cost>::default(),
                 Box::<slerp::Slerp>::default(),
             ],
-        },
-        LessonGroup {
-            heading: "TOOLS",
-            lessons: vec![
+        ),
+        group(
+            "TOOLS",
+            vec![
                 Box::<converter::Converter>::default(),
                 Box::<errata::Errata>::default(),
             ],
-        },
+        ),
     ]
 }

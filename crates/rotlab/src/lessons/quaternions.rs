@@ -3,7 +3,7 @@
 //! a calculator that expands q₁q₂ into its 16 terms.
 
 use crate::lesson::{Lesson, LessonContext, LessonInfo};
-use crate::widgets::{self as w, fmt, fmt_quat, Edit};
+use crate::widgets::{self as w, fmt, fmt_quat};
 use egui::{RichText, Sense, Ui};
 use rotmath::Quat;
 use serde::{Deserialize, Serialize};
@@ -282,15 +282,9 @@ impl Quaternions {
         let values = if idx == 0 { &mut self.q1 } else { &mut self.q2 };
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(format!("{name} =")).strong());
-            match w::quat_fields(ui, name, values) {
-                Edit::Rejected => self.field_error[idx] = Some(w::NOT_A_NUMBER.to_owned()),
-                Edit::Changed => self.field_error[idx] = None,
-                Edit::Same => {}
-            }
+            w::quat_fields(ui, name, values).update_message(&mut self.field_error[idx]);
         });
-        if let Some(e) = &self.field_error[idx] {
-            w::inline_error(ui, e);
-        }
+        w::field_message(ui, &self.field_error[idx]);
     }
 
     fn calculator(&mut self, ui: &mut Ui, narrow: bool) {

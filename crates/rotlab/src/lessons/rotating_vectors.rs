@@ -271,32 +271,20 @@ impl RotatingVectors {
                 }
             }
         });
-        if let Some(e) = &self.axis_error {
-            w::inline_error(ui, e);
-        }
+        w::field_message(ui, &self.axis_error);
         let n = axis_unit(self.axis).unwrap_or(Vec3::Z);
         ui.label(RichText::new(format!("unit axis û = {}", fmt_vec(n.to_array()))).weak());
 
         ui.add_space(4.0);
-        match w::AngleField::new(&mut self.angle_deg, "Angle θ", -360.0..=360.0)
+        w::AngleField::new(&mut self.angle_deg, "Angle θ", -360.0..=360.0)
             .max_decimals(4)
             .show(ui)
-        {
-            Edit::Rejected => self.angle_error = Some(w::NOT_A_NUMBER.to_owned()),
-            Edit::Changed => self.angle_error = None,
-            Edit::Same => {}
-        }
-        if let Some(e) = &self.angle_error {
-            w::inline_error(ui, e);
-        }
+            .update_message(&mut self.angle_error);
+        w::field_message(ui, &self.angle_error);
 
         ui.add_space(4.0);
         ui.label(RichText::new("Vector v (p = xi + yj + zk)").strong());
-        match w::vec3_fields(ui, "Vector v", &mut self.v, 0.01) {
-            Edit::Rejected => self.v_error = Some(w::NOT_A_NUMBER.to_owned()),
-            Edit::Changed => self.v_error = None,
-            Edit::Same => {}
-        }
+        w::vec3_fields(ui, "Vector v", &mut self.v, 0.01).update_message(&mut self.v_error);
         let mut make_perp = false;
         ui.horizontal(|ui| {
             make_perp = ui
@@ -314,9 +302,7 @@ impl RotatingVectors {
             self.v = perp.to_array();
             self.v_error = None;
         }
-        if let Some(e) = &self.v_error {
-            w::inline_error(ui, e);
-        }
+        w::field_message(ui, &self.v_error);
 
         ui.add_space(6.0);
         ui.checkbox(

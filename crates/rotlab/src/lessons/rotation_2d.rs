@@ -293,14 +293,8 @@ impl Rotation2d {
         widgets::AngleField::new(&mut self.frame_deg, "axes turned by", -180.0..=180.0).show(ui);
         ui.horizontal(|ui| {
             let [a, b] = &mut self.coords;
-            widgets::NumberField::new(a, "coordinates  a")
-                .label()
-                .max_decimals(3)
-                .show(ui);
-            widgets::NumberField::new(b, "b")
-                .label()
-                .max_decimals(3)
-                .show(ui);
+            widgets::coordinate(ui, a, "coordinates  a");
+            widgets::coordinate(ui, b, "b");
         });
         ui.horizontal(|ui| {
             ui.selectable_value(&mut self.show_axes, true, "rotate the axes");
@@ -400,26 +394,14 @@ impl Rotation2d {
         ui.horizontal(|ui| {
             let [a, b] = &mut self.x_image;
             ui.label(RichText::new("image of (1, 0):").color(x_color()));
-            widgets::NumberField::new(a, "x")
-                .label()
-                .max_decimals(3)
-                .show(ui);
-            widgets::NumberField::new(b, "y")
-                .label()
-                .max_decimals(3)
-                .show(ui);
+            widgets::coordinate(ui, a, "x");
+            widgets::coordinate(ui, b, "y");
         });
         ui.horizontal(|ui| {
             let [a, b] = &mut self.y_image;
             ui.label(RichText::new("image of (0, 1):").color(y_color()));
-            widgets::NumberField::new(a, "x")
-                .label()
-                .max_decimals(3)
-                .show(ui);
-            widgets::NumberField::new(b, "y")
-                .label()
-                .max_decimals(3)
-                .show(ui);
+            widgets::coordinate(ui, a, "x");
+            widgets::coordinate(ui, b, "y");
         });
         let m = self.shear_matrix();
         ui.horizontal(|ui| {

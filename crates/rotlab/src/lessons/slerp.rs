@@ -244,14 +244,8 @@ impl Slerp {
                 ui.label("°");
             }
         });
-        match out {
-            Edit::Rejected => self.errors[which] = Some(w::NOT_A_NUMBER.to_owned()),
-            Edit::Changed => self.errors[which] = None,
-            Edit::Same => {}
-        }
-        if let Some(e) = &self.errors[which] {
-            w::inline_error(ui, e);
-        }
+        out.update_message(&mut self.errors[which]);
+        w::field_message(ui, &self.errors[which]);
     }
 
     fn figure(&mut self, ui: &mut Ui) {
@@ -342,9 +336,7 @@ impl Slerp {
                 self.errors[2] = None;
             }
         });
-        if let Some(e) = &self.errors[2] {
-            w::inline_error(ui, e);
-        }
+        w::field_message(ui, &self.errors[2]);
         ui.horizontal_wrapped(|ui| {
             ui.label("slerp takes");
             ui.radio_value(&mut self.arc, Arc::Shortest, "the shortest arc");

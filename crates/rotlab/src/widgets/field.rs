@@ -34,6 +34,16 @@ impl Edit {
         self == Edit::Rejected
     }
 
+    /// Keeps a field's message up to date: [`NOT_A_NUMBER`] after a rejection, cleared by a
+    /// good change, left as it was otherwise.
+    pub fn update_message(self, message: &mut Option<String>) {
+        match self {
+            Edit::Rejected => *message = Some(NOT_A_NUMBER.to_owned()),
+            Edit::Changed => *message = None,
+            Edit::Same => {}
+        }
+    }
+
     /// Combines the outcomes of several fields (any rejection wins, then any change).
     #[must_use]
     pub fn or(self, other: Edit) -> Edit {
@@ -185,6 +195,14 @@ impl<'a> AngleField<'a> {
         });
         settle(self.degrees, old, None, changed)
     }
+}
+
+/// A coordinate in a labelled field, up to 3 decimals (the §2 figures' points and images).
+pub fn coordinate(ui: &mut Ui, value: &mut f64, name: &str) -> Edit {
+    NumberField::new(value, name)
+        .label()
+        .max_decimals(3)
+        .show(ui)
 }
 
 /// Three fields `x`, `y`, `z` in a row, their letters coloured like the axes; each is named

@@ -13,11 +13,14 @@ mod text;
 
 pub use chart::{bar_chart, line_chart, Bar, ChartAxes, Series};
 pub use colour::{axis_color, axis_colors, color32, palette, rgba};
-pub use field::{quat_fields, vec3_fields, AngleField, Edit, NumberField, NOT_A_NUMBER};
+pub use field::{
+    coordinate, quat_fields, vec3_fields, AngleField, Edit, NumberField, NOT_A_NUMBER,
+};
 pub use figure::{figure_and_controls, set_gpu_available, Figure};
 pub use format::{fmt, fmt_dec, fmt_fixed, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec};
 pub use matrix::{matrix, matrix2, matrix3};
 pub use plot2d::{letter_f, Plot2d};
 pub use text::{
-    badge, erratum, inline_error, kv_rows, math, math_sized, note, section, with_mono_size,
+    badge, erratum, field_message, inline_error, kv_rows, math, math_sized, note, section,
+    with_mono_size,
 };

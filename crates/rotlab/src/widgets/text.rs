@@ -10,6 +10,13 @@ pub fn inline_error(ui: &mut Ui, msg: &str) {
     ui.label(RichText::new(msg).color(ui.visuals().error_fg_color));
 }
 
+/// [`inline_error`] for a message that may be absent.
+pub fn field_message(ui: &mut Ui, message: &Option<String>) {
+    if let Some(msg) = message {
+        inline_error(ui, msg);
+    }
+}
+
 /// A formula in the monospace font (which, unlike the body font, has ⁻, ‖, → and ∈), with
 /// `^{…}` drawn as a raised superscript (for ᵀ, which no bundled font has).
 pub fn math(ui: &mut Ui, text: &str) -> Response {

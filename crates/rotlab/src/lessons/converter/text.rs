@@ -1,7 +1,7 @@
 //! How the converter's results read: six decimals for the page, exact numbers in common
 //! notations for the copy buttons.
 
-use rotmath::{Conversion, Frame};
+use rotmath::{Conversion, Frame, Vec3};
 
 /// A number for copying: shortest exact form, no `-0`.
 pub(super) fn c(v: f64) -> String {
@@ -12,19 +12,14 @@ pub(super) fn c(v: f64) -> String {
     }
 }
 
-/// Six fixed decimals for reading, a real minus sign, no "−0.000000".
+/// Six fixed decimals for reading (the app's one formatter: a real minus sign, no "−0.000000").
 pub fn f6(v: f64) -> String {
-    let s = format!("{v:.6}");
-    let s = if s
-        .trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        s.trim_start_matches('-').to_owned()
-    } else {
-        s
-    };
-    s.replace('-', "−")
+    crate::widgets::fmt_fixed(v, 6)
+}
+
+/// `(x, y, z)`, each with [`f6`].
+pub fn vec6(v: Vec3<f64>) -> String {
+    format!("({}, {}, {})", f6(v.x), f6(v.y), f6(v.z))
 }
 
 fn join(vals: &[f64]) -> String {
