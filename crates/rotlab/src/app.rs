@@ -32,6 +32,9 @@ pub struct RotlabApp {
     notice: Option<String>,
     gpu: Option<GpuInfo>,
     show_about: bool,
+    /// How much taller the window must be to show the whole lesson without scrolling
+    /// (points; 0 when it fits), measured on the last frame.
+    overflow: f32,
 }
 
 impl RotlabApp {
@@ -55,6 +58,7 @@ impl RotlabApp {
             notice: None,
             gpu,
             show_about: false,
+            overflow: 0.0,
         };
         if let Some(fragment) = options.lesson {
             app.open_fragment(&fragment);
@@ -109,6 +113,14 @@ impl RotlabApp {
 
     pub fn current_lesson_mut(&mut self) -> &mut dyn AnyLesson {
         self.lesson_mut(self.current)
+    }
+
+    /// How many points taller the window would have to be for the current lesson to fit without
+    /// scrolling, as measured on the last frame (the image tests and `rotlab render` use it to
+    /// show a whole lesson).
+    #[must_use]
+    pub fn overflow(&self) -> f32 {
+        self.overflow
     }
 
     #[must_use]
@@ -221,7 +233,7 @@ impl RotlabApp {
                 narrow,
                 open_request: None,
             };
-            egui::ScrollArea::vertical()
+            let scrolled = egui::ScrollArea::vertical()
                 .auto_shrink([false, false])
                 .show(ui, |ui| {
                     let lesson = self.lesson_mut(self.current);
@@ -246,6 +258,7 @@ impl RotlabApp {
                     lesson.ui(ui, &mut cx);
                     ui.add_space(24.0);
                 });
+            self.overflow = (scrolled.content_size.y - scrolled.inner_rect.height()).max(0.0);
             if let Some((id, state)) = cx.open_request.take() {
                 if self.select(&id).is_ok() {
                     if let Some(state) = state {

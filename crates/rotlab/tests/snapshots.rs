@@ -1,10 +1,11 @@
-//! Image tests: every lesson rendered by the real app on lavapipe, compared with the
-//! committed reference PNGs in tests/snapshots/. Any visible change fails the test; to
-//! accept an intended change, run with UPDATE_SNAPSHOTS=1 and commit the new PNGs.
+//! Image tests: every lesson rendered whole (the window grown until nothing scrolls) by the real
+//! app on lavapipe, compared with the committed reference PNGs in tests/snapshots/. Any visible
+//! change fails the test; to accept an intended change, run with UPDATE_SNAPSHOTS=1 and commit
+//! the new PNGs.
 
 mod common;
 
-use common::{app, snapshot_options, DESKTOP, PHONE};
+use common::{app, show_whole_lesson, snapshot_options, DESKTOP, PHONE};
 use rotlab::RotlabApp;
 
 #[test]
@@ -13,6 +14,7 @@ fn every_lesson_at_desktop_and_phone_size() {
     for id in RotlabApp::lesson_ids() {
         for (size, tag) in [(DESKTOP, "desktop"), (PHONE, "phone")] {
             let mut h = app(id, size, false);
+            show_whole_lesson(&mut h);
             results.add(h.try_snapshot_options(format!("{id}-{tag}"), &snapshot_options()));
         }
     }
@@ -22,10 +24,12 @@ fn every_lesson_at_desktop_and_phone_size() {
 #[test]
 fn dark_theme() {
     let mut h = app("basis-3d", DESKTOP, true);
+    show_whole_lesson(&mut h);
     h.snapshot_options("basis-3d-desktop-dark", &snapshot_options());
 }
 
-/// Each lesson at one interesting state, set through its serialized state as a deep link would.
+/// Each lesson at one interesting state, set through its serialized state as a deep link would;
+/// each must look different from the lesson's start, or the state shows nothing new.
 #[test]
 fn interesting_states() {
     let cases: [(&str, &str, serde_json::Value); 9] = [
@@ -77,12 +81,21 @@ fn interesting_states() {
     ];
     let mut results = egui_kittest::SnapshotResults::new();
     for (lesson, name, state) in cases {
+        let mut start = app(lesson, DESKTOP, false);
+        show_whole_lesson(&mut start);
+        let start = start.render().expect("renders");
         let mut h = app(lesson, DESKTOP, false);
         h.state_mut()
             .current_lesson_mut()
             .set_state(state)
             .expect("a valid lesson state");
         h.run();
+        show_whole_lesson(&mut h);
+        let image = h.render().expect("renders");
+        assert!(
+            image.dimensions() != start.dimensions() || image.as_raw() != start.as_raw(),
+            "{name} looks the same as the start of {lesson}"
+        );
         results.add(h.try_snapshot_options(name, &snapshot_options()));
     }
     results.unwrap();

@@ -32,6 +32,21 @@ pub fn app(lesson: &str, size: [f32; 2], dark: bool) -> Harness<'static, RotlabA
     harness
 }
 
+/// Grows the window until the whole current lesson fits without scrolling, so an image test
+/// sees every part of it (the gimbal table, the drift chart, the slerp plot below the fold).
+pub fn show_whole_lesson(h: &mut H) {
+    for _ in 0..6 {
+        let extra = h.state().overflow();
+        if extra < 0.5 {
+            return;
+        }
+        let size = h.ctx.viewport_rect().size();
+        h.set_size(egui::vec2(size.x, size.y + extra.ceil()));
+        h.run();
+    }
+    panic!("the lesson kept growing with the window");
+}
+
 /// Reference images live beside the tests, in crates/rotlab/tests/snapshots/.
 ///
 /// Tolerance: lavapipe renders bit-identically run to run on one machine, so no pixel may
