@@ -4,7 +4,7 @@ mod common;
 
 use common::*;
 use egui_kittest::kittest::Queryable;
-use rotmath::{Euler, EulerOrder, Frame};
+use rotmath::{Euler, EulerOrder, Frame, Mat3};
 
 #[test]
 fn gimbal_lock_button_locks_and_the_matrix_collapses_to_one_angle() {
@@ -24,13 +24,13 @@ fn gimbal_lock_button_locks_and_the_matrix_collapses_to_one_angle() {
         .map(|v| v.as_f64().unwrap())
         .collect();
     assert_eq!(angles[1], 90.0);
-    // The matrix shown is rotmath's, and it is the essay's single-angle form with θ = α − γ.
-    let e = Euler::new(
-        EulerOrder::ZYX,
-        Frame::Intrinsic,
-        [angles[0], angles[1], angles[2]].map(f64::to_radians),
-    );
-    assert!(shows_matrix(&h, &e.to_mat3()));
+    // The matrix shown is intrinsic ZYX, Rz(1st)·Ry(2nd)·Rx(3rd), computed here by glam.
+    let [a, b, c] = [angles[0], angles[1], angles[2]].map(f64::to_radians);
+    let glam_m = glam::DMat3::from_rotation_z(a)
+        * glam::DMat3::from_rotation_y(b)
+        * glam::DMat3::from_rotation_x(c);
+    assert!(shows_matrix(&h, &Mat3::from(glam_m)));
+    let e = Euler::new(EulerOrder::ZYX, Frame::Intrinsic, [a, b, c]);
     let theta = angles[2] - angles[0];
     assert!(h
         .query_by_label_contains(&format!("θ = α − γ = {theta:.1}°"))

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{app, fixed3, state, DESKTOP, PHONE};
+use common::{app, shows_matrix, state, DESKTOP, PHONE};
 use egui_kittest::kittest::Queryable;
 use rotlab::RotlabApp;
 
@@ -88,13 +88,10 @@ fn dragging_a_slider_changes_the_state_and_the_frame() {
     assert!(end > start + 10.0, "the angle grew: {start} → {end}");
     // The matrix shown is Rx(θ) for the new angle, computed here by glam.
     let expected = glam::DMat3::from_rotation_x(end.to_radians());
-    for (r, c) in [(1, 1), (1, 2), (2, 1)] {
-        let shown = fixed3(expected.col(c)[r]);
-        assert!(
-            h.query_all_by_label(&shown).next().is_some(),
-            "the matrix shows R[{r}][{c}] = {shown}"
-        );
-    }
+    assert!(
+        shows_matrix(&h, &rotmath::Mat3::from(expected)),
+        "the matrix shows Rx({end}°)"
+    );
     let after = h.render().expect("renders");
     assert_ne!(
         before.as_raw(),

@@ -7,7 +7,8 @@ use super::colour::axis_colors;
 use super::format::fmt_fixed;
 
 /// Draws `rows` as a matrix between square brackets. `col_colors` colours each column
-/// (a rotation matrix's columns are the images of x, y and z).
+/// (a rotation matrix's columns are the images of x, y and z). Screen readers (and tests) read
+/// the whole matrix as one node, "matrix: a, b, c; d, e, f; g, h, i", row by row.
 pub fn matrix(ui: &mut Ui, id_salt: &str, rows: &[Vec<String>], col_colors: Option<&[Color32]>) {
     ui.horizontal(|ui| {
         ui.add_space(8.0);
@@ -27,6 +28,19 @@ pub fn matrix(ui: &mut Ui, id_salt: &str, rows: &[Vec<String>], col_colors: Opti
                 }
             });
         ui.add_space(8.0);
+        let spoken = rows
+            .iter()
+            .map(|row| row.join(", "))
+            .collect::<Vec<_>>()
+            .join("; ");
+        ui.interact(
+            grid.response.rect,
+            grid.response.id.with("matrix"),
+            egui::Sense::hover(),
+        )
+        .widget_info(|| {
+            egui::WidgetInfo::labeled(egui::Role::Table, true, format!("matrix: {spoken}"))
+        });
         let r = grid.response.rect.expand2(egui::vec2(5.0, 2.0));
         let stroke = egui::Stroke::new(1.5, ui.visuals().text_color());
         for (edge, tip) in [(r.left(), r.left() + 5.0), (r.right(), r.right() - 5.0)] {

@@ -113,9 +113,20 @@ pub fn fixed3(v: f64) -> String {
     }
 }
 
-/// True if every entry of `m` is shown somewhere as a label, as the lessons print numbers.
+/// True if a matrix widget on screen shows exactly `m`, entry by entry, row by row, as the
+/// lessons print numbers (the widget is read as one node, so numbers elsewhere cannot stand in).
 pub fn shows_matrix(h: &H, m: &Mat3<f64>) -> bool {
-    (0..3).all(|r| (0..3).all(|c| h.query_all_by_label(&fixed3(m.get(r, c))).next().is_some()))
+    let rows: Vec<String> = (0..3)
+        .map(|r| {
+            (0..3)
+                .map(|c| fixed3(m.get(r, c)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    h.query_all_by_label(&format!("matrix: {}", rows.join("; ")))
+        .next()
+        .is_some()
 }
 
 /// A number with at most `decimals` decimals and trailing zeros trimmed, the minus sign U+2212,
