@@ -108,9 +108,13 @@ fn converter_agrees_with_rotlab_convert() {
 #[test]
 fn converter_shows_every_form_of_the_default_rotation() {
     let h = app("converter", DESKTOP, false);
-    let conv = converter::convert_input(&converter::ConverterInput::default()).unwrap();
-    let q = conv.quat;
-    let f = converter::f6;
+    // The default input, intrinsic ZYX (30°, 45°, 60°) = Rz(30°)·Ry(45°)·Rx(60°), built by glam.
+    let deg = f64::to_radians;
+    let q = glam::DQuat::from_rotation_z(deg(30.0))
+        * glam::DQuat::from_rotation_y(deg(45.0))
+        * glam::DQuat::from_rotation_x(deg(60.0));
+    let q = if q.w < 0.0 { -q } else { q };
+    let f = |v: f64| fixed(v, 6);
     assert_shows(
         &h,
         &format!("({}, {}, {}, {})", f(q.w), f(q.x), f(q.y), f(q.z)),
@@ -119,12 +123,15 @@ fn converter_shows_every_form_of_the_default_rotation() {
         &h,
         &format!("({}, {}, {}, {})", f(q.x), f(q.y), f(q.z), f(q.w)),
     );
-    assert_shows(&h, &format!("angle {}°", f(conv.angle.to_degrees())));
+    assert_shows(&h, &format!("angle {}°", f(2.0 * q.w.acos().to_degrees())));
+    let m = glam::DMat3::from_quat(q);
     for r in 0..3 {
         for c in 0..3 {
-            assert_shows(&h, &f(conv.matrix.get(r, c)));
+            assert_shows(&h, &f(m.col(c)[r]));
         }
     }
+    let conv = converter::convert_input(&converter::ConverterInput::default()).unwrap();
+    let q = conv.quat;
     assert_shows(&h, "ZYX intrinsic: (30.000000°, 45.000000°, 60.000000°)");
     let texts = converter::copy_texts(&conv);
     let three = &texts.iter().find(|(l, _)| *l == "Copy three.js").unwrap().1;
@@ -145,13 +152,8 @@ fn converter_rejects_bad_text_and_keeps_the_last_good_result() {
     })
     .unwrap()
     .quat;
-    let w_first = format!(
-        "({}, {}, {}, {})",
-        converter::f6(good.w),
-        converter::f6(good.x),
-        converter::f6(good.y),
-        converter::f6(good.z)
-    );
+    assert_eq!((good.w, good.x, good.y, good.z), (0.5, 0.5, 0.5, 0.5));
+    let w_first = "(0.500000, 0.500000, 0.500000, 0.500000)";
     h.get_by_label("Quaternion").click_accesskit();
     h.run();
     assert_eq!(state(&h)["kind"], json!("Quaternion"));
@@ -172,7 +174,7 @@ fn converter_rejects_bad_text_and_keeps_the_last_good_result() {
         assert_eq!(state(&h)["quat_text"], json!(text));
         assert_shows(&h, message);
         assert_shows(&h, "showing the last valid one");
-        assert_shows(&h, &w_first);
+        assert_shows(&h, w_first);
     }
     h.get_by_label("Quaternion text")
         .set_text_value_accesskit("[0, 0, 0, 2]");

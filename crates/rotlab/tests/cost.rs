@@ -25,16 +25,16 @@ fn cost_table_shows_rotmaths_counts_and_the_essays_claim() {
         (e2m.mul, e2m.add),
         "the essay's claim is wrong"
     );
+    // Counted by hand (docs/errata.md, erratum 11): the unfactored quaternion matrix takes the
+    // 9 products b², c², d², bc, ad, ac, bd, cd, ab and doubles each (18 ×), then 2 additions
+    // on each diagonal entry and 1 on each other entry (12 +); the closed-form Euler matrix
+    // takes the sines and cosines of three angles (6 trig).
+    assert_eq!((q2m.mul, q2m.add), (18, 12));
+    assert_eq!(e2m.trig, 6);
+    assert_shows(&h, "the quaternion's matrix takes 18 ×, 12 +");
     assert_shows(
         &h,
-        &format!("the quaternion's matrix takes {} ×, {} +", q2m.mul, q2m.add),
-    );
-    assert_shows(
-        &h,
-        &format!(
-            "{} ×, {} +, {} trig in closed form",
-            e2m.mul, e2m.add, e2m.trig
-        ),
+        &format!("{} ×, {} +, 6 trig in closed form", e2m.mul, e2m.add),
     );
     assert_shows(&h, "Counted by running rotmath's own formulas");
     assert_shows(&h, "Nothing measured yet");

@@ -105,7 +105,12 @@ pub fn set_state(h: &mut H, v: Value) -> Result<(), String> {
 /// A matrix entry as the lessons print it, written here independently of the app's formatter:
 /// three decimals, the minus sign U+2212, no "−0.000".
 pub fn fixed3(v: f64) -> String {
-    let s = format!("{:.3}", v);
+    fixed(v, 3)
+}
+
+/// `decimals` fixed decimals, the minus sign U+2212, no "−0.000".
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
     match s.strip_prefix('-') {
         Some(rest) if rest.bytes().all(|b| b == b'0' || b == b'.') => rest.to_owned(),
         Some(rest) => format!("\u{2212}{rest}"),
