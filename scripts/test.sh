@@ -18,7 +18,7 @@ if [ ! -f "$LVP_ICD" ] || ! ldconfig -p | grep -q libvulkan.so.1; then
   apt_install mesa-vulkan-drivers libvulkan1
 fi
 export WGPU_BACKEND=vulkan VK_ICD_FILENAMES="$LVP_ICD" NODEVICE_SELECT=1
-# tests/ui.rs (renders_on_the_expected_backend) fails unless the figures really run on Vulkan.
+# crates/rotlab/tests/ui.rs (renders_on_the_expected_backend) fails unless the figures really run on Vulkan.
 export ROTLAB_EXPECT_BACKEND=Vulkan
 
 for component in rustfmt clippy; do
