@@ -202,6 +202,26 @@ fn converter_orthonormalizes_a_nearly_orthonormal_matrix() {
     let conv = converter::convert_input(&input).expect("orthonormalized matrix is a rotation");
     assert!(conv.matrix.max_abs_diff(&Mat3::IDENTITY) < 1e-12);
     assert!(!shows(&h, "not orthonormal"));
+    // A shear is snapped to its nearest rotation, not to Gram–Schmidt's (which would give the
+    // identity): for [[1, s], [0, 1]] the polar factor turns by θ with tan θ = s/2 (by hand).
+    h.get_by_label("Matrix text")
+        .set_text_value_accesskit("1 0.05 0\n0 1 0\n0 0 1");
+    h.run();
+    click(&mut h, "Orthonormalize");
+    let text = state(&h)["matrix_text"].as_str().unwrap().to_owned();
+    let conv = converter::convert_input(&converter::ConverterInput {
+        kind: converter::InputKind::Matrix,
+        matrix_text: text,
+        ..Default::default()
+    })
+    .expect("the nearest rotation is a rotation");
+    let theta = (0.05f64 / 2.0).atan();
+    let want = Mat3::from_rows([
+        [theta.cos(), theta.sin(), 0.0],
+        [-theta.sin(), theta.cos(), 0.0],
+        [0.0, 0.0, 1.0],
+    ]);
+    assert!(conv.matrix.max_abs_diff(&want) < 1e-12, "{:?}", conv.matrix);
     // a mirror gets no such button
     h.get_by_label("Matrix text")
         .set_text_value_accesskit("1 0 0 0 1 0 0 0 -1");

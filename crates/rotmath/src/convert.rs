@@ -272,7 +272,7 @@ pub struct ConvertError {
     /// What is wrong, without naming the input (the caller puts its own name in front).
     pub message: String,
     /// For a matrix with orthonormality error below 0.1 and a positive determinant: the
-    /// Gram–Schmidt rotation (`Mat3::orthonormalize`).
+    /// nearest rotation (`Mat3::nearest_rotation`, the polar factor).
     pub near_rotation: Option<Mat3<f64>>,
 }
 
@@ -382,7 +382,7 @@ pub fn convert(input: &RotationInput, target: EulerTarget) -> Result<Conversion,
         RotationInput::Matrix(m) => Quat::from_mat3(&m).map_err(|e| ConvertError {
             message: e.to_string(),
             near_rotation: if m.orthonormality_error() < 0.1 && m.determinant() > 0.0 {
-                m.orthonormalize().ok()
+                m.nearest_rotation().ok()
             } else {
                 None
             },

@@ -467,6 +467,66 @@ impl<S: Scalar> Mat3<S> {
         Ok(())
     }
 
+    /// The rotation nearest to this matrix (in the Frobenius norm): the orthogonal factor `R` of
+    /// the polar decomposition `M = R·S` (`S` symmetric positive definite), found by Newton's
+    /// iteration `R ← (R + R⁻ᵀ)/2`, which converges quadratically. This is what "make it a
+    /// rotation" should mean; [`orthonormalize`](Self::orthonormalize) (Gram–Schmidt) instead
+    /// keeps the direction of the first column, which is not the nearest rotation in general.
+    ///
+    /// Errors: a NaN/∞ entry, a singular matrix, or a determinant ≤ 0 (the nearest orthogonal
+    /// matrix is then a reflection, not a rotation: [`RotError::NotProperRotation`]).
+    ///
+    /// ```
+    /// # use rotmath::Mat3;
+    /// let m = Mat3::from_rows([[1.0, 0.1, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0_f64]]);
+    /// let r = m.nearest_rotation().unwrap();
+    /// assert!(r.orthonormality_error() < 1e-12 && (r.determinant() - 1.0).abs() < 1e-12);
+    /// // a shear in the xy-plane: the nearest rotation turns about z by atan(0.1/2)
+    /// assert!((r.get(0, 1) - (0.05_f64).atan().sin()).abs() < 1e-12);
+    /// ```
+    pub fn nearest_rotation(&self) -> Result<Self, RotError> {
+        if !self.is_finite() {
+            return Err(RotError::NonFinite { what: "the matrix" });
+        }
+        let det = self.determinant();
+        if !(det.abs() > S::epsilon() * S::from_f64(1e3)) {
+            return Err(RotError::SingularMatrix);
+        }
+        if !(det > S::ZERO) {
+            return Err(RotError::NotProperRotation {
+                determinant: det.to_f64(),
+            });
+        }
+        let half = S::from_f64(0.5);
+        let mut r = *self;
+        for _ in 0..64 {
+            let inv_t = r.inverse_transpose().ok_or(RotError::SingularMatrix)?;
+            let next = r.add_mat3(&inv_t).scale(half);
+            let change = next.max_abs_diff(&r);
+            r = next;
+            if !(change > S::epsilon() * S::from_f64(8.0)) {
+                break;
+            }
+        }
+        Ok(r)
+    }
+
+    /// `M⁻ᵀ`, from the cofactor matrix: `cof(M) / det M`. `None` when singular.
+    fn inverse_transpose(&self) -> Option<Self> {
+        let (a, b, c) = (self.x_axis, self.y_axis, self.z_axis);
+        // For M = [a b c] (columns), the cofactor matrix has columns b×c, c×a, a×b.
+        let det = a.dot(b.cross(c));
+        if !(det.abs() > S::ZERO) {
+            return None;
+        }
+        let k = S::ONE / det;
+        Some(Self::from_cols(
+            b.cross(c).scale(k),
+            c.cross(a).scale(k),
+            a.cross(b).scale(k),
+        ))
+    }
+
     /// The rotation nearest in spirit to a nearly-orthonormal matrix, by Gram–Schmidt: x⃗ keeps
     /// its direction, y⃗ keeps the plane of x⃗ and y⃗, and z⃗ becomes x⃗ × y⃗ (so the result
     /// always has determinant +1, even if the input had a mirror). Errors if x⃗ or y⃗ are (nearly)

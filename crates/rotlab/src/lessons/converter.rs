@@ -215,7 +215,9 @@ impl Converter {
                 .horizontal(|ui| {
                     ui.button("Orthonormalize")
                         .on_hover_text(
-                            "Replace the matrix by the nearest rotation (Gram–Schmidt: Mat3::orthonormalize)",
+                            "Replace the matrix by the nearest rotation: the orthogonal factor of its polar \
+                             decomposition (Mat3::nearest_rotation; Gram–Schmidt would keep the first column's \
+                             direction instead, which is not the nearest)",
                         )
                         .clicked()
                 })
