@@ -43,12 +43,12 @@ fn escaping_the_lock_needs_a_quaternion() {
     let mut h = app("gimbal-lock", DESKTOP, false);
     h.get_by_label("Middle angle to 90°").click();
     h.run();
-    h.get_by_label_contains("Try to escape").click();
+    h.get_by_label_contains("Try to escape").click_accesskit();
     h.run();
     assert!(h
         .query_by_label_contains("No small change of the three angles produces it")
         .is_some());
-    h.get_by_label("Do it with a quaternion").click();
+    h.get_by_label("Do it with a quaternion").click_accesskit();
     h.run();
     assert!(
         h.query_by_label("LOCKED").is_none(),

@@ -59,16 +59,16 @@ pub struct GimbalAnalysis {
 }
 
 impl GimbalAnalysis {
-    /// A continuous "degrees of freedom" reading for a meter: `2 + min_singular_value`, in [2, 3]
-    /// (the smallest singular value is at most 1 because the columns are unit vectors). 3 means
-    /// the three angles are as independent as they can be, 2 means locked. NaN input reads 2.
+    /// Degrees of freedom: a whole number, 3, or 2 when [`locked`](Self::locked) (the Jacobian
+    /// then has rank 2: one direction of turning cannot be reached by any small change of the
+    /// angles). How close to the lock a triple is, is
+    /// [`min_singular_value`](Self::min_singular_value).
     #[must_use]
-    pub fn dof(&self) -> f64 {
-        let s = self.min_singular_value;
-        if s >= 0.0 {
-            2.0 + s.min(1.0)
+    pub fn dof(&self) -> u8 {
+        if self.locked {
+            2
         } else {
-            2.0
+            3
         }
     }
 

@@ -194,7 +194,7 @@ proptest! {
         prop_assert!(g.locked);
         prop_assert_eq!(g.coupled, Some([0, 2]));
         prop_assert!(g.margin_deg < 1e-9);
-        prop_assert!((g.dof() - 2.0).abs() < 1e-6);
+        prop_assert_eq!(g.dof(), 2);
     }
 
     #[test]

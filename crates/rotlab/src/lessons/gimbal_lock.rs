@@ -143,7 +143,7 @@ impl Lesson for GimbalLock {
             "A gimbal holds the aircraft in three rings, one per Euler angle: the outer ring turns about its \
              pivot, carrying the middle ring, which carries the inner ring. When the middle angle reaches the \
              lock value, the inner ring's pivot lines up with the outer one's: two angles then make the same \
-             motion, and one direction of turning cannot be reached at all.",
+             motion, and one direction of turning cannot be reached by any small change of the angles.",
         );
         ui.add_space(6.0);
         let analysis = self.analysis();
@@ -230,25 +230,36 @@ impl GimbalLock {
         }
 
         ui.add_space(6.0);
-        let dof = analysis.dof();
         ui.horizontal(|ui| {
             ui.label(RichText::new("Degrees of freedom").strong());
-            ui.add(
-                egui::ProgressBar::new(((dof - 2.0) as f32).clamp(0.0, 1.0))
-                    .desired_width(140.0)
-                    .text(format!("{dof:.2} of 3")),
-            );
+            ui.label(format!("{} of 3", analysis.dof()));
             if analysis.locked {
                 widgets::badge(ui, "LOCKED", ui.visuals().error_fg_color);
             }
         });
+        let sigma = analysis.min_singular_value;
+        ui.horizontal(|ui| {
+            ui.label("Closeness to lock: σ_min");
+            ui.add(
+                egui::ProgressBar::new(sigma.clamp(0.0, 1.0) as f32)
+                    .desired_width(140.0)
+                    .text(format!("{sigma:.3}")),
+            );
+        });
+        ui.label(
+            RichText::new(
+                "Each faint arrow in the figure is the spin that a small change of one angle makes. σ_min, the \
+                 smallest singular value of the Jacobian (the three arrows side by side), is 0 exactly when the \
+                 three arrows lie in one plane: then no small change of the angles turns the aircraft out of it.",
+            )
+            .weak(),
+        );
         let sv = analysis.singular_values;
         ui.label(format!(
-            "Singular values of the Jacobian: {:.3}, {:.3}, {:.3}   (smallest {:.2e}; locked below {:.0e})",
+            "Singular values of the Jacobian: {:.3}, {:.3}, {:.3}   (locked below {:.0e})",
             sv[0],
             sv[1],
             sv[2],
-            analysis.min_singular_value,
             rotmath::LOCK_TOLERANCE
         ));
         ui.label(format!(
@@ -474,8 +485,9 @@ fn apollo_note(ui: &mut egui::Ui) {
             "The Apollo inertial measurement unit was a platform held steady by gyroscopes inside three gimbals; \
              the gimbal angles between the platform and the spacecraft were the Euler angles the computer read. \
              A fourth gimbal, which avoids lock, was rejected for simplicity, weight and reliability. The crews \
-             were warned when the middle gimbal angle grew large, and a platform that did lock had to be \
-             realigned by sighting stars (program P52). On Apollo 11 Michael Collins, warned by mission control \
+             were warned when the middle gimbal angle grew large. A platform that did lock had lost its \
+             orientation: it needed a coarse alignment first (V41 N20), then star sightings with program P51, \
+             and only then the fine alignment of P52. On Apollo 11 Michael Collins, warned by mission control \
              that he was close to gimbal lock, asked for \"a fourth gimbal for Christmas\".",
         );
         widgets::erratum(

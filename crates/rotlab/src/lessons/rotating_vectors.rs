@@ -421,8 +421,10 @@ impl RotatingVectors {
                          or the angle is 0. Only then does q p stay pure; in general it does not.",
                     );
                 } else {
+                    // Re(q p) = −(q's vector part)·v; −q flips the sign.
+                    let sign = if self.negate { "+" } else { "−" };
                     ui.label(format!(
-                        "Re(q p) = −sin({}°)(û·v) = {}: not zero, so q p is not a pure quaternion (not a 3D vector).",
+                        "Re(q p) = {sign}sin({}°)(û·v) = {}: not zero, so q p is not a pure quaternion (not a 3D vector).",
                         fmt(half),
                         fmt(re)
                     ));
