@@ -103,41 +103,36 @@ pub fn count_ops<R>(f: impl FnOnce() -> R) -> (R, OpCounts) {
 #[serde(transparent)]
 pub struct Counted(pub f64);
 
-impl Add for Counted {
-    type Output = Self;
-    #[inline]
-    fn add(self, o: Self) -> Self {
-        bump(|c| c.add += 1);
-        Counted(self.0 + o.0)
-    }
+/// `impl Op for Counted` (tallying one `field`, then the `f64` operation) and its `OpAssign`.
+macro_rules! counted_binary_ops {
+    ($($Op:ident::$op:ident, $OpAssign:ident::$op_assign:ident => $field:ident;)*) => {
+        $(
+            #[allow(clippy::suspicious_arithmetic_impl)] // the `+= 1` is the tally
+            impl $Op for Counted {
+                type Output = Self;
+                #[inline]
+                fn $op(self, o: Self) -> Self {
+                    bump(|c| c.$field += 1);
+                    Counted($Op::$op(self.0, o.0))
+                }
+            }
+            impl $OpAssign for Counted {
+                #[inline]
+                fn $op_assign(&mut self, o: Self) {
+                    *self = $Op::$op(*self, o);
+                }
+            }
+        )*
+    };
 }
-#[allow(clippy::suspicious_arithmetic_impl)] // the `+= 1` is the tally
-impl Sub for Counted {
-    type Output = Self;
-    #[inline]
-    fn sub(self, o: Self) -> Self {
-        bump(|c| c.add += 1);
-        Counted(self.0 - o.0)
-    }
+
+counted_binary_ops! {
+    Add::add, AddAssign::add_assign => add;
+    Sub::sub, SubAssign::sub_assign => add; // subtraction is an addition
+    Mul::mul, MulAssign::mul_assign => mul;
+    Div::div, DivAssign::div_assign => div;
 }
-#[allow(clippy::suspicious_arithmetic_impl)] // the `+= 1` is the tally
-impl Mul for Counted {
-    type Output = Self;
-    #[inline]
-    fn mul(self, o: Self) -> Self {
-        bump(|c| c.mul += 1);
-        Counted(self.0 * o.0)
-    }
-}
-#[allow(clippy::suspicious_arithmetic_impl)] // the `+= 1` is the tally
-impl Div for Counted {
-    type Output = Self;
-    #[inline]
-    fn div(self, o: Self) -> Self {
-        bump(|c| c.div += 1);
-        Counted(self.0 / o.0)
-    }
-}
+
 impl Neg for Counted {
     type Output = Self;
     #[inline]
@@ -145,29 +140,17 @@ impl Neg for Counted {
         Counted(-self.0)
     }
 }
-impl AddAssign for Counted {
-    #[inline]
-    fn add_assign(&mut self, o: Self) {
-        *self = *self + o;
-    }
-}
-impl SubAssign for Counted {
-    #[inline]
-    fn sub_assign(&mut self, o: Self) {
-        *self = *self - o;
-    }
-}
-impl MulAssign for Counted {
-    #[inline]
-    fn mul_assign(&mut self, o: Self) {
-        *self = *self * o;
-    }
-}
-impl DivAssign for Counted {
-    #[inline]
-    fn div_assign(&mut self, o: Self) {
-        *self = *self / o;
-    }
+
+/// `Scalar` methods that tally `trig` (or `sqrt`) once and call the `f64` method of that name.
+macro_rules! counted_unary {
+    ($($name:ident($($arg:ident),*) => $field:ident),* $(,)?) => {
+        $(
+            fn $name(self $(, $arg: Self)*) -> Self {
+                bump(|c| c.$field += 1);
+                Counted(self.0.$name($($arg.0),*))
+            }
+        )*
+    };
 }
 
 impl Scalar for Counted {
@@ -179,34 +162,18 @@ impl Scalar for Counted {
     fn to_f64(self) -> f64 {
         self.0
     }
-    fn sqrt(self) -> Self {
-        bump(|c| c.sqrt += 1);
-        Counted(self.0.sqrt())
-    }
-    fn sin(self) -> Self {
-        bump(|c| c.trig += 1);
-        Counted(self.0.sin())
-    }
-    fn cos(self) -> Self {
-        bump(|c| c.trig += 1);
-        Counted(self.0.cos())
-    }
+    counted_unary!(
+        sqrt() => sqrt,
+        sin() => trig,
+        cos() => trig,
+        atan2(other) => trig,
+        asin() => trig,
+        acos() => trig,
+    );
     fn sin_cos(self) -> (Self, Self) {
         bump(|c| c.trig += 2);
         let (s, co) = self.0.sin_cos();
         (Counted(s), Counted(co))
-    }
-    fn atan2(self, other: Self) -> Self {
-        bump(|c| c.trig += 1);
-        Counted(self.0.atan2(other.0))
-    }
-    fn asin(self) -> Self {
-        bump(|c| c.trig += 1);
-        Counted(self.0.asin())
-    }
-    fn acos(self) -> Self {
-        bump(|c| c.trig += 1);
-        Counted(self.0.acos())
     }
     fn abs(self) -> Self {
         Counted(self.0.abs())

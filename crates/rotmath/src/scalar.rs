@@ -132,6 +132,18 @@ pub trait Scalar:
     }
 }
 
+/// Methods of `Scalar` that are the float type's own method of the same name.
+macro_rules! forward_to_float {
+    ($t:ty: $($name:ident($($arg:ident),*) -> $ret:ty),* $(,)?) => {
+        $(
+            #[inline]
+            fn $name(self $(, $arg: Self)*) -> $ret {
+                <$t>::$name(self $(, $arg)*)
+            }
+        )*
+    };
+}
+
 macro_rules! impl_float {
     ($t:ty) => {
         impl Scalar for $t {
@@ -145,42 +157,17 @@ macro_rules! impl_float {
             fn to_f64(self) -> f64 {
                 self as f64
             }
-            #[inline]
-            fn sqrt(self) -> Self {
-                <$t>::sqrt(self)
-            }
-            #[inline]
-            fn sin(self) -> Self {
-                <$t>::sin(self)
-            }
-            #[inline]
-            fn cos(self) -> Self {
-                <$t>::cos(self)
-            }
-            #[inline]
-            fn sin_cos(self) -> (Self, Self) {
-                <$t>::sin_cos(self)
-            }
-            #[inline]
-            fn atan2(self, other: Self) -> Self {
-                <$t>::atan2(self, other)
-            }
-            #[inline]
-            fn asin(self) -> Self {
-                <$t>::asin(self)
-            }
-            #[inline]
-            fn acos(self) -> Self {
-                <$t>::acos(self)
-            }
-            #[inline]
-            fn abs(self) -> Self {
-                <$t>::abs(self)
-            }
-            #[inline]
-            fn is_finite(self) -> bool {
-                <$t>::is_finite(self)
-            }
+            forward_to_float!($t:
+                sqrt() -> Self,
+                sin() -> Self,
+                cos() -> Self,
+                sin_cos() -> (Self, Self),
+                atan2(other) -> Self,
+                asin() -> Self,
+                acos() -> Self,
+                abs() -> Self,
+                is_finite() -> bool,
+            );
             #[inline]
             fn epsilon() -> Self {
                 <$t>::EPSILON
