@@ -61,10 +61,7 @@ pub struct Mat2<S> {
 
 impl<S: Scalar> Mat2<S> {
     /// The identity `M₀ = [[1, 0], [0, 1]]`.
-    pub const IDENTITY: Self = Self {
-        x_axis: Vec2::X,
-        y_axis: Vec2::Y,
-    };
+    pub const IDENTITY: Self = Self::from_cols(Vec2::X, Vec2::Y);
 
     /// `M = [x⃗ y⃗]` from the images of the basis vectors (any two vectors: this covers
     /// rotations, scales, shears and reflections).
@@ -221,11 +218,7 @@ pub struct Mat3<S> {
 
 impl<S: Scalar> Mat3<S> {
     /// The identity `M₀`.
-    pub const IDENTITY: Self = Self {
-        x_axis: Vec3::X,
-        y_axis: Vec3::Y,
-        z_axis: Vec3::Z,
-    };
+    pub const IDENTITY: Self = Self::from_cols(Vec3::X, Vec3::Y, Vec3::Z);
 
     /// `M = [x⃗ y⃗ z⃗]` from the images of the three basis vectors.
     #[must_use]

@@ -1,13 +1,13 @@
 //! Quaternions `q = a + bi + cj + dk` (essay §3), stored as `w, x, y, z` = `a, b, c, d`.
 
-use core::ops::{Add, Mul, Neg, Sub};
+use core::ops::Mul;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{finite, RotError};
 use crate::mat::Mat3;
-use crate::scalar::Scalar;
-use crate::vec::Vec3;
+use crate::scalar::{cast_scalar, Scalar};
+use crate::vec::{componentwise_ops, Vec3};
 
 /// A quaternion `w + x i + y j + z k` (the essay's `a + bi + cj + dk`).
 ///
@@ -78,40 +78,15 @@ pub fn basis_product_table() -> [[(i8, char); 3]; 3] {
 
 impl<S: Scalar> Quat<S> {
     /// The real quaternion 1: the identity rotation.
-    pub const IDENTITY: Self = Self {
-        w: S::ONE,
-        x: S::ZERO,
-        y: S::ZERO,
-        z: S::ZERO,
-    };
+    pub const IDENTITY: Self = Self::new(S::ONE, S::ZERO, S::ZERO, S::ZERO);
     /// The zero quaternion (not a rotation).
-    pub const ZERO: Self = Self {
-        w: S::ZERO,
-        x: S::ZERO,
-        y: S::ZERO,
-        z: S::ZERO,
-    };
+    pub const ZERO: Self = Self::new(S::ZERO, S::ZERO, S::ZERO, S::ZERO);
     /// The basic quaternion i.
-    pub const I: Self = Self {
-        w: S::ZERO,
-        x: S::ONE,
-        y: S::ZERO,
-        z: S::ZERO,
-    };
+    pub const I: Self = Self::new(S::ZERO, S::ONE, S::ZERO, S::ZERO);
     /// The basic quaternion j.
-    pub const J: Self = Self {
-        w: S::ZERO,
-        x: S::ZERO,
-        y: S::ONE,
-        z: S::ZERO,
-    };
+    pub const J: Self = Self::new(S::ZERO, S::ZERO, S::ONE, S::ZERO);
     /// The basic quaternion k.
-    pub const K: Self = Self {
-        w: S::ZERO,
-        x: S::ZERO,
-        y: S::ZERO,
-        z: S::ONE,
-    };
+    pub const K: Self = Self::new(S::ZERO, S::ZERO, S::ZERO, S::ONE);
 
     /// `w + xi + yj + zk`.
     #[must_use]
@@ -539,12 +514,7 @@ impl<S: Scalar> Quat<S> {
     /// Converts the component type (via `f64`).
     #[must_use]
     pub fn cast<T: Scalar>(self) -> Quat<T> {
-        Quat::new(
-            T::from_f64(self.w.to_f64()),
-            T::from_f64(self.x.to_f64()),
-            T::from_f64(self.y.to_f64()),
-            T::from_f64(self.z.to_f64()),
-        )
+        Quat::from_array(self.to_array().map(cast_scalar))
     }
 }
 
@@ -566,26 +536,4 @@ impl<S: Scalar> Mul<Vec3<S>> for Quat<S> {
     }
 }
 
-impl<S: Scalar> Neg for Quat<S> {
-    type Output = Self;
-    #[inline]
-    fn neg(self) -> Self {
-        Quat::neg(self)
-    }
-}
-
-impl<S: Scalar> Add for Quat<S> {
-    type Output = Self;
-    #[inline]
-    fn add(self, o: Self) -> Self {
-        Self::new(self.w + o.w, self.x + o.x, self.y + o.y, self.z + o.z)
-    }
-}
-
-impl<S: Scalar> Sub for Quat<S> {
-    type Output = Self;
-    #[inline]
-    fn sub(self, o: Self) -> Self {
-        Self::new(self.w - o.w, self.x - o.x, self.y - o.y, self.z - o.z)
-    }
-}
+componentwise_ops!(Quat { w, x, y, z });

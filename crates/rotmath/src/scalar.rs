@@ -179,6 +179,13 @@ macro_rules! impl_float {
 impl_float!(f32);
 impl_float!(f64);
 
+/// `x` as another scalar type, via `f64`: what each `cast` method does to every component.
+#[must_use]
+#[inline]
+pub(crate) fn cast_scalar<S: Scalar, T: Scalar>(x: S) -> T {
+    T::from_f64(x.to_f64())
+}
+
 /// Below this value of |cos(middle)| (Tait–Bryan) or |sin(middle)| (proper Euler), the Euler
 /// extraction treats the matrix as gimbal-locked: 16ε of the scalar type (3.6e-15 for `f64`,
 /// 1.9e-6 for `f32`) — just above the rounding noise of a matrix computed at an exact lock.

@@ -1,11 +1,47 @@
 //! 2D and 3D vectors (essay §2.1 and §2.2: points as column vectors).
 
-use core::ops::{Add, Mul, Neg, Sub};
-
 use serde::{Deserialize, Serialize};
 
 use crate::error::RotError;
-use crate::scalar::Scalar;
+use crate::scalar::{cast_scalar, Scalar};
+
+/// `+`, binary and unary `−` on `$T<S>` component by component (`$T::new` takes the components
+/// in the order listed); with `scale`, also `v * k` as `v.scale(k)`.
+macro_rules! componentwise_ops {
+    ($T:ident { $($c:ident),+ } $(, $scale:ident)?) => {
+        impl<S: $crate::scalar::Scalar> core::ops::Add for $T<S> {
+            type Output = Self;
+            #[inline]
+            fn add(self, o: Self) -> Self {
+                Self::new($(self.$c + o.$c),+)
+            }
+        }
+        impl<S: $crate::scalar::Scalar> core::ops::Sub for $T<S> {
+            type Output = Self;
+            #[inline]
+            fn sub(self, o: Self) -> Self {
+                Self::new($(self.$c - o.$c),+)
+            }
+        }
+        impl<S: $crate::scalar::Scalar> core::ops::Neg for $T<S> {
+            type Output = Self;
+            #[inline]
+            fn neg(self) -> Self {
+                Self::new($(-self.$c),+)
+            }
+        }
+        $(
+            impl<S: $crate::scalar::Scalar> core::ops::Mul<S> for $T<S> {
+                type Output = Self;
+                #[inline]
+                fn mul(self, k: S) -> Self {
+                    self.$scale(k)
+                }
+            }
+        )?
+    };
+}
+pub(crate) use componentwise_ops;
 
 /// A 2D column vector `[x, y]ᵀ` (essay §2.1).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -19,20 +55,11 @@ pub struct Vec2<S> {
 
 impl<S: Scalar> Vec2<S> {
     /// (0, 0).
-    pub const ZERO: Self = Self {
-        x: S::ZERO,
-        y: S::ZERO,
-    };
+    pub const ZERO: Self = Self::new(S::ZERO, S::ZERO);
     /// The basis vector (1, 0).
-    pub const X: Self = Self {
-        x: S::ONE,
-        y: S::ZERO,
-    };
+    pub const X: Self = Self::new(S::ONE, S::ZERO);
     /// The basis vector (0, 1).
-    pub const Y: Self = Self {
-        x: S::ZERO,
-        y: S::ONE,
-    };
+    pub const Y: Self = Self::new(S::ZERO, S::ONE);
 
     /// `(x, y)`.
     #[must_use]
@@ -89,34 +116,7 @@ impl<S: Scalar> Vec2<S> {
     }
 }
 
-impl<S: Scalar> Add for Vec2<S> {
-    type Output = Self;
-    #[inline]
-    fn add(self, o: Self) -> Self {
-        Self::new(self.x + o.x, self.y + o.y)
-    }
-}
-impl<S: Scalar> Sub for Vec2<S> {
-    type Output = Self;
-    #[inline]
-    fn sub(self, o: Self) -> Self {
-        Self::new(self.x - o.x, self.y - o.y)
-    }
-}
-impl<S: Scalar> Neg for Vec2<S> {
-    type Output = Self;
-    #[inline]
-    fn neg(self) -> Self {
-        Self::new(-self.x, -self.y)
-    }
-}
-impl<S: Scalar> Mul<S> for Vec2<S> {
-    type Output = Self;
-    #[inline]
-    fn mul(self, k: S) -> Self {
-        self.scale(k)
-    }
-}
+componentwise_ops!(Vec2 { x, y }, scale);
 
 /// A 3D column vector `[x, y, z]ᵀ` (essay §2.2; x left↔right, y forward↔back, z up↔down).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -132,29 +132,13 @@ pub struct Vec3<S> {
 
 impl<S: Scalar> Vec3<S> {
     /// (0, 0, 0).
-    pub const ZERO: Self = Self {
-        x: S::ZERO,
-        y: S::ZERO,
-        z: S::ZERO,
-    };
+    pub const ZERO: Self = Self::new(S::ZERO, S::ZERO, S::ZERO);
     /// The basis vector x⃗₀ = (1, 0, 0).
-    pub const X: Self = Self {
-        x: S::ONE,
-        y: S::ZERO,
-        z: S::ZERO,
-    };
+    pub const X: Self = Self::new(S::ONE, S::ZERO, S::ZERO);
     /// The basis vector y⃗₀ = (0, 1, 0).
-    pub const Y: Self = Self {
-        x: S::ZERO,
-        y: S::ONE,
-        z: S::ZERO,
-    };
+    pub const Y: Self = Self::new(S::ZERO, S::ONE, S::ZERO);
     /// The basis vector z⃗₀ = (0, 0, 1).
-    pub const Z: Self = Self {
-        x: S::ZERO,
-        y: S::ZERO,
-        z: S::ONE,
-    };
+    pub const Z: Self = Self::new(S::ZERO, S::ZERO, S::ONE);
 
     /// `(x, y, z)`.
     #[must_use]
@@ -253,39 +237,8 @@ impl<S: Scalar> Vec3<S> {
     #[must_use]
     #[inline]
     pub fn cast<T: Scalar>(self) -> Vec3<T> {
-        Vec3::new(
-            T::from_f64(self.x.to_f64()),
-            T::from_f64(self.y.to_f64()),
-            T::from_f64(self.z.to_f64()),
-        )
+        Vec3::from_array(self.to_array().map(cast_scalar))
     }
 }
 
-impl<S: Scalar> Add for Vec3<S> {
-    type Output = Self;
-    #[inline]
-    fn add(self, o: Self) -> Self {
-        Self::new(self.x + o.x, self.y + o.y, self.z + o.z)
-    }
-}
-impl<S: Scalar> Sub for Vec3<S> {
-    type Output = Self;
-    #[inline]
-    fn sub(self, o: Self) -> Self {
-        Self::new(self.x - o.x, self.y - o.y, self.z - o.z)
-    }
-}
-impl<S: Scalar> Neg for Vec3<S> {
-    type Output = Self;
-    #[inline]
-    fn neg(self) -> Self {
-        Self::new(-self.x, -self.y, -self.z)
-    }
-}
-impl<S: Scalar> Mul<S> for Vec3<S> {
-    type Output = Self;
-    #[inline]
-    fn mul(self, k: S) -> Self {
-        self.scale(k)
-    }
-}
+componentwise_ops!(Vec3 { x, y, z }, scale);
