@@ -224,22 +224,13 @@ impl<S: Scalar> Quat<S> {
     /// `q / |q|` (essay §3.3.4). Errors on the zero quaternion or NaN/∞; works for tiny
     /// (1e-300) and huge (1e300) components.
     pub fn normalize(self) -> Result<Self, RotError> {
-        if !self.is_finite() {
-            return Err(RotError::NonFinite {
-                what: "the quaternion",
-            });
-        }
-        let n2 = self.norm_squared();
-        if n2.is_finite() && n2 >= S::from_f64(1e-30) {
-            let n = n2.sqrt();
-            return Ok(Self::new(self.w / n, self.x / n, self.y / n, self.z / n));
-        }
-        let m = self.max_abs();
-        if !(m > S::ZERO) {
-            return Err(RotError::ZeroQuaternion);
-        }
-        let s = self.scale(S::ONE / m);
-        Ok(s.scale(S::ONE / s.norm_squared().sqrt()))
+        Ok(match self.checked_norm_squared()? {
+            NormSquared::Direct(n2) => {
+                let n = n2.sqrt();
+                Self::new(self.w / n, self.x / n, self.y / n, self.z / n)
+            }
+            NormSquared::Scaled { s, .. } => s.scale(S::ONE / s.norm_squared().sqrt()),
+        })
     }
 
     /// The inverse `q⁻¹ = q* / |q|²` (essay §3.3.5), for any nonzero `q` (not only unit ones).
@@ -253,6 +244,21 @@ impl<S: Scalar> Quat<S> {
     /// assert!(Quat::<f64>::ZERO.inverse().is_err());
     /// ```
     pub fn inverse(self) -> Result<Self, RotError> {
+        Ok(match self.checked_norm_squared()? {
+            NormSquared::Direct(n2) => self.conjugate().scale(S::ONE / n2),
+            // q⁻¹ = (q/m)* / |q/m|² / m
+            NormSquared::Scaled { m, s } => s
+                .conjugate()
+                .scale(S::ONE / s.norm_squared())
+                .scale(S::ONE / m),
+        })
+    }
+
+    /// How [`normalize`](Self::normalize) and [`inverse`](Self::inverse) take `|q|²` without
+    /// under- or overflow: directly when it is finite and at least 1e-30 (the usual path, and
+    /// the one the cost table counts), else from `q / m`, `m` the largest |component|, so tiny
+    /// (1e-300) and huge (1e300) components work. Errors on NaN/∞ and on the zero quaternion.
+    fn checked_norm_squared(self) -> Result<NormSquared<S>, RotError> {
         if !self.is_finite() {
             return Err(RotError::NonFinite {
                 what: "the quaternion",
@@ -260,17 +266,16 @@ impl<S: Scalar> Quat<S> {
         }
         let n2 = self.norm_squared();
         if n2.is_finite() && n2 >= S::from_f64(1e-30) {
-            return Ok(self.conjugate().scale(S::ONE / n2));
+            return Ok(NormSquared::Direct(n2));
         }
         let m = self.max_abs();
         if !(m > S::ZERO) {
             return Err(RotError::ZeroQuaternion);
         }
-        // q⁻¹ = (q/m)* / |q/m|² / m
-        let s = self.scale(S::ONE / m);
-        Ok(s.conjugate()
-            .scale(S::ONE / s.norm_squared())
-            .scale(S::ONE / m))
+        Ok(NormSquared::Scaled {
+            m,
+            s: self.scale(S::ONE / m),
+        })
     }
 
     /// `cos(θ/2) + sin(θ/2)(n_x i + n_y j + n_z k)` for an axis already of unit length
@@ -516,6 +521,14 @@ impl<S: Scalar> Quat<S> {
     pub fn cast<T: Scalar>(self) -> Quat<T> {
         Quat::from_array(self.to_array().map(cast_scalar))
     }
+}
+
+/// See [`Quat::checked_norm_squared`].
+enum NormSquared<S> {
+    /// `|q|²`, safe to use as it is.
+    Direct(S),
+    /// `s = q / m`, with `m` the largest |component| of `q`.
+    Scaled { m: S, s: Quat<S> },
 }
 
 impl<S: Scalar> Mul for Quat<S> {
