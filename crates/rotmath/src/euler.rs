@@ -214,11 +214,8 @@ pub struct Euler<S> {
     pub angles: [S; 3],
 }
 
-/// Closed form of `Rx(a)·Ry(b)·Rz(c)`, rows (14 mul, 4 add after the trig).
-fn closed_xyz<S: Scalar>(a: S, b: S, c: S) -> [[S; 3]; 3] {
-    let (sa, ca) = a.sin_cos();
-    let (sb, cb) = b.sin_cos();
-    let (sc, cc) = c.sin_cos();
+/// Closed form of `Rx(a)·Ry(b)·Rz(c)`, rows, from `(sin, cos)` of a, b and c (14 mul, 4 add).
+fn closed_xyz<S: Scalar>([(sa, ca), (sb, cb), (sc, cc)]: [(S, S); 3]) -> [[S; 3]; 3] {
     let sbcc = sb * cc;
     let sbsc = sb * sc;
     [
@@ -228,11 +225,8 @@ fn closed_xyz<S: Scalar>(a: S, b: S, c: S) -> [[S; 3]; 3] {
     ]
 }
 
-/// Closed form of `Rx(a)·Ry(b)·Rx(c)`, rows (14 mul, 4 add after the trig).
-fn closed_xyx<S: Scalar>(a: S, b: S, c: S) -> [[S; 3]; 3] {
-    let (sa, ca) = a.sin_cos();
-    let (sb, cb) = b.sin_cos();
-    let (sc, cc) = c.sin_cos();
+/// Closed form of `Rx(a)·Ry(b)·Rx(c)`, rows, from `(sin, cos)` of a, b and c (14 mul, 4 add).
+fn closed_xyx<S: Scalar>([(sa, ca), (sb, cb), (sc, cc)]: [(S, S); 3]) -> [[S; 3]; 3] {
     let cbsc = cb * sc;
     let cbcc = cb * cc;
     [
@@ -247,32 +241,26 @@ fn closed_xyx<S: Scalar>(a: S, b: S, c: S) -> [[S; 3]; 3] {
 /// goes into the other one. The non-zeroed outer angle is always solved *after* the other, from
 /// the matrix with that turn removed, so the result reproduces `m` even near the lock.
 fn extract_xyz<S: Scalar>(m: &[[S; 3]; 3], zero_last: bool) -> [S; 3] {
-    let thr = euler_singular_threshold::<S>();
-    if zero_last {
-        let cb = (m[0][0] * m[0][0] + m[0][1] * m[0][1]).sqrt();
-        let b = m[0][2].atan2(cb);
-        let c = if cb < thr {
-            S::ZERO
-        } else {
-            (-m[0][1]).atan2(m[0][0])
-        };
-        let (sc, cc) = c.sin_cos();
-        // Column 1 of M·Rz(−c) is Rx(a)·(0,1,0) = (0, cos a, sin a).
-        let a = (sc * m[2][0] + cc * m[2][1]).atan2(sc * m[1][0] + cc * m[1][1]);
-        [a, b, c]
-    } else {
-        let cb = (m[1][2] * m[1][2] + m[2][2] * m[2][2]).sqrt();
-        let b = m[0][2].atan2(cb);
-        let a = if cb < thr {
-            S::ZERO
-        } else {
-            (-m[1][2]).atan2(m[2][2])
-        };
-        let (sa, ca) = a.sin_cos();
-        // Row 1 of Rx(−a)·M is row 1 of Ry(b)·Rz(c) = (sin c, cos c, 0).
-        let c = (ca * m[1][0] + sa * m[2][0]).atan2(ca * m[1][1] + sa * m[2][1]);
-        [a, b, c]
+    if !zero_last {
+        // With P swapping x and z (a reflection, so P·R_x(θ)·P = R_z(−θ) and so on),
+        // P·mᵀ·P = Rx(c)·Ry(b)·Rz(a): zeroing a is zeroing the last angle of that matrix, whose
+        // entries are m's own (the same products and sums, so the same bits).
+        let n = core::array::from_fn(|i| core::array::from_fn(|j| m[2 - j][2 - i]));
+        let [c, b, a] = extract_xyz(&n, true);
+        return [a, b, c];
     }
+    let thr = euler_singular_threshold::<S>();
+    let cb = (m[0][0] * m[0][0] + m[0][1] * m[0][1]).sqrt();
+    let b = m[0][2].atan2(cb);
+    let c = if cb < thr {
+        S::ZERO
+    } else {
+        (-m[0][1]).atan2(m[0][0])
+    };
+    let (sc, cc) = c.sin_cos();
+    // Column 1 of M·Rz(−c) is Rx(a)·(0,1,0) = (0, cos a, sin a).
+    let a = (sc * m[2][0] + cc * m[2][1]).atan2(sc * m[1][0] + cc * m[1][1]);
+    [a, b, c]
 }
 
 /// Angles (a, b, c) with `m = Rx(a)·Ry(b)·Rx(c)`; `sigma` = ±1 picks the sign of sin b (so b ∈
@@ -386,11 +374,11 @@ impl<S: Scalar> Euler<S> {
     pub fn to_mat3(&self) -> Mat3<S> {
         let (order, t) = self.intrinsic_form();
         let (perm, odd) = order.frame_perm();
-        let s = |x: S| if odd { -x } else { x };
+        let trig = t.map(|x| (if odd { -x } else { x }).sin_cos());
         let m = if order.is_proper() {
-            closed_xyx(s(t[0]), s(t[1]), s(t[2]))
+            closed_xyx(trig)
         } else {
-            closed_xyz(s(t[0]), s(t[1]), s(t[2]))
+            closed_xyz(trig)
         };
         // 4×4 scratch indexed with `& 3`: the indices are axis numbers 0..=2, and the mask lets
         // the compiler drop the bounds checks (there is no panic path at all).
