@@ -293,6 +293,7 @@ pub fn cost_table() -> Vec<CostRow> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::collections::HashMap;
 
     #[test]
     fn counts_basic_ops() {
@@ -330,49 +331,26 @@ mod tests {
     #[test]
     fn cost_table_has_the_rows_the_lesson_needs() {
         let t = cost_table();
-        let get = |n: &str| {
-            t.iter()
-                .find(|r| r.name == n)
-                .map(|r| r.counts)
-                .unwrap_or_default()
-        };
-        assert_eq!(
-            get("matrix × vector"),
-            OpCounts {
-                mul: 9,
-                add: 6,
+        let counts: HashMap<_, _> = t.iter().map(|r| (r.name, r.counts)).collect();
+        // rows with no division, square root or trig: (name, mul, add) is the whole count
+        for (name, mul, add) in [
+            ("matrix × vector", 9, 6),
+            ("quat × quat", 16, 12),
+            ("mat × mat", 27, 18),
+            ("q p q* literal (two Hamilton products)", 32, 24),
+        ] {
+            let want = OpCounts {
+                mul,
+                add,
                 ..OpCounts::ZERO
-            }
-        );
-        assert_eq!(
-            get("quat × quat"),
-            OpCounts {
-                mul: 16,
-                add: 12,
-                ..OpCounts::ZERO
-            }
-        );
-        assert_eq!(
-            get("mat × mat"),
-            OpCounts {
-                mul: 27,
-                add: 18,
-                ..OpCounts::ZERO
-            }
-        );
-        assert_eq!(
-            get("q p q* literal (two Hamilton products)"),
-            OpCounts {
-                mul: 32,
-                add: 24,
-                ..OpCounts::ZERO
-            }
-        );
-        assert_eq!(get("Euler → matrix (three matrix products)").trig, 6);
-        assert_eq!(get("Euler → matrix (three matrix products)").mul, 54);
-        assert_eq!(get("Euler → matrix (closed form)").trig, 6);
-        assert_eq!(get("axis–angle → quaternion").trig, 2);
-        assert_eq!(get("quaternion → matrix").trig, 0);
+            };
+            assert_eq!(counts[name], want, "{name}");
+        }
+        assert_eq!(counts["Euler → matrix (three matrix products)"].trig, 6);
+        assert_eq!(counts["Euler → matrix (three matrix products)"].mul, 54);
+        assert_eq!(counts["Euler → matrix (closed form)"].trig, 6);
+        assert_eq!(counts["axis–angle → quaternion"].trig, 2);
+        assert_eq!(counts["quaternion → matrix"].trig, 0);
         assert!(t.len() >= 10);
     }
 }

@@ -1,5 +1,6 @@
 //! Each mistake in the essay, demonstrated. See docs/errata.md for the write-up of each.
 
+use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use rotmath::analyze_gimbal;
@@ -258,52 +259,33 @@ fn essay_erratum_3_4_re_qp_is_zero_for_vectors_perpendicular_to_the_axis() {
 /// optimized quaternion form (18 mul, 12 add).
 #[test]
 fn essay_erratum_3_5_operation_counts_are_not_the_same() {
-    let rows = cost_table();
-    let get = |n: &str| {
-        rows.iter()
-            .find(|r| r.name == n)
-            .map(|r| r.counts)
-            .unwrap_or_default()
-    };
-    let q_to_m = get("quaternion → matrix");
-    let e_closed = get("Euler → matrix (closed form)");
-    let e_products = get("Euler → matrix (three matrix products)");
-    assert_eq!(
-        q_to_m,
-        OpCounts {
-            mul: 18,
-            add: 12,
+    let counts: HashMap<_, _> = cost_table()
+        .into_iter()
+        .map(|r| (r.name, r.counts))
+        .collect();
+    let q_to_m = counts["quaternion → matrix"];
+    let e_closed = counts["Euler → matrix (closed form)"];
+    let e_products = counts["Euler → matrix (three matrix products)"];
+    for (got, [mul, add, trig]) in [
+        (q_to_m, [18, 12, 0]),
+        (e_closed, [14, 4, 6]),
+        (e_products, [54, 36, 6]),
+    ] {
+        let want = OpCounts {
+            mul,
+            add,
             div: 0,
             sqrt: 0,
-            trig: 0
-        }
-    );
-    assert_eq!(
-        e_closed,
-        OpCounts {
-            mul: 14,
-            add: 4,
-            div: 0,
-            sqrt: 0,
-            trig: 6
-        }
-    );
-    assert_eq!(
-        e_products,
-        OpCounts {
-            mul: 54,
-            add: 36,
-            div: 0,
-            sqrt: 0,
-            trig: 6
-        }
-    );
+            trig,
+        };
+        assert_eq!(got, want);
+    }
     assert_ne!((q_to_m.mul, q_to_m.add), (e_closed.mul, e_closed.add));
     assert_ne!((q_to_m.mul, q_to_m.add), (e_products.mul, e_products.add));
-    assert_eq!(get("axis–angle → quaternion").trig, 2);
-    let mv = get("matrix × vector");
-    let lit = get("q p q* literal (two Hamilton products)");
-    let opt = get("optimized quaternion rotation (v + w·t + u×t, t = 2 u×v)");
+    assert_eq!(counts["axis–angle → quaternion"].trig, 2);
+    let mv = counts["matrix × vector"];
+    let lit = counts["q p q* literal (two Hamilton products)"];
+    let opt = counts["optimized quaternion rotation (v + w·t + u×t, t = 2 u×v)"];
     assert_eq!((mv.mul, mv.add), (9, 6));
     assert_eq!((lit.mul, lit.add), (32, 24));
     assert_eq!((opt.mul, opt.add), (18, 12));
