@@ -92,39 +92,29 @@ fn axis_rotations_match_glam() {
 fn glam_names_mean_these_products() {
     for order in EulerOrder::ALL {
         let letters: Vec<char> = order.to_string().chars().collect();
+        let [l0, l1, l2] = [letters[0], letters[1], letters[2]];
         for [a, b, c] in ANGLES {
-            let intrinsic = rot(letters[0], a) * rot(letters[1], b) * rot(letters[2], c);
-            let extrinsic = rot(letters[2], c) * rot(letters[1], b) * rot(letters[0], a);
-            let gi = DMat3::from_euler(glam_rot(order, Frame::Intrinsic), a, b, c);
-            let ge = DMat3::from_euler(glam_rot(order, Frame::Extrinsic), a, b, c);
-            assert!(
-                gi.abs_diff_eq(intrinsic, 1e-14),
-                "glam {order} is not R{}·R{}·R{}",
-                letters[0],
-                letters[1],
-                letters[2]
-            );
-            assert!(
-                ge.abs_diff_eq(extrinsic, 1e-14),
-                "glam {order}Ex is not R{}·R{}·R{}",
-                letters[2],
-                letters[1],
-                letters[0]
-            );
-            let qi = DMat3::from_quat(DQuat::from_euler(
-                glam_rot(order, Frame::Intrinsic),
-                a,
-                b,
-                c,
-            ));
-            let qe = DMat3::from_quat(DQuat::from_euler(
-                glam_rot(order, Frame::Extrinsic),
-                a,
-                b,
-                c,
-            ));
-            assert!(qi.abs_diff_eq(intrinsic, 1e-14));
-            assert!(qe.abs_diff_eq(extrinsic, 1e-14));
+            for (frame, product, spelled) in [
+                (
+                    Frame::Intrinsic,
+                    rot(l0, a) * rot(l1, b) * rot(l2, c),
+                    [l0, l1, l2],
+                ),
+                (
+                    Frame::Extrinsic,
+                    rot(l2, c) * rot(l1, b) * rot(l0, a),
+                    [l2, l1, l0],
+                ),
+            ] {
+                let name = glam_rot(order, frame);
+                let [p, q, r] = spelled;
+                assert!(
+                    DMat3::from_euler(name, a, b, c).abs_diff_eq(product, 1e-14),
+                    "glam {name:?} is not R{p}·R{q}·R{r}"
+                );
+                let via_quat = DMat3::from_quat(DQuat::from_euler(name, a, b, c));
+                assert!(via_quat.abs_diff_eq(product, 1e-14), "glam {name:?} quat");
+            }
         }
     }
     // The two the command line relies on, spelled out:
