@@ -67,10 +67,36 @@ fn euler(o: &str, frame: Frame, angles: [f64; 3], unit: AngleUnit) -> RotationIn
     }
 }
 
+fn intrinsic(o: &str, angles: [f64; 3], unit: AngleUnit) -> RotationInput {
+    euler(o, Frame::Intrinsic, angles, unit)
+}
+
+fn axis_angle(axis: [f64; 3], angle: f64, unit: AngleUnit) -> RotationInput {
+    RotationInput::AxisAngle {
+        axis: Vec3::from_array(axis),
+        angle,
+        unit,
+    }
+}
+
 const ZYX_IN: EulerTarget = EulerTarget::Extract(EulerOrder::ZYX, Frame::Intrinsic);
+const ZYX_TYPED: EulerTarget = EulerTarget::PreferTyped(EulerOrder::ZYX, Frame::Intrinsic);
 
 fn run(input: RotationInput, target: EulerTarget) -> Conversion {
     convert(&input, target).unwrap_or_else(|e| panic!("{input:?}: {}", e.message))
+}
+
+/// Intrinsic `o` angles in degrees, reported in the order and frame typed.
+fn as_typed(o: &str, deg: [f64; 3]) -> Conversion {
+    run(
+        intrinsic(o, deg, AngleUnit::Degrees),
+        EulerTarget::PreferTyped(order(o), Frame::Intrinsic),
+    )
+}
+
+/// Whether the conversion is glam's quarter turn about z.
+fn is_quarter_turn_about_z(c: &Conversion) -> bool {
+    same_rotation(dquat(c.quat), DQuat::from_rotation_z(FRAC_PI_2), 1e-15)
 }
 
 /// Checks everything that must hold for any conversion against glam: unit quaternion with
@@ -156,28 +182,20 @@ fn nan_infinity_overflow_and_junk_are_refused_with_clear_messages() {
     // the messages, word for word (they are what `rotlab convert` prints after `--flag: `)
     assert_eq!(NumberError::NaN.to_string(), "NaN is not allowed");
     assert_eq!(NumberError::Infinite.to_string(), "infinity is not allowed");
-    assert_eq!(
-        parse_number("1e999").unwrap_err().to_string(),
-        "'1e999' overflows (too large for a 64-bit float)"
-    );
-    assert_eq!(
-        parse_number("").unwrap_err().to_string(),
-        "a number is missing (empty value)"
-    );
-    assert_eq!(
-        parse_number("two").unwrap_err().to_string(),
-        "'two' is not a number"
-    );
-    // what was typed is quoted on one line and at most 60 characters
-    assert_eq!(
-        parse_number("a\u{7}b").unwrap_err().to_string(),
-        "'a b' is not a number"
-    );
     let long = "9".repeat(70) + "x";
-    assert_eq!(
-        parse_number(&long).unwrap_err().to_string(),
-        format!("'{}…' is not a number", "9".repeat(60))
-    );
+    for (text, message) in [
+        (
+            "1e999",
+            "'1e999' overflows (too large for a 64-bit float)".to_owned(),
+        ),
+        ("", "a number is missing (empty value)".to_owned()),
+        ("two", "'two' is not a number".to_owned()),
+        // what was typed is quoted on one line and at most 60 characters
+        ("a\u{7}b", "'a b' is not a number".to_owned()),
+        (&long, format!("'{}…' is not a number", "9".repeat(60))),
+    ] {
+        assert_eq!(parse_number(text).unwrap_err().to_string(), message);
+    }
 }
 
 #[test]
@@ -188,44 +206,21 @@ fn comma_lists_check_the_count_first_and_refuse_empty_items() {
         parse_list("-0.5,0.5,0.5,0.5", 4, c),
         Ok(vec![-0.5, 0.5, 0.5, 0.5])
     );
-    assert_eq!(
-        parse_list("1,2", 3, c),
-        Err(ListError::Count {
-            expected: 3,
-            found: 2
-        })
-    );
-    // spaces do not separate, and the count comes before any number is read
-    assert_eq!(
-        parse_list("1 2 3", 3, c),
-        Err(ListError::Count {
-            expected: 3,
-            found: 1
-        })
-    );
-    assert_eq!(
-        parse_list("x,y", 3, c),
-        Err(ListError::Count {
-            expected: 3,
-            found: 2
-        })
-    );
-    assert_eq!(
-        parse_list("1,,3", 3, c),
-        Err(ListError::Number(NumberError::Empty))
-    );
-    assert_eq!(
-        parse_list("1,nan,3", 3, c),
-        Err(ListError::Number(NumberError::NaN))
-    );
-    assert_eq!(
-        parse_list("1,1e999,inf", 3, c),
-        Err(ListError::Number(NumberError::Overflow("1e999".into())))
-    );
-    assert_eq!(
-        parse_list("", 1, c),
-        Err(ListError::Number(NumberError::Empty))
-    );
+    // spaces do not separate ("1 2 3" is one item), and the count comes before any number
+    // is read ("x,y")
+    for (text, found) in [("1,2", 2), ("1 2 3", 1), ("x,y", 2)] {
+        let want = ListError::Count { expected: 3, found };
+        assert_eq!(parse_list(text, 3, c), Err(want), "{text}");
+    }
+    for (text, count, error) in [
+        ("1,,3", 3, NumberError::Empty),
+        ("1,nan,3", 3, NumberError::NaN),
+        ("1,1e999,inf", 3, NumberError::Overflow("1e999".into())),
+        ("", 1, NumberError::Empty),
+    ] {
+        let want = ListError::Number(error);
+        assert_eq!(parse_list(text, count, c), Err(want), "{text}");
+    }
 }
 
 #[test]
@@ -307,25 +302,14 @@ fn every_order_and_frame_gives_the_product_of_its_turns() {
 
 #[test]
 fn radians_are_read_as_radians() {
-    let c = run(
-        euler(
-            "ZYX",
-            Frame::Intrinsic,
-            [0.5, 0.25, -0.75],
-            AngleUnit::Radians,
-        ),
-        EulerTarget::PreferTyped(EulerOrder::ZYX, Frame::Intrinsic),
-    );
+    let radians = intrinsic("ZYX", [0.5, 0.25, -0.75], AngleUnit::Radians);
+    let c = run(radians, ZYX_TYPED);
     let want = rot('Z', 0.5) * rot('Y', 0.25) * rot('X', -0.75);
     assert!(dmat(&c.matrix).abs_diff_eq(want, 1e-12));
     assert_eq!(c.euler.angles, [0.5, 0.25, -0.75]);
     assert_eq!(c.euler_deg, [0.5, 0.25, -0.75].map(f64::to_degrees));
     let c = run(
-        RotationInput::AxisAngle {
-            axis: Vec3::new(1.0, 2.0, 3.0),
-            angle: 1.25,
-            unit: AngleUnit::Radians,
-        },
+        axis_angle([1.0, 2.0, 3.0], 1.25, AngleUnit::Radians),
         ZYX_IN,
     );
     let want = DQuat::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), 1.25);
@@ -339,21 +323,13 @@ fn extract_reextracts_even_in_the_typed_order_and_prefer_typed_only_in_it() {
     // (turning about x after the y quarter turn is turning about −z before it), so the
     // rotation is Rz(10 − 20)·Ry(90): extracted, with the third angle 0 by convention, it is
     // (−10°, 90°, 0°).
-    let input = euler(
-        "ZYX",
-        Frame::Intrinsic,
-        [10.0, 90.0, 20.0],
-        AngleUnit::Degrees,
-    );
+    let input = intrinsic("ZYX", [10.0, 90.0, 20.0], AngleUnit::Degrees);
     let c = run(input, ZYX_IN);
     check_consistent(&c);
     assert!((c.euler_deg[0] + 10.0).abs() < 1e-9, "{:?}", c.euler_deg);
     assert!((c.euler_deg[1] - 90.0).abs() < 1e-9);
     assert_eq!(c.euler_deg[2], 0.0);
-    let kept = run(
-        input,
-        EulerTarget::PreferTyped(EulerOrder::ZYX, Frame::Intrinsic),
-    );
+    let kept = run(input, ZYX_TYPED);
     assert_eq!(kept.euler_deg, [10.0, 90.0, 20.0]);
     assert_eq!(kept.quat, c.quat);
     // same order, other frame: not the typed triple, extracted
@@ -371,17 +347,9 @@ fn extract_reextracts_even_in_the_typed_order_and_prefer_typed_only_in_it() {
 
 #[test]
 fn extracting_for_another_order_and_frame_rebuilds_the_rotation() {
-    let input = euler(
-        "ZYX",
-        Frame::Intrinsic,
-        [30.0, 45.0, 60.0],
-        AngleUnit::Degrees,
-    );
-    let want = product(
-        "ZYX",
-        Frame::Intrinsic,
-        [30.0, 45.0, 60.0].map(f64::to_radians),
-    );
+    let deg = [30.0, 45.0, 60.0];
+    let input = intrinsic("ZYX", deg, AngleUnit::Degrees);
+    let want = product("ZYX", Frame::Intrinsic, deg.map(f64::to_radians));
     for o in ORDERS {
         for frame in [Frame::Intrinsic, Frame::Extrinsic] {
             if o == "ZYX" && frame == Frame::Intrinsic {
@@ -414,41 +382,17 @@ fn extracting_for_another_order_and_frame_rebuilds_the_rotation() {
 fn gimbal_lock_of_the_reported_angles() {
     // ZYX at β = 90°: z and x line up the same way round only after the turn; from the
     // comment above, only a − c matters → "difference".
-    let c = run(
-        euler(
-            "ZYX",
-            Frame::Intrinsic,
-            [10.0, 90.0, 20.0],
-            AngleUnit::Degrees,
-        ),
-        EulerTarget::PreferTyped(EulerOrder::ZYX, Frame::Intrinsic),
-    );
+    let c = as_typed("ZYX", [10.0, 90.0, 20.0]);
     assert!(c.gimbal.locked);
     assert_eq!(c.gimbal.coupled, Some([0, 2]));
     assert_eq!(c.gimbal.coupled_sum, Some(false));
     assert!(c.gimbal.margin_deg < 1e-9);
     // ZXZ at β = 0: Rz(a)·Rx(0)·Rz(c) = Rz(a + c) → only the sum matters
-    let c = run(
-        euler(
-            "ZXZ",
-            Frame::Intrinsic,
-            [10.0, 0.0, 20.0],
-            AngleUnit::Degrees,
-        ),
-        EulerTarget::PreferTyped(EulerOrder::ZXZ, Frame::Intrinsic),
-    );
+    let c = as_typed("ZXZ", [10.0, 0.0, 20.0]);
     assert!(c.gimbal.locked);
     assert_eq!(c.gimbal.coupled_sum, Some(true));
     // ZYX (30°, 45°, 60°): the middle angle is 45° from ±90°
-    let c = run(
-        euler(
-            "ZYX",
-            Frame::Intrinsic,
-            [30.0, 45.0, 60.0],
-            AngleUnit::Degrees,
-        ),
-        EulerTarget::PreferTyped(EulerOrder::ZYX, Frame::Intrinsic),
-    );
+    let c = as_typed("ZYX", [30.0, 45.0, 60.0]);
     assert!(!c.gimbal.locked);
     assert_eq!(c.gimbal.coupled, None);
     assert!((c.gimbal.margin_deg - 45.0).abs() < 1e-9);
@@ -473,11 +417,7 @@ fn quaternions_are_normalized_and_given_the_canonical_sign() {
     // 2 + 2k: |q| = 2√2, q/|q| = (√½, 0, 0, √½), 90° about z
     let c = run(RotationInput::Quat(Quat::new(2.0, 0.0, 0.0, 2.0)), ZYX_IN);
     assert!((c.typed_norm.unwrap() - 2.0 * 2f64.sqrt()).abs() < 1e-15);
-    assert!(same_rotation(
-        dquat(c.quat),
-        DQuat::from_rotation_z(FRAC_PI_2),
-        1e-15
-    ));
+    assert!(is_quarter_turn_about_z(&c));
     assert!((c.euler_deg[0] - 90.0).abs() < 1e-12);
     assert!(c.euler_deg[1].abs() < 1e-12 && c.euler_deg[2].abs() < 1e-12);
     // w = 0: the first nonzero of x, y, z is made positive: −k → k
@@ -497,27 +437,15 @@ fn quaternions_are_normalized_and_given_the_canonical_sign() {
 fn axis_angle_and_rotation_vector() {
     // any axis length; degrees by default
     let c = run(
-        RotationInput::AxisAngle {
-            axis: Vec3::new(0.0, 0.0, 2.0),
-            angle: 90.0,
-            unit: AngleUnit::Degrees,
-        },
+        axis_angle([0.0, 0.0, 2.0], 90.0, AngleUnit::Degrees),
         ZYX_IN,
     );
-    assert!(same_rotation(
-        dquat(c.quat),
-        DQuat::from_rotation_z(FRAC_PI_2),
-        1e-15
-    ));
+    assert!(is_quarter_turn_about_z(&c));
     assert_eq!(c.axis, Vec3::new(0.0, 0.0, 1.0));
     assert!((c.angle - FRAC_PI_2).abs() < 1e-15);
     // 120° about (1, 1, 1): the cyclic permutation x → y → z → x
     let c = run(
-        RotationInput::AxisAngle {
-            axis: Vec3::new(1.0, 1.0, 1.0),
-            angle: 120.0,
-            unit: AngleUnit::Degrees,
-        },
+        axis_angle([1.0, 1.0, 1.0], 120.0, AngleUnit::Degrees),
         ZYX_IN,
     );
     let cyclic = DMat3::from_cols(DVec3::Y, DVec3::Z, DVec3::X);
@@ -525,11 +453,7 @@ fn axis_angle_and_rotation_vector() {
     check_consistent(&c);
     // −90° about x is reported as +90° about −x (angle in [0, π])
     let c = run(
-        RotationInput::AxisAngle {
-            axis: Vec3::new(1.0, 0.0, 0.0),
-            angle: -90.0,
-            unit: AngleUnit::Degrees,
-        },
+        axis_angle([1.0, 0.0, 0.0], -90.0, AngleUnit::Degrees),
         ZYX_IN,
     );
     assert!((c.angle - FRAC_PI_2).abs() < 1e-15);
@@ -539,11 +463,7 @@ fn axis_angle_and_rotation_vector() {
         RotationInput::RotationVector(Vec3::new(0.0, 0.0, FRAC_PI_2)),
         ZYX_IN,
     );
-    assert!(same_rotation(
-        dquat(c.quat),
-        DQuat::from_rotation_z(FRAC_PI_2),
-        1e-15
-    ));
+    assert!(is_quarter_turn_about_z(&c));
     assert!((c.rotvec.z - FRAC_PI_2).abs() < 1e-15);
     let c = run(
         RotationInput::RotationVector(Vec3::new(0.0, 0.0, 0.0)),
@@ -565,11 +485,7 @@ fn matrices_and_half_turns() {
     // 90° about z written as a matrix: columns are the images of x, y, z
     let m = Mat3::from_rows([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]);
     let c = run(RotationInput::Matrix(m), ZYX_IN);
-    assert!(same_rotation(
-        dquat(c.quat),
-        DQuat::from_rotation_z(FRAC_PI_2),
-        1e-15
-    ));
+    assert!(is_quarter_turn_about_z(&c));
     check_consistent(&c);
 }
 
@@ -581,11 +497,7 @@ fn non_rotations_are_errors_with_the_nearest_rotation_when_close() {
     let err = |i: RotationInput| convert(&i, ZYX_IN).unwrap_err();
     let e = err(RotationInput::Quat(Quat::new(0.0, 0.0, 0.0, 0.0)));
     assert!(e.message.contains("zero"), "{}", e.message);
-    let e = err(RotationInput::AxisAngle {
-        axis: Vec3::new(0.0, 0.0, 0.0),
-        angle: 90.0,
-        unit: AngleUnit::Degrees,
-    });
+    let e = err(axis_angle([0.0, 0.0, 0.0], 90.0, AngleUnit::Degrees));
     assert!(e.message.contains("zero"), "{}", e.message);
     let e = err(RotationInput::RotationVector(Vec3::new(1e308, 1e308, 0.0)));
     assert_eq!(e.message, "too large");
@@ -621,20 +533,11 @@ fn non_rotations_are_errors_with_the_nearest_rotation_when_close() {
 #[test]
 fn huge_and_tiny_values_never_panic() {
     for input in [
-        euler("ZYX", Frame::Intrinsic, [1e308; 3], AngleUnit::Degrees),
-        euler(
-            "ZYX",
-            Frame::Intrinsic,
-            [1e308, 0.0, 0.0],
-            AngleUnit::Radians,
-        ),
+        intrinsic("ZYX", [1e308; 3], AngleUnit::Degrees),
+        intrinsic("ZYX", [1e308, 0.0, 0.0], AngleUnit::Radians),
         RotationInput::Quat(Quat::new(1e-320, 0.0, 0.0, 0.0)),
         RotationInput::Quat(Quat::new(1e308, 1e308, 1e308, 1e308)),
-        RotationInput::AxisAngle {
-            axis: Vec3::new(1e-320, 0.0, 0.0),
-            angle: 1e308,
-            unit: AngleUnit::Degrees,
-        },
+        axis_angle([1e-320, 0.0, 0.0], 1e308, AngleUnit::Degrees),
         RotationInput::RotationVector(Vec3::new(1e-320, 0.0, 0.0)),
     ] {
         if let Ok(c) = convert(&input, ZYX_IN) {
@@ -643,14 +546,6 @@ fn huge_and_tiny_values_never_panic() {
         }
     }
     // 1e308 degrees is finite in radians: converted, not refused
-    let c = run(
-        euler(
-            "ZYX",
-            Frame::Intrinsic,
-            [1e308, 0.0, 0.0],
-            AngleUnit::Degrees,
-        ),
-        EulerTarget::PreferTyped(EulerOrder::ZYX, Frame::Intrinsic),
-    );
+    let c = as_typed("ZYX", [1e308, 0.0, 0.0]);
     assert_eq!(c.euler_deg, [1e308, 0.0, 0.0]);
 }
