@@ -7,7 +7,10 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::measurement::WallTime;
+use criterion::{
+    criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion, Throughput,
+};
 use rotmath::{
     rotate_aos_matrix, rotate_aos_quat_literal, rotate_aos_quat_optimized, rotate_soa,
     rotate_soa_into, rotate_soa_portable, soa_kernel_name, PointsSoa,
@@ -44,52 +47,52 @@ fn per_point(c: &mut Criterion) {
         g.throughput(Throughput::Elements(n as u64));
         let aos = points(n);
         let mut buf = aos.clone();
-        g.bench_with_input(BenchmarkId::new("rotmath_matrix_aos", n), &n, |b, _| {
-            b.iter(|| rotate_aos_matrix(black_box(&m), black_box(&mut buf)))
+        bench_n(&mut g, "rotmath_matrix_aos", n, || {
+            rotate_aos_matrix(black_box(&m), black_box(&mut buf))
         });
-        g.bench_with_input(
-            BenchmarkId::new("rotmath_quat_literal_aos", n),
-            &n,
-            |b, _| b.iter(|| rotate_aos_quat_literal(black_box(&q), black_box(&mut buf))),
-        );
-        g.bench_with_input(
-            BenchmarkId::new("rotmath_quat_optimized_aos", n),
-            &n,
-            |b, _| b.iter(|| rotate_aos_quat_optimized(black_box(&q), black_box(&mut buf))),
-        );
+        bench_n(&mut g, "rotmath_quat_literal_aos", n, || {
+            rotate_aos_quat_literal(black_box(&q), black_box(&mut buf))
+        });
+        bench_n(&mut g, "rotmath_quat_optimized_aos", n, || {
+            rotate_aos_quat_optimized(black_box(&q), black_box(&mut buf))
+        });
         let mut soa = PointsSoa::from_aos(&aos);
-        g.bench_with_input(BenchmarkId::new("rotmath_batch_soa", n), &n, |b, _| {
-            b.iter(|| rotate_soa(black_box(&m), black_box(&mut soa)))
+        bench_n(&mut g, "rotmath_batch_soa", n, || {
+            rotate_soa(black_box(&m), black_box(&mut soa))
         });
-        g.bench_with_input(
-            BenchmarkId::new("rotmath_batch_soa_portable", n),
-            &n,
-            |b, _| b.iter(|| rotate_soa_portable(black_box(&m), black_box(&mut soa))),
-        );
+        bench_n(&mut g, "rotmath_batch_soa_portable", n, || {
+            rotate_soa_portable(black_box(&m), black_box(&mut soa))
+        });
         let mut gpts: Vec<glam::Vec3> = aos.iter().map(|p| glam::Vec3::from_array(*p)).collect();
-        g.bench_with_input(BenchmarkId::new("glam_mat3_per_point", n), &n, |b, _| {
-            b.iter(|| {
-                let gm = black_box(gm);
-                for p in black_box(&mut gpts).iter_mut() {
-                    *p = gm * *p;
-                }
-            })
+        bench_n(&mut g, "glam_mat3_per_point", n, || {
+            let gm = black_box(gm);
+            for p in black_box(&mut gpts).iter_mut() {
+                *p = gm * *p;
+            }
         });
-        g.bench_with_input(BenchmarkId::new("glam_quat_per_point", n), &n, |b, _| {
-            b.iter(|| {
-                let gq = black_box(gq);
-                for p in black_box(&mut gpts).iter_mut() {
-                    *p = gq * *p;
-                }
-            })
+        bench_n(&mut g, "glam_quat_per_point", n, || {
+            let gq = black_box(gq);
+            for p in black_box(&mut gpts).iter_mut() {
+                *p = gq * *p;
+            }
         });
         let src = aos.clone();
         let mut dst = aos.clone();
-        g.bench_with_input(BenchmarkId::new("copy_same_bytes", n), &n, |b, _| {
-            b.iter(|| black_box(&mut dst).copy_from_slice(black_box(&src)))
+        bench_n(&mut g, "copy_same_bytes", n, || {
+            black_box(&mut dst).copy_from_slice(black_box(&src))
         });
     }
     g.finish();
+}
+
+/// One benchmark of `g` with parameter `n`, timing `routine`.
+fn bench_n<R>(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    n: usize,
+    mut routine: impl FnMut() -> R,
+) {
+    g.bench_with_input(BenchmarkId::new(name, n), &n, |b, _| b.iter(&mut routine));
 }
 
 fn batch_vs_copy(c: &mut Criterion) {
@@ -141,105 +144,60 @@ fn single_ops(c: &mut Criterion) {
     let gquats2: Vec<glam::Quat> = quats2.iter().map(|&q| q.into()).collect();
     let gmats: Vec<glam::Mat3> = mats.iter().map(|&m| m.into()).collect();
     let gmats2: Vec<glam::Mat3> = mats2.iter().map(|&m| m.into()).collect();
-    let mut out_m = vec![Mat3::<f32>::IDENTITY; K];
-    let mut out_gm = vec![glam::Mat3::IDENTITY; K];
-    let mut out_q = vec![Quat::<f32>::IDENTITY; K];
-    let mut out_gq = vec![glam::Quat::IDENTITY; K];
 
-    let mut g = c.benchmark_group("ops_f32");
-    g.throughput(Throughput::Elements(K as u64));
-    g.bench_function("euler_to_mat3/rotmath_closed_form", |b| {
-        b.iter(|| {
-            for (o, e) in out_m.iter_mut().zip(black_box(&eulers)) {
-                *o = e.to_mat3();
-            }
-            black_box(&mut out_m);
-        })
+    let mut ops = PerElement(c.benchmark_group("ops_f32"));
+    ops.0.throughput(Throughput::Elements(K as u64));
+    ops.map("euler_to_mat3/rotmath_closed_form", &eulers, |e| {
+        e.to_mat3()
     });
-    g.bench_function("euler_to_mat3/rotmath_three_products", |b| {
-        b.iter(|| {
-            for (o, e) in out_m.iter_mut().zip(black_box(&eulers)) {
-                *o = e.to_mat3_by_products();
-            }
-            black_box(&mut out_m);
-        })
+    ops.map("euler_to_mat3/rotmath_three_products", &eulers, |e| {
+        e.to_mat3_by_products()
     });
-    g.bench_function("euler_to_mat3/glam", |b| {
-        b.iter(|| {
-            // the order is a run-time value for rotmath too (inside each Euler)
-            let rot = black_box(glam::EulerRot::ZYX);
-            for (o, e) in out_gm.iter_mut().zip(black_box(&eulers)) {
-                let [x, y, z] = e.angles;
-                *o = glam::Mat3::from_euler(rot, x, y, z);
-            }
-            black_box(&mut out_gm);
-        })
+    // the order is a run-time value for rotmath too (inside each Euler)
+    let rot = black_box(glam::EulerRot::ZYX);
+    ops.map("euler_to_mat3/glam", &eulers, |e| {
+        let [x, y, z] = e.angles;
+        glam::Mat3::from_euler(rot, x, y, z)
     });
-    g.bench_function("quat_to_mat3/rotmath", |b| {
-        b.iter(|| {
-            for (o, q) in out_m.iter_mut().zip(black_box(&quats)) {
-                *o = q.to_mat3();
-            }
-            black_box(&mut out_m);
-        })
-    });
-    g.bench_function("quat_to_mat3/glam", |b| {
-        b.iter(|| {
-            for (o, q) in out_gm.iter_mut().zip(black_box(&gquats)) {
-                *o = glam::Mat3::from_quat(*q);
-            }
-            black_box(&mut out_gm);
-        })
-    });
-    g.bench_function("quat_mul/rotmath", |b| {
-        b.iter(|| {
-            for ((o, p), q) in out_q
-                .iter_mut()
-                .zip(black_box(&quats))
-                .zip(black_box(&quats2))
-            {
-                *o = *p * *q;
-            }
-            black_box(&mut out_q);
-        })
-    });
-    g.bench_function("quat_mul/glam", |b| {
-        b.iter(|| {
-            for ((o, p), q) in out_gq
-                .iter_mut()
-                .zip(black_box(&gquats))
-                .zip(black_box(&gquats2))
-            {
-                *o = *p * *q;
-            }
-            black_box(&mut out_gq);
-        })
-    });
-    g.bench_function("mat_mul/rotmath", |b| {
-        b.iter(|| {
-            for ((o, p), q) in out_m
-                .iter_mut()
-                .zip(black_box(&mats))
-                .zip(black_box(&mats2))
-            {
-                *o = p.mul_mat3(q);
-            }
-            black_box(&mut out_m);
-        })
-    });
-    g.bench_function("mat_mul/glam", |b| {
-        b.iter(|| {
-            for ((o, p), q) in out_gm
-                .iter_mut()
-                .zip(black_box(&gmats))
-                .zip(black_box(&gmats2))
-            {
-                *o = *p * *q;
-            }
-            black_box(&mut out_gm);
-        })
-    });
-    g.finish();
+    ops.map("quat_to_mat3/rotmath", &quats, |q| q.to_mat3());
+    ops.map("quat_to_mat3/glam", &gquats, |q| glam::Mat3::from_quat(*q));
+    ops.zip("quat_mul/rotmath", &quats, &quats2, |p, q| *p * *q);
+    ops.zip("quat_mul/glam", &gquats, &gquats2, |p, q| *p * *q);
+    ops.zip("mat_mul/rotmath", &mats, &mats2, |p, q| p.mul_mat3(q));
+    ops.zip("mat_mul/glam", &gmats, &gmats2, |p, q| *p * *q);
+    ops.0.finish();
+}
+
+/// A group of benchmarks that each apply one operation to every element of their inputs per
+/// iteration, writing the results to an output buffer made before timing starts.
+struct PerElement<'a>(BenchmarkGroup<'a, WallTime>);
+
+impl PerElement<'_> {
+    /// `out[i] = f(&inputs[i])`.
+    fn map<I, O>(&mut self, name: &str, inputs: &[I], f: impl Fn(&I) -> O) {
+        let mut out: Vec<O> = inputs.iter().map(&f).collect();
+        self.0.bench_function(name, |b| {
+            b.iter(|| {
+                for (o, x) in out.iter_mut().zip(black_box(inputs)) {
+                    *o = f(x);
+                }
+                black_box(&mut out);
+            })
+        });
+    }
+
+    /// `out[i] = f(&a[i], &b[i])`.
+    fn zip<A, B, O>(&mut self, name: &str, a: &[A], b: &[B], f: impl Fn(&A, &B) -> O) {
+        let mut out: Vec<O> = a.iter().zip(b).map(|(p, q)| f(p, q)).collect();
+        self.0.bench_function(name, |bencher| {
+            bencher.iter(|| {
+                for ((o, p), q) in out.iter_mut().zip(black_box(a)).zip(black_box(b)) {
+                    *o = f(p, q);
+                }
+                black_box(&mut out);
+            })
+        });
+    }
 }
 
 fn config() -> Criterion {
