@@ -47,6 +47,27 @@ impl MeshData {
         self.flat_triangle(a, c, d, color);
     }
 
+    /// A smooth surface over a (rows + 1) × (cols + 1) grid of vertices, `vertex(r, c)` giving
+    /// each one's position and normal, row by row; two triangles per cell.
+    fn grid(rows: u32, cols: u32, vertex: impl Fn(u32, u32) -> (Vec3, Vec3)) -> MeshData {
+        let mut m = MeshData::default();
+        for r in 0..=rows {
+            for c in 0..=cols {
+                let (position, normal) = vertex(r, c);
+                m.push(position, normal, WHITE);
+            }
+        }
+        let row = cols + 1;
+        for r in 0..rows {
+            for c in 0..cols {
+                let a = r * row + c;
+                let b = a + row;
+                m.indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
+            }
+        }
+        m
+    }
+
     /// An axis-aligned box, flat shaded.
     fn cuboid(&mut self, center: Vec3, half: Vec3, color: [f32; 4]) {
         let p = |sx: f32, sy: f32, sz: f32| center + half * Vec3::new(sx, sy, sz);
@@ -131,48 +152,24 @@ pub fn cone(segments: u32) -> MeshData {
 /// UV sphere of radius 1 centred at the origin.
 #[must_use]
 pub fn sphere(slices: u32, stacks: u32) -> MeshData {
-    let mut m = MeshData::default();
-    for j in 0..=stacks {
+    MeshData::grid(stacks, slices, |j, i| {
         let v = PI * j as f32 / stacks as f32;
-        for i in 0..=slices {
-            let u = TAU * i as f32 / slices as f32;
-            let p = Vec3::new(v.sin() * u.cos(), v.sin() * u.sin(), v.cos());
-            m.push(p, p, WHITE);
-        }
-    }
-    let row = slices + 1;
-    for j in 0..stacks {
-        for i in 0..slices {
-            let a = j * row + i;
-            let b = a + row;
-            m.indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
-        }
-    }
-    m
+        let u = TAU * i as f32 / slices as f32;
+        let p = Vec3::new(v.sin() * u.cos(), v.sin() * u.sin(), v.cos());
+        (p, p)
+    })
 }
 
 /// Torus in the XY plane (its axis is Z), major radius 1, tube radius `minor`.
 #[must_use]
 pub fn torus(minor: f32, rings: u32, sides: u32) -> MeshData {
-    let mut m = MeshData::default();
-    for i in 0..=rings {
+    MeshData::grid(rings, sides, |i, j| {
         let u = TAU * i as f32 / rings as f32;
         let center = Vec3::new(u.cos(), u.sin(), 0.0);
-        for j in 0..=sides {
-            let v = TAU * j as f32 / sides as f32;
-            let n = center * v.cos() + Vec3::Z * v.sin();
-            m.push(center + minor * n, n, WHITE);
-        }
-    }
-    let row = sides + 1;
-    for i in 0..rings {
-        for j in 0..sides {
-            let a = i * row + j;
-            let b = a + row;
-            m.indices.extend_from_slice(&[a, b, a + 1, a + 1, b, b + 1]);
-        }
-    }
-    m
+        let v = TAU * j as f32 / sides as f32;
+        let n = center * v.cos() + Vec3::Z * v.sin();
+        (center + minor * n, n)
+    })
 }
 
 /// Square from (−1, −1, 0) to (1, 1, 0), normal +Z.
