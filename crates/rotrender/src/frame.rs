@@ -161,36 +161,33 @@ mod tests {
         let shaft = &frame.instances[0]; // Cylinder sorts before Cone
         assert_close(
             shaft.model.as_flattened(),
-            &[
-                0.0, 0.0, -0.1, 0.0, //
-                0.0, 0.1, 0.0, 0.0, //
-                1.55, 0.0, 0.0, 0.0, //
-                1.0, 2.0, 3.0, 1.0,
-            ],
+            &along_x(0.1, 1.55, [1.0, 2.0, 3.0]),
         );
-        // Inverse transpose of R·S is R·S⁻¹.
-        let k = 1.0 / 1.55;
+        // Inverse transpose of R·S is R·S⁻¹: the same turn, the scales inverted.
         assert_close(
             shaft.normal.as_flattened(),
-            &[
-                0.0, 0.0, -10.0, 0.0, //
-                0.0, 10.0, 0.0, 0.0, //
-                k, 0.0, 0.0, 0.0,
-            ],
+            &along_x(1.0 / 0.1, 1.0 / 1.55, [0.0; 3])[..12],
         );
         assert_eq!(shaft.color, colors::X);
 
         let head = &frame.instances[1]; // radius 2.4 · 0.1, starts where the shaft ends
         assert_close(
             head.model.as_flattened(),
-            &[
-                0.0, 0.0, -0.24, 0.0, //
-                0.0, 0.24, 0.0, 0.0, //
-                0.45, 0.0, 0.0, 0.0, //
-                2.55, 2.0, 3.0, 1.0,
-            ],
+            &along_x(0.24, 0.45, [2.55, 2.0, 3.0]),
         );
         assert_eq!(head.color, colors::X);
+    }
+
+    /// By columns, the model of a mesh along +Z scaled to `radius` across and `length` along,
+    /// turned onto +X (a quarter turn about +Y: x → −z, z → x) and moved to `origin`.
+    fn along_x(radius: f32, length: f32, origin: [f32; 3]) -> [f32; 16] {
+        let [x, y, z] = origin;
+        [
+            0.0, 0.0, -radius, 0.0, //
+            0.0, radius, 0.0, 0.0, //
+            length, 0.0, 0.0, 0.0, //
+            x, y, z, 1.0,
+        ]
     }
 
     #[test]
