@@ -2,7 +2,7 @@
 // frame comes, the backend is the expected one, every lesson is reached with Page Down and
 // draws (3D figures counted by their axis colours), and the page logs no error.
 
-import { after, before, describe, test } from 'node:test';
+import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { LESSONS, FIRST_LESSON, MIN_SHADED_PIXELS } from './lessons.mjs';
 import {
@@ -11,31 +11,19 @@ import {
   assertNonBlank,
   countColours,
   dataset,
-  launch,
   openPage,
   screenshot,
-  startServer,
+  useBrowser,
+  useServer,
   waitForFirstFrame,
   waitForLesson,
 } from './helpers.mjs';
 
-let server;
-before(async () => {
-  server = await startServer();
-});
-after(async () => {
-  await server?.close();
-});
+const server = useServer();
 
 for (const backend of BACKENDS) {
   describe(backend.name, () => {
-    let browser;
-    before(async () => {
-      browser = await launch(backend.flags);
-    });
-    after(async () => {
-      await browser?.close();
-    });
+    const browser = useBrowser(backend.flags);
 
     test(`?backend=${backend.query} starts on ${backend.expect} and draws every lesson`, async () => {
       const { page, problems, info } = await openPage(browser.context, server.url);

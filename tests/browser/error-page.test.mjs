@@ -1,25 +1,19 @@
 // When rotlab cannot start, the page says why in words: never a blank page.
 
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   BASE_FLAGS,
   FIRST_FRAME_TIMEOUT_MS,
   NO_GPU_FLAGS,
-  launch,
   openPage,
   screenshot,
-  startServer,
+  useServer,
   waitForFirstFrame,
+  withBrowser,
 } from './helpers.mjs';
 
-let server;
-before(async () => {
-  server = await startServer();
-});
-after(async () => {
-  await server?.close();
-});
+const server = useServer();
 
 /** The one console.error a failure may cause: the page's own account of it, as main.js's
  * fail() logs it (`rotlab: MESSAGE (DETAIL)`), from what the error box shows. Anything else
@@ -50,36 +44,28 @@ async function errorText(context, url, name) {
   return { message, text };
 }
 
-test('with WebGPU and WebGL2 both unavailable the error page explains', async () => {
-  const browser = await launch([...BASE_FLAGS, ...NO_GPU_FLAGS]);
-  try {
-    const { message, text } = await errorText(browser.context, server.url, 'no-gpu');
+test('with WebGPU and WebGL2 both unavailable the error page explains', () =>
+  withBrowser([...BASE_FLAGS, ...NO_GPU_FLAGS], async (context) => {
+    const { message, text } = await errorText(context, server.url, 'no-gpu');
     assert.match(text, /rotlab could not start/);
     assert.ok(message.length > 20, `a message in words, got '${message}'`);
     assert.match(text, /WebGPU/);
     assert.match(text, /WebGL2/);
-  } finally {
-    await browser.close();
-  }
-});
+  }));
 
-test('a forced backend the browser lacks, or an unknown one, is explained', async () => {
-  const browser = await launch(BASE_FLAGS); // WebGL2 only: no WebGPU adapter
-  try {
-    const gpu = await errorText(browser.context, `${server.url}?backend=webgpu`, 'no-webgpu');
+test('a forced backend the browser lacks, or an unknown one, is explained', () =>
+  withBrowser(BASE_FLAGS, async (context) => {
+    // BASE_FLAGS: WebGL2 only, no WebGPU adapter
+    const gpu = await errorText(context, `${server.url}?backend=webgpu`, 'no-webgpu');
     assert.match(gpu.text, /WebGPU/);
     assert.ok(gpu.message.length > 20, `a message in words, got '${gpu.message}'`);
-    const bogus = await errorText(browser.context, `${server.url}?backend=bogus`, 'unknown-backend');
+    const bogus = await errorText(context, `${server.url}?backend=bogus`, 'unknown-backend');
     assert.match(bogus.text, /unknown backend 'bogus'/);
-  } finally {
-    await browser.close();
-  }
-});
+  }));
 
-test('a lost WebGL context stops the app with a message, not a frozen canvas', async () => {
-  const browser = await launch(BASE_FLAGS);
-  try {
-    const { page, problems } = await openPage(browser.context, server.url);
+test('a lost WebGL context stops the app with a message, not a frozen canvas', () =>
+  withBrowser(BASE_FLAGS, async (context) => {
+    const { page, problems } = await openPage(context, server.url);
     await page.goto(`${server.url}?backend=webgl`);
     await waitForFirstFrame(page);
     assert.deepEqual(problems, [], 'no problem before the context is lost');
@@ -91,7 +77,4 @@ test('a lost WebGL context stops the app with a message, not a frozen canvas', a
     assert.match(await page.locator('#error-message').innerText(), /graphics context/);
     await screenshot(page, 'error/context-lost');
     assert.deepEqual(problems, await expectedProblems(page), 'the page reports its own account of the loss and nothing else');
-  } finally {
-    await browser.close();
-  }
-});
+  }));

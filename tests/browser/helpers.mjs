@@ -2,6 +2,7 @@
 // the first frame, screenshots and the pixel checks.
 
 import { createRequire } from 'node:module';
+import { after, before } from 'node:test';
 import { mkdtemp, mkdir, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
@@ -71,7 +72,19 @@ export async function startServer({ root } = {}) {
   };
 }
 
-/** Chromium with a fresh profile. */
+/** The server for the tests of this file (see startServer): started before them, closed
+ * after them. Read `.url` inside a test, once it is set. */
+export function useServer() {
+  const server = { url: undefined, close: async () => {} };
+  before(async () => {
+    Object.assign(server, await startServer());
+  });
+  after(async () => {
+    await server.close();
+  });
+  return server;
+}
+
 export async function launch(flags, { viewport = VIEWPORT } = {}) {
   const profile = await mkdtemp(path.join(tmpdir(), 'rotlab-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
@@ -87,6 +100,29 @@ export async function launch(flags, { viewport = VIEWPORT } = {}) {
       await rm(profile, { recursive: true, force: true });
     },
   };
+}
+
+/** Chromium with `flags` (see launch) for the tests of the enclosing describe(), or of the
+ * file: launched before them, closed after them. Read `.context` inside a test. */
+export function useBrowser(flags) {
+  const browser = { context: undefined, close: async () => {} };
+  before(async () => {
+    Object.assign(browser, await launch(flags));
+  });
+  after(async () => {
+    await browser.close();
+  });
+  return browser;
+}
+
+/** Runs `fn(context)` in a chromium of its own with `flags`, and closes it whatever happens. */
+export async function withBrowser(flags, fn) {
+  const browser = await launch(flags);
+  try {
+    return await fn(browser.context);
+  } finally {
+    await browser.close();
+  }
 }
 
 /** A new page that records console errors, uncaught errors and requests to other origins. */

@@ -1,7 +1,7 @@
 // Using the page as a person would, in each backend: deep links, the keyboard, the address
 // bar's fragment, dragging a 3D view, a phone-sized window; and the dark theme.
 
-import { after, before, describe, test } from 'node:test';
+import { before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { DRAG_LESSON, FIRST_LESSON, LESSONS, MIN_SHADED_PIXELS } from './lessons.mjs';
 import {
@@ -12,14 +12,15 @@ import {
   dataset,
   differingFraction,
   figureBounds,
-  launch,
   meanLuminance,
   openPage,
   screenshot,
   settle,
-  startServer,
+  useBrowser,
+  useServer,
   waitForFirstFrame,
   waitForLesson,
+  withBrowser,
 } from './helpers.mjs';
 
 const ids = Object.keys(LESSONS);
@@ -34,25 +35,15 @@ async function waitForHash(page, hash) {
   }
 }
 
-let server;
-before(async () => {
-  server = await startServer();
-});
-after(async () => {
-  await server?.close();
-});
+const server = useServer();
 
 for (const backend of BACKENDS) {
   describe(`${backend.name}: a person using the page`, () => {
-    let browser;
+    const browser = useBrowser(backend.flags);
     let page;
     let problems;
     before(async () => {
-      browser = await launch(backend.flags);
       ({ page, problems } = await openPage(browser.context, server.url));
-    });
-    after(async () => {
-      await browser?.close();
     });
 
     test('a link to a lesson opens that lesson', async () => {
@@ -154,12 +145,11 @@ for (const backend of BACKENDS) {
   });
 }
 
-test('the theme follows prefers-color-scheme at start', async () => {
-  const browser = await launch(BACKENDS[0].flags);
-  try {
+test('the theme follows prefers-color-scheme at start', () =>
+  withBrowser(BACKENDS[0].flags, async (context) => {
     const lum = {};
     for (const scheme of ['light', 'dark']) {
-      const { page, problems } = await openPage(browser.context, server.url);
+      const { page, problems } = await openPage(context, server.url);
       await page.emulateMedia({ colorScheme: scheme });
       await page.goto(`${server.url}#quaternions`);
       await waitForFirstFrame(page);
@@ -168,7 +158,4 @@ test('the theme follows prefers-color-scheme at start', async () => {
       await page.close();
     }
     assert.ok(lum.light > 180 && lum.dark < 80, `mean luminance light ${lum.light.toFixed(0)}, dark ${lum.dark.toFixed(0)}`);
-  } finally {
-    await browser.close();
-  }
-});
+  }));

@@ -8,16 +8,14 @@ import { mkdir, mkdtemp, readFile, rm, symlink, writeFile } from 'node:fs/promis
 import { request } from 'node:http';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { REPO, SERVER, startServer } from './helpers.mjs';
+import { REPO, SERVER, startServer, useServer } from './helpers.mjs';
 
-let server;
+const server = useServer();
 let scratch; // temporary folders for the roots made here
 before(async () => {
-  server = await startServer();
   scratch = await mkdtemp(path.join(tmpdir(), 'rotlab-server-test-'));
 });
 after(async () => {
-  await server?.close();
   if (scratch) await rm(scratch, { recursive: true, force: true });
 });
 
