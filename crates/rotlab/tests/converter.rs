@@ -3,7 +3,6 @@
 mod common;
 
 use common::*;
-use egui_kittest::kittest::Queryable;
 use rotlab::lessons::converter;
 use rotmath::{Mat3, Quat};
 use serde_json::{json, Value};
@@ -152,8 +151,7 @@ fn converter_rejects_bad_text_and_keeps_the_last_good_result() {
         converter::f6(good.y),
         converter::f6(good.z)
     );
-    h.get_by_label("Quaternion").click_accesskit();
-    h.run();
+    click(&mut h, "Quaternion");
     assert_eq!(state(&h)["kind"], json!("Quaternion"));
     for (text, message) in [
         ("nan, 0, 0, 0", "Quaternion: NaN is not allowed"),
@@ -166,17 +164,13 @@ fn converter_rejects_bad_text_and_keeps_the_last_good_result() {
             "'1e999' overflows (too large for a 64-bit float)",
         ),
     ] {
-        h.get_by_label("Quaternion text")
-            .set_text_value_accesskit(text);
-        h.run();
+        set_text(&mut h, "Quaternion text", text);
         assert_eq!(state(&h)["quat_text"], json!(text));
         assert_shows(&h, message);
         assert_shows(&h, "showing the last valid one");
         assert_shows(&h, &w_first);
     }
-    h.get_by_label("Quaternion text")
-        .set_text_value_accesskit("[0, 0, 0, 2]");
-    h.run();
+    set_text(&mut h, "Quaternion text", "[0, 0, 0, 2]");
     assert_shows(&h, "(0.000000, 0.000000, 0.000000, 1.000000)");
     assert_shows(&h, "You typed |q| = 2");
 }
@@ -184,11 +178,8 @@ fn converter_rejects_bad_text_and_keeps_the_last_good_result() {
 #[test]
 fn converter_orthonormalizes_a_nearly_orthonormal_matrix() {
     let mut h = app("converter", DESKTOP, false);
-    h.get_by_label("Matrix").click_accesskit();
-    h.run();
-    h.get_by_label("Matrix text")
-        .set_text_value_accesskit("1 0 0\n0 1 0\n0 0 1.01");
-    h.run();
+    click(&mut h, "Matrix");
+    set_text(&mut h, "Matrix text", "1 0 0\n0 1 0\n0 0 1.01");
     assert_shows(&h, "not orthonormal");
     click(&mut h, "Orthonormalize");
     let text = state(&h)["matrix_text"].as_str().unwrap().to_owned();
@@ -201,11 +192,9 @@ fn converter_orthonormalizes_a_nearly_orthonormal_matrix() {
     assert!(conv.matrix.max_abs_diff(&Mat3::IDENTITY) < 1e-12);
     assert!(!shows(&h, "not orthonormal"));
     // a mirror gets no such button
-    h.get_by_label("Matrix text")
-        .set_text_value_accesskit("1 0 0 0 1 0 0 0 -1");
-    h.run();
+    set_text(&mut h, "Matrix text", "1 0 0 0 1 0 0 0 -1");
     assert_shows(&h, "determinant");
-    assert!(h.query_by_label("Orthonormalize").is_none());
+    assert!(!has_label(&h, "Orthonormalize"));
 }
 
 #[test]

@@ -70,7 +70,7 @@ fn cost_benchmark_runs_only_when_asked_and_measures_every_method() {
     h.step();
     click(&mut h, "Cancel benchmark");
     assert!(shows(&h, "(cancelled)") || shows(&h, "Nothing measured yet"));
-    assert!(h.query_by_label("Run benchmark").is_some());
+    assert!(has_label(&h, "Run benchmark"));
 }
 
 #[test]
@@ -116,8 +116,7 @@ fn cost_drift_is_deterministic_and_renormalizing_keeps_rotations() {
     click(&mut h, "Renormalize after every step");
     assert_eq!(state(&h)["renormalize"], json!(true));
     assert_shows(&h, "Renormalized every step:");
-    h.get_by_label("Drift steps").set_value_accesskit(f64::NAN);
-    h.run();
+    set_number(&mut h, "Drift steps", f64::NAN);
     assert_eq!(state(&h)["drift_steps"], json!(10000.0));
     assert_shows(&h, "not a finite number");
     assert!(set_state(&mut h, json!({"bench_n": 5.0})).is_err());

@@ -3,7 +3,6 @@
 mod common;
 
 use common::*;
-use egui_kittest::kittest::Queryable;
 use rotlab::lessons::{rotating_vectors, slerp};
 use serde_json::Value;
 
@@ -40,8 +39,7 @@ fn errata_buttons_open_the_lessons_in_their_states() {
     for (button, lesson, want) in cases {
         h.state_mut().select("errata").unwrap();
         h.run();
-        h.get_by_label(button).click_accesskit();
-        h.run();
+        click(&mut h, button);
         assert_eq!(h.state().current_lesson().id(), lesson, "{button}");
         if let Some(want) = want {
             assert_eq!(state(&h), want, "{button}");
@@ -50,8 +48,7 @@ fn errata_buttons_open_the_lessons_in_their_states() {
     // and the page that opened shows the mistake
     h.state_mut().select("errata").unwrap();
     h.run();
-    h.get_by_label("Show NaN for equal ends").click_accesskit();
-    h.run();
+    click(&mut h, "Show NaN for equal ends");
     assert_shows(&h, "NaN: the two quaternions are equal");
 }
 

@@ -3,17 +3,15 @@
 mod common;
 
 use common::*;
-use egui_kittest::kittest::Queryable;
 use rotmath::Mat3;
 
 #[test]
 fn euler_order_change_shows_rotmaths_matrix() {
     let mut h = app("euler-angles", DESKTOP, false);
-    h.get_by_label("three.js").click();
-    h.run();
-    let state = h.state().current_lesson().state();
-    assert_eq!(state["order"], serde_json::json!("XYZ"));
-    let a = &state["attitude"];
+    click_on_screen(&mut h, "three.js");
+    let s = state(&h);
+    assert_eq!(s["order"], serde_json::json!("XYZ"));
+    let a = &s["attitude"];
     let (yaw, pitch, roll) = (
         a["yaw_deg"].as_f64().unwrap(),
         a["pitch_deg"].as_f64().unwrap(),
@@ -29,14 +27,12 @@ fn euler_order_change_shows_rotmaths_matrix() {
 #[test]
 fn euler_lesson_takes_proper_euler_orders_too() {
     let mut h = app("euler-angles", DESKTOP, false);
-    h.state_mut()
-        .current_lesson_mut()
-        .set_state(serde_json::json!({"order": "ZXZ", "frame": "Intrinsic", "proper_deg": [30.0, 40.0, -20.0]}))
-        .unwrap();
-    h.run();
-    assert!(h
-        .query_by_label_contains("R = Rz(1st) · Rx(2nd) · Rz(3rd)")
-        .is_some());
+    set_state(
+        &mut h,
+        serde_json::json!({"order": "ZXZ", "frame": "Intrinsic", "proper_deg": [30.0, 40.0, -20.0]}),
+    )
+    .unwrap();
+    assert!(has_label_containing(&h, "R = Rz(1st) · Rx(2nd) · Rz(3rd)"));
     let glam_m = glam::DMat3::from_euler(
         glam::EulerRot::ZXZ,
         30f64.to_radians(),

@@ -10,19 +10,12 @@ use rotmath::{Euler, EulerOrder, Frame};
 fn gimbal_lock_button_locks_and_the_matrix_collapses_to_one_angle() {
     let mut h = app("gimbal-lock", DESKTOP, false);
     assert!(
-        h.query_by_label("LOCKED").is_none(),
+        !has_label(&h, "LOCKED"),
         "not locked at the start (β = 60°)"
     );
-    h.get_by_label("Middle angle to 90°").click();
-    h.run();
-    assert!(h.query_by_label("LOCKED").is_some(), "locked at β = 90°");
-    let state = h.state().current_lesson().state();
-    let angles: Vec<f64> = state["angles_deg"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_f64().unwrap())
-        .collect();
+    click_on_screen(&mut h, "Middle angle to 90°");
+    assert!(has_label(&h, "LOCKED"), "locked at β = 90°");
+    let angles = f64s(&state(&h)["angles_deg"]);
     assert_eq!(angles[1], 90.0);
     // The matrix shown is rotmath's, and it is the essay's single-angle form with θ = α − γ.
     let e = Euler::new(
@@ -32,26 +25,26 @@ fn gimbal_lock_button_locks_and_the_matrix_collapses_to_one_angle() {
     );
     assert!(shows_matrix(&h, &e.to_mat3()));
     let theta = angles[2] - angles[0];
-    assert!(h
-        .query_by_label_contains(&format!("θ = α − γ = {theta:.1}°"))
-        .is_some());
+    assert!(has_label_containing(
+        &h,
+        &format!("θ = α − γ = {theta:.1}°")
+    ));
     assert!(rotmath::analyze_gimbal(&e).locked);
 }
 
 #[test]
 fn escaping_the_lock_needs_a_quaternion() {
     let mut h = app("gimbal-lock", DESKTOP, false);
-    h.get_by_label("Middle angle to 90°").click();
-    h.run();
+    click_on_screen(&mut h, "Middle angle to 90°");
     h.get_by_label_contains("Try to escape").click();
     h.run();
-    assert!(h
-        .query_by_label_contains("No small change of the three angles produces it")
-        .is_some());
-    h.get_by_label("Do it with a quaternion").click();
-    h.run();
+    assert!(has_label_containing(
+        &h,
+        "No small change of the three angles produces it"
+    ));
+    click_on_screen(&mut h, "Do it with a quaternion");
     assert!(
-        h.query_by_label("LOCKED").is_none(),
+        !has_label(&h, "LOCKED"),
         "the quaternion turn left the lock"
     );
 }

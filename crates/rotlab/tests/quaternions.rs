@@ -19,19 +19,16 @@ fn quaternions_derivation_steps_forward_and_back() {
         "only the definition at the start"
     );
     for _ in 0..4 {
-        h.get_by_label("Next step").click_accesskit();
-        h.run();
+        click(&mut h, "Next step");
     }
     assert_eq!(state(&h)["step"], json!(4));
     assert_shows(&h, "divide both sides by −1");
     let ij = Quat::<f64>::I.mul(Quat::J);
     assert_eq!(ij, Quat::K);
     assert_shows(&h, "checked with rotmath's Hamilton product: i·j = k");
-    h.get_by_label("Previous step").click_accesskit();
-    h.run();
+    click(&mut h, "Previous step");
     assert_eq!(state(&h)["step"], json!(3));
-    h.get_by_label("Show all steps").click_accesskit();
-    h.run();
+    click(&mut h, "Show all steps");
     assert_shows(&h, "ik = i(ij) = i²j = −j");
 }
 
@@ -74,8 +71,7 @@ fn quaternions_zero_has_no_inverse_and_the_last_good_result_stays() {
     let mut h = app("quaternions", DESKTOP, false);
     // The learner types q₁ down to zero, one component at a time.
     for c in ["w", "x", "y", "z"] {
-        h.get_by_label(&format!("q₁ {c}")).set_value_accesskit(0.0);
-        h.run();
+        set_number(&mut h, &format!("q₁ {c}"), 0.0);
     }
     assert_eq!(f64s(&state(&h)["q1"]), vec![0.0; 4]);
     assert_shows(&h, "the zero quaternion has no inverse");
@@ -90,21 +86,14 @@ fn quaternions_zero_has_no_inverse_and_the_last_good_result_stays() {
 fn quaternions_typing_nan_is_refused() {
     let mut h = app("quaternions", DESKTOP, false);
     // The real typing path: click the field, type, press Enter.
-    h.get_by_label("q₁ w").click();
-    h.run();
-    h.get_by_label("q₁ w").type_text("nan");
-    h.run();
-    h.key_press(egui::Key::Enter);
-    h.run();
+    type_number(&mut h, "q₁ w", "nan");
     assert_eq!(f64s(&state(&h)["q1"])[0], 1.0, "w kept");
     assert_shows(&h, "not a finite number");
     // and through accessibility: a NaN set on another field is refused too
-    h.get_by_label("q₂ z").set_value_accesskit(f64::NAN);
-    h.run();
+    set_number(&mut h, "q₂ z", f64::NAN);
     assert_eq!(f64s(&state(&h)["q2"])[3], 8.0);
     // a good value clears the message
-    h.get_by_label("q₂ z").set_value_accesskit(2.5);
-    h.run();
+    set_number(&mut h, "q₂ z", 2.5);
     assert_eq!(f64s(&state(&h)["q2"])[3], 2.5);
     assert!(
         set_state(&mut h, json!({"step": 99})).is_err(),

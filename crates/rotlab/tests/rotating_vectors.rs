@@ -47,9 +47,7 @@ fn rotating_vectors_perpendicular_vector_keeps_qp_pure() {
 #[test]
 fn rotating_vectors_full_angle_turns_twice_and_minus_q_is_the_same() {
     let mut h = app("rotating-vectors", DESKTOP, false);
-    h.get_by_label("Build q with the full angle θ (the mistake)")
-        .click_accesskit();
-    h.run();
+    click(&mut h, "Build q with the full angle θ (the mistake)");
     assert_eq!(state(&h)["full_angle"], json!(true));
     let n = Vec3::new(1.0, 1.0, 1.0);
     let wrong = rotmath::essay::quat_from_axis_full_angle(n, 120f64.to_radians()).unwrap();
@@ -57,9 +55,7 @@ fn rotating_vectors_full_angle_turns_twice_and_minus_q_is_the_same() {
     let v = Vec3::new(0.8, 0.0, 0.6);
     assert!((wrong.rotate_literal(v).result - twice.rotate(v)).length() < 1e-12);
     assert_shows(&h, "v turned by 240° (= 2θ mod 360°)");
-    h.get_by_label("Build q with the full angle θ (the mistake)")
-        .click_accesskit();
-    h.run();
+    click(&mut h, "Build q with the full angle θ (the mistake)");
     click(&mut h, "Use −q");
     assert_eq!(state(&h)["negate"], json!(true));
     assert_shows(
@@ -78,21 +74,17 @@ fn rotating_vectors_zero_axis_and_nan_are_refused() {
         json!({"axis": [0.0, 0.0, 1.0], "angle_deg": 90.0, "v": [1.0, 0.0, 0.0]}),
     )
     .unwrap();
-    h.get_by_label("Axis z").set_value_accesskit(0.0);
-    h.run();
+    set_number(&mut h, "Axis z", 0.0);
     assert_eq!(
         f64s(&state(&h)["axis"]),
         vec![0.0, 0.0, 1.0],
         "kept the last good axis"
     );
     assert_shows(&h, "The zero vector has no direction");
-    field(&h, "Angle θ").set_value_accesskit(f64::NAN);
-    h.run();
+    set_number(&mut h, "Angle θ", f64::NAN);
     assert_eq!(state(&h)["angle_deg"], json!(90.0));
     assert_shows(&h, "not a finite number");
-    h.get_by_label("Vector v y")
-        .set_value_accesskit(f64::INFINITY);
-    h.run();
+    set_number(&mut h, "Vector v y", f64::INFINITY);
     assert_eq!(f64s(&state(&h)["v"]), vec![1.0, 0.0, 0.0]);
     // a good axis clears the message and is used
     click(&mut h, "x axis");

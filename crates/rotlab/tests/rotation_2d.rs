@@ -14,10 +14,8 @@ fn rotation_2d_classifies_what_the_learner_builds() {
     );
     h.get_by_label("Make it a rotation (30°)").scroll_to_me();
     h.run();
-    h.get_by_label("Make it a rotation (30°)").click();
-    h.run();
-    assert!(h.query_by_label("a rotation").is_some());
-    let s = h.state().current_lesson().state();
-    let x = s["x_image"][0].as_f64().unwrap();
+    click_on_screen(&mut h, "Make it a rotation (30°)");
+    assert!(has_label(&h, "a rotation"));
+    let x = state(&h)["x_image"][0].as_f64().unwrap();
     assert!((x - 30f64.to_radians().cos()).abs() < 1e-12);
 }

@@ -65,8 +65,7 @@ fn slerp_values_are_rotmaths_and_slerp_speed_is_constant() {
 #[test]
 fn slerp_far_apart_preset_shows_the_long_way() {
     let mut h = app("slerp", DESKTOP, false);
-    h.get_by_label("Across ±180° yaw").click_accesskit();
-    h.run();
+    click(&mut h, "Across ±180° yaw");
     let s = state(&h);
     assert_eq!(f64s(&s["from"]), vec![170.0, 0.0, 0.0]);
     let (a, b) = slerp_quats(&s);
@@ -94,8 +93,7 @@ fn slerp_far_apart_preset_shows_the_long_way() {
 #[test]
 fn slerp_equal_ends_make_the_essays_formula_nan() {
     let mut h = app("slerp", DESKTOP, false);
-    h.get_by_label("Equal ends").click_accesskit();
-    h.run();
+    click(&mut h, "Equal ends");
     let (a, b) = slerp_quats(&state(&h));
     assert_eq!(a, b);
     assert!(rotmath::essay::slerp(a, b, 0.5).w.is_nan());
@@ -107,8 +105,7 @@ fn slerp_equal_ends_make_the_essays_formula_nan() {
 #[test]
 fn slerp_play_advances_t_and_stops_at_one() {
     let mut h = app("slerp", DESKTOP, false);
-    h.get_by_label("t").set_value_accesskit(0.0);
-    h.run();
+    set_number(&mut h, "t", 0.0);
     assert_eq!(state(&h)["t"], json!(0.0));
     h.get_by_label("▶ Play").click_accesskit();
     h.step();
@@ -123,10 +120,9 @@ fn slerp_play_advances_t_and_stops_at_one() {
         assert!(steps < 2000, "never reached t = 1");
     }
     h.run(); // paused at the end: no more repaints
-    assert!(h.query_by_label("▶ Play").is_some());
+    assert!(has_label(&h, "▶ Play"));
     // typed NaN is refused
-    h.get_by_label("A yaw").set_value_accesskit(f64::NAN);
-    h.run();
+    set_number(&mut h, "A yaw", f64::NAN);
     assert_eq!(f64s(&state(&h)["from"])[0], 0.0);
     assert_shows(&h, "not a finite number");
     assert!(set_state(&mut h, json!({"t": 2.0})).is_err());

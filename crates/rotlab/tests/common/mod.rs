@@ -60,8 +60,20 @@ pub fn f64s(v: &Value) -> Vec<f64> {
         .collect()
 }
 
+/// Whether something on screen has a label containing `text`.
 pub fn shows(h: &H, text: &str) -> bool {
     h.query_all_by_label_contains(text).next().is_some()
+}
+
+/// Whether exactly one thing on screen is labelled `text`: false for none, a panic for two or
+/// more (kittest's `query_by_label`).
+pub fn has_label(h: &H, text: &str) -> bool {
+    h.query_by_label(text).is_some()
+}
+
+/// Whether exactly one label on screen contains `text` (a panic for two or more).
+pub fn has_label_containing(h: &H, text: &str) -> bool {
+    h.query_by_label_contains(text).is_some()
 }
 
 #[track_caller]
@@ -75,9 +87,38 @@ pub fn click(h: &mut H, label: &str) {
     h.run();
 }
 
+/// Clicks a control with the pointer, as a person would (so it must be on screen), and runs a
+/// frame.
+pub fn click_on_screen(h: &mut H, label: &str) {
+    h.get_by_label(label).click();
+    h.run();
+}
+
 /// A number field (not its visible label, which has the same text).
 pub fn field<'a>(h: &'a H, label: &'a str) -> egui_kittest::Node<'a> {
     h.get_by_role_and_label(egui::accesskit::Role::SpinButton, label)
+}
+
+/// Sets a number field through accessibility, and runs a frame.
+pub fn set_number(h: &mut H, label: &str, v: f64) {
+    field(h, label).set_value_accesskit(v);
+    h.run();
+}
+
+/// Types into a number field the real way: a click on it, the keys, Enter; a frame after each.
+pub fn type_number(h: &mut H, label: &str, text: &str) {
+    field(h, label).click();
+    h.run();
+    field(h, label).type_text(text);
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run();
+}
+
+/// Replaces the text of a text box through accessibility, and runs a frame.
+pub fn set_text(h: &mut H, label: &str, text: &str) {
+    h.get_by_label(label).set_text_value_accesskit(text);
+    h.run();
 }
 
 /// Sets the current lesson's state as a link would, and runs a frame.
