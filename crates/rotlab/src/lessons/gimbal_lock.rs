@@ -403,22 +403,24 @@ impl GimbalLock {
         ui.label(RichText::new("Which angle can lock? Checked now for all 12 orders").strong());
         ui.label(
             "For each order, one angle at a time is set to a candidate lock value (the others stay at 25°, 50°, \
-             −40°) and the Jacobian's smallest singular value σ_min is computed: 0 means locked.",
+             −40°) and the Jacobian's smallest singular value σ_min is computed: 0 means locked. \"Locks at\" lists \
+             the middle angle's values that lock; the last two columns give σ_min with the first or the third \
+             angle at 90° instead.",
         );
         egui::Grid::new("gimbal-which")
             .striped(true)
-            .spacing([16.0, 2.0])
+            .spacing([10.0, 2.0])
             .show(ui, |ui| {
                 ui.label(RichText::new("order").strong());
-                ui.label(RichText::new("locks when").strong());
-                ui.label(RichText::new("1st at 90°").strong());
-                ui.label(RichText::new("3rd at 90°").strong());
+                ui.label(RichText::new("locks at").strong());
+                ui.label(RichText::new("1st = 90°").strong());
+                ui.label(RichText::new("3rd = 90°").strong());
                 ui.end_row();
                 for row in lock_table() {
                     ui.label(&row.order);
                     ui.label(&row.locks_when);
-                    ui.label(format!("σ_min {:.2}", row.first_at_90));
-                    ui.label(format!("σ_min {:.2}", row.third_at_90));
+                    ui.label(format!("{:.2}", row.first_at_90));
+                    ui.label(format!("{:.2}", row.third_at_90));
                     ui.end_row();
                 }
             });
@@ -470,7 +472,7 @@ fn lock_table() -> &'static [LockRow] {
                 .collect();
                 LockRow {
                     order: order.to_string(),
-                    locks_when: format!("middle angle = {}", lock_values.join(" or ")),
+                    locks_when: lock_values.join(" or "),
                     first_at_90: min_sv(0, 90.0),
                     third_at_90: min_sv(2, 90.0),
                 }
