@@ -1,16 +1,21 @@
-//! The math subcommands of the `rotlab` command line (`convert`, `slerp`, `quat`).
+//! The math subcommands of the `rotlab` command line (`convert`, `slerp`, `quat`), parsed with
+//! clap (derive) as part of `rotlab`'s parser in `main.rs`; native only (clap stays out of the
+//! WebAssembly build).
 //!
 //! ```text
-//! rotlab convert (--euler ORDER:A,B,C [--extrinsic] | --quat W,X,Y,Z | --axis-angle X,Y,Z:ANGLE
+//! rotlab convert (--euler ORDER:A,B,C | --quat W,X,Y,Z | --axis-angle X,Y,Z:ANGLE
 //!                 | --matrix M00,M01,M02,M10,M11,M12,M20,M21,M22)
 //!                [--to-order ORDER] [--extrinsic] [--radians] [--json]
 //! rotlab slerp --from W,X,Y,Z --to W,X,Y,Z --t T [--long] [--json]
 //! rotlab quat (mul P Q | conj P | inv P | norm P) [--json]
 //! ```
 //!
-//! * A flag's value is always the next argument, taken verbatim (so `--quat -0.5,0.5,0.5,0.5`
-//!   and `--t -0` work). Numbers may be written in any form Rust's `f64` parser accepts
-//!   (`-0.5`, `1e-17`, `90`, `+1`); NaN, infinities and overflow (`1e999`) are rejected.
+//! * A flag's value is the next argument, taken verbatim even when it starts with a minus sign
+//!   (`--quat -0.5,0.5,0.5,0.5`, `--t -0`), or written `--flag=value`. Numbers may be written in
+//!   any form Rust's `f64` parser accepts (`-0.5`, `1e-17`, `90`, `+1`); NaN, infinities and
+//!   overflow (`1e999`) are rejected by rotmath's strict parser, after clap, with one line
+//!   `error: ...` that names the flag. A usage error (unknown or missing flag, an input given
+//!   twice) is clap's message, whose first line is `error: ...`. Both exit with status 2.
 //! * Angles are degrees unless `--radians`. Quaternions are `W,X,Y,Z`; matrices are 9 numbers,
 //!   row by row. All math is `f64` (rotmath).
 //! * Euler convention (rotmath's): the i-th angle turns about the i-th letter's axis; intrinsic
@@ -55,97 +60,193 @@
 //! or `{"result": n}` (norm). `mul P Q` is the Hamilton product P·Q; `inv` is q*/|q|² (zero is an
 //! error).
 
+// Native only: clap stays out of the WebAssembly build (a target-specific dependency).
+#![cfg(not(target_arch = "wasm32"))]
+
+use clap::{ArgGroup, Args, Subcommand};
 use rotmath::{
     slerp, AngleUnit, Arc, Euler, EulerOrder, EulerTarget, Frame, GimbalAnalysis, ListError,
     ListSyntax, Mat3, Quat, RotationInput, Vec3,
 };
 use serde_json::{json, Value};
 
-const USAGE: &str = "usage:
-  rotlab convert (--euler ORDER:A,B,C | --quat W,X,Y,Z | --axis-angle X,Y,Z:ANGLE | --matrix M00,...,M22)
-                 [--to-order ORDER] [--extrinsic] [--radians] [--json]
-  rotlab slerp --from W,X,Y,Z --to W,X,Y,Z --t T [--long] [--json]
-  rotlab quat (mul P Q | conj P | inv P | norm P) [--json]
-angles are degrees unless --radians; quaternions W,X,Y,Z; matrices 9 numbers row by row";
-
-/// Runs one math subcommand. `args[0]` is the subcommand name.
-/// Returns the text for stdout, or the message for `error: ...` on stderr (exit status 2).
-pub fn run(args: &[String]) -> Result<String, String> {
-    let Some((sub, rest)) = args.split_first() else {
-        return Err("missing subcommand: use convert, slerp or quat".into());
-    };
-    match sub.as_str() {
-        "convert" => convert(rest),
-        "slerp" => slerp_cmd(rest),
-        "quat" => quat_cmd(rest),
-        other => Err(format!(
-            "unknown subcommand '{other}': use convert, slerp or quat"
-        )),
-    }
-}
-
 // ---------------------------------------------------------------------------------------------
-// argument parsing
+// argument parsing (clap). Flags that take numbers keep them as text: clap only splits the
+// command line, and rotmath's strict parser reads the numbers after, so a bad number is one line
+// `error: ...` naming the flag, as the Converter page says it. Every value may start with a
+// minus sign (`allow_hyphen_values`): a flag's value is always the next argument.
 
-struct Parsed {
-    values: Vec<(&'static str, String)>,
-    switches: Vec<&'static str>,
-    positional: Vec<String>,
+const CONVERT_EXAMPLES: &str = "\
+Examples:
+  rotlab convert --euler ZYX:30,45,60 --json          # intrinsic: Rz(30°)·Ry(45°)·Rx(60°)
+  rotlab convert --euler ZYX:30,45,60 --extrinsic     # fixed Z, then Y, then X: Rx·Ry·Rz
+  rotlab convert --quat -0.5,0.5,0.5,0.5 --to-order ZXZ --json
+  rotlab convert --axis-angle 0,0,1:90 --json
+  rotlab convert --matrix 1,0,0,0,0,-1,0,1,0 --json
+  rotlab convert --euler=ZYX:1.2,0.3,0 --radians";
+
+const SLERP_EXAMPLES: &str = "\
+Examples:
+  rotlab slerp --from 1,0,0,0 --to 0,0,0,1 --t 0.5 --json
+  rotlab slerp --from 1,0,0,0 --to 0,0,0,1 --t 0.5 --long
+  rotlab slerp --from 1,0,0,0 --to 0,0,0,1 --t -0.25     # outside 0..1: extrapolates";
+
+const QUAT_EXAMPLES: &str = "\
+Examples:
+  rotlab quat mul 0,1,0,0 0,0,1,0 --json     # i·j = k  →  {\"result\":[0.0,0.0,0.0,1.0]}
+  rotlab quat conj 1,2,3,4
+  rotlab quat inv -1,2,-3,4 --json
+  rotlab quat norm 3,4,0,0";
+
+/// The math subcommands; `rotlab`'s own parser (main.rs) flattens them into its subcommands.
+#[derive(Debug, Subcommand)]
+pub enum MathCommand {
+    /// Convert one rotation into every representation, with the gimbal-lock analysis
+    ///
+    /// Give exactly one of --euler, --quat, --axis-angle, --matrix. Angles are degrees unless
+    /// --radians; quaternions are W,X,Y,Z; matrices are 9 numbers, row by row. The i-th Euler
+    /// angle turns about the i-th letter's axis: intrinsic ZYX:A,B,C is Rz(A)·Ry(B)·Rx(C), and
+    /// with --extrinsic it is Rx(C)·Ry(B)·Rz(A).
+    #[command(after_help = CONVERT_EXAMPLES)]
+    Convert(ConvertArgs),
+    /// Spherical linear interpolation between two quaternions
+    ///
+    /// Both are normalized (zero is an error). Prints the point at --t on the arc that starts
+    /// at --from, the shortest one unless --long. Any finite --t is accepted: outside 0..1 it
+    /// extrapolates along the same great circle.
+    #[command(after_help = SLERP_EXAMPLES)]
+    Slerp(SlerpArgs),
+    /// Quaternion algebra, raw: no normalization or sign change
+    #[command(after_help = QUAT_EXAMPLES)]
+    Quat(QuatArgs),
 }
 
-impl Parsed {
-    fn value(&self, name: &str) -> Option<&str> {
-        self.values
-            .iter()
-            .find(|(n, _)| *n == name)
-            .map(|(_, v)| v.as_str())
-    }
-    fn has(&self, name: &str) -> bool {
-        self.switches.contains(&name)
-    }
-}
-
-fn parse_args(
-    args: &[String],
-    value_flags: &[&'static str],
-    switch_flags: &[&'static str],
-    allow_positional: bool,
-) -> Result<Parsed, String> {
-    let mut p = Parsed {
-        values: Vec::new(),
-        switches: Vec::new(),
-        positional: Vec::new(),
-    };
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        if let Some(&name) = value_flags.iter().find(|f| **f == a.as_str()) {
-            let Some(v) = it.next() else {
-                return Err(format!("missing value after {name}"));
-            };
-            if p.value(name).is_some() {
-                return Err(format!("{name} given twice"));
-            }
-            p.values.push((name, v.clone()));
-        } else if let Some(&name) = switch_flags.iter().find(|f| **f == a.as_str()) {
-            if !p.switches.contains(&name) {
-                p.switches.push(name);
-            }
-        } else if a.starts_with("--") {
-            if let Some((flag, _)) = a.split_once('=') {
-                if value_flags.contains(&flag) {
-                    return Err(format!(
-                        "write the value of {flag} as the next argument ('{flag} VALUE'), not '{a}'"
-                    ));
-                }
-            }
-            return Err(format!("unknown option '{}'", one_line(a)));
-        } else if allow_positional {
-            p.positional.push(a.clone());
-        } else {
-            return Err(format!("unexpected argument '{}'", one_line(a)));
+impl MathCommand {
+    /// Runs the subcommand: the text for stdout, or the message for one line `error: ...` on
+    /// stderr (bad input: exit status 2).
+    pub fn run(&self) -> Result<String, String> {
+        match self {
+            Self::Convert(a) => convert(a),
+            Self::Slerp(a) => slerp_cmd(a),
+            Self::Quat(a) => quat_cmd(a),
         }
     }
-    Ok(p)
+}
+
+/// `rotlab convert`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("input").required(true)))]
+pub struct ConvertArgs {
+    /// Euler angles, e.g. ZYX:30,45,60 (ORDER is three of X, Y, Z, no letter twice in a row)
+    #[arg(
+        long,
+        value_name = "ORDER:A,B,C",
+        group = "input",
+        allow_hyphen_values = true
+    )]
+    pub euler: Option<String>,
+    /// A quaternion W,X,Y,Z (normalized; need not be unit)
+    #[arg(
+        long,
+        value_name = "W,X,Y,Z",
+        group = "input",
+        allow_hyphen_values = true
+    )]
+    pub quat: Option<String>,
+    /// An axis and an angle, e.g. 0,0,1:90 (the axis need not be unit)
+    #[arg(
+        long,
+        value_name = "X,Y,Z:ANGLE",
+        group = "input",
+        allow_hyphen_values = true
+    )]
+    pub axis_angle: Option<String>,
+    /// A rotation matrix, 9 numbers row by row
+    #[arg(
+        long,
+        value_name = "M00,...,M22",
+        group = "input",
+        allow_hyphen_values = true
+    )]
+    pub matrix: Option<String>,
+    /// The Euler order to report [default: the --euler order, otherwise ZYX]
+    #[arg(long, value_name = "ORDER", allow_hyphen_values = true)]
+    pub to_order: Option<String>,
+    /// Euler angles about the fixed axes (in and out); default intrinsic
+    #[arg(long, overrides_with = "extrinsic")]
+    pub extrinsic: bool,
+    /// Read input angles as radians (the *_deg and *_rad keys stay what they say)
+    #[arg(long, overrides_with = "radians")]
+    pub radians: bool,
+    /// Print one JSON object instead of text
+    #[arg(long, overrides_with = "json")]
+    pub json: bool,
+}
+
+/// `rotlab slerp`.
+#[derive(Debug, Args)]
+pub struct SlerpArgs {
+    /// The start quaternion W,X,Y,Z
+    #[arg(long, value_name = "W,X,Y,Z", allow_hyphen_values = true)]
+    pub from: String,
+    /// The end quaternion W,X,Y,Z
+    #[arg(long, value_name = "W,X,Y,Z", allow_hyphen_values = true)]
+    pub to: String,
+    /// Where on the arc: 0 is --from, 1 is --to
+    #[arg(long = "t", value_name = "T", allow_hyphen_values = true)]
+    pub t: String,
+    /// Take the long way round
+    #[arg(long, overrides_with = "long")]
+    pub long: bool,
+    /// Print one JSON object instead of text
+    #[arg(long, overrides_with = "json")]
+    pub json: bool,
+}
+
+/// `rotlab quat`.
+#[derive(Debug, Args)]
+#[command(
+    subcommand_required = true,
+    arg_required_else_help = false,
+    disable_help_subcommand = true
+)]
+pub struct QuatArgs {
+    #[command(subcommand)]
+    pub op: QuatOp,
+    /// Print one JSON object instead of text
+    #[arg(long, global = true, overrides_with = "json")]
+    pub json: bool,
+}
+
+/// `rotlab quat OP`: quaternions are W,X,Y,Z and may start with a minus sign.
+#[derive(Debug, Subcommand)]
+pub enum QuatOp {
+    /// The Hamilton product P·Q
+    #[command(after_help = "Example:\n  rotlab quat mul 0,1,0,0 0,0,1,0     # i·j = k")]
+    Mul {
+        #[arg(value_name = "P", allow_hyphen_values = true)]
+        p: String,
+        #[arg(value_name = "Q", allow_hyphen_values = true)]
+        q: String,
+    },
+    /// The conjugate P* = (w, −x, −y, −z)
+    #[command(after_help = "Example:\n  rotlab quat conj 1,2,3,4 --json")]
+    Conj {
+        #[arg(value_name = "P", allow_hyphen_values = true)]
+        p: String,
+    },
+    /// The inverse P*/|P|² (zero is an error)
+    #[command(after_help = "Example:\n  rotlab quat inv -1,2,-3,4")]
+    Inv {
+        #[arg(value_name = "P", allow_hyphen_values = true)]
+        p: String,
+    },
+    /// The norm |P|
+    #[command(after_help = "Example:\n  rotlab quat norm 3,4,0,0     # 5")]
+    Norm {
+        #[arg(value_name = "P", allow_hyphen_values = true)]
+        p: String,
+    },
 }
 
 /// Keeps error messages on one line whatever the user typed.
@@ -215,45 +316,23 @@ fn fmt6(x: f64) -> String {
 // ---------------------------------------------------------------------------------------------
 // convert
 
-fn convert(args: &[String]) -> Result<String, String> {
-    let p = parse_args(
-        args,
-        &[
-            "--euler",
-            "--quat",
-            "--axis-angle",
-            "--matrix",
-            "--to-order",
-        ],
-        &["--extrinsic", "--radians", "--json", "--help"],
-        false,
-    )?;
-    if p.has("--help") {
-        return Ok(USAGE.to_string());
-    }
-    let radians = p.has("--radians");
-    let extrinsic = p.has("--extrinsic");
-    let inputs: Vec<&str> = ["--euler", "--quat", "--axis-angle", "--matrix"]
-        .into_iter()
-        .filter(|f| p.value(f).is_some())
-        .collect();
-    let input = match inputs.as_slice() {
-        [] => {
-            return Err("no input: give one of --euler, --quat, --axis-angle or --matrix".into());
-        }
-        [one] => *one,
-        many => {
-            return Err(format!(
-                "give exactly one input, got {}",
-                many.join(" and ")
-            ));
-        }
-    };
-    let to_order = p
-        .value("--to-order")
+fn convert(a: &ConvertArgs) -> Result<String, String> {
+    let (radians, extrinsic) = (a.radians, a.extrinsic);
+    // clap's group "input" guarantees exactly one
+    let (input, value) = [
+        ("--euler", &a.euler),
+        ("--quat", &a.quat),
+        ("--axis-angle", &a.axis_angle),
+        ("--matrix", &a.matrix),
+    ]
+    .into_iter()
+    .find_map(|(flag, v)| v.as_deref().map(|v| (flag, v)))
+    .ok_or("no input: give one of --euler, --quat, --axis-angle or --matrix")?;
+    let to_order = a
+        .to_order
+        .as_deref()
         .map(|s| parse_order(s, "--to-order"))
         .transpose()?;
-    let value = p.value(input).unwrap_or_default();
 
     let frame = if extrinsic {
         Frame::Extrinsic
@@ -322,7 +401,7 @@ fn convert(args: &[String]) -> Result<String, String> {
     let (angles_deg, angles_rad) = (c.euler_deg, c.euler.angles);
     let (axis, ang) = (c.axis, c.angle);
 
-    if p.has("--json") {
+    if a.json {
         let rows = m.to_rows();
         let obj = json!({
             "input": kind,
@@ -415,35 +494,21 @@ fn gimbal_json(e: &Euler<f64>, g: &GimbalAnalysis) -> Value {
 // ---------------------------------------------------------------------------------------------
 // slerp
 
-fn slerp_cmd(args: &[String]) -> Result<String, String> {
-    let p = parse_args(
-        args,
-        &["--from", "--to", "--t"],
-        &["--long", "--json", "--help"],
-        false,
-    )?;
-    if p.has("--help") {
-        return Ok(USAGE.to_string());
-    }
-    let need = |f: &str| p.value(f).ok_or_else(|| format!("slerp needs {f}"));
-    let from = parse_quat(need("--from")?, "--from")?
+fn slerp_cmd(a: &SlerpArgs) -> Result<String, String> {
+    let from = parse_quat(&a.from, "--from")?
         .normalize()
         .map_err(|e| format!("--from: {e}"))?;
-    let to = parse_quat(need("--to")?, "--to")?
+    let to = parse_quat(&a.to, "--to")?
         .normalize()
         .map_err(|e| format!("--to: {e}"))?;
-    let t = parse_num(need("--t")?, "--t")?;
-    let arc = if p.has("--long") {
-        Arc::Long
-    } else {
-        Arc::Shortest
-    };
+    let t = parse_num(&a.t, "--t")?;
+    let arc = if a.long { Arc::Long } else { Arc::Shortest };
     let q = slerp(from, to, t, arc);
     if !q.is_finite() {
         return Err("the interpolated quaternion is not finite".into());
     }
     let arc_name = if arc == Arc::Long { "long" } else { "shortest" };
-    if p.has("--json") {
+    if a.json {
         return Ok(
             json!({ "quat": cleaned(q.to_array()), "t": clean(t), "arc": arc_name }).to_string(),
         );
@@ -457,42 +522,20 @@ fn slerp_cmd(args: &[String]) -> Result<String, String> {
 // ---------------------------------------------------------------------------------------------
 // quat
 
-fn quat_cmd(args: &[String]) -> Result<String, String> {
-    let p = parse_args(args, &[], &["--json", "--help"], true)?;
-    if p.has("--help") {
-        return Ok(USAGE.to_string());
-    }
-    let Some((op, operands)) = p.positional.split_first() else {
-        return Err("quat needs an operation: mul P Q, conj P, inv P or norm P".into());
+fn quat_cmd(a: &QuatArgs) -> Result<String, String> {
+    let (op, operands) = match &a.op {
+        QuatOp::Mul { p, q } => ("mul", vec![p, q]),
+        QuatOp::Conj { p } => ("conj", vec![p]),
+        QuatOp::Inv { p } => ("inv", vec![p]),
+        QuatOp::Norm { p } => ("norm", vec![p]),
     };
-    let arity = match op.as_str() {
-        "mul" => 2,
-        "conj" | "inv" | "norm" => 1,
-        other => {
-            return Err(format!(
-                "unknown quat operation '{}': use mul, conj, inv or norm",
-                one_line(other)
-            ))
-        }
-    };
-    if operands.len() != arity {
-        let want = if arity == 2 {
-            "two quaternions P Q"
-        } else {
-            "one quaternion P"
-        };
-        return Err(format!(
-            "quat {op} takes {want} (W,X,Y,Z), got {}",
-            operands.len()
-        ));
-    }
     let names = ["P", "Q"];
     let qs: Vec<Quat<f64>> = operands
         .iter()
         .zip(names)
         .map(|(s, n)| parse_quat(s, n))
         .collect::<Result<_, _>>()?;
-    let result: Value = match op.as_str() {
+    let result: Value = match op {
         "mul" => quat_value(qs[0].mul(qs[1]))?,
         "conj" => quat_value(qs[0].conjugate())?,
         "inv" => quat_value(qs[0].inverse().map_err(|e| format!("inv: {e}"))?)?,
@@ -504,7 +547,7 @@ fn quat_cmd(args: &[String]) -> Result<String, String> {
             json!(n)
         }
     };
-    if p.has("--json") {
+    if a.json {
         return Ok(json!({ "result": result }).to_string());
     }
     let text = match &result {

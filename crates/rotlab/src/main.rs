@@ -1,144 +1,230 @@
 //! The `rotlab` binary: the app window with no subcommand, or a command-line tool.
+//!
+//! One clap parser for everything: the window's flags and `render`, `bench-frames`,
+//! `completions` here, the math subcommands from `rotlab::cli`. Exit status: 0 success; 2 a
+//! usage error or bad input (clap's message, or one line `error: ...` from the math); 1 a
+//! runtime failure (no GPU adapter, no display, a PNG that cannot be written).
 
+use std::io::Write as _;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-const USAGE: &str = "\
-usage:
-  rotlab [--lesson NAME] [--theme light|dark]      open the app window
-  rotlab render --lesson NAME [--size WxH] [--theme light|dark] --out FILE.png
-  rotlab bench-frames [--frames N] [--lesson NAME] [--size WxH]
-  rotlab convert (--euler ORDER:A,B,C [--extrinsic] | --quat W,X,Y,Z | --axis-angle X,Y,Z:ANGLE
-                  | --matrix M00,...,M22) [--to-order ORDER] [--radians] [--json]
-  rotlab slerp --from W,X,Y,Z --to W,X,Y,Z --t T [--long] [--json]
-  rotlab quat mul|conj|inv|norm P [Q] [--json]";
+use clap::builder::PossibleValuesParser;
+use clap::{Args, CommandFactory, Parser, Subcommand, ValueEnum};
+use rotlab::RotlabApp;
+
+const MAIN_EXAMPLES: &str = "\
+Examples:
+  rotlab --lesson gimbal-lock --theme dark             # the window, at one lesson
+  rotlab render --lesson slerp --out slerp.png
+  rotlab convert --euler ZYX:30,45,60 --json
+  rotlab completions bash > ~/.local/share/bash-completion/completions/rotlab
+
+Each subcommand has its own --help.";
+
+const RENDER_EXAMPLES: &str = "\
+Examples:
+  rotlab render --lesson gimbal-lock --out gimbal.png
+  rotlab render --lesson=slerp --size 1920x1080 --theme dark --out slerp.png";
+
+const BENCH_EXAMPLES: &str = "\
+Examples:
+  rotlab bench-frames                                  # every lesson, 60 frames each
+  rotlab bench-frames --frames 200 --lesson cost --size 390x844";
+
+const COMPLETIONS_EXAMPLES: &str = "\
+Examples:
+  rotlab completions bash > ~/.local/share/bash-completion/completions/rotlab
+  rotlab completions zsh > ~/.zfunc/_rotlab
+  rotlab completions fish > ~/.config/fish/completions/rotlab.fish";
+
+/// rotlab: an interactive textbook of 3D rotation
+///
+/// With no subcommand, opens the app window. The subcommands render a lesson to a PNG, time
+/// frames offscreen, and do the essay's math on the command line (all f64; angles in degrees
+/// unless --radians; quaternions W,X,Y,Z).
+#[derive(Debug, Parser)]
+#[command(
+    name = "rotlab",
+    version,
+    after_help = MAIN_EXAMPLES,
+    args_conflicts_with_subcommands = true
+)]
+struct Cli {
+    #[command(flatten)]
+    window: WindowArgs,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Render one lesson offscreen to a PNG (the same pixels as the window)
+    #[command(after_help = RENDER_EXAMPLES)]
+    Render(RenderArgs),
+    /// Time frames offscreen, lesson by lesson, and print a Markdown table
+    #[command(after_help = BENCH_EXAMPLES)]
+    BenchFrames(BenchArgs),
+    #[command(flatten)]
+    Math(rotlab::cli::MathCommand),
+    /// Print a shell completion script (bash, zsh, fish; also elvish, powershell)
+    #[command(after_help = COMPLETIONS_EXAMPLES)]
+    Completions {
+        /// The shell
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+}
+
+/// The window's flags (no subcommand).
+#[derive(Debug, Args)]
+struct WindowArgs {
+    /// The lesson to open
+    #[arg(long, value_name = "NAME", value_parser = lessons())]
+    lesson: Option<String>,
+    /// The colour theme
+    #[arg(long, value_enum, default_value_t = Theme::Light)]
+    theme: Theme,
+}
+
+#[derive(Debug, Args)]
+struct RenderArgs {
+    /// The lesson to render
+    #[arg(long, value_name = "NAME", value_parser = lessons())]
+    lesson: String,
+    /// The image size in pixels, WIDTHxHEIGHT, each from 200 to 8192
+    #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "1280x800")]
+    size: Size,
+    /// The colour theme
+    #[arg(long, value_enum, default_value_t = Theme::Light)]
+    theme: Theme,
+    /// The PNG file to write
+    #[arg(long, value_name = "FILE.png", value_parser = parse_png_path)]
+    out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+struct BenchArgs {
+    /// Frames timed per lesson (after 3 warm-up frames)
+    #[arg(long, value_name = "N", default_value_t = 60,
+          value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    frames: u32,
+    /// Time only this lesson [default: every lesson]
+    #[arg(long, value_name = "NAME", value_parser = lessons())]
+    lesson: Option<String>,
+    /// The frame size in pixels, WIDTHxHEIGHT, each from 200 to 8192
+    #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "1280x800")]
+    size: Size,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Theme {
+    Light,
+    Dark,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Size([u32; 2]);
+
+/// Lesson ids as clap's possible values: `--help` lists them, and a misspelt one gets
+/// "tip: a similar value exists".
+fn lessons() -> PossibleValuesParser {
+    PossibleValuesParser::new(RotlabApp::lesson_ids())
+}
+
+fn parse_size(s: &str) -> Result<Size, String> {
+    let bad = || "must be WIDTHxHEIGHT with each from 200 to 8192, e.g. 1280x800".to_owned();
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if !(200..=8192).contains(&w) || !(200..=8192).contains(&h) {
+        return Err(bad());
+    }
+    Ok(Size([w, h]))
+}
+
+fn parse_png_path(s: &str) -> Result<PathBuf, String> {
+    if s.to_ascii_lowercase().ends_with(".png") {
+        Ok(PathBuf::from(s))
+    } else {
+        Err("must name a .png file".to_owned())
+    }
+}
+
+/// Why a command failed, and so its exit status.
+enum Failure {
+    /// Bad input found after parsing (the math): status 2.
+    Input(String),
+    /// The machine could not do it (GPU, display, file system): status 1.
+    Runtime(String),
+}
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        Some("convert" | "slerp" | "quat") => rotlab::cli::run(&args).map(|out| println!("{out}")),
-        Some("render") => native::render(&args[1..]),
-        Some("bench-frames") => native::bench_frames(&args[1..]),
-        Some("-h" | "--help" | "help") => {
-            println!("{USAGE}");
-            Ok(())
+    // clap prints help and --version to stdout (status 0) and usage errors to stderr (status 2).
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => native::open_window(&cli.window).map_err(Failure::Runtime),
+        Some(Command::Render(a)) => native::render(&a).map_err(Failure::Runtime),
+        Some(Command::BenchFrames(a)) => native::bench_frames(&a).map_err(Failure::Runtime),
+        Some(Command::Math(m)) => m.run().map(|out| println!("{out}")).map_err(Failure::Input),
+        Some(Command::Completions { shell }) => {
+            let mut out = std::io::stdout().lock();
+            clap_complete::generate(shell, &mut Cli::command(), "rotlab", &mut out);
+            out.flush()
+                .map_err(|e| Failure::Runtime(format!("could not write the script: {e}")))
         }
-        _ => native::open_window(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(msg) => {
+        Err(Failure::Input(msg)) => {
             eprintln!("error: {msg}");
             ExitCode::from(2)
+        }
+        Err(Failure::Runtime(msg)) => {
+            eprintln!("error: {msg}");
+            ExitCode::from(1)
         }
     }
 }
 
 mod native {
+    use super::{BenchArgs, RenderArgs, Theme, WindowArgs};
     use rotlab::headless::{stats, Headless};
     use rotlab::{RotlabApp, StartOptions};
 
-    /// Flag values, taken verbatim from the argument after the flag.
-    struct Flags<'a> {
-        pairs: Vec<(&'a str, &'a str)>,
-    }
-
-    impl<'a> Flags<'a> {
-        fn parse(args: &'a [String], known: &[&str]) -> Result<Self, String> {
-            let mut pairs = Vec::new();
-            let mut it = args.iter();
-            while let Some(flag) = it.next() {
-                if !known.contains(&flag.as_str()) {
-                    return Err(format!("unknown argument '{flag}' (try --help)"));
-                }
-                let value = it.next().ok_or_else(|| format!("{flag} needs a value"))?;
-                if pairs.iter().any(|(f, _)| *f == flag.as_str()) {
-                    return Err(format!("{flag} given twice"));
-                }
-                pairs.push((flag.as_str(), value.as_str()));
+    pub fn render(a: &RenderArgs) -> Result<(), String> {
+        let out = &a.out;
+        let shown = out.display();
+        // Before starting the GPU: a folder that does not exist cannot take the file.
+        if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+            if !dir.is_dir() {
+                return Err(format!(
+                    "could not write {shown}: the folder {} does not exist",
+                    dir.display()
+                ));
             }
-            Ok(Self { pairs })
         }
-
-        fn get(&self, flag: &str) -> Option<&'a str> {
-            self.pairs.iter().find(|(f, _)| *f == flag).map(|(_, v)| *v)
-        }
-    }
-
-    fn lesson(flags: &Flags) -> Result<Option<String>, String> {
-        match flags.get("--lesson") {
-            None => Ok(None),
-            Some(name) if RotlabApp::lesson_ids().contains(&name) => Ok(Some(name.to_owned())),
-            Some(name) => Err(format!(
-                "unknown lesson '{name}'; lessons are: {}",
-                RotlabApp::lesson_ids().join(", ")
-            )),
-        }
-    }
-
-    fn dark(flags: &Flags) -> Result<bool, String> {
-        match flags.get("--theme") {
-            None | Some("light") => Ok(false),
-            Some("dark") => Ok(true),
-            Some(other) => Err(format!("--theme must be light or dark, not '{other}'")),
-        }
-    }
-
-    fn size(flags: &Flags, default: [u32; 2]) -> Result<[u32; 2], String> {
-        let Some(s) = flags.get("--size") else {
-            return Ok(default);
-        };
-        let bad = || {
-            format!(
-                "--size must be WIDTHxHEIGHT with each from 200 to 8192, e.g. 1280x800, not '{s}'"
-            )
-        };
-        let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-        let w: u32 = w.trim().parse().map_err(|_| bad())?;
-        let h: u32 = h.trim().parse().map_err(|_| bad())?;
-        if !(200..=8192).contains(&w) || !(200..=8192).contains(&h) {
-            return Err(bad());
-        }
-        Ok([w, h])
-    }
-
-    pub fn render(args: &[String]) -> Result<(), String> {
-        let flags = Flags::parse(args, &["--lesson", "--size", "--theme", "--out"])?;
-        let lesson = lesson(&flags)?.ok_or("render needs --lesson NAME")?;
-        let size = size(&flags, [1280, 800])?;
-        let dark = dark(&flags)?;
-        let out = flags.get("--out").ok_or("render needs --out FILE.png")?;
-        if !out.to_ascii_lowercase().ends_with(".png") {
-            return Err(format!("--out must name a .png file, not '{out}'"));
-        }
-        let mut headless = Headless::new(&lesson, size, dark, true)?;
+        let size = a.size.0;
+        let mut headless = Headless::new(&a.lesson, size, a.theme == Theme::Dark, true)?;
         let image = headless.render_image()?;
         image
             .save(out)
-            .map_err(|e| format!("could not write {out}: {e}"))?;
+            .map_err(|e| format!("could not write {shown}: {e}"))?;
         eprintln!(
-            "wrote {out} ({}x{}, lesson {lesson}, {})",
+            "wrote {shown} ({}x{}, lesson {}, {})",
             size[0],
             size[1],
+            a.lesson,
             headless.adapter()
         );
         Ok(())
     }
 
-    pub fn bench_frames(args: &[String]) -> Result<(), String> {
-        let flags = Flags::parse(args, &["--frames", "--lesson", "--size"])?;
-        let frames: usize = match flags.get("--frames") {
-            None => 60,
-            Some(n) => n
-                .parse()
-                .ok()
-                .filter(|n| (1..=100_000).contains(n))
-                .ok_or_else(|| {
-                    format!("--frames must be a whole number from 1 to 100000, not '{n}'")
-                })?,
-        };
-        let size = size(&flags, [1280, 800])?;
-        let lessons: Vec<String> = match lesson(&flags)? {
-            Some(l) => vec![l],
+    pub fn bench_frames(a: &BenchArgs) -> Result<(), String> {
+        let frames = a.frames as usize;
+        let size = a.size.0;
+        let lessons: Vec<String> = match &a.lesson {
+            Some(l) => vec![l.clone()],
             None => RotlabApp::lesson_ids()
                 .into_iter()
                 .map(str::to_owned)
@@ -179,11 +265,10 @@ mod native {
         Ok(())
     }
 
-    pub fn open_window(args: &[String]) -> Result<(), String> {
-        let flags = Flags::parse(args, &["--lesson", "--theme"])?;
+    pub fn open_window(a: &WindowArgs) -> Result<(), String> {
         let options = StartOptions {
-            lesson: lesson(&flags)?,
-            dark: dark(&flags)?,
+            lesson: a.lesson.clone(),
+            dark: a.theme == Theme::Dark,
         };
         let native = eframe::NativeOptions {
             renderer: eframe::Renderer::Wgpu,
