@@ -1,0 +1,146 @@
+//! `rotlab render` and `rotlab bench-frames`, run for real: the binary starts a GPU device
+//! (lavapipe in CI: `WGPU_BACKEND=vulkan`, see scripts/test.sh), draws offscreen, and we read
+//! what it wrote. A few seconds in all: small sizes, one frame per lesson.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn rotlab(args: &[&str]) -> (i32, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_rotlab"))
+        .args(args)
+        .output()
+        .expect("run rotlab");
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+fn temp_png(name: &str) -> PathBuf {
+    let p = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("cli-headless-{name}.png"));
+    let _ = std::fs::remove_file(&p);
+    p
+}
+
+/// Pixels of a strong colour (the figures' red, green and blue rings, arrows and axes): egui's
+/// own widgets and text are greys, so these come only from the 3D figure.
+fn saturated_pixels(img: &image::RgbaImage, rows: std::ops::Range<u32>) -> usize {
+    saturated_pixels_in(img, 0..img.width(), rows)
+}
+
+fn saturated_pixels_in(
+    img: &image::RgbaImage,
+    cols: std::ops::Range<u32>,
+    rows: std::ops::Range<u32>,
+) -> usize {
+    rows.flat_map(|y| cols.clone().map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let [r, g, b, _] = img.get_pixel(x, y).0;
+            r.max(g).max(b) - r.min(g).min(b) > 96
+        })
+        .count()
+}
+
+/// Renders `lesson` with `extra` flags; returns the decoded image after checking the file is a
+/// PNG and that the binary said what it wrote.
+fn render(lesson: &str, extra: &[&str], name: &str) -> image::RgbaImage {
+    let out = temp_png(name);
+    let out_s = out.to_str().unwrap();
+    let mut args = vec!["render", "--lesson", lesson, "--out", out_s];
+    args.extend_from_slice(extra);
+    let (code, stdout, stderr) = rotlab(&args);
+    assert_eq!(code, 0, "{args:?}: {stderr}");
+    assert!(stdout.is_empty(), "{stdout}");
+    // (the Vulkan loader may add its own lines, e.g. about XDG_RUNTIME_DIR)
+    let wrote = stderr
+        .lines()
+        .find(|l| l.starts_with("wrote "))
+        .unwrap_or_else(|| panic!("no 'wrote' line: {stderr}"));
+    assert!(
+        wrote.starts_with(&format!("wrote {out_s} (")) && wrote.contains(lesson),
+        "{wrote}"
+    );
+    if let Ok(want) = std::env::var("ROTLAB_EXPECT_BACKEND") {
+        assert!(wrote.ends_with(&format!(" on {want})")), "{wrote}");
+    }
+    let bytes = std::fs::read(&out).expect("the PNG was written");
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
+    let img = image::load_from_memory_with_format(&bytes, image::ImageFormat::Png)
+        .expect("decodes as PNG")
+        .to_rgba8();
+    let _ = std::fs::remove_file(&out);
+    img
+}
+
+#[test]
+fn render_writes_a_png_of_the_requested_size_with_the_figure_drawn() {
+    // 640x400: the narrow layout, the figure below the lesson's text (top ~40% of the image)
+    let img = render("gimbal-lock", &["--size=640x400"], "gimbal-lock");
+    assert_eq!(img.dimensions(), (640, 400));
+    let figure = saturated_pixels(&img, 200..400);
+    let area = 640 * 200;
+    assert!(
+        figure > area / 20,
+        "the gimbal's rings should colour the figure area: {figure} of {area} pixels"
+    );
+    // the default size, dark theme: the figure left of the lesson's controls (the side panel's
+    // selected lesson is a strong blue too, and some text is orange: both left out or too few)
+    let img = render("gimbal-lock", &["--theme", "dark"], "gimbal-lock-dark");
+    assert_eq!(img.dimensions(), (1280, 800), "--size defaults to 1280x800");
+    let [r, g, b, _] = img.get_pixel(1279, 799).0;
+    assert!(
+        r.max(g).max(b) < 100,
+        "dark theme: a dark background, got {r},{g},{b}"
+    );
+    let figure = saturated_pixels_in(&img, 240..750, 130..515);
+    let area = 510 * 385;
+    assert!(
+        figure > area / 20,
+        "the gimbal's rings should colour the figure: {figure} of {area} pixels"
+    );
+}
+
+#[test]
+fn bench_frames_prints_a_table_that_parses() {
+    let (code, stdout, stderr) = rotlab(&["bench-frames", "--frames=1", "--size", "200x200"]);
+    assert_eq!(code, 0, "{stderr}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    let ids = rotlab::RotlabApp::lesson_ids();
+    assert_eq!(lines.len(), 2 + ids.len() + 2, "{stdout}");
+    assert_eq!(
+        lines[0],
+        "| lesson | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) |"
+    );
+    assert_eq!(lines[1], "|---|---:|---:|---:|---:|---:|");
+    for (line, id) in lines[2..2 + ids.len()].iter().zip(&ids) {
+        let cells: Vec<&str> = line
+            .strip_prefix("| ")
+            .and_then(|l| l.strip_suffix(" |"))
+            .unwrap_or_else(|| panic!("not a table row: {line}"))
+            .split(" | ")
+            .collect();
+        assert_eq!(cells.len(), 6, "{line}");
+        assert_eq!(cells[0], *id, "lessons in the app's order");
+        let ms: Vec<f64> = cells[1..]
+            .iter()
+            .map(|c| c.parse().unwrap_or_else(|_| panic!("'{c}' in {line}")))
+            .collect();
+        assert!(ms.iter().all(|m| m.is_finite() && *m >= 0.0), "{line}");
+        assert_eq!(ms[0], ms[1], "one frame: median = p95: {line}");
+        assert!(ms[0] > 0.0, "{line}");
+        assert!(
+            (ms[2] + ms[3] + ms[4] - ms[0]).abs() <= 0.021,
+            "the parts sum to the total (rounding aside): {line}"
+        );
+    }
+    assert_eq!(lines[2 + ids.len()], "");
+    let last = lines[3 + ids.len()];
+    assert!(
+        last.starts_with("1 frames per lesson at 200x200 on "),
+        "{last}"
+    );
+    if let Ok(want) = std::env::var("ROTLAB_EXPECT_BACKEND") {
+        assert!(last.ends_with(&format!(" on {want}")), "{last}");
+    }
+}
