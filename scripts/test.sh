@@ -7,7 +7,8 @@
 # Mesa's lavapipe (software Vulkan: the image tests render on it, so no GPU is needed),
 # rustfmt and clippy, and — through scripts/browser-tests.sh — chromium, Node packages,
 # the wasm target and wasm-bindgen-cli. Then: formatting, clippy (warnings are errors),
-# every cargo test (math, CLI, shaders, kittest image and UI tests), and the browser tests.
+# every cargo test (math, CLI, shaders, kittest image and UI tests), each benchmark once, and
+# the browser tests.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" # say, step, die, apt_install; cd "$ROOT"
 
@@ -36,6 +37,12 @@ cargo clippy --workspace --all-targets -- -D warnings
 
 step "cargo test (math, command line, shaders, image tests, UI tests)"
 cargo test --workspace
+
+# criterion runs each benchmark once, unmeasured, when started without --bench (as cargo test
+# does): ~6 s here on top of the build above. (`cargo bench -- --test` does the same in the
+# bench profile, release with fat LTO: ~2 min to compile on 2 cores.)
+step "benchmarks, each run once (cargo test -p rotmath --bench rotate)"
+cargo test -p rotmath --bench rotate
 
 step "browser tests (headless chromium, WebGL2 and WebGPU)"
 bash scripts/browser-tests.sh
