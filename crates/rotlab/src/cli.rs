@@ -249,19 +249,6 @@ pub enum QuatOp {
     },
 }
 
-/// Keeps error messages on one line whatever the user typed.
-fn one_line(s: &str) -> String {
-    let t: String = s
-        .chars()
-        .map(|c| if c.is_control() { ' ' } else { c })
-        .collect();
-    if t.chars().count() > 60 {
-        format!("{}…", t.chars().take(60).collect::<String>())
-    } else {
-        t
-    }
-}
-
 /// One number (rotmath's strict parser), the error naming the flag.
 fn parse_num(s: &str, what: &str) -> Result<f64, String> {
     rotmath::parse_number(s).map_err(|e| format!("{what}: {e}"))
@@ -349,7 +336,7 @@ fn convert(a: &ConvertArgs) -> Result<String, String> {
             let Some((order_s, angles_s)) = value.split_once(':') else {
                 return Err(format!(
                     "--euler expects ORDER:A,B,C (e.g. ZYX:30,45,60), got '{}'",
-                    one_line(value)
+                    rotmath::quote_input(value)
                 ));
             };
             let order = parse_order(order_s, "--euler")?;
@@ -370,7 +357,7 @@ fn convert(a: &ConvertArgs) -> Result<String, String> {
             let Some((axis_s, angle_s)) = value.split_once(':') else {
                 return Err(format!(
                     "--axis-angle expects X,Y,Z:ANGLE (e.g. 0,0,1:90), got '{}'",
-                    one_line(value)
+                    rotmath::quote_input(value)
                 ));
             };
             let a = parse_list(axis_s, 3, "--axis-angle", "X,Y,Z:ANGLE")?;

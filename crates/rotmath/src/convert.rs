@@ -37,13 +37,13 @@ impl fmt::Display for NumberError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             NumberError::Empty => write!(f, "a number is missing (empty value)"),
-            NumberError::NotANumber(t) => write!(f, "'{}' is not a number", one_line(t)),
+            NumberError::NotANumber(t) => write!(f, "'{}' is not a number", quote_input(t)),
             NumberError::NaN => write!(f, "NaN is not allowed"),
             NumberError::Infinite => write!(f, "infinity is not allowed"),
             NumberError::Overflow(t) => write!(
                 f,
                 "'{}' overflows (too large for a 64-bit float)",
-                one_line(t)
+                quote_input(t)
             ),
         }
     }
@@ -51,9 +51,10 @@ impl fmt::Display for NumberError {
 
 impl std::error::Error for NumberError {}
 
-/// Quotes what the user typed on one line: control characters become spaces, and more than 60
-/// characters are cut with `…`.
-fn one_line(s: &str) -> String {
+/// How typed input is quoted in an error message: control characters become spaces and more
+/// than 60 characters are cut with "…", so the message stays one readable line.
+#[must_use]
+pub fn quote_input(s: &str) -> String {
     let t: String = s
         .chars()
         .map(|c| if c.is_control() { ' ' } else { c })

@@ -66,8 +66,8 @@ pub use batch::{
     rotate_soa_into, rotate_soa_portable, soa_kernel_name, PointsSoa,
 };
 pub use convert::{
-    convert, parse_list, parse_number, AngleUnit, Conversion, ConvertError, EulerTarget, ListError,
-    ListSyntax, NumberError, RotationInput,
+    convert, parse_list, parse_number, quote_input, AngleUnit, Conversion, ConvertError,
+    EulerTarget, ListError, ListSyntax, NumberError, RotationInput,
 };
 pub use count::{cost_table, count_ops, CostRow, Counted, OpCounts};
 pub use drift::Drift;
