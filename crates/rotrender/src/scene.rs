@@ -104,6 +104,22 @@ impl Scene {
         }
     }
 
+    /// [`themed`](Self::themed), with the ground grid and the fixed world axes (faint, with
+    /// `labels`, `length` long) that most figures start from.
+    #[must_use]
+    pub fn with_world_axes(dark: bool, length: f32, labels: [&str; 3]) -> Self {
+        let mut scene = Self::themed(dark);
+        scene.ground_grid(1.5, 0.25);
+        scene.axis_triad(
+            Vec3::ZERO,
+            Mat3::IDENTITY,
+            length,
+            colors::AXES_FAINT,
+            labels,
+        );
+        scene
+    }
+
     #[must_use]
     pub fn is_dark(&self) -> bool {
         self.background[0] < 0.5

@@ -42,15 +42,7 @@ impl Basis3d {
     fn scene(&self, dark: bool) -> Scene {
         let m = self.matrix();
         let g = glam::DMat3::from(m).as_mat3();
-        let mut scene = Scene::themed(dark);
-        scene.ground_grid(1.5, 0.25);
-        scene.axis_triad(
-            Vec3::ZERO,
-            glam::Mat3::IDENTITY,
-            1.0,
-            colors::AXES_FAINT,
-            ["x₀", "y₀", "z₀"],
-        );
+        let mut scene = Scene::with_world_axes(dark, 1.0, ["x₀", "y₀", "z₀"]);
         scene.axis_triad(Vec3::ZERO, g, 1.0, colors::AXES, ["x_r", "y_r", "z_r"]);
         // The circle each moving basis vector sweeps, and the arc it has swept so far.
         let axis_index = self.axis.index();

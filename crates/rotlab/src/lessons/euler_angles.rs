@@ -174,15 +174,7 @@ impl EulerAngles {
     }
 
     fn scene(&self, dark: bool, q: glam::DQuat) -> Scene {
-        let mut scene = Scene::themed(dark);
-        scene.ground_grid(1.5, 0.25);
-        scene.axis_triad(
-            Vec3::ZERO,
-            glam::Mat3::IDENTITY,
-            1.35,
-            colors::AXES_FAINT,
-            ["x", "y", "z"],
-        );
+        let mut scene = Scene::with_world_axes(dark, 1.35, ["x", "y", "z"]);
         let q = q.as_quat();
         scene.aircraft(q, 0.8);
         let body = glam::Mat3::from_quat(q);
@@ -266,18 +258,9 @@ impl EulerAngles {
                     .changed();
         }
         ui.horizontal_wrapped(|ui| {
-            let name = ui.label("Order").id;
-            egui::ComboBox::from_id_salt("euler-order")
-                .selected_text(self.order.to_string())
-                .show_ui(ui, |ui| {
-                    for order in EulerOrder::ALL.into_iter().filter(|o| !o.is_proper()) {
-                        changed |= ui
-                            .selectable_value(&mut self.order, order, order.to_string())
-                            .changed();
-                    }
-                })
-                .response
-                .labelled_by(name);
+            let tait_bryan = EulerOrder::ALL.into_iter().filter(|o| !o.is_proper());
+            changed |=
+                widgets::order_picker(ui, "euler-order", "Order", &mut self.order, tait_bryan);
             changed |= ui
                 .selectable_value(&mut self.frame, Frame::Intrinsic, "intrinsic")
                 .changed();
@@ -378,16 +361,9 @@ impl EulerAngles {
     fn compare(&mut self, ui: &mut egui::Ui, cx: &LessonContext) {
         ui.label(RichText::new("Same three angles, another order").strong());
         ui.horizontal(|ui| {
-            let name = ui.label("Compare with").id;
-            egui::ComboBox::from_id_salt("euler-other-order")
-                .selected_text(self.other_order.to_string())
-                .show_ui(ui, |ui| {
-                    for order in EulerOrder::ALL.into_iter().filter(|o| !o.is_proper()) {
-                        ui.selectable_value(&mut self.other_order, order, order.to_string());
-                    }
-                })
-                .response
-                .labelled_by(name);
+            let tait_bryan = EulerOrder::ALL.into_iter().filter(|o| !o.is_proper());
+            let other = &mut self.other_order;
+            widgets::order_picker(ui, "euler-other-order", "Compare with", other, tait_bryan);
         });
         let m1 = self.matrix();
         let m2 = self.euler(self.other_order).to_mat3();

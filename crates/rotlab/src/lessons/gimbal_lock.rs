@@ -175,17 +175,8 @@ impl GimbalLock {
 
     fn controls(&mut self, ui: &mut egui::Ui, analysis: &GimbalAnalysis) {
         ui.horizontal_wrapped(|ui| {
-            let name = ui.label("Order").id;
-            let current = self.order;
-            egui::ComboBox::from_id_salt("gimbal-order")
-                .selected_text(current.to_string())
-                .show_ui(ui, |ui| {
-                    for order in EulerOrder::ALL {
-                        ui.selectable_value(&mut self.order, order, order.to_string());
-                    }
-                })
-                .response
-                .labelled_by(name);
+            let all = EulerOrder::ALL.into_iter();
+            widgets::order_picker(ui, "gimbal-order", "Order", &mut self.order, all);
             ui.selectable_value(&mut self.frame, Frame::Intrinsic, "intrinsic");
             ui.selectable_value(&mut self.frame, Frame::Extrinsic, "extrinsic");
             if ui

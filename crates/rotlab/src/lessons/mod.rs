@@ -21,38 +21,26 @@ pub struct LessonGroup {
     pub lessons: Vec<Box<dyn AnyLesson>>,
 }
 
-fn group(heading: &'static str, lessons: Vec<Box<dyn AnyLesson>>) -> LessonGroup {
-    LessonGroup { heading, lessons }
+/// Builds the groups from headings and lesson types; each lesson starts at its `Default`.
+macro_rules! lesson_groups {
+    ($($heading:literal => [$($lesson:ty),* $(,)?]),* $(,)?) => {
+        vec![$(LessonGroup {
+            heading: $heading,
+            lessons: vec![$(Box::<$lesson>::default() as Box<dyn AnyLesson>),*],
+        }),*]
+    };
 }
 
 /// Every lesson, grouped as the lesson list shows them, in order.
 #[must_use]
 pub fn groups() -> Vec<LessonGroup> {
-    vec![
-        group(
-            "ROTATION MATRICES (§2)",
-            vec![
-                Box::<rotation_2d::Rotation2d>::default(),
-                Box::<basis_3d::Basis3d>::default(),
-                Box::<euler_angles::EulerAngles>::default(),
-                Box::<gimbal_lock::GimbalLock>::default(),
-            ],
-        ),
-        group(
-            "QUATERNIONS (§3)",
-            vec![
-                Box::<quaternions::Quaternions>::default(),
-                Box::<rotating_vectors::RotatingVectors>::default(),
-                Box::<cost::Cost>::default(),
-                Box::<slerp::Slerp>::default(),
-            ],
-        ),
-        group(
-            "TOOLS",
-            vec![
-                Box::<converter::Converter>::default(),
-                Box::<errata::Errata>::default(),
-            ],
-        ),
-    ]
+    lesson_groups! {
+        "ROTATION MATRICES (§2)" => [
+            rotation_2d::Rotation2d, basis_3d::Basis3d, euler_angles::EulerAngles, gimbal_lock::GimbalLock,
+        ],
+        "QUATERNIONS (§3)" => [
+            quaternions::Quaternions, rotating_vectors::RotatingVectors, cost::Cost, slerp::Slerp,
+        ],
+        "TOOLS" => [converter::Converter, errata::Errata],
+    }
 }

@@ -108,6 +108,18 @@ fn faint(ui: &Ui) -> Stroke {
     Stroke::new(1.0, ui.visuals().weak_text_color().gamma_multiply(0.35))
 }
 
+/// A figure's square plot, as wide as the column allows (less on a phone).
+fn figure_plot(
+    ui: &mut Ui,
+    narrow: bool,
+    extent: f32,
+    sense: Sense,
+    name: &str,
+) -> (Plot2d, egui::Response) {
+    let side = plot_side(ui, narrow);
+    Plot2d::new(ui, side, extent, sense, name)
+}
+
 fn plot_side(ui: &Ui, narrow: bool) -> f32 {
     let w = ui.available_width();
     if narrow {
@@ -168,10 +180,9 @@ fn section(
 
 impl Rotation2d {
     fn figure1(&mut self, ui: &mut Ui, narrow: bool) {
-        let side = plot_side(ui, narrow);
-        let (plot, _) = Plot2d::new(
+        let (plot, _) = figure_plot(
             ui,
-            side,
+            narrow,
             1.4,
             Sense::hover(),
             "Figure 1: the vector (1, 0) rotated by θ",
@@ -243,10 +254,9 @@ impl Rotation2d {
     }
 
     fn figure2(&mut self, ui: &mut Ui, narrow: bool) {
-        let side = plot_side(ui, narrow);
-        let (plot, _) = Plot2d::new(
+        let (plot, _) = figure_plot(
             ui,
-            side,
+            narrow,
             2.2,
             Sense::hover(),
             "Figure 2: the axes rotated, and a vector in both frames",
@@ -321,10 +331,9 @@ impl Rotation2d {
     }
 
     fn figure3(&mut self, ui: &mut Ui, narrow: bool) {
-        let side = plot_side(ui, narrow);
-        let (plot, response) = Plot2d::new(
+        let (plot, response) = figure_plot(
             ui,
-            side,
+            narrow,
             2.0,
             Sense::drag(),
             "Figure 3: drag the tips of the transformed basis vectors",

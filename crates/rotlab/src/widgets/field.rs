@@ -9,6 +9,7 @@
 use std::ops::RangeInclusive;
 
 use egui::{RichText, Ui};
+use rotmath::EulerOrder;
 
 use super::colour::axis_color;
 
@@ -235,4 +236,27 @@ pub fn quat_fields(ui: &mut Ui, name: &str, q: &mut [f64; 4]) -> Edit {
         }
     });
     out
+}
+
+/// A labelled drop-down of Euler orders (`orders`, e.g. all 12 or the 6 Tait–Bryan ones).
+/// Returns true when the choice changed.
+pub fn order_picker(
+    ui: &mut Ui,
+    id_salt: &str,
+    label: &str,
+    order: &mut EulerOrder,
+    orders: impl Iterator<Item = EulerOrder>,
+) -> bool {
+    let mut changed = false;
+    let name = ui.label(label).id;
+    egui::ComboBox::from_id_salt(id_salt)
+        .selected_text(order.to_string())
+        .show_ui(ui, |ui| {
+            for o in orders {
+                changed |= ui.selectable_value(order, o, o.to_string()).changed();
+            }
+        })
+        .response
+        .labelled_by(name);
+    changed
 }
