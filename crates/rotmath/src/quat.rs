@@ -214,7 +214,13 @@ impl<S: Scalar> Quat<S> {
         if !(m > S::ZERO) || !m.is_finite() {
             return if m.is_finite() { S::ZERO } else { m };
         }
-        self.scale(S::ONE / m).norm_squared().sqrt() * m
+        self.unscale(m).norm_squared().sqrt() * m
+    }
+
+    /// `q / m`, component by component: for a subnormal `m` (below 1/f64::MAX), `1/m` is ∞ and
+    /// `q·(1/m)` would turn zero components into NaN.
+    fn unscale(self, m: S) -> Self {
+        Self::new(self.w / m, self.x / m, self.y / m, self.z / m)
     }
 
     fn max_abs(self) -> S {
@@ -263,12 +269,13 @@ impl<S: Scalar> Quat<S> {
         if !(m > S::ZERO) {
             return Err(RotError::ZeroQuaternion);
         }
-        let s = self.scale(S::ONE / m);
+        let s = self.unscale(m);
         Ok(s.scale(S::ONE / s.norm_squared().sqrt()))
     }
 
     /// The inverse `q⁻¹ = q* / |q|²` (essay §3.3.5), for any nonzero `q` (not only unit ones).
-    /// Errors on the zero quaternion or NaN/∞.
+    /// Errors on the zero quaternion or NaN/∞, and when `q` is so small (|q| below about
+    /// 1/f64::MAX, e.g. 1e-320) that `q⁻¹` would overflow.
     ///
     /// ```
     /// # use rotmath::Quat;
@@ -291,11 +298,15 @@ impl<S: Scalar> Quat<S> {
         if !(m > S::ZERO) {
             return Err(RotError::ZeroQuaternion);
         }
-        // q⁻¹ = (q/m)* / |q/m|² / m
-        let s = self.scale(S::ONE / m);
-        Ok(s.conjugate()
-            .scale(S::ONE / s.norm_squared())
-            .scale(S::ONE / m))
+        // q⁻¹ = (q/m)* / |q/m|² / m, which overflows when |q| is below about 1/f64::MAX.
+        let s = self.unscale(m);
+        let inverse = s.conjugate().scale(S::ONE / s.norm_squared()).unscale(m);
+        if !inverse.is_finite() {
+            return Err(RotError::NonFinite {
+                what: "the inverse",
+            });
+        }
+        Ok(inverse)
     }
 
     /// `cos(θ/2) + sin(θ/2)(n_x i + n_y j + n_z k)` for an axis already of unit length

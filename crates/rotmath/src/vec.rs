@@ -233,7 +233,8 @@ impl<S: Scalar> Vec3<S> {
         if !(m > S::ZERO) {
             return Err(RotError::ZeroVector);
         }
-        let s = self.scale(S::ONE / m);
+        // v / m component by component: 1/m is ∞ for a subnormal m, and 0·∞ is NaN.
+        let s = Self::new(self.x / m, self.y / m, self.z / m);
         let l = s.length();
         Ok(Self::new(s.x / l, s.y / l, s.z / l))
     }

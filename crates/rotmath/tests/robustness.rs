@@ -175,3 +175,35 @@ fn serde_round_trips_the_lesson_state_types() {
     let costs = serde_json::to_value(rotmath::cost_table()).unwrap();
     assert_eq!(costs[0]["counts"]["mul"], 9);
 }
+
+/// Subnormal components (below 1/f64::MAX ≈ 5.6e-309): 1/m is ∞ there, and scaling by it
+/// turned zero components into NaN (found by crates/rotlab/tests/random_input.rs: slerp on the
+/// long arc at t = 5e-324 showed "NaN° from A").
+#[test]
+fn the_smallest_numbers_give_no_nan() {
+    for tiny in [5e-324, 1e-320, 1e-310] {
+        let q = Quat::new(tiny, 0.0, 0.0, 0.0);
+        assert_eq!(q.norm(), tiny, "|q| of {tiny:e}");
+        assert_eq!(q.normalize(), Ok(Quat::IDENTITY), "q/|q| of {tiny:e}");
+        assert_eq!(
+            Quat::IDENTITY.angle_to(Quat::new(1.0, tiny, 0.0, 0.0)),
+            2.0 * tiny
+        );
+        assert_eq!(
+            Vec3::new(0.0, tiny, 0.0).normalize(),
+            Ok(Vec3::new(0.0, 1.0, 0.0)),
+            "v/|v| of {tiny:e}"
+        );
+        // 1/tiny is above f64::MAX: no finite inverse, and an error says so.
+        assert_eq!(
+            q.inverse(),
+            Err(RotError::NonFinite {
+                what: "the inverse"
+            })
+        );
+    }
+    // Just above the threshold the inverse still exists.
+    let q = Quat::new(1e-300_f64, 0.0, 0.0, 0.0);
+    let w = q.inverse().unwrap().w;
+    assert!((w / 1e300 - 1.0).abs() < 1e-15, "{w:e}");
+}
