@@ -409,9 +409,12 @@ fn percent_decode(s: &str) -> String {
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
     while i < bytes.len() {
+        // Two hex digits, read as bytes: slicing the str could split a character ("%€"), and
+        // from_str_radix would also take a sign ("%+1").
+        let hex = |b: u8| char::from(b).to_digit(16);
         if bytes[i] == b'%' && i + 2 < bytes.len() {
-            if let Ok(v) = u8::from_str_radix(&s[i + 1..i + 3], 16) {
-                out.push(v);
+            if let (Some(hi), Some(lo)) = (hex(bytes[i + 1]), hex(bytes[i + 2])) {
+                out.push((hi * 16 + lo) as u8);
                 i += 3;
                 continue;
             }
@@ -437,6 +440,10 @@ mod tests {
         assert_eq!(percent_decode("%7B%22a%22%3A1%7D"), "{\"a\":1}");
         assert_eq!(percent_decode("100%"), "100%");
         assert_eq!(percent_decode("%zz"), "%zz");
+        // Found by tests/random_input.rs: a character after '%' that is not one byte panicked,
+        // and a sign was read as part of the number.
+        assert_eq!(percent_decode("%€1"), "%€1");
+        assert_eq!(percent_decode("%+1"), "%+1");
     }
 
     #[test]
