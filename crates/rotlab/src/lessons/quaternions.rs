@@ -453,7 +453,10 @@ impl Quaternions {
             "q₁q₂ − q₂q₁ = {} = 2(v₁ × v₂), twice the cross product of the vector parts: the products agree only when those are parallel.",
             fmt_quat(d)
         ));
-        debug_assert!((d.vector() - cross).length() <= 1e-9 * (1.0 + cross.length()));
+        // Equal up to rounding, which grows with the products, not with their difference:
+        // q₁ = 1e8 + 0.1i + 0.2j + 0.3k, q₂ = 1e8 + 0.3i + 0.2j + 0.1k broke a bound of
+        // 1e-9·(1 + |2 v₁ × v₂|) (found by tests/random_input.rs).
+        debug_assert!((d.vector() - cross).length() <= 1e-9 * (1.0 + q1.norm() * q2.norm()));
     }
 
     fn properties(&mut self, ui: &mut Ui, narrow: bool) {
