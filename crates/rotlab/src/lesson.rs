@@ -9,6 +9,8 @@
 use serde::{de::DeserializeOwned, Serialize};
 use serde_json::Value;
 
+use crate::widgets::MAX_MAGNITUDE;
+
 /// What the app tells a lesson about the frame it is drawn in, and what the lesson asks back.
 #[derive(Clone, Debug, Default)]
 pub struct LessonContext {
@@ -77,6 +79,7 @@ impl<T: Lesson + Default + Serialize + DeserializeOwned> AnyLesson for T {
     }
 
     fn set_state(&mut self, state: Value) -> Result<(), String> {
+        within_field_bounds(&state)?;
         let lesson: T = serde_json::from_value(state).map_err(|e| e.to_string())?;
         lesson.validate()?;
         *self = lesson;
@@ -85,5 +88,23 @@ impl<T: Lesson + Default + Serialize + DeserializeOwned> AnyLesson for T {
 
     fn reset(&mut self) {
         *self = T::default();
+    }
+}
+
+/// Every number in a state from outside is within ±[`MAX_MAGNITUDE`], the bound of the number
+/// fields: a link cannot hold what no field can be set to (a coordinate of 1e308 showed
+/// det M = −∞), nor a number that turns into ∞ as an `f32` (a camera distance of 1e39), which
+/// serializes as `null` and no longer reads back. Both found by tests/random_input.rs.
+fn within_field_bounds(v: &Value) -> Result<(), String> {
+    match v {
+        Value::Number(n) => match n.as_f64() {
+            Some(x) if x.abs() <= MAX_MAGNITUDE => Ok(()),
+            _ => Err(format!(
+                "the number {n} is out of range (at most ±{MAX_MAGNITUDE:e})"
+            )),
+        },
+        Value::Array(items) => items.iter().try_for_each(within_field_bounds),
+        Value::Object(map) => map.values().try_for_each(within_field_bounds),
+        _ => Ok(()),
     }
 }

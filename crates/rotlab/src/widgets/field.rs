@@ -59,15 +59,21 @@ impl Edit {
 pub const NOT_A_NUMBER: &str =
     "That is not a finite number (NaN and ∞ are refused); the previous value is kept.";
 
-/// Puts `old` back when `value` is not finite; otherwise clamps it into `range`.
+/// The largest magnitude a field takes (when it has no range of its own): far beyond any
+/// figure, and small enough that what the lessons compute from a few typed numbers (a
+/// determinant, |q|², a Hamilton product) stays finite. 1e308 typed into a coordinate gave
+/// det M = −∞ before (found by tests/random_input.rs).
+pub const MAX_MAGNITUDE: f64 = 1e12;
+
+/// Puts `old` back when `value` is not finite; otherwise clamps it into `range`, or to
+/// ±[`MAX_MAGNITUDE`] without one.
 fn settle(value: &mut f64, old: f64, range: Option<&RangeInclusive<f64>>, changed: bool) -> Edit {
     if !value.is_finite() {
         *value = old;
         return Edit::Rejected;
     }
-    if let Some(r) = range {
-        *value = value.clamp(*r.start(), *r.end());
-    }
+    let (lo, hi) = range.map_or((-MAX_MAGNITUDE, MAX_MAGNITUDE), |r| (*r.start(), *r.end()));
+    *value = value.clamp(lo, hi);
     if changed && *value != old {
         Edit::Changed
     } else {

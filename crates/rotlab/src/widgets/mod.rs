@@ -14,7 +14,8 @@ mod text;
 pub use chart::{bar_chart, line_chart, Bar, ChartAxes, Series};
 pub use colour::{axis_color, axis_colors, color32, palette, rgba};
 pub use field::{
-    coordinate, quat_fields, vec3_fields, AngleField, Edit, NumberField, NOT_A_NUMBER,
+    coordinate, quat_fields, vec3_fields, AngleField, Edit, NumberField, MAX_MAGNITUDE,
+    NOT_A_NUMBER,
 };
 pub use figure::{figure_and_controls, set_gpu_available, Figure};
 pub use format::{fmt, fmt_dec, fmt_fixed, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec};
