@@ -189,7 +189,13 @@ impl<S: Scalar> Quat<S> {
         if !(m > S::ZERO) || !m.is_finite() {
             return if m.is_finite() { S::ZERO } else { m };
         }
-        self.scale(S::ONE / m).norm_squared().sqrt() * m
+        self.unscale(m).norm_squared().sqrt() * m
+    }
+
+    /// `q / m`, component by component: for a subnormal `m` (below 1/f64::MAX), `1/m` is ∞ and
+    /// `q·(1/m)` would turn zero components into NaN.
+    fn unscale(self, m: S) -> Self {
+        Self::new(self.w / m, self.x / m, self.y / m, self.z / m)
     }
 
     fn max_abs(self) -> S {
@@ -234,7 +240,8 @@ impl<S: Scalar> Quat<S> {
     }
 
     /// The inverse `q⁻¹ = q* / |q|²` (essay §3.3.5), for any nonzero `q` (not only unit ones).
-    /// Errors on the zero quaternion or NaN/∞.
+    /// Errors on the zero quaternion or NaN/∞, and when `q` is so small (|q| below about
+    /// 1/f64::MAX, e.g. 1e-320) that `q⁻¹` would overflow.
     ///
     /// ```
     /// # use rotmath::Quat;
@@ -246,11 +253,16 @@ impl<S: Scalar> Quat<S> {
     pub fn inverse(self) -> Result<Self, RotError> {
         Ok(match self.checked_norm_squared()? {
             NormSquared::Direct(n2) => self.conjugate().scale(S::ONE / n2),
-            // q⁻¹ = (q/m)* / |q/m|² / m
-            NormSquared::Scaled { m, s } => s
-                .conjugate()
-                .scale(S::ONE / s.norm_squared())
-                .scale(S::ONE / m),
+            // q⁻¹ = (q/m)* / |q/m|² / m, which overflows when |q| is below about 1/f64::MAX.
+            NormSquared::Scaled { m, s } => {
+                let inverse = s.conjugate().scale(S::ONE / s.norm_squared()).unscale(m);
+                if !inverse.is_finite() {
+                    return Err(RotError::NonFinite {
+                        what: "the inverse",
+                    });
+                }
+                inverse
+            }
         })
     }
 
@@ -272,9 +284,10 @@ impl<S: Scalar> Quat<S> {
         if !(m > S::ZERO) {
             return Err(RotError::ZeroQuaternion);
         }
+        // Divide by m rather than multiply by 1/m: for a subnormal m, 1/m is ∞ and 0·∞ is NaN.
         Ok(NormSquared::Scaled {
             m,
-            s: self.scale(S::ONE / m),
+            s: self.unscale(m),
         })
     }
 
