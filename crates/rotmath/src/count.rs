@@ -25,6 +25,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::euler::{Euler, EulerOrder, Frame};
 use crate::interp::{slerp, Arc};
+use crate::mat::Mat3;
 use crate::quat::Quat;
 use crate::scalar::Scalar;
 use crate::vec::Vec3;
@@ -54,7 +55,9 @@ impl OpCounts {
         trig: 0,
     };
 
-    /// Sum of all fields (a crude "flops" figure).
+    /// Sum of all fields, a trig call counting as one operation. Only meaningful between
+    /// formulas without trig: a sine costs tens of multiplications, so the cost lesson shows no
+    /// such total beside trig counts.
     #[must_use]
     pub fn total(&self) -> u64 {
         self.mul + self.add + self.div + self.sqrt + self.trig
@@ -200,6 +203,21 @@ pub struct CostRow {
     pub counts: OpCounts,
 }
 
+/// The unit quaternion's matrix evaluated as glam's `Mat3::from_quat` does: the doubled
+/// components `2x, 2y, 2z` first (3 +), then nine products (9 ×), then the entries (12 +).
+/// For the cost table only; [`Quat::to_mat3`] is the crate's one name for this matrix.
+fn quat_to_mat3_factored<S: Scalar>(q: Quat<S>) -> Mat3<S> {
+    let (x2, y2, z2) = (q.x + q.x, q.y + q.y, q.z + q.z);
+    let (xx, xy, xz) = (q.x * x2, q.x * y2, q.x * z2);
+    let (yy, yz, zz) = (q.y * y2, q.y * z2, q.z * z2);
+    let (wx, wy, wz) = (q.w * x2, q.w * y2, q.w * z2);
+    Mat3::from_cols(
+        Vec3::new(S::ONE - (yy + zz), xy + wz, xz - wy),
+        Vec3::new(xy - wz, S::ONE - (xx + zz), yz + wx),
+        Vec3::new(xz + wy, yz - wx, S::ONE - (xx + yy)),
+    )
+}
+
 fn c(v: f64) -> Counted {
     Counted(v)
 }
@@ -209,8 +227,8 @@ fn c(v: f64) -> Counted {
 /// taken). Rows, in order:
 ///
 /// 1. matrix × vector, 2. q p q* literally (two Hamilton products), 3. optimized quaternion
-///    rotation (t = 2 u×v, v + w t + u×t), 4. quaternion → matrix (§3.4, unit form),
-/// 5. Euler → matrix by three matrix products (with the trig), 6. Euler → matrix closed form
+///    rotation (t = 2 u×v, v + w t + u×t), 4. quaternion → matrix (§3.4, unit form, as this
+///    crate evaluates it), 4b. the same matrix factored as glam evaluates it, 5. Euler → matrix by three matrix products (with the trig), 6. Euler → matrix closed form
 ///    (with the trig), 7. axis–angle → quaternion (with normalizing the axis), 8. quat × quat,
 /// 9. mat × mat, 10. slerp (this crate's robust one), and extra rows: slerp as the essay writes
 ///    it, Euler → quaternion, matrix → quaternion (Shepperd).
@@ -255,6 +273,11 @@ pub fn cost_table() -> Vec<CostRow> {
     );
     push("quaternion → matrix", 4, count_ops(|| q.to_mat3()).1);
     push(
+        "quaternion → matrix, factored (2x, 2y, 2z first, as glam does)",
+        4,
+        count_ops(|| quat_to_mat3_factored(q)).1,
+    );
+    push(
         "Euler → matrix (three matrix products)",
         3,
         count_ops(|| e.to_mat3_by_products()).1,
@@ -294,6 +317,23 @@ pub fn cost_table() -> Vec<CostRow> {
 mod tests {
     use super::*;
     use std::collections::HashMap;
+
+    #[test]
+    fn the_factored_quaternion_matrix_is_glams_and_costs_9_mul_15_add() {
+        let q = Quat::from_axis_angle(Vec3::new(0.2, 0.5, -0.8), 0.9_f64).unwrap();
+        let want = glam::DMat3::from_quat(glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w));
+        let got = quat_to_mat3_factored(q);
+        for c in 0..3 {
+            for r in 0..3 {
+                assert!((got.get(r, c) - want.col(c)[r]).abs() < 1e-15);
+            }
+        }
+        // By hand: 3 doublings (+), 9 products (×), 3 entries of 1 − (a + b) (2 + each) and 6
+        // of a ± b (1 + each): 9 ×, 3 + 6 + 6 = 15 +.
+        let counts =
+            count_ops(|| quat_to_mat3_factored(Quat::new(c(0.5), c(0.5), c(0.5), c(0.5)))).1;
+        assert_eq!((counts.mul, counts.add, counts.trig), (9, 15, 0));
+    }
 
     #[test]
     fn counts_basic_ops() {

@@ -107,7 +107,7 @@ impl Cost {
             .strong(),
         );
         ui.label(
-            RichText::new("× multiplications, + additions and subtractions, ÷ divisions, √ square roots, trig = sin/cos/atan2/acos calls; negation is free.")
+            RichText::new("× multiplications, + additions and subtractions, ÷ divisions, √ square roots, trig = sin/cos/atan2/acos calls; negation is free. No total: a trig call costs tens of multiplications, so adding it as one would make the Euler rows look cheap.")
                 .weak(),
         );
         if narrow {
@@ -123,7 +123,7 @@ impl Cost {
                 .striped(true)
                 .spacing([14.0, 4.0])
                 .show(ui, |ui| {
-                    for h in ["operation", "stores", "×", "+", "÷", "√", "trig", "total"] {
+                    for h in ["operation", "stores", "×", "+", "÷", "√", "trig"] {
                         ui.label(RichText::new(h).strong());
                     }
                     ui.end_row();
@@ -131,7 +131,7 @@ impl Cost {
                         ui.label(r.name);
                         ui.label(r.storage.to_string());
                         let c = r.counts;
-                        for v in [c.mul, c.add, c.div, c.sqrt, c.trig, c.total()] {
+                        for v in [c.mul, c.add, c.div, c.sqrt, c.trig] {
                             ui.label(RichText::new(v.to_string()).monospace());
                         }
                         ui.end_row();
@@ -198,8 +198,9 @@ impl Cost {
                 f64::INFINITY
             };
             ui.label(format!(
-                "Converting q to a matrix costs {} operations once and saves {} per point, so it pays off from \
-                 about {} points on. That is why engines store quaternions (4 numbers, easy to interpolate and \
+                "Converting q to a matrix costs {} multiplications and additions once (fewer factored, as \
+                 glam does) and saves {} per point, so it pays off from about {} points on. That is why engines \
+                 store quaternions (4 numbers, easy to interpolate and \
                  renormalize) but convert them to matrices to transform many vertices.",
                 q2m.total(),
                 fmt(saving),

@@ -262,10 +262,10 @@ impl EulerAngles {
             changed |=
                 widgets::order_picker(ui, "euler-order", "Order", &mut self.order, tait_bryan);
             changed |= ui
-                .selectable_value(&mut self.frame, Frame::Intrinsic, "intrinsic")
+                .selectable_value(&mut self.frame, Frame::Intrinsic, "intrinsic (moving axes)")
                 .changed();
             changed |= ui
-                .selectable_value(&mut self.frame, Frame::Extrinsic, "extrinsic")
+                .selectable_value(&mut self.frame, Frame::Extrinsic, "extrinsic (fixed axes)")
                 .changed();
         });
         ui.horizontal_wrapped(|ui| {

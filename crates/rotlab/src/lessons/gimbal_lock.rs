@@ -177,8 +177,8 @@ impl GimbalLock {
         ui.horizontal_wrapped(|ui| {
             let all = EulerOrder::ALL.into_iter();
             widgets::order_picker(ui, "gimbal-order", "Order", &mut self.order, all);
-            ui.selectable_value(&mut self.frame, Frame::Intrinsic, "intrinsic");
-            ui.selectable_value(&mut self.frame, Frame::Extrinsic, "extrinsic");
+            ui.selectable_value(&mut self.frame, Frame::Intrinsic, "intrinsic (moving axes)");
+            ui.selectable_value(&mut self.frame, Frame::Extrinsic, "extrinsic (fixed axes)");
             if ui
                 .button("Essay's order")
                 .on_hover_text("R = Rz(γ)·Ry(β)·Rx(α): intrinsic ZYX")
@@ -192,12 +192,13 @@ impl GimbalLock {
         let mut changed = false;
         for (k, axis) in axes.iter().enumerate() {
             let letter = axis.letter();
-            let label = format!(
-                "{} {} ({})",
-                ["1st", "2nd", "3rd"][k],
-                letter,
-                axis_name(letter)
-            );
+            let nth = ["1st", "2nd", "3rd"][k];
+            // A proper Euler order turns about one axis twice: its angles have no aircraft names.
+            let label = if self.order.is_proper() {
+                format!("{nth} {letter}")
+            } else {
+                format!("{nth} {letter} ({})", axis_name(letter))
+            };
             changed |= widgets::AngleField::new(&mut self.angles_deg[k], &label, -180.0..=180.0)
                 .show(ui)
                 .changed();
