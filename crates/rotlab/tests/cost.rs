@@ -25,7 +25,7 @@ fn cost_table_shows_rotmaths_counts_and_the_essays_claim() {
         (e2m.mul, e2m.add),
         "the essay's claim is wrong"
     );
-    // Counted by hand (docs/errata.md, erratum 11): the unfactored quaternion matrix takes the
+    // Counted by hand (docs/errata.md, erratum 13): the unfactored quaternion matrix takes the
     // 9 products b², c², d², bc, ad, ac, bd, cd, ab and doubles each (18 ×), then 2 additions
     // on each diagonal entry and 1 on each other entry (12 +); the closed-form Euler matrix
     // takes the sines and cosines of three angles (6 trig).

@@ -511,27 +511,11 @@ fn act(
             let at = centre(&n, *size).unwrap_or_else(|| random_point(rng, *size));
             match rng.below(3) {
                 0 => {
-                    h.hover_at(at);
-                    for pressed in [true, false] {
-                        h.event(Event::PointerButton {
-                            pos: at,
-                            button: egui::PointerButton::Secondary,
-                            pressed,
-                            modifiers: Modifiers::NONE,
-                        });
-                    }
+                    press_at(h, at, egui::PointerButton::Secondary, 1);
                     log.push(format!("right click {what} at {at:?}"));
                 }
                 1 => {
-                    h.hover_at(at);
-                    for pressed in [true, false, true, false] {
-                        h.event(Event::PointerButton {
-                            pos: at,
-                            button: egui::PointerButton::Primary,
-                            pressed,
-                            modifiers: Modifiers::NONE,
-                        });
-                    }
+                    press_at(h, at, egui::PointerButton::Primary, 2);
                     log.push(format!("double click {what} at {at:?}"));
                 }
                 _ => {
@@ -810,30 +794,20 @@ fn every_lesson_survives_random_input() {
 // ---------------------------------------------------------------------------------------------
 // Deep links
 
+/// Finite numbers that broke a lesson once, or could.
+const EXTREME_NUMBERS: [f64; 8] = [1e308, -1e308, 3.5e38, -1e39, 1e-320, -0.0, 1e13, -2e15];
+
 /// JSON values that do not belong where they are put.
 fn weird_value(rng: &mut Rng) -> Value {
-    let numbers = [
-        json!(1e308),
-        json!(-1e308),
-        json!(3.5e38),
-        json!(-1e39),
-        json!(1e-320),
-        json!(-0.0),
-        json!(1e13),
-        json!(-2e15),
-        json!(u64::MAX),
-        json!(-1),
-    ];
+    // The numbers that broke things once: beyond f32, subnormal, negative zero, past the
+    // ±1e12 a field holds, beyond u32.
+    let mut numbers: Vec<Value> = EXTREME_NUMBERS.iter().map(|v| json!(v)).collect();
+    numbers.extend([json!(u64::MAX), json!(-1)]);
     if rng.chance(0.5) {
         return rng.pick(&numbers).clone();
     }
-    let values = [
-        json!(1e308),
-        json!(-1e308),
-        json!(3.5e38),
-        json!(-1e39),
-        json!(1e-320),
-        json!(-0.0),
+    let mut values = numbers;
+    values.extend([
         json!(0),
         json!(-1),
         json!(2),
@@ -864,7 +838,7 @@ fn weird_value(rng: &mut Rng) -> Value {
         json!([1, 2, 3, 4, 5]),
         json!({"a": 1}),
         json!("x".repeat(5_000)),
-    ];
+    ]);
     rng.pick(&values).clone()
 }
 
@@ -1056,21 +1030,27 @@ fn mutated_fragment(rng: &mut Rng, ids: &[&str], bases: &[(&'static str, Value)]
 /// %XX with two hex digits is a byte; anything else is kept as it is; bytes that are not UTF-8
 /// become U+FFFD (written here from the fragment's documented meaning, not from app.rs).
 fn percent_decoded(s: &str) -> String {
-    let b = s.as_bytes();
-    let mut out = Vec::with_capacity(b.len());
-    let mut i = 0;
-    while i < b.len() {
-        let hex = |c: u8| (c as char).to_digit(16);
-        if b[i] == b'%' && i + 2 < b.len() {
-            if let (Some(hi), Some(lo)) = (hex(b[i + 1]), hex(b[i + 2])) {
-                out.push((hi * 16 + lo) as u8);
-                i += 3;
-                continue;
+    let mut out: Vec<u8> = Vec::new();
+    let mut rest = s.as_bytes();
+    while let Some(at) = rest.iter().position(|&b| b == b'%') {
+        out.extend_from_slice(&rest[..at]);
+        let after = &rest[at + 1..];
+        let hex = after
+            .get(..2)
+            .filter(|h| h.iter().all(u8::is_ascii_hexdigit))
+            .and_then(|h| std::str::from_utf8(h).ok());
+        match hex {
+            Some(h) => {
+                out.push(u8::from_str_radix(h, 16).expect("two hex digits"));
+                rest = &after[2..];
+            }
+            None => {
+                out.push(b'%');
+                rest = after;
             }
         }
-        out.push(b[i]);
-        i += 1;
     }
+    out.extend_from_slice(rest);
     String::from_utf8_lossy(&out).into_owned()
 }
 
@@ -1284,4 +1264,17 @@ fn what_random_input_found_stays_fixed() {
     h.run_ok();
     assert_eq!(common::state(&h)["x_image"][0], json!(-1e12));
     check(&h, &mut scratch).unwrap();
+}
+
+/// `clicks` presses and releases of `button` at `at`, the pointer hovering there first.
+fn press_at(h: &mut H, at: egui::Pos2, button: egui::PointerButton, clicks: usize) {
+    h.hover_at(at);
+    for pressed in [true, false].repeat(clicks) {
+        h.event(Event::PointerButton {
+            pos: at,
+            button,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+    }
 }

@@ -201,8 +201,10 @@ fn batch_vs_copy(c: &mut Criterion) {
     g.bench_function("negate_in_place", |b| {
         b.iter(|| {
             let d = black_box(&mut inplace);
-            for v in d.x.iter_mut().chain(d.y.iter_mut()).chain(d.z.iter_mut()) {
-                *v = -*v;
+            for a in [&mut d.x, &mut d.y, &mut d.z] {
+                for v in a.iter_mut() {
+                    *v = -*v;
+                }
             }
         })
     });

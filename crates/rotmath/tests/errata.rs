@@ -400,3 +400,36 @@ fn essay_erratum_3_7_euler_lerp_is_smooth_but_not_the_shortest_path() {
         "longer than the geodesic: {path} vs {total}"
     );
 }
+
+/// §2.4: at β = π/2 the essay reads "x₀ → −z₀, hence −z₀ is the rotation axis". The
+/// conclusion holds, but because R(θ) = R₋z(θ)·R(0), not because of where x₀ lands: R(0) also
+/// sends x₀ to −z₀ and turns about y.
+#[test]
+fn essay_erratum_2_4_minus_z_is_the_axis_for_another_reason() {
+    // The essay's matrix at β = π/2, θ = α − γ (hand-copied from §2.4).
+    let essay_r = |t: f64| {
+        glam::DMat3::from_cols(
+            glam::DVec3::new(0.0, 0.0, -1.0),
+            glam::DVec3::new(t.sin(), t.cos(), 0.0),
+            glam::DVec3::new(t.cos(), -t.sin(), 0.0),
+        )
+    };
+    let r0 = essay_r(0.0);
+    for k in -12..=12 {
+        let t = f64::from(k) * 0.27;
+        let about_minus_z = glam::DMat3::from_axis_angle(glam::DVec3::NEG_Z, t) * r0;
+        assert!(
+            (essay_r(t) - about_minus_z)
+                .abs()
+                .to_cols_array()
+                .iter()
+                .all(|d| *d < 1e-12),
+            "R({t}) = R₋z({t})·R(0)"
+        );
+    }
+    // R(0) sends x₀ to −z₀, yet its own axis is ±y: an image is not an axis.
+    assert!((r0 * glam::DVec3::X - glam::DVec3::NEG_Z).length() < 1e-15);
+    let (axis, angle) = glam::DQuat::from_mat3(&r0).to_axis_angle();
+    assert!((axis.abs() - glam::DVec3::Y).length() < 1e-12, "{axis:?}");
+    assert!((angle - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+}

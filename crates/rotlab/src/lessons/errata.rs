@@ -97,6 +97,21 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![("Open: Gimbal lock at β = 90° (then try to escape)", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]})))],
         },
         Erratum {
+            number: 8,
+            section: "§2.4",
+            title: "−z₀ is the axis, but not because x₀ lands on it",
+            essay_says: "At β = π/2, \"x₀ will always transform to −z₀. This means that this is the axis around which \
+                         rotation occurs by angle θ.\"",
+            in_fact: "Where one vector lands does not name a rotation's axis: R(0) also sends x₀ to −z₀, and it is a \
+                      quarter turn about y. −z₀ is the axis because R(θ) is R(0) followed by a turn by θ about \
+                      −z₀ = R(0)x₀: changing α or γ adds a turn about that fixed world axis.",
+            links: vec![(
+                "Show the lock at β = 90°",
+                "gimbal-lock",
+                Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]})),
+            )],
+        },
+        Erratum {
             number: 0,
             section: "§2.4",
             title: "Apollo 11's IMU is not known to have gone into gimbal lock",
@@ -108,7 +123,7 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![("Open: Gimbal lock at β = 90°", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]})))],
         },
         Erratum {
-            number: 8,
+            number: 9,
             section: "§3.2.2",
             title: "Table 1 is transposed",
             essay_says: "Table 1: row i (−1, −k, j), row j (k, −1, −i), row k (−j, i, −1)",
@@ -121,7 +136,7 @@ pub fn errata() -> Vec<Erratum> {
             )],
         },
         Erratum {
-            number: 9,
+            number: 10,
             section: "§3.2.3",
             title: "Distributivity does not follow from associativity",
             essay_says: "\"This associativity allows for application of useful algebraic techniques like the distributive law.\"",
@@ -134,7 +149,18 @@ pub fn errata() -> Vec<Erratum> {
             )],
         },
         Erratum {
-            number: 10,
+            number: 11,
+            section: "§3.4",
+            title: "Hamilton did not find quaternions to represent rotation",
+            essay_says: "\"from the very beginning, Hamilton defined them out of the need for unit quaternions to represent \
+                         3D rotation\"",
+            in_fact: "Hamilton found them in 1843 looking for an algebra that extends the complex numbers to three \
+                      dimensions. Rodrigues had published the four parameters of a rotation in 1840, and Cayley \
+                      published the rotation q p q⁻¹ in 1845 (docs/sources.md).",
+            links: vec![("Show q p q*", "rotating-vectors", None)],
+        },
+        Erratum {
+            number: 12,
             section: "§3.4",
             title: "Re(q p) is not \"inevitably\" nonzero",
             essay_says: "\"the transformation inevitably distorts it into the fourth dimension … Re(qp) ≠ 0\"",
@@ -147,7 +173,7 @@ pub fn errata() -> Vec<Erratum> {
             )],
         },
         Erratum {
-            number: 11,
+            number: 13,
             section: "§3.5",
             title: "The operation counts are not the same",
             essay_says: "\"compared to constructing a rotation matrix from Euler angles, it comprises of the same number of \
@@ -157,19 +183,20 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![("Show the counts", "cost", None)],
         },
         Erratum {
-            number: 12,
+            number: 14,
             section: "§3.7",
             title: "The slerp formula as written takes the long way, and divides 0 by 0",
             essay_says: "q = sin((1 − t)θ)/sin θ · q_a + sin(tθ)/sin θ · q_b, \"following the shortest arc\"",
-            in_fact: "When q_a·q_b < 0 it turns by more than 180° (negate q_b first for the short way). When q_a = q_b, \
-                      sin θ = 0 and it gives 0/0 = NaN (fall back to lerp for tiny θ).",
+            in_fact: "The essay never says what θ is; with Shoemake's cos θ = q_a·q_b: when q_a·q_b < 0 it turns by more \
+                      than 180° (negate q_b first for the short way), and when q_a = q_b, sin θ = 0 and it gives \
+                      0/0 = NaN (fall back to lerp for tiny θ).",
             links: vec![
                 ("Show the long way (q_a·q_b < 0)", "slerp", state(slerp::Slerp::far_apart())),
                 ("Show NaN for equal ends", "slerp", state(slerp::Slerp::equal())),
             ],
         },
         Erratum {
-            number: 13,
+            number: 15,
             section: "§3.7",
             title: "Lerping quaternion coefficients does not jump",
             essay_says: "\"linear interpolation with the coefficients of quaternions … will result in non-smooth and \
@@ -179,7 +206,7 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![("Show lerp beside slerp", "slerp", state(slerp::Slerp::lerp_smooth()))],
         },
         Erratum {
-            number: 14,
+            number: 16,
             section: "§3.7",
             title: "Lerping Euler angles does not jump either",
             essay_says: "\"linearly interpolating between each individual Euler angle also results in non-smooth movement and \
