@@ -135,6 +135,7 @@ impl Lesson for Basis3d {
              Put their images x_r, y_r, z_r side by side as columns and you have its matrix. \
              Pick an axis and turn: the two other basis vectors sweep a circle in the plane at right angles to it.",
         );
+        widgets::conventions(ui);
         ui.add_space(6.0);
         widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
     }
@@ -181,6 +182,29 @@ impl Basis3d {
             RichText::new("Columns: x_r (red), y_r (green), z_r (blue) — where x₀, y₀, z₀ land.")
                 .small()
                 .weak(),
+        );
+        // Erratum 2, shown on a basis vector that moves: the one after the turning axis.
+        let m = self.matrix();
+        let f = |v: f64| widgets::fmt_fixed(v, 3);
+        let i = (self.axis.index() + 1) % 3;
+        let name = ["x", "y", "z"][i];
+        widgets::erratum(
+            ui,
+            "§2.2 names the turned basis x = (x_x, y_x, z_x), y = (x_y, y_y, z_y), z = (x_z, y_z, z_z) and \
+             puts them into M as rows.",
+            &format!(
+                "The image of {name}₀ is column {} of M, {name}_r = ({}, {}, {}); row {} is ({}, {}, {}). \
+                 They agree only when M is symmetric, which a turn is only at 0° or 180°: the vectors \
+                 are M's columns.",
+                i + 1,
+                f(m.get(0, i)),
+                f(m.get(1, i)),
+                f(m.get(2, i)),
+                i + 1,
+                f(m.get(i, 0)),
+                f(m.get(i, 1)),
+                f(m.get(i, 2))
+            ),
         );
         if self.axis == Axis::X {
             widgets::erratum(

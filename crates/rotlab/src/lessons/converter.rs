@@ -451,6 +451,9 @@ impl Lesson for Converter {
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label("Type one representation of a rotation; all the others follow, computed with rotmath in f64 exactly as `rotlab convert` does.");
+        if w::conventions_link(ui) {
+            cx.open_request = Some(("basis-3d".to_owned(), None));
+        }
         let mut result = convert_input(&self.state);
         if let Ok(conv) = &result {
             // A state that came from a link or storage shows its own figure from the first frame.

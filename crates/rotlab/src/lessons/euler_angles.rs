@@ -203,6 +203,9 @@ impl Lesson for EulerAngles {
              y out of the nose, z up): yaw turns about z, pitch about x, roll about y. Which turn comes first \
              changes the result.",
         );
+        if widgets::conventions_link(ui) {
+            cx.open_request = Some(("basis-3d".to_owned(), None));
+        }
         ui.add_space(6.0);
         widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
         ui.add_space(10.0);
@@ -402,5 +405,22 @@ impl EulerAngles {
         ui.label(format!(
             "The two orientations differ by a rotation of {apart:.1}°."
         ));
+        // Erratum 3: adding two triples is not composing the two rotations.
+        let once = glam::DQuat::from(self.euler(self.order).to_quat());
+        let doubled = {
+            let mut e = self.euler(self.order);
+            e.angles = e.angles.map(|a| 2.0 * a);
+            glam::DQuat::from(e.to_quat())
+        };
+        let apart_twice = (once * once).angle_between(doubled).to_degrees();
+        widgets::erratum(
+            ui,
+            "§2.3.1: \"a set of Euler angles is a 3D vector containing the yaw, pitch and roll\".",
+            &format!(
+                "Add the triple to itself and you get twice the angles, R(2a); do the turn twice and you get \
+                 R(a)·R(a). Here they differ by {apart_twice:.1}°: adding triples does not compose rotations, \
+                 so a triple is not a vector."
+            ),
+        );
     }
 }

@@ -145,6 +145,14 @@ impl Lesson for GimbalLock {
              lock value, the inner ring's pivot lines up with the outer one's: two angles then make the same \
              motion, and one direction of turning cannot be reached by any small change of the angles.",
         );
+        ui.label(
+            RichText::new(
+                "In the essay's order and axes (intrinsic ZYX, R = Rz(γ)·Ry(β)·Rx(α), with y the nose) the middle \
+                 angle β turns about the nose: it is a roll. So the essay's gimbal lock is at roll ±90°, not at \
+                 the \"pitch ±90°\" of aircraft texts, whose middle angle is the pitch.",
+            )
+            .weak(),
+        );
         ui.add_space(6.0);
         let analysis = self.analysis();
         widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, |me, ui| {

@@ -576,6 +576,9 @@ impl Lesson for RotatingVectors {
             "Hamilton rotates a vector v by turning it into a pure quaternion p and sandwiching it: r = q p q*, \
              with q = cos(θ/2) + û sin(θ/2) for a turn by θ about the unit axis û.",
         );
+        if w::conventions_link(ui) {
+            cx.open_request = Some(("basis-3d".to_owned(), None));
+        }
         w::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
         self.steps(ui);
         self.matrix(ui, cx.narrow);

@@ -320,6 +320,21 @@ impl Rotation2d {
             widgets::fmt_fixed(rv.x, 3),
             widgets::fmt_fixed(rv.y, 3)
         ));
+        // The passive reading, where most sign errors come from: the same arrow, described in
+        // the turned axes, has the coordinates Rᵀ w (the axes turned by +θ read it turned by −θ).
+        let back = r.transpose().mul_vec2(rv);
+        ui.label(
+            RichText::new(format!(
+                "Read the other way (passive): the fixed arrow w = ({}, {}) has the coordinates \
+                 R^T w = ({}, {}) in the turned axes, since turning the axes by +θ makes the arrow look \
+                 turned by −θ. R moves arrows; R^T re-describes a fixed arrow in turned axes.",
+                widgets::fmt_fixed(rv.x, 3),
+                widgets::fmt_fixed(rv.y, 3),
+                widgets::fmt_fixed(back.x, 3),
+                widgets::fmt_fixed(back.y, 3)
+            ))
+            .weak(),
+        );
         widgets::erratum(
             ui,
             "§2.1: one may \"rotate the axes about a different point to the origin\" and \"translate\" them \

@@ -555,6 +555,14 @@ impl Lesson for Slerp {
             "Turning the aircraft from orientation A to B: each curve is the path of its nose (the rotated +y axis) on \
              the unit sphere, one colour per method; the dots are where each method is at t.",
         );
+        ui.label(
+            RichText::new(
+                "The ends are typed as yaw, then pitch, then roll (intrinsic ZXY), not in the essay's ZYX: so the \
+                 middle angle is the pitch, as in aircraft texts, and the lock (pitch ±90°, nose straight up or \
+                 down) is where a pilot expects it.",
+            )
+            .weak(),
+        );
         w::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
         self.numbers(ui, cx.narrow);
         self.essay_formula(ui, cx.narrow);

@@ -22,6 +22,6 @@ pub use format::{fmt, fmt_dec, fmt_fixed, fmt_quat, fmt_quat_with, fmt_sci, fmt_
 pub use matrix::{matrix, matrix2, matrix3};
 pub use plot2d::{letter_f, Plot2d};
 pub use text::{
-    badge, erratum, field_message, inline_error, kv_rows, math, math_sized, note, section,
-    with_mono_size,
+    badge, conventions, conventions_link, erratum, field_message, inline_error, kv_rows, math,
+    math_sized, note, section, with_mono_size,
 };

@@ -128,3 +128,39 @@ pub fn badge(ui: &mut Ui, text: &str, color: Color32) {
             ui.label(RichText::new(text).color(color).strong());
         });
 }
+
+/// The conventions every 3D page uses, stated once (the basis page shows it in full; the other
+/// pages link to it with [`conventions_link`]).
+pub const CONVENTIONS: &str = "Right-handed axes: x the right wing, y the nose (forward), z up. \
+    Column vectors, v′ = M v, so a matrix's columns are where x, y and z go. Rotations are active: \
+    they move the arrows, the axes stay. A positive angle turns anticlockwise as seen looking down \
+    the axis towards the origin, so a positive yaw (about z) swings the nose to the left.";
+
+/// The conventions box.
+pub fn conventions(ui: &mut Ui) {
+    egui::Frame::new()
+        .fill(ui.visuals().faint_bg_color)
+        .corner_radius(6.0)
+        .inner_margin(8.0)
+        .show(ui, |ui| {
+            ui.label(RichText::new("Conventions used on every page").strong());
+            ui.label(CONVENTIONS);
+        });
+}
+
+/// A one-line reminder of the conventions with a button that opens the basis page, where they
+/// are stated in full. Returns true when the button was clicked.
+pub fn conventions_link(ui: &mut Ui) -> bool {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(
+            RichText::new(
+                "Right-handed, column vectors (v′ = M v), active rotations, z up, y the nose.",
+            )
+            .weak(),
+        );
+        ui.small_button("Conventions")
+            .on_hover_text(CONVENTIONS)
+            .clicked()
+    })
+    .inner
+}
