@@ -52,8 +52,9 @@ fn slerp_values_are_rotmaths_and_slerp_speed_is_constant() {
         .iter()
         .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
     assert!(hi - lo < 1e-6, "slerp's speed is constant");
-    let total = rotmath::angular_distance(a, b).to_degrees();
-    assert!((lo - total).abs() < 1e-6);
+    // Constant, and equal to the whole turn from A to B per unit t (the angle glam measures).
+    let total = glam(a).angle_between(glam(b)).to_degrees();
+    assert!((lo - total).abs() < 1e-6, "{lo} vs {total}");
     let lerp_speed = slerp::angular_speed(&st, slerp::Method::Lerp, 200);
     let (llo, lhi) = lerp_speed
         .iter()
