@@ -30,7 +30,12 @@ use crate::quat::Quat;
 use crate::scalar::Scalar;
 use crate::vec::Vec3;
 
-/// Tallies of arithmetic operations. See the [module docs](self) for what each field counts.
+/// Tallies of arithmetic operations.
+///
+/// What is counted: `a * b` → `mul`; `a + b`, `a - b` → `add` (subtraction is an addition);
+/// `a / b` → `div`; [`Scalar::sqrt`] → `sqrt`; `sin`, `cos`, `atan2`, `asin`, `acos` → one `trig`
+/// each, `sin_cos` → two. **Negation, `abs`, comparisons and constants are not counted**: they are a
+/// sign-bit flip, a branch or a load, not arithmetic.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct OpCounts {
     /// Multiplications.
@@ -101,7 +106,8 @@ pub fn count_ops<R>(f: impl FnOnce() -> R) -> (R, OpCounts) {
     (r, counted)
 }
 
-/// An `f64` that counts the arithmetic done with it (see the [module docs](self)).
+/// An `f64` that counts the arithmetic done with it: run a generic formula on it inside
+/// [`count_ops`] to get the [`OpCounts`] (which says what is counted).
 #[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd, Serialize, Deserialize)]
 #[serde(transparent)]
 pub struct Counted(pub f64);

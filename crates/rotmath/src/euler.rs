@@ -27,7 +27,7 @@ use crate::mat::Mat3;
 use crate::quat::Quat;
 use crate::scalar::{euler_singular_threshold, Scalar};
 
-/// Which frame the Euler turns are taken in (see the [module docs](self)).
+/// Which frame the Euler turns are taken in (see [`Euler`] for the exact convention).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Frame {
     /// Each turn is about an axis of the body, as moved by the previous turns.
@@ -191,8 +191,23 @@ impl From<EulerOrder> for String {
     }
 }
 
-/// Three Euler angles (radians) with their order and frame. See the [module docs](self) for the
-/// exact convention.
+/// Three Euler angles (radians) with their order and frame.
+///
+/// # Convention (exact; the command line depends on it)
+///
+/// The i-th angle turns about the axis of the i-th letter of the order.
+///
+/// * **Intrinsic** `ZYX: A, B, C` turns about Z by A, then about the *new* (body) Y by B, then
+///   about the newest X by C. As a matrix: `Rz(A)·Ry(B)·Rx(C)`.
+/// * **Extrinsic** `ZYX: A, B, C` turns about the *fixed* Z by A, then fixed Y by B, then fixed X
+///   by C. As a matrix (right to left): `Rx(C)·Ry(B)·Rz(A)`.
+///
+/// So extrinsic `(a₀a₁a₂; t₀, t₁, t₂)` equals intrinsic `(a₂a₁a₀; t₂, t₁, t₀)`.
+///
+/// The essay's `R(α, β, γ) = Rz(γ)·Ry(β)·Rx(α)` (§2.3.3) is intrinsic `ZYX: γ, β, α` — also
+/// extrinsic `XYZ: α, β, γ` — see [`Euler::essay_zyx`].
+///
+/// Angles are in radians.
 ///
 /// ```
 /// # use rotmath::{Euler, EulerOrder, Frame, Mat3};

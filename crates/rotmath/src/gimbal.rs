@@ -130,7 +130,28 @@ pub fn symmetric_eigen3(m: [[f64; 3]; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
     ([a[0][0], a[1][1], a[2][2]], v)
 }
 
-/// Analyzes an Euler triple for gimbal lock (see the [module docs](self)).
+/// Analyzes an Euler triple for gimbal lock.
+///
+/// Gimbal lock, measured (essay §2.4): the Jacobian from Euler-angle rates to angular velocity,
+/// its singular values, and which angles couple.
+///
+/// Write the rotation intrinsically as `R = R₀(t₀)·R₁(t₁)·R₂(t₂)` (axes a₀, a₁, a₂). Turning
+/// angle tᵢ at unit rate spins the body with angular velocity (in the fixed frame)
+///
+/// * t₀: `a₀`,
+/// * t₁: `R₀(t₀)·a₁`,
+/// * t₂: `R₀(t₀)·R₁(t₁)·a₂`.
+///
+/// Those three vectors are the columns of the Jacobian J. While J has rank 3 the three angles
+/// can produce any small rotation; when two columns line up (rank 2) one direction of rotation
+/// is lost: **gimbal lock**. The smallest singular value of J measures how close that is.
+///
+/// The columns are unit vectors and the middle one is always perpendicular to the other two,
+/// so the singular values are `√(1 + |c|)`, `1`, `√(1 − |c|)` with `c` the cosine between the
+/// first and third columns: the lock happens only when the **middle** angle makes the outer axes
+/// parallel (±90° for Tait–Bryan orders, 0° or 180° for proper Euler orders) — this function
+/// computes it numerically rather than assuming it.
+///
 ///
 /// ```
 /// # use rotmath::{analyze_gimbal, Euler};
