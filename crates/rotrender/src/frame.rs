@@ -54,6 +54,18 @@ pub(crate) struct FrameData {
 }
 
 impl FrameData {
+    /// Whether `self` draws exactly what `other` draws (the same uniforms, instances, lines and
+    /// draw calls, compared bit for bit): then a figure's last picture can be shown again.
+    #[must_use]
+    pub fn draws_the_same_as(&self, other: &FrameData) -> bool {
+        bytemuck::bytes_of(&self.globals) == bytemuck::bytes_of(&other.globals)
+            && bytemuck::cast_slice::<_, u8>(&self.instances)
+                == bytemuck::cast_slice::<_, u8>(&other.instances)
+            && bytemuck::cast_slice::<_, u8>(&self.lines)
+                == bytemuck::cast_slice::<_, u8>(&other.lines)
+            && self.batches == other.batches
+    }
+
     /// Replaces the contents with `scene` seen by `camera` in a `size` (pixels) target.
     /// The result depends only on the arguments; `self` only lends its allocations.
     pub fn pack(&mut self, scene: &Scene, camera: &OrbitCamera, size: [u32; 2]) {
@@ -126,6 +138,24 @@ impl FrameData {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_same_scene_and_camera_draw_the_same_and_a_turned_camera_does_not() {
+        let mut scene = Scene::default();
+        scene.arrow(Vec3::ZERO, Vec3::X, 0.03, [1.0, 0.0, 0.0, 1.0]);
+        let camera = OrbitCamera::default();
+        let (mut a, mut b) = (FrameData::default(), FrameData::default());
+        a.pack(&scene, &camera, [200, 100]);
+        b.pack(&scene, &camera, [200, 100]);
+        assert!(a.draws_the_same_as(&b));
+        let mut turned = camera;
+        turned.orbit(5.0, 0.0);
+        b.pack(&scene, &turned, [200, 100]);
+        assert!(!a.draws_the_same_as(&b));
+        scene.arrow(Vec3::ZERO, Vec3::Y, 0.03, [0.0, 1.0, 0.0, 1.0]);
+        b.pack(&scene, &camera, [200, 100]);
+        assert!(!a.draws_the_same_as(&b));
+    }
     use crate::scene::colors;
 
     fn packed(scene: &Scene) -> FrameData {

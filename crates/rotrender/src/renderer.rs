@@ -54,6 +54,11 @@ struct View {
     last_frame: u64,
     /// This frame's packed data, kept so the next frame reuses its allocations.
     frame: FrameData,
+    /// The frame drawn before, to tell whether anything changed.
+    previous: FrameData,
+    /// The background and size the targets last drew with; `None` when they hold no picture
+    /// (new or resized).
+    drawn: Option<([f32; 4], [u32; 2])>,
 }
 
 impl View {
@@ -80,6 +85,8 @@ impl View {
             targets: None,
             last_frame: frame,
             frame: FrameData::default(),
+            previous: FrameData::default(),
+            drawn: None,
         }
     }
 
@@ -194,15 +201,24 @@ impl SceneRenderer {
         view.last_frame = frame;
         if view.targets.as_ref().map(|t| t.size) != Some(size) {
             view.targets = Some(Targets::new(device, pipelines, size));
+            view.drawn = None;
         }
 
+        std::mem::swap(&mut view.frame, &mut view.previous);
         view.frame.pack(&callback.scene, &callback.camera, size);
+        // egui repaints on hover, typing and animation elsewhere on the page: when this figure's
+        // content did not change, its targets still hold the picture and paint blits it again.
+        let background = callback.scene.background;
+        if view.drawn == Some((background, size)) && view.frame.draws_the_same_as(&view.previous) {
+            return;
+        }
         queue.write_buffer(&view.globals, 0, bytemuck::bytes_of(&view.frame.globals));
         view.instances
             .write(device, queue, bytemuck::cast_slice(&view.frame.instances));
         view.lines
             .write(device, queue, bytemuck::cast_slice(&view.frame.lines));
-        view.record(encoder, pipelines, callback.scene.background);
+        view.record(encoder, pipelines, background);
+        view.drawn = Some((background, size));
     }
 
     /// Blits the prepared figure of `view` into egui's pass (egui has set the viewport to
