@@ -8,6 +8,11 @@ use egui::{RichText, Ui};
 /// Below this width (points) the layout switches to the phone layout.
 pub const NARROW_WIDTH: f32 = 760.0;
 
+/// Below this width (points) of the lesson's own column, beside the sidebar or not, lessons
+/// stack their figures and controls: two columns of less than about 400 points each leave
+/// matrices and tables no room (a 760-point window leaves the lesson about 510).
+pub const LESSON_NARROW_WIDTH: f32 = 820.0;
+
 /// How the app starts.
 #[derive(Clone, Debug, Default)]
 pub struct StartOptions {
@@ -230,7 +235,7 @@ impl RotlabApp {
                 ui.separator();
             }
             let mut cx = LessonContext {
-                narrow,
+                narrow: narrow || ui.available_width() < LESSON_NARROW_WIDTH,
                 open_request: None,
             };
             let scrolled = egui::ScrollArea::vertical()

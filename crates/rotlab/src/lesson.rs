@@ -14,7 +14,8 @@ use crate::widgets::MAX_MAGNITUDE;
 /// What the app tells a lesson about the frame it is drawn in, and what the lesson asks back.
 #[derive(Clone, Debug, Default)]
 pub struct LessonContext {
-    /// Phone-sized layout: stack figures and controls vertically.
+    /// The lesson's column is narrow (a phone, or a small window beside the sidebar: see
+    /// `app::LESSON_NARROW_WIDTH`): stack figures and controls vertically.
     pub narrow: bool,
     /// A request from the lesson to open another lesson (by id), optionally in a given state:
     /// the errata page uses it to open the state that demonstrates a mistake.
