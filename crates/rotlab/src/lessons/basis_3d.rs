@@ -173,11 +173,20 @@ impl Basis3d {
             widgets::axis_color(1),
             widgets::axis_color(2),
         ];
-        ui.horizontal(|ui| {
+        // Side by side they need about 345 points; on a small phone the numbers go below.
+        if ui.available_width() < 350.0 {
             widgets::matrix(ui, "basis-symbolic", &symbolic, Some(&cols));
-            ui.label("=");
-            widgets::matrix3(ui, "basis-numeric", &self.matrix());
-        });
+            ui.horizontal(|ui| {
+                ui.label("=");
+                widgets::matrix3(ui, "basis-numeric", &self.matrix());
+            });
+        } else {
+            ui.horizontal(|ui| {
+                widgets::matrix(ui, "basis-symbolic", &symbolic, Some(&cols));
+                ui.label("=");
+                widgets::matrix3(ui, "basis-numeric", &self.matrix());
+            });
+        }
         ui.label(
             RichText::new("Columns: x_r (red), y_r (green), z_r (blue) — where x₀, y₀, z₀ land.")
                 .small()
@@ -226,9 +235,9 @@ impl Basis3d {
         let [vx, vy, vz] = self.point;
         let mv = m.mul_vec3(rotmath::Vec3::new(vx, vy, vz));
         ui.label("M v = v_x·x_r + v_y·y_r + v_z·z_r:");
-        let rows: Vec<Vec<String>> = (0..3)
+        let terms: Vec<String> = (0..3)
             .map(|r| {
-                let terms = format!(
+                format!(
                     "{}·{} + {}·{} + {}·{}",
                     widgets::fmt_fixed(m.get(r, 0), 3),
                     widgets::fmt_fixed(vx, 3),
@@ -236,11 +245,26 @@ impl Basis3d {
                     widgets::fmt_fixed(vy, 3),
                     widgets::fmt_fixed(m.get(r, 2), 3),
                     widgets::fmt_fixed(vz, 3)
-                );
-                let value = [mv.x, mv.y, mv.z][r];
-                vec![terms, "=".to_owned(), widgets::fmt_fixed(value, 3)]
+                )
             })
             .collect();
-        widgets::matrix(ui, "basis-mv", &rows, None);
+        let values = [mv.x, mv.y, mv.z].map(|v| widgets::fmt_fixed(v, 3));
+        // Terms and sums in one row need about 440 points; narrower, the sums go below.
+        if ui.available_width() < 440.0 {
+            let rows: Vec<Vec<String>> = terms.into_iter().map(|t| vec![t]).collect();
+            widgets::matrix(ui, "basis-mv", &rows, None);
+            ui.horizontal(|ui| {
+                ui.label("=");
+                let rows: Vec<Vec<String>> = values.into_iter().map(|v| vec![v]).collect();
+                widgets::matrix(ui, "basis-mv-sum", &rows, None);
+            });
+        } else {
+            let rows: Vec<Vec<String>> = terms
+                .into_iter()
+                .zip(values)
+                .map(|(t, v)| vec![t, "=".to_owned(), v])
+                .collect();
+            widgets::matrix(ui, "basis-mv", &rows, None);
+        }
     }
 }

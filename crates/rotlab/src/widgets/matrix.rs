@@ -6,14 +6,64 @@ use egui::{Color32, RichText, Ui};
 use super::colour::axis_colors;
 use super::format::fmt_fixed;
 
+/// Space between a matrix's columns (points).
+const COLUMN_GAP: f32 = 12.0;
+/// The smallest the cells are shrunk to when the width runs out (points).
+const MIN_MONO_SIZE: f32 = 9.0;
+
 /// Draws `rows` as a matrix between square brackets. `col_colors` colours each column
 /// (a rotation matrix's columns are the images of x, y and z). Screen readers (and tests) read
 /// the whole matrix as one node, "matrix: a, b, c; d, e, f; g, h, i", row by row.
+///
+/// The matrix never runs past the width available: where its cells do not fit at the
+/// monospace size, they are drawn smaller (down to 9 points), as on a phone.
 pub fn matrix(ui: &mut Ui, id_salt: &str, rows: &[Vec<String>], col_colors: Option<&[Color32]>) {
+    let size = fitting_mono_size(ui, rows);
+    super::with_mono_size(ui, size, |ui| {
+        matrix_at_current_size(ui, id_salt, rows, col_colors);
+    });
+}
+
+/// The monospace size at which `rows` fit the width available: the style's own size if they
+/// fit at it.
+fn fitting_mono_size(ui: &Ui, rows: &[Vec<String>]) -> f32 {
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let chars: usize = (0..columns)
+        .map(|c| {
+            rows.iter()
+                .filter_map(|row| row.get(c))
+                .map(|cell| cell.chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .sum();
+    if chars == 0 {
+        return font.size;
+    }
+    let char_width = ui.ctx().fonts_mut(|f| f.glyph_width(&font, '0'));
+    // The 8-point margins either side, the spacing between them and the grid, the gaps between
+    // columns, and a little slack for glyphs wider than a digit.
+    let fixed = 16.0 + 2.0 * ui.spacing().item_spacing.x + COLUMN_GAP * (columns - 1) as f32 + 4.0;
+    let text = chars as f32 * char_width * 1.03;
+    let room = ui.available_width() - fixed;
+    if text <= room || text <= 0.0 {
+        font.size
+    } else {
+        (font.size * room / text).clamp(MIN_MONO_SIZE, font.size)
+    }
+}
+
+fn matrix_at_current_size(
+    ui: &mut Ui,
+    id_salt: &str,
+    rows: &[Vec<String>],
+    col_colors: Option<&[Color32]>,
+) {
     ui.horizontal(|ui| {
         ui.add_space(8.0);
         let grid = egui::Grid::new(id_salt)
-            .spacing([12.0, 2.0])
+            .spacing([COLUMN_GAP, 2.0])
             .min_col_width(0.0)
             .show(ui, |ui| {
                 for row in rows {
