@@ -369,10 +369,48 @@ impl Quaternions {
                     }
                 });
         };
+        // On a phone the row labels (q₁'s terms) get rows of their own above the products,
+        // so the table is four columns wide instead of five.
+        let narrow_grid = |ui: &mut Ui| {
+            egui::Grid::new("quat-16-terms")
+                .spacing([12.0, 4.0])
+                .striped(true)
+                .show(ui, |ui| {
+                    for c in 0..4 {
+                        let t = format!("{}{} = {}", coef2[c], unit_suffix(c), fmt(a2[c]));
+                        ui.label(RichText::new(t).strong().monospace().size(12.5));
+                    }
+                    ui.end_row();
+                    for r in 0..4 {
+                        let t = format!("{}{} = {}", coef1[r], unit_suffix(r), fmt(a1[r]));
+                        ui.label(
+                            RichText::new(format!("× {t}"))
+                                .strong()
+                                .monospace()
+                                .size(12.5),
+                        );
+                        ui.end_row();
+                        for c in 0..4 {
+                            let (sym, rule, value) = term(r, c);
+                            ui.vertical(|ui| {
+                                ui.label(RichText::new(sym).monospace().size(12.0));
+                                if !rule.is_empty() {
+                                    ui.label(
+                                        RichText::new(rule)
+                                            .monospace()
+                                            .size(12.0)
+                                            .color(w::palette::TEAL),
+                                    );
+                                }
+                                ui.label(RichText::new(value).monospace().size(13.0));
+                            });
+                        }
+                        ui.end_row();
+                    }
+                });
+        };
         if narrow {
-            egui::ScrollArea::horizontal()
-                .id_salt("quat-16-scroll")
-                .show(ui, grid);
+            narrow_grid(ui);
         } else {
             grid(ui);
         }
