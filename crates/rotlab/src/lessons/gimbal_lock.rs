@@ -482,7 +482,17 @@ fn lock_table() -> &'static [LockRow] {
 }
 
 fn apollo_note(ui: &mut egui::Ui) {
-    ui.collapsing("Apollo and gimbal lock: what is documented", |ui| {
+    // A header's text does not wrap by itself: laid out here, it wraps on a small phone.
+    let wrap_width = ui.available_width() - ui.spacing().indent - ui.spacing().button_padding.x;
+    let title = egui::text::LayoutJob::simple(
+        "Apollo and gimbal lock: what is documented".to_owned(),
+        egui::TextStyle::Button.resolve(ui.style()),
+        egui::Color32::PLACEHOLDER,
+        wrap_width,
+    );
+    let title = ui.ctx().fonts_mut(|f| f.layout_job(title));
+    egui::CollapsingHeader::new(egui::WidgetText::Galley(title))
+        .show(ui, |ui| {
         ui.label(
             "The Apollo inertial measurement unit was a platform held steady by gyroscopes inside three gimbals; \
              the gimbal angles between the platform and the spacecraft were the Euler angles the computer read. \

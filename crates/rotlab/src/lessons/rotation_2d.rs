@@ -453,7 +453,7 @@ impl Rotation2d {
             ui.label("M is");
             widgets::badge(ui, text, color);
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             if ui.button("Make it a rotation (30°)").clicked() {
                 let (s, c) = 30f64.to_radians().sin_cos();
                 self.x_image = [c, s];
