@@ -11,9 +11,6 @@ use rotlab::RotlabApp;
 const WIDTHS: [f32; 5] = [320.0, 390.0, 760.0, 1280.0, 1920.0];
 
 #[test]
-#[ignore = "issue 11, not yet met: 166 labels run past the window at 320, 390 and 760 points \
-            (the 2D composition, basis and q p q* matrices, the quaternion term table, the \
-            two-column layout at 760); `cargo test -p rotlab --test layout -- --ignored` lists them"]
 fn no_text_runs_past_the_window_at_any_width() {
     let mut problems = Vec::new();
     for width in WIDTHS {
