@@ -176,8 +176,7 @@ impl Basis3d {
         // Side by side they need about 345 points; on a small phone the numbers go below.
         if ui.available_width() < 350.0 {
             widgets::matrix(ui, "basis-symbolic", &symbolic, Some(&cols));
-            ui.horizontal(|ui| {
-                ui.label("=");
+            equals_three_rows(ui, |ui| {
                 widgets::matrix3(ui, "basis-numeric", &self.matrix());
             });
         } else {
@@ -253,8 +252,7 @@ impl Basis3d {
         if ui.available_width() < 440.0 {
             let rows: Vec<Vec<String>> = terms.into_iter().map(|t| vec![t]).collect();
             widgets::matrix(ui, "basis-mv", &rows, None);
-            ui.horizontal(|ui| {
-                ui.label("=");
+            equals_three_rows(ui, |ui| {
                 let rows: Vec<Vec<String>> = values.into_iter().map(|v| vec![v]).collect();
                 widgets::matrix(ui, "basis-mv-sum", &rows, None);
             });
@@ -267,4 +265,18 @@ impl Basis3d {
             widgets::matrix(ui, "basis-mv", &rows, None);
         }
     }
+}
+
+/// "=" and a matrix after it, the sign level with the matrix's middle (a label would sit at
+/// the top: the row's height is not known until the matrix is drawn).
+fn equals_three_rows(ui: &mut egui::Ui, matrix: impl FnOnce(&mut egui::Ui)) {
+    ui.horizontal(|ui| {
+        let color = ui.visuals().text_color();
+        let font = egui::TextStyle::Body.resolve(ui.style());
+        let galley = ui.painter().layout_no_wrap("=".to_owned(), font, color);
+        let (slot, _) = ui.allocate_exact_size(galley.size(), egui::Sense::hover());
+        let drawn = ui.scope(matrix).response.rect;
+        let pos = egui::pos2(slot.min.x, drawn.center().y - galley.size().y / 2.0);
+        ui.painter().galley(pos, galley, color);
+    });
 }
