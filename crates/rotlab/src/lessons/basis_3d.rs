@@ -173,11 +173,19 @@ impl Basis3d {
             widgets::axis_color(1),
             widgets::axis_color(2),
         ];
-        ui.horizontal(|ui| {
+        // Side by side they need about 345 points; on a small phone the numbers go below.
+        if ui.available_width() < 350.0 {
             widgets::matrix(ui, "basis-symbolic", &symbolic, Some(&cols));
-            ui.label("=");
-            widgets::matrix3(ui, "basis-numeric", &self.matrix());
-        });
+            equals_three_rows(ui, |ui| {
+                widgets::matrix3(ui, "basis-numeric", &self.matrix());
+            });
+        } else {
+            ui.horizontal(|ui| {
+                widgets::matrix(ui, "basis-symbolic", &symbolic, Some(&cols));
+                ui.label("=");
+                widgets::matrix3(ui, "basis-numeric", &self.matrix());
+            });
+        }
         ui.label(
             RichText::new("Columns: x_r (red), y_r (green), z_r (blue) — where x₀, y₀, z₀ land.")
                 .small()
@@ -226,9 +234,9 @@ impl Basis3d {
         let [vx, vy, vz] = self.point;
         let mv = m.mul_vec3(rotmath::Vec3::new(vx, vy, vz));
         ui.label("M v = v_x·x_r + v_y·y_r + v_z·z_r:");
-        let rows: Vec<Vec<String>> = (0..3)
+        let terms: Vec<String> = (0..3)
             .map(|r| {
-                let terms = format!(
+                format!(
                     "{}·{} + {}·{} + {}·{}",
                     widgets::fmt_fixed(m.get(r, 0), 3),
                     widgets::fmt_fixed(vx, 3),
@@ -236,11 +244,39 @@ impl Basis3d {
                     widgets::fmt_fixed(vy, 3),
                     widgets::fmt_fixed(m.get(r, 2), 3),
                     widgets::fmt_fixed(vz, 3)
-                );
-                let value = [mv.x, mv.y, mv.z][r];
-                vec![terms, "=".to_owned(), widgets::fmt_fixed(value, 3)]
+                )
             })
             .collect();
-        widgets::matrix(ui, "basis-mv", &rows, None);
+        let values = [mv.x, mv.y, mv.z].map(|v| widgets::fmt_fixed(v, 3));
+        // Terms and sums in one row need about 440 points; narrower, the sums go below.
+        if ui.available_width() < 440.0 {
+            let rows: Vec<Vec<String>> = terms.into_iter().map(|t| vec![t]).collect();
+            widgets::matrix(ui, "basis-mv", &rows, None);
+            equals_three_rows(ui, |ui| {
+                let rows: Vec<Vec<String>> = values.into_iter().map(|v| vec![v]).collect();
+                widgets::matrix(ui, "basis-mv-sum", &rows, None);
+            });
+        } else {
+            let rows: Vec<Vec<String>> = terms
+                .into_iter()
+                .zip(values)
+                .map(|(t, v)| vec![t, "=".to_owned(), v])
+                .collect();
+            widgets::matrix(ui, "basis-mv", &rows, None);
+        }
     }
+}
+
+/// "=" and a matrix after it, the sign level with the matrix's middle (a label would sit at
+/// the top: the row's height is not known until the matrix is drawn).
+fn equals_three_rows(ui: &mut egui::Ui, matrix: impl FnOnce(&mut egui::Ui)) {
+    ui.horizontal(|ui| {
+        let color = ui.visuals().text_color();
+        let font = egui::TextStyle::Body.resolve(ui.style());
+        let galley = ui.painter().layout_no_wrap("=".to_owned(), font, color);
+        let (slot, _) = ui.allocate_exact_size(galley.size(), egui::Sense::hover());
+        let drawn = ui.scope(matrix).response.rect;
+        let pos = egui::pos2(slot.min.x, drawn.center().y - galley.size().y / 2.0);
+        ui.painter().galley(pos, galley, color);
+    });
 }
