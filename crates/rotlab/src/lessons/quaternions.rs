@@ -336,6 +336,26 @@ impl Quaternions {
             let value = format!("{}{}", fmt(v), unit_suffix(u));
             (format!("{}{} {units}", coef1[r], coef2[c]), rule, value)
         };
+        // One product of the table: its symbols, the rule that simplifies it, and its value.
+        let term_cell = |ui: &mut Ui, r: usize, c: usize, size: f32, value_size: Option<f32>| {
+            let (sym, rule, value) = term(r, c);
+            ui.vertical(|ui| {
+                ui.label(RichText::new(sym).monospace().size(size));
+                if !rule.is_empty() {
+                    ui.label(
+                        RichText::new(rule)
+                            .monospace()
+                            .size(size)
+                            .color(w::palette::TEAL),
+                    );
+                }
+                let value = RichText::new(value).monospace();
+                ui.label(match value_size {
+                    Some(v) => value.size(v),
+                    None => value,
+                });
+            });
+        };
         let grid = |ui: &mut Ui| {
             egui::Grid::new("quat-16-terms")
                 .spacing([14.0, 6.0])
@@ -351,19 +371,7 @@ impl Quaternions {
                         let t = format!("{}{} = {}", coef1[r], unit_suffix(r), fmt(a1[r]));
                         ui.label(RichText::new(t).strong().monospace());
                         for c in 0..4 {
-                            let (sym, rule, value) = term(r, c);
-                            ui.vertical(|ui| {
-                                ui.label(RichText::new(sym).monospace().size(12.5));
-                                if !rule.is_empty() {
-                                    ui.label(
-                                        RichText::new(rule)
-                                            .monospace()
-                                            .size(12.5)
-                                            .color(w::palette::TEAL),
-                                    );
-                                }
-                                ui.label(RichText::new(value).monospace());
-                            });
+                            term_cell(ui, r, c, 12.5, None);
                         }
                         ui.end_row();
                     }
@@ -391,19 +399,7 @@ impl Quaternions {
                         );
                         ui.end_row();
                         for c in 0..4 {
-                            let (sym, rule, value) = term(r, c);
-                            ui.vertical(|ui| {
-                                ui.label(RichText::new(sym).monospace().size(12.0));
-                                if !rule.is_empty() {
-                                    ui.label(
-                                        RichText::new(rule)
-                                            .monospace()
-                                            .size(12.0)
-                                            .color(w::palette::TEAL),
-                                    );
-                                }
-                                ui.label(RichText::new(value).monospace().size(13.0));
-                            });
+                            term_cell(ui, r, c, 12.0, Some(13.0));
                         }
                         ui.end_row();
                     }
