@@ -91,22 +91,121 @@ impl Default for EulerAngles {
     }
 }
 
-/// Engine presets, checked against each engine's documentation (see docs/sources.md for the
-/// citations). Each gives the order in that engine's own axis letters and our reading of it
-/// (intrinsic XYZ:(a,b,c) = Rx(a)·Ry(b)·Rz(c)). Their axes are not the essay's: a Y-up
-/// engine's Y is the essay's z, so "yaw" is a turn about Y there.
-pub const PRESETS: [(&str, EulerOrder, Frame, &str); 5] = [
-    // Unity Manual, "Rotation and orientation in Unity": "around the z-axis, the x-axis and then
-    // the y-axis ... extrinsic rotation". Left-handed, Y up. (docs/sources.md [U1]-[U5])
-    ("Unity", EulerOrder::ZXY, Frame::Extrinsic, "Z, then X, then Y about fixed axes (= intrinsic YXZ); left-handed, Y up."),
-    // FRotator matrix (forum-quoted FRotationTranslationMatrix) = Rz(Yaw)·Ry(−Pitch)·Rx(−Roll).
-    ("Unreal", EulerOrder::ZYX, Frame::Intrinsic, "Yaw about Z, then pitch about Y, then roll about X (intrinsic ZYX); left-handed, Z up, X forward; pitch and roll signs are flipped."),
-    // Godot basis.cpp set_euler YXZ: ymat * xmat * zmat; Node3D rotation_order default YXZ.
-    ("Godot", EulerOrder::YXZ, Frame::Intrinsic, "EULER_ORDER_YXZ (default): R = Ry·Rx·Rz (intrinsic YXZ); Y up, −Z forward."),
-    // Blender eul_to_mat3: R = Rz·Ry·Rx for rotation mode 'XYZ'.
-    ("Blender", EulerOrder::XYZ, Frame::Extrinsic, "'XYZ Euler' (default): X first about fixed axes (= intrinsic ZYX); Z up."),
-    // three.js Matrix4.makeRotationFromEuler 'XYZ': R = Rx·Ry·Rz, documented as intrinsic.
-    ("three.js", EulerOrder::XYZ, Frame::Intrinsic, "'XYZ' (default): intrinsic, R = Rx·Ry·Rz; Y up."),
+/// Which of the aircraft's three angles an engine's field holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Turn {
+    Yaw,
+    Pitch,
+    Roll,
+}
+
+impl Turn {
+    /// The app axis this turn is about (z up, x the right wing, y the nose).
+    #[must_use]
+    pub const fn app_axis(self) -> Axis {
+        match self {
+            Turn::Yaw => Axis::Z,
+            Turn::Pitch => Axis::X,
+            Turn::Roll => Axis::Y,
+        }
+    }
+}
+
+/// An engine's Euler convention, mapped onto this app's axes (see docs/sources.md §1 for every
+/// fact and its citation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Preset {
+    pub name: &'static str,
+    /// The axis map P (engine coordinates = P · app coordinates), row by row: engine axis X, Y, Z
+    /// as (app axis, sign). det P = −1 for a left-handed engine.
+    pub axes: [(Axis, f64); 3],
+    /// The engine's own matrix in its own axes, R_E = R_A(±a)·R_B(±b)·R_C(±c), left to right:
+    /// (engine axis, the angle its field holds, sign in the engine's formula).
+    pub product: [(Axis, Turn, f64); 3],
+    /// Which engine axis is up and which forward, and how the order reads in its own names.
+    pub line: &'static str,
+}
+
+impl Preset {
+    /// det P: ±1 (the sign of the permutation times the three signs).
+    #[must_use]
+    pub fn det(&self) -> f64 {
+        let [(a, sa), (b, sb), (c, sc)] = self.axes;
+        let even = matches!(
+            (a, b, c),
+            (Axis::X, Axis::Y, Axis::Z) | (Axis::Y, Axis::Z, Axis::X) | (Axis::Z, Axis::X, Axis::Y)
+        );
+        let parity = if even { 1.0 } else { -1.0 };
+        parity * sa * sb * sc
+    }
+
+    /// The engine's turn written in this app's axes, Pᵀ·R_E·P, as an intrinsic order in the
+    /// app's letters and the sign each app axis's angle takes: conjugating R_K(θ) by P gives
+    /// R_a(s·det P·θ) where engine axis K points along s·a (a mirror reverses every turn).
+    #[must_use]
+    pub fn app_form(&self) -> (EulerOrder, [f64; 3]) {
+        let det = self.det();
+        let mut axes = [Axis::X; 3];
+        let mut signs = [1.0; 3];
+        for (k, (engine_axis, turn, sign)) in self.product.into_iter().enumerate() {
+            let (a, s) = self.axes[engine_axis as usize];
+            debug_assert_eq!(
+                a,
+                turn.app_axis(),
+                "{}: the field must turn about its app axis",
+                self.name
+            );
+            axes[k] = a;
+            signs[a as usize] = sign * s * det;
+        }
+        let order = EulerOrder::new(axes).expect("three different axes");
+        (order, signs)
+    }
+}
+
+/// Engine presets, each with the engine's axes mapped onto the app's so that the aircraft turns
+/// as that engine would turn it for the same yaw, pitch and roll typed into its fields.
+pub const PRESETS: [Preset; 5] = [
+    // Unity Manual [U1], Quaternion.Euler [U2]: "z ... x ... y ..., applied in that order",
+    // extrinsic; axes [U5]: X right, Y up, Z forward; left-handed [U1].
+    Preset {
+        name: "Unity",
+        axes: [(Axis::X, 1.0), (Axis::Z, 1.0), (Axis::Y, 1.0)],
+        product: [(Axis::Y, Turn::Yaw, 1.0), (Axis::X, Turn::Pitch, 1.0), (Axis::Z, Turn::Roll, 1.0)],
+        line: "Y up, Z forward, X right, left-handed; applies Z (roll), then X (pitch), then Y (yaw) about fixed axes: R = Ry(yaw)·Rx(pitch)·Rz(roll) in Unity's axes.",
+    },
+    // FRotator [E1], FRotationTranslationMatrix [E2] transposed = Rz(Yaw)·Ry(−Pitch)·Rx(−Roll);
+    // axes [E4]: X forward, Y right, Z up, left-handed.
+    Preset {
+        name: "Unreal",
+        axes: [(Axis::Y, 1.0), (Axis::X, 1.0), (Axis::Z, 1.0)],
+        product: [(Axis::Z, Turn::Yaw, 1.0), (Axis::Y, Turn::Pitch, -1.0), (Axis::X, Turn::Roll, -1.0)],
+        line: "Z up, X forward, Y right, left-handed; applies X (roll), then Y (pitch), then Z (yaw) about fixed axes: R = Rz(Yaw)·Ry(−Pitch)·Rx(−Roll) in Unreal's axes (FRotator: +Pitch nose up, +Roll clockwise).",
+    },
+    // Godot Node3D.rotation [G1], set_euler YXZ = ymat * xmat * zmat [G3]; Y up, −Z forward,
+    // X right [G1]; right-handed (derived).
+    Preset {
+        name: "Godot",
+        axes: [(Axis::X, 1.0), (Axis::Z, 1.0), (Axis::Y, -1.0)],
+        product: [(Axis::Y, Turn::Yaw, 1.0), (Axis::X, Turn::Pitch, 1.0), (Axis::Z, Turn::Roll, 1.0)],
+        line: "Y up, −Z forward, X right, right-handed; EULER_ORDER_YXZ applies Z (roll), then X (pitch), then Y (yaw) about fixed axes: R = Ry(y)·Rx(x)·Rz(z) in Godot's axes.",
+    },
+    // Blender eul_to_mat3 [B3]: R = Rz·Ry·Rx for 'XYZ Euler' [B1]; Z up, Y forward (manual,
+    // import/export axis settings [B5]), X right; right-handed.
+    Preset {
+        name: "Blender",
+        axes: [(Axis::X, 1.0), (Axis::Y, 1.0), (Axis::Z, 1.0)],
+        product: [(Axis::Z, Turn::Yaw, 1.0), (Axis::Y, Turn::Roll, 1.0), (Axis::X, Turn::Pitch, 1.0)],
+        line: "Z up, Y forward, X right, right-handed (the app's own axes); 'XYZ Euler' applies X (pitch), then Y (roll), then Z (yaw) about fixed axes: R = Rz·Ry·Rx.",
+    },
+    // three.js makeRotationFromEuler 'XYZ' [T2]: R = Rx·Ry·Rz, intrinsic [T1]; Y up [T3]; an
+    // object's lookAt turns its +Z to the target [T5], so +Z forward and X the left side.
+    Preset {
+        name: "three.js",
+        axes: [(Axis::X, -1.0), (Axis::Z, 1.0), (Axis::Y, 1.0)],
+        product: [(Axis::X, Turn::Pitch, 1.0), (Axis::Y, Turn::Yaw, 1.0), (Axis::Z, Turn::Roll, 1.0)],
+        line: "Y up, Z forward (an object's lookAt turns +Z to the target; a camera looks down −Z), X to the left, right-handed; 'XYZ' applies X (pitch), then Y (yaw), then Z (roll) about moving axes: R = Rx·Ry·Rz in three.js's axes.",
+    },
 ];
 
 fn axis_word(axis: Axis) -> &'static str {
@@ -118,11 +217,28 @@ fn axis_word(axis: Axis) -> &'static str {
 }
 
 impl EulerAngles {
+    /// The preset in force: chosen, and its order still selected (intrinsic).
+    #[must_use]
+    pub fn active_preset(&self) -> Option<&'static Preset> {
+        let preset = PRESETS.get(self.preset?)?;
+        let (order, _) = preset.app_form();
+        (self.order == order && self.frame == Frame::Intrinsic).then_some(preset)
+    }
+
+    /// The sign each app axis's angle takes (x, y, z): all +1 unless a preset maps an engine
+    /// whose positive turn about that axis is this app's negative one.
+    fn signs(&self) -> [f64; 3] {
+        self.active_preset().map_or([1.0; 3], |p| p.app_form().1)
+    }
+
     fn euler(&self, order: EulerOrder) -> Euler<f64> {
         let degrees = if order.is_proper() {
             self.proper_deg
         } else {
-            self.attitude.in_order(order)
+            let signs = self.signs();
+            order
+                .axes()
+                .map(|a| signs[a as usize] * self.attitude.about(a))
         };
         let angles = degrees.map(f64::to_radians);
         Euler::new(order, self.frame, angles)
@@ -273,25 +389,47 @@ impl EulerAngles {
         });
         ui.horizontal_wrapped(|ui| {
             ui.label("Presets:");
-            for (i, (name, order, frame, note)) in PRESETS.into_iter().enumerate() {
+            for (i, preset) in PRESETS.iter().enumerate() {
                 if ui
-                    .selectable_label(self.preset == Some(i), name)
-                    .on_hover_text(note)
+                    .selectable_label(self.preset == Some(i), preset.name)
+                    .on_hover_text(preset.line)
                     .clicked()
                 {
-                    self.order = order;
-                    self.frame = frame;
+                    self.order = preset.app_form().0;
+                    self.frame = Frame::Intrinsic;
                     self.preset = Some(i);
                     changed = true;
                 }
             }
         });
-        if let Some((name, order, frame, note)) = self.preset.and_then(|i| PRESETS.get(i)) {
-            if *order == self.order && *frame == self.frame {
-                ui.label(RichText::new(format!("{name}: {note} In that engine's own axis letters; its axes are not the essay's (sources: docs/sources.md).")).small());
-            } else {
-                self.preset = None;
+        match self.active_preset() {
+            Some(preset) => {
+                ui.label(RichText::new(format!("{}: {}", preset.name, preset.line)).small());
+                let mirror = if preset.det() < 0.0 {
+                    " That map is a mirror (det P = −1), so this is the mirror-image conjugation: the \
+                     same physical turn the engine makes, written in right-handed axes; a mirror \
+                     reverses the sense of every turn, so each angle's sign here is the opposite of \
+                     its sign in the engine's formula (a positive angle there turns the left-hand way)."
+                } else {
+                    ""
+                };
+                ui.label(
+                    RichText::new(format!(
+                        "Shown in this app's axes as transpose(P)·R·P, P taking the engine's X, Y, Z to this \
+                         app's {}.{mirror} Sources: docs/sources.md.",
+                        preset
+                            .axes
+                            .map(|(a, s)| format!(
+                                "{}{}",
+                                if s < 0.0 { "−" } else { "" },
+                                a.letter().to_ascii_lowercase()
+                            ))
+                            .join(", ")
+                    ))
+                    .small(),
+                );
             }
+            None => self.preset = None,
         }
         if changed {
             self.step = 3.0;
@@ -302,6 +440,7 @@ impl EulerAngles {
         let (order, _) = self.euler(self.order).intrinsic_form();
         let proper = order.is_proper();
         let extrinsic = self.frame == Frame::Extrinsic;
+        let signs = self.signs();
         let product: Vec<String> = order
             .axes()
             .iter()
@@ -310,9 +449,11 @@ impl EulerAngles {
                 // Proper orders repeat an axis, so their angles are named by position (as typed).
                 let typed = if extrinsic { 2 - k } else { k };
                 let name = if proper {
-                    ["1st", "2nd", "3rd"][typed]
+                    ["1st", "2nd", "3rd"][typed].to_owned()
+                } else if signs[*a as usize] < 0.0 {
+                    format!("−{}", axis_word(*a))
                 } else {
-                    axis_word(*a)
+                    axis_word(*a).to_owned()
                 };
                 format!("R{}({name})", a.letter().to_ascii_lowercase())
             })
