@@ -139,6 +139,16 @@ fn presets_say_up_forward_handedness_and_order() {
         let mut h = app("euler-angles", DESKTOP, false);
         click_on_screen(&mut h, name);
         assert!(has_label_containing(&h, line), "{name}");
+        if name == "Unity" {
+            assert!(has_label_containing(
+                &h,
+                "R = Rz(−yaw) · Rx(−pitch) · Ry(−roll)"
+            ));
+            assert!(has_label_containing(
+                &h,
+                "Read on moving axes: yaw −40°, then pitch −25°"
+            ));
+        }
         let mirror = shows(&h, "mirror-image conjugation");
         assert_eq!(mirror, name == "Unity" || name == "Unreal", "{name}");
     }
@@ -179,4 +189,13 @@ fn changing_the_frame_ends_the_preset() {
     click_on_screen(&mut h, "extrinsic (fixed axes)");
     assert_eq!(state(&h)["preset"], serde_json::Value::Null);
     assert!(!shows(&h, "Unity: Y up"));
+}
+
+/// Reference image of a preset in force (the lines under the presets, the signed product).
+#[test]
+fn unity_preset_reference_image() {
+    let mut h = app("euler-angles", DESKTOP, false);
+    click_on_screen(&mut h, "Unity");
+    show_whole_lesson(&mut h);
+    h.snapshot_options("euler-angles-preset-unity", &snapshot_options());
 }

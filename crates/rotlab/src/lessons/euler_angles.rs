@@ -404,7 +404,7 @@ impl EulerAngles {
         });
         match self.active_preset() {
             Some(preset) => {
-                ui.label(RichText::new(format!("{}: {}", preset.name, preset.line)).small());
+                ui.label(format!("{}: {}", preset.name, preset.line));
                 let mirror = if preset.det() < 0.0 {
                     " That map is a mirror (det P = −1), so this is the mirror-image conjugation: the \
                      same physical turn the engine makes, written in right-handed axes; a mirror \
@@ -426,7 +426,7 @@ impl EulerAngles {
                             ))
                             .join(", ")
                     ))
-                    .small(),
+                    .weak(),
                 );
             }
             None => self.preset = None,
@@ -467,7 +467,13 @@ impl EulerAngles {
         let turns = self.elementary_turns();
         let words: Vec<String> = turns
             .iter()
-            .map(|(a, ang)| format!("{} {:.0}°", axis_word(*a), ang.to_degrees()))
+            .map(|(a, ang)| {
+                format!(
+                    "{} {}°",
+                    axis_word(*a),
+                    widgets::fmt_fixed(ang.to_degrees(), 0)
+                )
+            })
             .collect();
         ui.label(format!(
             "Read on moving axes: {}. Read on fixed axes: the same turns in reverse order.",
@@ -477,7 +483,13 @@ impl EulerAngles {
                     .axes()
                     .iter()
                     .zip(angles)
-                    .map(|(a, ang)| format!("{} {:.0}°", axis_word(*a), ang.to_degrees()))
+                    .map(|(a, ang)| {
+                        format!(
+                            "{} {}°",
+                            axis_word(*a),
+                            widgets::fmt_fixed(ang.to_degrees(), 0)
+                        )
+                    })
                     .collect::<Vec<_>>()
                     .join(", then ")
             }
