@@ -156,16 +156,14 @@ impl Cost {
         let qlit = row(t, "q p q* literal (two Hamilton products)").map(|r| r.counts);
         let show =
             |c: Option<OpCounts>| c.map_or_else(|| "(not counted)".to_owned(), |c| counts_text(&c));
-        w::kv_rows(
-            ui,
-            "cost-claims",
-            narrow,
-            &[
-                ("quaternion → matrix (§3.4)".into(), show(q2m)),
-                ("Euler → matrix, closed form".into(), show(e2m)),
-                ("Euler → matrix, three products (§2.3.3)".into(), show(e2m3)),
-            ],
-        );
+        let rows =
+            |items: [(&str, Option<OpCounts>); 3]| items.map(|(k, c)| (k.to_owned(), show(c)));
+        let claims = rows([
+            ("quaternion → matrix (§3.4)", q2m),
+            ("Euler → matrix, closed form", e2m),
+            ("Euler → matrix, three products (§2.3.3)", e2m3),
+        ]);
+        w::kv_rows(ui, "cost-claims", narrow, &claims);
         crate::widgets::erratum(
             ui,
             "\"compared to constructing a rotation matrix from Euler angles, it comprises of the same number of \
@@ -180,16 +178,12 @@ impl Cost {
         );
         ui.add_space(6.0);
         ui.label(RichText::new("Per point, the matrix is cheaper").strong());
-        w::kv_rows(
-            ui,
-            "cost-per-point",
-            narrow,
-            &[
-                ("matrix × vector".into(), show(mv)),
-                ("quaternion, optimized".into(), show(qv)),
-                ("quaternion, q p q* literally".into(), show(qlit)),
-            ],
-        );
+        let per_point = rows([
+            ("matrix × vector", mv),
+            ("quaternion, optimized", qv),
+            ("quaternion, q p q* literally", qlit),
+        ]);
+        w::kv_rows(ui, "cost-per-point", narrow, &per_point);
         if let (Some(q2m), Some(mv), Some(qv)) = (q2m, mv, qv) {
             let saving = qv.total() as f64 - mv.total() as f64;
             let points = if saving > 0.0 {
