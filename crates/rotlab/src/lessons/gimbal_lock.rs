@@ -155,9 +155,13 @@ impl Lesson for GimbalLock {
         );
         ui.add_space(6.0);
         let analysis = self.analysis();
-        widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, |me, ui| {
-            me.controls(ui, &analysis)
-        });
+        widgets::figure_and_controls(
+            ui,
+            cx.narrow,
+            self,
+            |me, ui| me.figure(ui, &analysis),
+            |me, ui| me.controls(ui, &analysis),
+        );
         ui.add_space(10.0);
         self.which_angles_lock(ui);
         ui.add_space(10.0);
@@ -166,8 +170,8 @@ impl Lesson for GimbalLock {
 }
 
 impl GimbalLock {
-    fn figure(&mut self, ui: &mut egui::Ui) {
-        let scene = self.scene(ui.visuals().dark_mode, &self.analysis());
+    fn figure(&mut self, ui: &mut egui::Ui, analysis: &GimbalAnalysis) {
+        let scene = self.scene(ui.visuals().dark_mode, analysis);
         Figure::new(scene, "3D view of a three-ring gimbal holding the aircraft")
             .max_height(480.0)
             .show(ui, &mut self.camera);

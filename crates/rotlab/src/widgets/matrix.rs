@@ -78,18 +78,19 @@ fn matrix_at_current_size(
                 }
             });
         ui.add_space(8.0);
-        let spoken = rows
-            .iter()
-            .map(|row| row.join(", "))
-            .collect::<Vec<_>>()
-            .join("; ");
         ui.interact(
             grid.response.rect,
             grid.response.id.with("matrix"),
             egui::Sense::hover(),
         )
         .widget_info(|| {
-            egui::WidgetInfo::labeled(egui::Role::Table, true, format!("matrix: {spoken}"))
+            // Built only when accessibility (or a test) asks for it.
+            let spoken: Vec<String> = rows.iter().map(|row| row.join(", ")).collect();
+            egui::WidgetInfo::labeled(
+                egui::Role::Table,
+                true,
+                format!("matrix: {}", spoken.join("; ")),
+            )
         });
         let r = grid.response.rect.expand2(egui::vec2(5.0, 2.0));
         let stroke = egui::Stroke::new(1.5, ui.visuals().text_color());
