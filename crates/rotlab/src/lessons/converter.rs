@@ -386,7 +386,7 @@ impl Converter {
         w::section(ui, "Copy as text");
         ui.label(
             RichText::new(
-                "All results: right-handed axes, active rotations (the object turns), column vectors (v′ = M v), \
+                "All results: right-handed axes, active rotations (the object turns), column vectors (v' = M v), \
                  quaternions w + xi + yj + zk with Hamilton's product. glam and three.js use this same quaternion \
                  convention and store it x, y, z, w; scipy's Rotation.from_quat is scalar-last [x, y, z, w]. \
                  Unity and Unreal use left-handed axes: their numbers do not carry over as they are, and no \

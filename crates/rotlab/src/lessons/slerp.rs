@@ -271,7 +271,7 @@ impl Slerp {
         ui.label(
             RichText::new(
                 "Yaw about z (up), then pitch about the new x (right wing), then roll about the nose (y): \
-                 intrinsic Z-X′-Y″ Euler angles.",
+                 intrinsic Z-X'-Y'' Euler angles.",
             )
             .weak(),
         );

@@ -132,7 +132,7 @@ pub fn badge(ui: &mut Ui, text: &str, color: Color32) {
 /// The conventions every 3D page uses, stated once (the basis page shows it in full; the other
 /// pages link to it with [`conventions_link`]).
 pub const CONVENTIONS: &str = "Right-handed axes: x the right wing, y the nose (forward), z up. \
-    Column vectors, v′ = M v, so a matrix's columns are where x, y and z go. Rotations are active: \
+    Column vectors, v' = M v, so a matrix's columns are where x, y and z go. Rotations are active: \
     they move the arrows, the axes stay. A positive angle turns anticlockwise as seen looking down \
     the axis towards the origin, so a positive yaw (about z) swings the nose to the left.";
 
@@ -154,7 +154,7 @@ pub fn conventions_link(ui: &mut Ui) -> bool {
     ui.horizontal_wrapped(|ui| {
         ui.label(
             RichText::new(
-                "Right-handed, column vectors (v′ = M v), active rotations, z up, y the nose.",
+                "Right-handed, column vectors (v' = M v), active rotations, z up, y the nose.",
             )
             .weak(),
         );
