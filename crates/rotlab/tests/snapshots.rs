@@ -51,7 +51,7 @@ fn interesting_states() {
         (
             "rotation-2d",
             "rotation-2d-reflection",
-            serde_json::json!({"x_image": [-1.0, 0.0], "y_image": [0.3, 1.0], "t1": "MirrorY", "t2": "Rotate90"}),
+            serde_json::json!({"x_image": [-1.0, 0.0], "y_image": [0.3, 1.0], "pivot": [-1.0, 1.5], "pivot_deg": -120.0, "t1": "MirrorY", "t2": "Rotate90"}),
         ),
         (
             "quaternions",

@@ -1,5 +1,6 @@
 //! Rotation in two dimensions (essay §2.1, Figures 1–3): rotate a vector, rotate the axes
-//! instead, give each axis its own angle (a shear), and compose two transforms both ways.
+//! instead, turn about another point (erratum 1, in `rotation_2d/pivot.rs`), give each axis its
+//! own angle (a shear), and compose two transforms both ways.
 
 use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets::color32;
@@ -8,6 +9,8 @@ use egui::{vec2, Align2, Color32, FontId, Pos2, RichText, Sense, Stroke, Ui};
 use rotmath::{Mat2, Transform2Kind, Vec2};
 use rotrender::colors;
 use serde::{Deserialize, Serialize};
+
+mod pivot;
 
 /// The four transforms offered for composition.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -58,6 +61,9 @@ pub struct Rotation2d {
     /// Figure 3: the images of (1, 0) and (0, 1): the columns of M.
     pub x_image: [f64; 2],
     pub y_image: [f64; 2],
+    /// Turning about a centre: the angle and the centre c.
+    pub pivot_deg: f64,
+    pub pivot: [f64; 2],
     /// Composition.
     pub t1: Simple,
     pub t2: Simple,
@@ -75,6 +81,8 @@ impl Default for Rotation2d {
             // Figure 3: x turned by 30°, y turned by 45°.
             x_image: [c30, s30],
             y_image: [-s45, c45],
+            pivot_deg: 60.0,
+            pivot: [1.0, 0.5],
             t1: Simple::Rotate90,
             t2: Simple::ShearX,
         }
@@ -155,7 +163,15 @@ impl Lesson for Rotation2d {
         section(
             ui,
             narrow,
-            "3. Each axis its own angle: a shear",
+            "3. Turning about another point",
+            self,
+            Self::pivot_figure,
+            Self::pivot_controls,
+        );
+        section(
+            ui,
+            narrow,
+            "4. Each axis its own angle: a shear",
             self,
             Self::figure3,
             Self::controls3,
@@ -335,14 +351,6 @@ impl Rotation2d {
             ))
             .weak(),
         );
-        widgets::erratum(
-            ui,
-            "§2.1: one may \"rotate the axes about a different point to the origin\" and \"translate\" them \
-             \"without any changes to how the model is evaluated\".",
-            "A 2×2 matrix always sends (0, 0) to (0, 0): it can turn, stretch or shear about the origin, never \
-             translate. Turning about another point c needs a translation too: v → R(v − c) + c, which is one \
-             3×3 matrix in homogeneous coordinates.",
-        );
     }
 
     fn figure3(&mut self, ui: &mut Ui, narrow: bool) {
@@ -468,7 +476,7 @@ impl Rotation2d {
     }
 
     fn composition(&mut self, ui: &mut Ui, narrow: bool) {
-        ui.label(RichText::new("4. Order matters").strong().size(17.0));
+        ui.label(RichText::new("5. Order matters").strong().size(17.0));
         ui.label("Apply T₁ then T₂: the matrix is T₂T₁ (right to left). Swapping the order usually changes the result.");
         ui.horizontal_wrapped(|ui| {
             for (label, slot) in [("T₁", &mut self.t1), ("T₂", &mut self.t2)] {

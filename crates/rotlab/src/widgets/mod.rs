@@ -20,7 +20,7 @@ pub use field::{
 pub use figure::{figure_and_controls, set_gpu_available, Figure};
 pub use format::{fmt, fmt_dec, fmt_fixed, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec};
 pub use matrix::{matrix, matrix2, matrix3};
-pub use plot2d::{letter_f, Plot2d};
+pub use plot2d::{letter_f, letter_f_mapped, Plot2d};
 pub use text::{
     badge, conventions, conventions_link, erratum, field_message, inline_error, kv_rows, math,
     math_sized, note, section, with_mono_size,

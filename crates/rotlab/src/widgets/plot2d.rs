@@ -21,7 +21,11 @@ impl Plot2d {
         sense: Sense,
         name: &str,
     ) -> (Self, egui::Response) {
-        let (rect, response) = ui.allocate_exact_size(vec2(side, side), sense);
+        // allocate_exact_size's response covers the whole space allocated (a justified column
+        // is wider than the square): sense input on the square alone, so a tap beside the plot
+        // does nothing and the accessible rectangle is the plot's.
+        let (rect, _) = ui.allocate_exact_size(vec2(side, side), Sense::hover());
+        let response = ui.interact(rect, ui.make_persistent_id(name), sense);
         response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, name));
         let plot = Self {
             rect,
@@ -98,6 +102,17 @@ impl Plot2d {
 /// The letter F (its stem and two bars) mapped by `m`: asymmetric, so turns, shears and
 /// mirrors are all visible.
 pub fn letter_f(plot: &Plot2d, painter: &Painter, m: &Mat2<f64>, stroke: Stroke) {
+    letter_f_mapped(plot, painter, |p| m.mul_vec2(p), stroke);
+}
+
+/// The letter F with each of its points sent through `map` (an affine map, say, which a
+/// 2×2 matrix cannot be).
+pub fn letter_f_mapped(
+    plot: &Plot2d,
+    painter: &Painter,
+    map: impl Fn(Vec2<f64>) -> Vec2<f64>,
+    stroke: Stroke,
+) {
     let strokes: [&[[f64; 2]]; 2] = [
         &[[0.2, 0.2], [0.2, 1.4], [0.9, 1.4]],
         &[[0.2, 0.8], [0.7, 0.8]],
@@ -106,7 +121,7 @@ pub fn letter_f(plot: &Plot2d, painter: &Painter, m: &Mat2<f64>, stroke: Stroke)
         let pts: Vec<Pos2> = part
             .iter()
             .map(|p| {
-                let v = m.mul_vec2(Vec2::new(p[0], p[1]));
+                let v = map(Vec2::new(p[0], p[1]));
                 plot.to_screen([v.x, v.y])
             })
             .collect();
