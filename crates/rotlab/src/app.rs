@@ -3,7 +3,9 @@
 
 use crate::lesson::{AnyLesson, LessonContext};
 use crate::lessons::{self, LessonGroup};
+use crate::link::{self, LinkState};
 use egui::{RichText, Ui};
+use serde_json::{json, Map, Value};
 
 /// Below this width (points) the layout switches to the phone layout.
 pub const NARROW_WIDTH: f32 = 760.0;
@@ -13,12 +15,24 @@ pub const NARROW_WIDTH: f32 = 760.0;
 /// matrices and tables no room (a 760-point window leaves the lesson about 510).
 pub const LESSON_NARROW_WIDTH: f32 = 820.0;
 
+/// The key the app's remembered state is stored under (eframe's storage: the browser's local
+/// storage, or a file natively).
+pub const STORAGE_KEY: &str = "rotlab";
+
 /// How the app starts.
 #[derive(Clone, Debug, Default)]
 pub struct StartOptions {
-    /// Lesson id or URL fragment (`gimbal-lock`, `#gimbal-lock`, `#slerp?{state json}`).
-    pub lesson: Option<String>,
+    /// What to open: a lesson id, a URL fragment or a whole link (`gimbal-lock`,
+    /// `#gimbal-lock?v=1&order=XYZ`, `https://…/#slerp?v=1&t=0.3`; see [`crate::link`]). It wins
+    /// over what is stored.
+    pub link: Option<String>,
+    /// The theme when none was chosen and stored (the system's preference, where known).
     pub dark: bool,
+    /// What [`RotlabApp::stored`] returned in an earlier run, if anything.
+    pub stored: Option<String>,
+    /// Where the app is served (`https://host/path/`): "Copy link" puts this before the
+    /// fragment. Natively there is none, and the link is the fragment for `rotlab --open`.
+    pub link_base: Option<String>,
 }
 
 /// The GPU the figures are drawn with, as shown in the about box.
@@ -30,10 +44,20 @@ pub struct GpuInfo {
 
 pub struct RotlabApp {
     groups: Vec<LessonGroup>,
+    /// Each lesson's starting state, in the same order: links and storage name only what
+    /// differs from it.
+    starts: Vec<Value>,
     /// Index of the current lesson, counting through the groups in order.
     current: usize,
     dark: bool,
+    /// The theme the system prefers (where the learner has not chosen one).
+    system_dark: bool,
+    /// The learner pressed the theme button: the theme is remembered.
+    theme_chosen: bool,
     theme_applied: Option<bool>,
+    link_base: Option<String>,
+    /// When "Copy link" was last pressed (egui's time, seconds), to say "copied" for a moment.
+    copied_at: Option<f64>,
     notice: Option<String>,
     gpu: Option<GpuInfo>,
     show_about: bool,
@@ -55,26 +79,46 @@ impl RotlabApp {
                 adapter: info.name,
             }
         });
+        let groups = lessons::groups();
+        let starts = groups
+            .iter()
+            .flat_map(|g| g.lessons.iter().map(|l| l.state()))
+            .collect();
         let mut app = Self {
-            groups: lessons::groups(),
+            groups,
+            starts,
             current: 0,
             dark: options.dark,
+            system_dark: options.dark,
+            theme_chosen: false,
             theme_applied: None,
+            link_base: options.link_base,
+            copied_at: None,
             notice: None,
             gpu,
             show_about: false,
             overflow: 0.0,
         };
-        if let Some(fragment) = options.lesson {
-            app.open_fragment(&fragment);
+        if let Some(stored) = &options.stored {
+            app.restore(stored);
+        }
+        if let Some(link) = options.link {
+            app.open_fragment(link::fragment_of(&link));
         }
         app
     }
 
-    /// For eframe: takes the render state from the creation context, and installs the fonts.
+    /// For eframe: takes the render state from the creation context, reads what eframe's
+    /// storage remembers (unless `options` already says), and installs the fonts.
     #[must_use]
-    pub fn from_creation_context(cc: &eframe::CreationContext<'_>, options: StartOptions) -> Self {
+    pub fn from_creation_context(
+        cc: &eframe::CreationContext<'_>,
+        mut options: StartOptions,
+    ) -> Self {
         install_fonts(&cc.egui_ctx);
+        if options.stored.is_none() {
+            options.stored = cc.storage.and_then(|s| s.get_string(STORAGE_KEY));
+        }
         Self::new(cc.wgpu_render_state.as_ref(), options)
     }
 
@@ -152,39 +196,140 @@ impl RotlabApp {
         Ok(())
     }
 
-    /// Opens what a URL fragment names: `#lesson-id` or `#lesson-id?<state as JSON>`.
-    /// A bad fragment opens the first lesson with a short notice; it never fails.
+    /// Opens what a link names (see [`crate::link`]): the lesson, in the state the link gives
+    /// (what it does not name is the lesson's start). A link that names no lesson opens the
+    /// first one; a part that cannot be read is left out. Either way a one-line notice says
+    /// what was not followed; this never fails.
     pub fn open_fragment(&mut self, fragment: &str) {
-        let fragment = fragment.trim_start_matches('#');
-        if fragment.is_empty() {
+        let parts = link::split(fragment);
+        if parts.id.is_empty() && parts.state.is_none() {
             return;
         }
-        let (id, state) = match fragment.split_once('?') {
-            Some((id, state)) => (id, Some(state)),
-            None => (fragment, None),
-        };
-        if let Err(e) = self.select(id) {
+        self.notice = None;
+        if let Err(e) = self.select(parts.id) {
             self.current = 0;
             self.notice = Some(format!(
                 "The link named no lesson ({e}), so here is the first one."
             ));
             return;
         }
-        if let Some(state) = state {
-            let parsed = serde_json::from_str(&percent_decode(state)).map_err(|e| e.to_string());
-            if let Err(e) = parsed.and_then(|v| self.current_lesson_mut().set_state(v)) {
-                self.notice = Some(format!(
-                    "The link's lesson state could not be read ({e}); showing the lesson's start."
-                ));
+        let Some(state) = parts.state else {
+            return;
+        };
+        let start = self.starts[self.current].clone();
+        let lesson = self.current_lesson_mut();
+        lesson.reset();
+        let problems = match link::decode(state, &start) {
+            Err(e) => vec![e],
+            Ok((LinkState::Json(json), _)) => match lesson.set_state(json) {
+                Ok(()) => Vec::new(),
+                Err(e) => vec![e],
+            },
+            Ok((LinkState::Pairs(pairs), mut problems)) => {
+                // One pair at a time, each kept only if the lesson accepts the state with it:
+                // the nearest valid state to what the link asks for.
+                let mut state = start;
+                for (key, value) in pairs {
+                    let mut next = state.clone();
+                    link::set_path(&mut next, &key, value);
+                    match lesson.set_state(next.clone()) {
+                        Ok(()) => state = next,
+                        Err(e) => problems.push(format!("{key}: {e}")),
+                    }
+                }
+                problems
             }
+        };
+        if let Some(first) = problems.first() {
+            let more = match problems.len() {
+                1 => String::new(),
+                n => format!(" (and {} more)", n - 1),
+            };
+            self.notice = Some(format!(
+                "Part of the link was not followed: {first}{more}. The rest is shown."
+            ));
         }
     }
 
-    /// The URL fragment for the current lesson and its state.
+    /// The URL fragment for the current lesson and its state (see [`crate::link`]).
     #[must_use]
     pub fn fragment(&self) -> String {
         let lesson = self.current_lesson();
-        format!("#{}", lesson.id())
+        link::encode(lesson.id(), &lesson.state(), &self.starts[self.current])
+    }
+
+    /// The link "Copy link" copies: the page's address and the fragment on the web; natively
+    /// the fragment, which `rotlab --open` takes.
+    #[must_use]
+    pub fn share_link(&self) -> String {
+        format!(
+            "{}{}",
+            self.link_base.as_deref().unwrap_or_default(),
+            self.fragment()
+        )
+    }
+
+    /// What to remember between runs, as JSON: the lesson shown, the theme if the learner chose
+    /// one, and the state of every lesson that is not at its start.
+    #[must_use]
+    pub fn stored(&self) -> String {
+        let mut lessons = Map::new();
+        for ((_, lesson), start) in self.lessons().zip(&self.starts) {
+            let state = lesson.state();
+            if &state != start {
+                lessons.insert(lesson.id().to_owned(), state);
+            }
+        }
+        let mut stored = json!({
+            "v": 1,
+            "lesson": self.current_lesson().id(),
+            "lessons": lessons,
+        });
+        if self.theme_chosen {
+            stored["dark"] = json!(self.dark);
+        }
+        stored.to_string()
+    }
+
+    /// Restores what [`RotlabApp::stored`] wrote. Whatever no longer reads (a lesson's state
+    /// after an update, a lesson that is gone, storage that is not JSON) is dropped quietly,
+    /// for that part alone: the learner sees that lesson at its start.
+    pub fn restore(&mut self, stored: &str) {
+        let Ok(Value::Object(stored)) = serde_json::from_str::<Value>(stored) else {
+            return;
+        };
+        if stored.get("v") != Some(&json!(1)) {
+            return;
+        }
+        if let Some(Value::Object(states)) = stored.get("lessons") {
+            for index in 0..self.lesson_count() {
+                let lesson = self.lesson_mut(index);
+                if let Some(state) = states.get(lesson.id()) {
+                    if lesson.set_state(state.clone()).is_err() {
+                        lesson.reset();
+                    }
+                }
+            }
+        }
+        if let Some(id) = stored.get("lesson").and_then(Value::as_str) {
+            let _ = self.select(id);
+        }
+        if let Some(dark) = stored.get("dark").and_then(Value::as_bool) {
+            self.dark = dark;
+            self.theme_chosen = true;
+        }
+    }
+
+    /// "Start over": every lesson back at its start, the first lesson, the system's theme, and
+    /// nothing remembered (the next save stores exactly that).
+    pub fn start_over(&mut self) {
+        for index in 0..self.lesson_count() {
+            self.lesson_mut(index).reset();
+        }
+        self.current = 0;
+        self.dark = self.system_dark;
+        self.theme_chosen = false;
+        self.notice = None;
     }
 
     fn step(&mut self, delta: isize) {
@@ -238,6 +383,10 @@ impl RotlabApp {
                 narrow: narrow || ui.available_width() < LESSON_NARROW_WIDTH,
                 open_request: None,
             };
+            let mut copy_link = false;
+            let copied = self
+                .copied_at
+                .is_some_and(|t| ui.input(|i| i.time) - t < 2.0);
             let scrolled = egui::ScrollArea::vertical()
                 .auto_shrink([false, false])
                 .show(ui, |ui| {
@@ -258,12 +407,25 @@ impl RotlabApp {
                         {
                             lesson.reset();
                         }
+                        copy_link = ui
+                            .small_button("Copy link")
+                            .on_hover_text("Copy a link to this lesson as it is now")
+                            .clicked();
+                        if copied {
+                            ui.label(RichText::new("Link copied").weak());
+                        }
                     });
                     ui.add_space(6.0);
                     lesson.ui(ui, &mut cx);
                     ui.add_space(24.0);
                 });
             self.overflow = (scrolled.content_size.y - scrolled.inner_rect.height()).max(0.0);
+            if copy_link {
+                ui.ctx().copy_text(self.share_link());
+                self.copied_at = Some(ui.input(|i| i.time));
+                ui.ctx()
+                    .request_repaint_after(std::time::Duration::from_secs_f64(2.1));
+            }
             if let Some((id, state)) = cx.open_request.take() {
                 if self.select(&id).is_ok() {
                     if let Some(state) = state {
@@ -309,6 +471,7 @@ impl RotlabApp {
                 };
                 if ui.button(theme).clicked() {
                     self.dark = !self.dark;
+                    self.theme_chosen = true;
                 }
                 if !narrow {
                     self.prev_next(ui);
@@ -390,6 +553,29 @@ impl RotlabApp {
                 ui.separator();
                 ui.label("Keys: ← → or Page Up / Page Down change lesson.");
                 ui.label("Figures: drag to turn, wheel or pinch to zoom, double-click to reset.");
+                ui.separator();
+                let link = self.share_link();
+                if self.link_base.is_some() {
+                    ui.label("A link to this view (the lesson and its settings):");
+                } else {
+                    ui.label("This view, for rotlab --open or after a rotlab web address:");
+                }
+                ui.add(
+                    egui::Label::new(RichText::new(link).monospace().size(12.0))
+                        .wrap_mode(egui::TextWrapMode::Wrap)
+                        .selectable(true),
+                );
+                ui.separator();
+                ui.label(
+                    "rotlab remembers the lesson you were on, every lesson's settings and the theme.",
+                );
+                if ui
+                    .button("Start over")
+                    .on_hover_text("Every lesson back to its start, and nothing remembered")
+                    .clicked()
+                {
+                    self.start_over();
+                }
             });
         self.show_about = open;
     }
@@ -421,48 +607,30 @@ pub fn backend_name(debug_name: &str) -> &str {
     }
 }
 
-/// Decodes %XX escapes (URL fragments); invalid escapes are kept as they are.
-fn percent_decode(s: &str) -> String {
-    let bytes = s.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        // Two hex digits, read as bytes: slicing the str could split a character ("%€"), and
-        // from_str_radix would also take a sign ("%+1").
-        let hex = |b: u8| char::from(b).to_digit(16);
-        if bytes[i] == b'%' && i + 2 < bytes.len() {
-            if let (Some(hi), Some(lo)) = (hex(bytes[i + 1]), hex(bytes[i + 2])) {
-                out.push((hi * 16 + lo) as u8);
-                i += 3;
-                continue;
-            }
-        }
-        out.push(bytes[i]);
-        i += 1;
-    }
-    String::from_utf8_lossy(&out).into_owned()
-}
-
 impl eframe::App for RotlabApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         self.show(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        storage.set_string(STORAGE_KEY, self.stored());
+    }
+
+    /// Window positions and widget memory are not worth remembering; the lessons' state is.
+    fn persist_egui_memory(&self) -> bool {
+        false
+    }
+
+    /// eframe saves on closing (and the browser's `beforeunload`), and this often besides, so a
+    /// crash or a killed tab loses little.
+    fn auto_save_interval(&self) -> std::time::Duration {
+        std::time::Duration::from_secs(5)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn percent_decoding() {
-        assert_eq!(percent_decode("%7B%22a%22%3A1%7D"), "{\"a\":1}");
-        assert_eq!(percent_decode("100%"), "100%");
-        assert_eq!(percent_decode("%zz"), "%zz");
-        // Found by tests/random_input.rs: a character after '%' that is not one byte panicked,
-        // and a sign was read as part of the number.
-        assert_eq!(percent_decode("%€1"), "%€1");
-        assert_eq!(percent_decode("%+1"), "%+1");
-    }
 
     #[test]
     fn bad_fragment_opens_the_first_lesson_with_a_notice() {

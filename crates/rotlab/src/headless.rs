@@ -35,12 +35,14 @@ pub struct Headless {
 }
 
 impl Headless {
-    /// Starts a GPU device (honouring `WGPU_BACKEND`), and the app at `lesson`.
+    /// Starts a GPU device (honouring `WGPU_BACKEND`), and the app at `link`: a lesson id, or a
+    /// link as [`crate::link`] reads it. A link that names no lesson, or that the app could
+    /// not follow in full, is an error (a handout must show what the link says).
     ///
     /// `predictable`: egui_wgpu's predictable texture filtering, as the image tests use (so a
     /// `rotlab render` PNG matches them); otherwise the same options as the native window.
     pub fn new(
-        lesson: &str,
+        link: &str,
         size_points: [u32; 2],
         dark: bool,
         predictable: bool,
@@ -62,6 +64,7 @@ impl Headless {
             },
         ))
         .map_err(|e| format!("could not start a GPU device for offscreen rendering: {e}"))?;
+        let lesson = crate::link::split(crate::link::fragment_of(link)).id;
         if !RotlabApp::lesson_ids().contains(&lesson) {
             return Err(format!(
                 "unknown lesson '{lesson}'; lessons are: {}",
@@ -71,10 +74,14 @@ impl Headless {
         let app = RotlabApp::new(
             Some(&render_state),
             StartOptions {
-                lesson: Some(lesson.to_owned()),
+                link: Some(link.to_owned()),
                 dark,
+                ..Default::default()
             },
         );
+        if let Some(notice) = app.notice() {
+            return Err(format!("the link could not be followed in full: {notice}"));
+        }
         let pixels_per_point = 1.0;
         let size_px = size_points;
         let target = render_state

@@ -76,7 +76,12 @@ pub trait AnyLesson: Lesson {
 
 impl<T: Lesson + Default + Serialize + DeserializeOwned> AnyLesson for T {
     fn state(&self) -> Value {
-        serde_json::to_value(self).unwrap_or(Value::Null)
+        // Through text, not `to_value`: an `f32` then reads as its shortest form (0.41887903,
+        // not 0.41887903213500977), which keeps links short and reads back to the same `f32`.
+        serde_json::to_string(self)
+            .ok()
+            .and_then(|text| serde_json::from_str(&text).ok())
+            .unwrap_or(Value::Null)
     }
 
     fn set_state(&mut self, state: Value) -> Result<(), String> {

@@ -8,6 +8,7 @@ pub mod benchmark;
 pub mod cli;
 pub mod lesson;
 pub mod lessons;
+pub mod link;
 pub mod widgets;
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -16,6 +16,7 @@ use rotlab::RotlabApp;
 const MAIN_EXAMPLES: &str = "\
 Examples:
   rotlab --lesson gimbal-lock --theme dark             # the window, at one lesson
+  rotlab --open '#gimbal-lock?v=1&angles_deg=30,90,20'  # the window, at a link's view
   rotlab render --lesson slerp --out slerp.png
   rotlab convert --euler ZYX:30,45,60 --json
   rotlab completions bash > ~/.local/share/bash-completion/completions/rotlab
@@ -25,7 +26,8 @@ Each subcommand has its own --help.";
 const RENDER_EXAMPLES: &str = "\
 Examples:
   rotlab render --lesson gimbal-lock --out gimbal.png
-  rotlab render --lesson=slerp --size 1920x1080 --theme dark --out slerp.png";
+  rotlab render --lesson=slerp --size 1920x1080 --theme dark --out slerp.png
+  rotlab render --open 'https://…/#gimbal-lock?v=1&order=XYZ&angles_deg=0,90,0' --out lock.png";
 
 const BENCH_EXAMPLES: &str = "\
 Examples:
@@ -80,18 +82,27 @@ enum Command {
 #[derive(Debug, Args)]
 struct WindowArgs {
     /// The lesson to open
-    #[arg(long, value_name = "NAME", value_parser = lessons())]
+    #[arg(long, value_name = "NAME", value_parser = lessons(), conflicts_with = "open")]
     lesson: Option<String>,
+    /// Open the view a link shows: a rotlab web address, or its part from '#' (what "Copy
+    /// link" copies). It wins over the lesson and settings remembered from the last run.
+    #[arg(long, value_name = "LINK")]
+    open: Option<String>,
     /// The colour theme
     #[arg(long, value_enum, default_value_t = Theme::Light)]
     theme: Theme,
 }
 
 #[derive(Debug, Args)]
+#[command(group = clap::ArgGroup::new("what").required(true).args(["lesson", "open"]))]
 struct RenderArgs {
-    /// The lesson to render
+    /// The lesson to render, at its start
     #[arg(long, value_name = "NAME", value_parser = lessons())]
-    lesson: String,
+    lesson: Option<String>,
+    /// Render the view a link shows (a rotlab web address, or its part from '#'): a handout
+    /// from a link. A link that cannot be followed in full is an error
+    #[arg(long, value_name = "LINK")]
+    open: Option<String>,
     /// The image size in pixels, WIDTHxHEIGHT, each from 200 to 8192
     #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "1280x800")]
     size: Size,
@@ -164,7 +175,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         None => native::open_window(&cli.window).map_err(Failure::Runtime),
-        Some(Command::Render(a)) => native::render(&a).map_err(Failure::Runtime),
+        Some(Command::Render(a)) => native::render(&a),
         Some(Command::BenchFrames(a)) => native::bench_frames(&a).map_err(Failure::Runtime),
         Some(Command::Math(m)) => m.run().map(|out| println!("{out}")).map_err(Failure::Input),
         Some(Command::Completions { shell }) => {
@@ -188,33 +199,46 @@ fn main() -> ExitCode {
 }
 
 mod native {
-    use super::{BenchArgs, RenderArgs, Theme, WindowArgs};
+    use super::{BenchArgs, Failure, RenderArgs, Theme, WindowArgs};
     use rotlab::headless::{stats, Headless};
     use rotlab::{RotlabApp, StartOptions};
 
-    pub fn render(a: &RenderArgs) -> Result<(), String> {
+    pub fn render(a: &RenderArgs) -> Result<(), Failure> {
         let out = &a.out;
         let shown = out.display();
-        // Before starting the GPU: a folder that does not exist cannot take the file.
+        // Before starting the GPU: a folder that does not exist cannot take the file, and a
+        // link the app cannot follow in full would not give the handout it names.
         if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
             if !dir.is_dir() {
-                return Err(format!(
+                return Err(Failure::Runtime(format!(
                     "could not write {shown}: the folder {} does not exist",
                     dir.display()
-                ));
+                )));
             }
         }
+        let link = a.open.clone().or(a.lesson.clone()).unwrap_or_default();
+        let check = RotlabApp::new(
+            None,
+            StartOptions {
+                link: Some(link.clone()),
+                ..Default::default()
+            },
+        );
+        if let Some(notice) = check.notice() {
+            return Err(Failure::Input(format!("--open {link}: {notice}")));
+        }
+        let lesson = check.current_lesson().id();
         let size = a.size.0;
-        let mut headless = Headless::new(&a.lesson, size, a.theme == Theme::Dark, true)?;
-        let image = headless.render_image()?;
+        let mut headless =
+            Headless::new(&link, size, a.theme == Theme::Dark, true).map_err(Failure::Runtime)?;
+        let image = headless.render_image().map_err(Failure::Runtime)?;
         image
             .save(out)
-            .map_err(|e| format!("could not write {shown}: {e}"))?;
+            .map_err(|e| Failure::Runtime(format!("could not write {shown}: {e}")))?;
         eprintln!(
-            "wrote {shown} ({}x{}, lesson {}, {})",
+            "wrote {shown} ({}x{}, lesson {lesson}, {})",
             size[0],
             size[1],
-            a.lesson,
             headless.adapter()
         );
         Ok(())
@@ -267,8 +291,9 @@ mod native {
 
     pub fn open_window(a: &WindowArgs) -> Result<(), String> {
         let options = StartOptions {
-            lesson: a.lesson.clone(),
+            link: a.open.clone().or(a.lesson.clone()),
             dark: a.theme == Theme::Dark,
+            ..Default::default()
         };
         let native = eframe::NativeOptions {
             renderer: eframe::Renderer::Wgpu,

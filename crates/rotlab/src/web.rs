@@ -4,12 +4,18 @@
 //! What this adds around [`RotlabApp`]:
 //! - the backend: WebGPU when the browser has a working adapter, WebGL2 otherwise (eframe's
 //!   default); `?backend=webgl` or `?backend=webgpu` forces one;
-//! - deep links: `location.hash` opens a lesson at start and on `hashchange`; the hash follows
-//!   the lesson (with `history.replaceState`, so Back leaves the page as it was entered);
+//! - links (see [`crate::link`]): `location.hash` opens a lesson and its state at start and on
+//!   `hashchange` (Back, Forward, an edited address); the address follows what the learner
+//!   does: a change of lesson is a new history entry (`history.pushState`, so Back returns to
+//!   the lesson before), a change inside a lesson replaces the entry (`replaceState`, at most
+//!   every 250 ms, so a slider drag does not flood Back);
+//! - memory: eframe's storage (the browser's local storage) keeps the last lesson, every
+//!   lesson's settings and a chosen theme (see `RotlabApp::stored`); a link wins over it;
 //! - the theme follows `prefers-color-scheme` at start;
 //! - a panic shows its message in the page (`#error`), never a frozen or blank canvas;
 //! - for tests and measurements, on `<html>`: `data-backend` (`BrowserWebGpu` or `Gl`),
-//!   `data-lesson` (the current lesson id), `data-first-frame-ms` (`performance.now()` at the
+//!   `data-lesson` (the current lesson id), `data-link` (the fragment for what is shown,
+//!   unthrottled), `data-lesson-state` (the lesson's state as JSON), `data-first-frame-ms` (`performance.now()` at the
 //!   end of the first frame, i.e. milliseconds since navigation), `data-wasm-memory-bytes`
 //!   (the module's linear memory, updated when the lesson changes), and one console line
 //!   `rotlab: backend=… adapter=…`.
@@ -46,9 +52,17 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
         web_options.wgpu_options.wgpu_setup = egui_wgpu::WgpuSetup::CreateNew(setup);
     }
 
+    let location = window.location();
     let options = StartOptions {
-        lesson: Some(window.location().hash().unwrap_or_default()).filter(|h| h.len() > 1),
+        link: Some(location.hash().unwrap_or_default()).filter(|h| h.len() > 1),
         dark: prefers_dark(&window),
+        stored: None, // from eframe's storage
+        // The address without ?backend= (a link should not force the sender's backend).
+        link_base: Some(format!(
+            "{}{}",
+            location.origin().unwrap_or_default(),
+            location.pathname().unwrap_or_default()
+        )),
     };
 
     runner
@@ -98,12 +112,6 @@ fn prefers_dark(window: &web_sys::Window) -> bool {
         .ok()
         .flatten()
         .is_some_and(|m| m.matches())
-}
-
-/// The lesson id part of a fragment: `#slerp?{…}` → `slerp`.
-fn fragment_id(fragment: &str) -> &str {
-    let f = fragment.trim_start_matches('#');
-    f.split_once('?').map_or(f, |(id, _)| id)
 }
 
 fn html_element() -> Option<web_sys::HtmlElement> {
@@ -180,24 +188,24 @@ fn install_panic_hook() {
     }));
 }
 
-/// [`RotlabApp`] plus the page around it: the URL fragment and the `data-*` attributes.
+/// [`RotlabApp`] plus the page around it: the address bar and the `data-*` attributes.
 struct WebApp {
     inner: RotlabApp,
     /// Set by the `hashchange` listener, taken by the next frame.
     hash_request: Rc<RefCell<Option<String>>>,
-    /// The fragment the app reported last frame.
+    /// The fragment the app showed last frame, and its lesson.
     seen_fragment: String,
-    /// A fragment waiting to be written into the address bar (writes are throttled).
-    pending_write: Option<String>,
+    seen_lesson: &'static str,
+    /// A fragment waiting to replace the address (replacements are throttled).
+    pending_replace: Option<String>,
     last_write_ms: f64,
-    lesson: &'static str,
     first_frame_done: bool,
     _on_hashchange: Closure<dyn FnMut()>,
 }
 
 impl WebApp {
     fn new(cc: &eframe::CreationContext<'_>, options: StartOptions) -> Result<Self, JsValue> {
-        let start_hash = options.lesson.clone();
+        let start_hash = options.link.clone().unwrap_or_default();
         let inner = RotlabApp::from_creation_context(cc, options);
         mark("rotlab:app-created");
 
@@ -227,73 +235,123 @@ impl WebApp {
             on_hashchange.as_ref().unchecked_ref(),
         )?;
 
+        let fragment = inner.fragment();
         let mut app = Self {
-            seen_fragment: inner.fragment(),
+            seen_lesson: inner.current_lesson().id(),
             inner,
             hash_request,
-            pending_write: None,
+            pending_replace: None,
             last_write_ms: f64::NEG_INFINITY,
-            lesson: "",
+            seen_fragment: String::new(),
             first_frame_done: false,
             _on_hashchange: on_hashchange,
         };
-        // A link that named no lesson (or none at all) gets the lesson actually shown.
-        if fragment_id(start_hash.as_deref().unwrap_or_default()) != fragment_id(&app.seen_fragment)
-        {
-            app.pending_write = Some(app.seen_fragment.clone());
-        }
+        // The address names what is shown: a link that named no lesson, a part of it that was
+        // left out, the old JSON form, or what storage brought back, is written in its place.
+        app.shown(fragment, start_hash);
         Ok(app)
     }
 
-    /// Opens what the address bar now names; rewrites it only when it named no lesson.
-    fn follow_hash(&mut self, hash: &str) {
-        self.inner.open_fragment(hash);
-        self.seen_fragment = self.inner.fragment();
-        self.pending_write = (fragment_id(hash) != fragment_id(&self.seen_fragment))
-            .then(|| self.seen_fragment.clone());
-    }
-
-    /// Keeps the address bar and `data-lesson` in step with the app.
-    fn sync_page(&mut self, ctx: &egui::Context) {
-        let fragment = self.inner.fragment();
-        if fragment != self.seen_fragment {
-            self.pending_write = Some(fragment.clone());
-            self.seen_fragment = fragment;
+    /// Records `fragment` as shown, and queues it for the address bar unless it is there.
+    fn shown(&mut self, fragment: String, address: String) {
+        if fragment != address {
+            self.pending_replace = Some(fragment.clone());
         }
-        if let Some(target) = &self.pending_write {
-            let wait = self.last_write_ms + HASH_WRITE_INTERVAL_MS - now_ms();
-            if wait <= 0.0 {
-                if let Some(window) = web_sys::window() {
-                    if window.location().hash().ok().as_deref() != Some(target.as_str()) {
-                        if let Ok(history) = window.history() {
-                            let _ =
-                                history.replace_state_with_url(&JsValue::NULL, "", Some(target));
-                        }
-                    }
-                }
-                self.last_write_ms = now_ms();
-                self.pending_write = None;
-            } else {
-                ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait / 1000.0));
-            }
-        }
+        set_data("link", &fragment);
+        set_data(
+            "lessonState",
+            &self.inner.current_lesson().state().to_string(),
+        );
+        self.seen_fragment = fragment;
         let lesson = self.inner.current_lesson().id();
-        if lesson != self.lesson {
-            self.lesson = lesson;
+        if lesson != self.seen_lesson || !self.first_frame_done {
+            self.seen_lesson = lesson;
             set_data("lesson", lesson);
             set_data("wasmMemoryBytes", &wasm_memory_bytes().to_string());
         }
     }
+
+    /// Opens what the address bar now names (Back, Forward, or an edited address).
+    fn follow_hash(&mut self, hash: String) {
+        self.inner.open_fragment(&hash);
+        let fragment = self.inner.fragment();
+        self.shown(fragment, hash);
+    }
+
+    /// Keeps the address bar and the `data-*` attributes in step with the app.
+    fn sync_page(&mut self, ctx: &egui::Context) {
+        let fragment = self.inner.fragment();
+        if fragment != self.seen_fragment {
+            if self.inner.current_lesson().id() != self.seen_lesson {
+                // A new lesson: the entry being left keeps its latest state, then a new entry.
+                if let Some(left) = self.pending_replace.take() {
+                    write_address(&left, false);
+                }
+                write_address(&fragment, true);
+                self.last_write_ms = now_ms();
+                self.seen_fragment.clone_from(&fragment);
+                self.shown(fragment.clone(), fragment);
+            } else {
+                let address = current_hash();
+                self.shown(fragment, address);
+            }
+        }
+        if let Some(target) = &self.pending_replace {
+            let wait = self.last_write_ms + HASH_WRITE_INTERVAL_MS - now_ms();
+            if wait <= 0.0 {
+                if current_hash() != *target {
+                    write_address(target, false);
+                }
+                self.last_write_ms = now_ms();
+                self.pending_replace = None;
+            } else {
+                ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait / 1000.0));
+            }
+        }
+    }
+}
+
+fn current_hash() -> String {
+    web_sys::window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default()
+}
+
+/// Puts `fragment` in the address bar: a new history entry (`push`) or in place of this one.
+fn write_address(fragment: &str, push: bool) {
+    let Some(history) = web_sys::window().and_then(|w| w.history().ok()) else {
+        return;
+    };
+    let _ = if push {
+        history.push_state_with_url(&JsValue::NULL, "", Some(fragment))
+    } else {
+        history.replace_state_with_url(&JsValue::NULL, "", Some(fragment))
+    };
 }
 
 impl eframe::App for WebApp {
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::App::save(&mut self.inner, storage);
+    }
+
+    fn persist_egui_memory(&self) -> bool {
+        eframe::App::persist_egui_memory(&self.inner)
+    }
+
+    fn auto_save_interval(&self) -> std::time::Duration {
+        eframe::App::auto_save_interval(&self.inner)
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         if !self.first_frame_done {
             mark("rotlab:first-ui");
         }
         let request = self.hash_request.borrow_mut().take();
         if let Some(hash) = request {
-            self.follow_hash(&hash);
+            // Our own writes do not fire hashchange; this is Back, Forward or a typed address.
+            if hash != self.seen_fragment {
+                self.follow_hash(hash);
+            }
         }
         self.inner.show(ui);
         self.sync_page(ui.ctx());

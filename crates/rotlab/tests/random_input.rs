@@ -1,5 +1,6 @@
 //! The app survives anything a person can do (issue 10 §5): seeded random input on every
-//! lesson, through the real app in kittest, and a few hundred mutated deep links.
+//! lesson, through the real app in kittest, and a few hundred mutated deep links (the JSON
+//! form and the short form).
 //!
 //! After every random step: nothing panicked, no number on screen reads NaN or ∞ (except where
 //! a lesson shows the essay's formula failing, allowed below by the text that introduces it),
@@ -146,8 +147,9 @@ fn app_at(fragment: &str, size: [f32; 2]) -> H {
             RotlabApp::from_creation_context(
                 cc,
                 StartOptions {
-                    lesson: Some(fragment),
+                    link: Some(fragment),
                     dark: false,
+                    ..Default::default()
                 },
             )
         });
@@ -1103,7 +1105,7 @@ fn link_verdict(
             }
             at_start(ids[0])?;
             Verdict::Refused
-        } else if let Some(state) = state {
+        } else if let Some(state) = state.filter(|s| !s.trim().is_empty()) {
             let want = serde_json::from_str::<Value>(&percent_decoded(state))
                 .map_err(|e| e.to_string())
                 .and_then(|v| {
@@ -1223,6 +1225,98 @@ fn mutated_links_are_applied_or_refused() {
             "too few {v:?} links: {counts:?}"
         );
     }
+}
+
+/// Links in the short form (`#id?v=1&key=value…`), made by the app from a mutated state and
+/// then mutated as text: never a panic; the lesson named (or the first, with a notice); and
+/// what is shown is a state the app writes a link for that reopens to the same view with no
+/// notice (the nearest valid state, and stable).
+#[test]
+fn mutated_short_links_open_the_nearest_valid_view() {
+    let ids = RotlabApp::lesson_ids();
+    let bases = link_bases();
+    let mut scratch = Scratch::new();
+    let mut failures = Vec::new();
+    let (mut with_notice, mut clean, mut rendered) = (0, 0, 0);
+    for seed in seeds() {
+        let mut rng = Rng::new(seed ^ fnv1a("short links"));
+        for n in 0..LINKS_PER_SEED {
+            let (id, base) = rng.pick(&bases);
+            let mut v = base.clone();
+            for _ in 0..rng.below(3) {
+                mutate(&mut rng, &mut v);
+            }
+            // The app's own link for that state, if the lesson takes it; else its start's.
+            let mut maker = RotlabApp::new(None, StartOptions::default());
+            maker.select(id).expect("a lesson id from the app");
+            let _ = maker.current_lesson_mut().set_state(v);
+            let mut fragment = maker.fragment();
+            if rng.chance(0.8) {
+                mutate_text(&mut rng, &mut fragment);
+            }
+            let report = |why: String| {
+                format!(
+                    "short link {n} of seed {seed:#x} (ROTLAB_FUZZ_SEED={seed:#x}): {why}\n  fragment {}",
+                    short(&fragment, 300)
+                )
+            };
+            let opened = catch_unwind(|| {
+                let mut app = RotlabApp::new(None, StartOptions::default());
+                app.open_fragment(&fragment);
+                app
+            });
+            let app = match opened {
+                Ok(app) => app,
+                Err(p) => {
+                    failures.push(report(format!("panicked: {}", panic_text(&*p))));
+                    continue;
+                }
+            };
+            let named = fragment.trim_start_matches('#');
+            let named = named.split_once('?').map_or(named, |(id, _)| id);
+            if !named.is_empty()
+                && !ids.contains(&named)
+                && (app.notice().is_none() || app.current_lesson().id() != ids[0])
+            {
+                failures.push(report(
+                    "a link to no lesson: not the first lesson with a notice".into(),
+                ));
+                continue;
+            }
+            if app.notice().is_some() {
+                with_notice += 1;
+            } else {
+                clean += 1;
+            }
+            let again_link = app.fragment();
+            let mut again = RotlabApp::new(None, StartOptions::default());
+            again.open_fragment(&again_link);
+            if again.notice().is_some()
+                || again.current_lesson().id() != app.current_lesson().id()
+                || again.current_lesson().state() != app.current_lesson().state()
+                || again.fragment() != again_link
+            {
+                failures.push(report(format!(
+                    "the view shown does not reopen from its own link {}: {:?}",
+                    short(&again_link, 300),
+                    again.notice()
+                )));
+                continue;
+            }
+            if (with_notice + clean) % 25 == 1 {
+                rendered += 1;
+                if let Err(why) = render_link(&fragment, &mut scratch) {
+                    failures.push(report(why));
+                }
+            }
+        }
+    }
+    println!("{clean} short links followed in full, {with_notice} in part, {rendered} drawn");
+    assert!(failures.is_empty(), "\n\n{}\n", failures.join("\n\n"));
+    assert!(
+        clean >= 20 && with_notice >= 20,
+        "{clean} clean, {with_notice} with a notice"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -23,8 +23,9 @@ pub fn app(lesson: &str, size: [f32; 2], dark: bool) -> Harness<'static, RotlabA
             RotlabApp::from_creation_context(
                 cc,
                 StartOptions {
-                    lesson: Some(lesson),
+                    link: Some(lesson),
                     dark,
+                    ..Default::default()
                 },
             )
         });
