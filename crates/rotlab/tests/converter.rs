@@ -183,6 +183,10 @@ fn converter_orthonormalizes_a_nearly_orthonormal_matrix() {
     click(&mut h, "Matrix");
     set_text(&mut h, "Matrix text", "1 0 0\n0 1 0\n0 0 1.01");
     assert_shows(&h, "not orthonormal");
+    assert_shows(
+        &h,
+        "It is close to a rotation (orthonormality error below 0.1 and det > 0).",
+    );
     click(&mut h, "Orthonormalize");
     let text = state(&h)["matrix_text"].as_str().unwrap().to_owned();
     let input = converter::ConverterInput {

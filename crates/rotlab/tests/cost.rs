@@ -38,6 +38,16 @@ fn cost_table_shows_rotmaths_counts_and_the_essays_claim() {
     );
     assert_shows(&h, "Counted by running rotmath's own formulas");
     assert_shows(&h, "Nothing measured yet");
+    // Building a quaternion from Euler angles needs the same sines and cosines of the three
+    // half angles (6 trig, by hand); the quaternion's matrix needs none.
+    let e2q = get("Euler → quaternion");
+    assert_eq!((e2q.trig, q2m.trig), (6, 0));
+    assert_shows(
+        &h,
+        "The Euler route calls sin/cos 6 times; a quaternion already in hand needs none, but building \
+         it from Euler angles costs 6 trig calls too (Euler → quaternion, above).",
+    );
+    assert_shows(&h, "The two are not on one scale");
 }
 
 #[test]

@@ -16,22 +16,22 @@ fn errata_buttons_open_the_lessons_in_their_states() {
         (
             "Show the long way (q_a·q_b < 0)",
             "slerp",
-            serde_json::to_value(slerp::Slerp::far_apart()).ok(),
+            Some(as_state(&slerp::Slerp::far_apart())),
         ),
         (
             "Show NaN for equal ends",
             "slerp",
-            serde_json::to_value(slerp::Slerp::equal()).ok(),
+            Some(as_state(&slerp::Slerp::equal())),
         ),
         (
             "Show v perpendicular to the axis",
             "rotating-vectors",
-            serde_json::to_value(rotating_vectors::RotatingVectors::perpendicular()).ok(),
+            Some(as_state(&rotating_vectors::RotatingVectors::perpendicular())),
         ),
         (
             "Show the two tables side by side",
             "quaternions",
-            serde_json::to_value(rotlab::lessons::quaternions::Quaternions::essay_table()).ok(),
+            Some(as_state(&rotlab::lessons::quaternions::Quaternions::essay_table())),
         ),
         ("Show the counts", "cost", None),
         ("Open: Rotation in two dimensions", "rotation-2d", None),
@@ -50,6 +50,22 @@ fn errata_buttons_open_the_lessons_in_their_states() {
     h.run();
     click(&mut h, "Show NaN for equal ends");
     assert_shows(&h, "NaN: the two quaternions are equal");
+}
+
+#[test]
+fn errata_counts_and_lerp_entries_say_what_is_true() {
+    let h = app("errata", DESKTOP, false);
+    // docs/errata.md, erratum 13's table (counted by rotmath's own test of cost_table).
+    assert_shows(
+        &h,
+        "quaternion → matrix 18 ×, 12 +; Euler → matrix 14 ×, 4 +, 6 trig (closed form) or 54 ×, \
+         36 +, 6 trig (three products).",
+    );
+    assert_shows(
+        &h,
+        "Without that sign check, between nearly opposite quaternions",
+    );
+    assert_shows(&h, "or θ is a multiple of 360°, q = ±1");
 }
 
 #[test]

@@ -36,6 +36,9 @@ fn gimbal_lock_button_locks_and_the_matrix_collapses_to_one_angle() {
 fn escaping_the_lock_needs_a_quaternion() {
     let mut h = app("gimbal-lock", DESKTOP, false);
     click_on_screen(&mut h, "Middle angle to 90°");
+    assert_shows(&h, "Distance from lock: σ_min (0 = locked)");
+    assert_shows(&h, "(the others stay at 25°, 50°, \u{2212}40°)");
+    assert!(has_label(&h, "Try to escape: turn 5° about the lost axis"));
     h.get_by_label_contains("Try to escape").click_accesskit();
     h.run();
     assert!(has_label_containing(

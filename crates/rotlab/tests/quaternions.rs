@@ -55,6 +55,10 @@ fn quaternions_swap_factors_shows_noncommutativity() {
     assert_shows(&h, "q₁q₂ = −60 + 12i + 30j + 24k");
     assert_shows(&h, "q₂q₁ = −60 + 20i + 14j + 32k");
     assert_shows(&h, "they differ");
+    // The 16-term table's headers are true equations: the term, not only its coefficient.
+    for header in ["a₂ = 5", "b₁i = 2i", "c₂j = 7j", "d₁k = 4k"] {
+        assert!(has_label(&h, header), "{header}");
+    }
     click(&mut h, "Swap factors");
     assert_eq!(f64s(&state(&h)["q1"]), vec![5.0, 6.0, 7.0, 8.0]);
     assert_eq!(f64s(&state(&h)["q2"]), vec![1.0, 2.0, 3.0, 4.0]);

@@ -40,8 +40,46 @@ fn rotating_vectors_perpendicular_vector_keeps_qp_pure() {
     assert!(v.dot(n).abs() < 1e-12, "v ⊥ axis");
     let q = Quat::from_axis_angle(n, 120f64.to_radians()).unwrap();
     assert!(q.rotate_literal(v).qp.w.abs() < 1e-12);
-    assert_shows(&h, "exactly: v is perpendicular to the axis");
+    assert_shows(
+        &h,
+        "(to rounding): v is perpendicular to the axis, so q p is still a pure quaternion.",
+    );
     assert_shows(&h, "inevitably");
+    assert_shows(
+        &h,
+        "perpendicular to the axis (as here), or θ is a multiple of 360° (q = ±1).",
+    );
+}
+
+/// The other reasons Re(q p) = 0: q = ±1 (a whole turn) and v = 0. Neither is "v ⊥ axis".
+#[test]
+fn rotating_vectors_qp_is_pure_for_a_whole_turn_and_for_v_zero() {
+    let mut h = app("rotating-vectors", DESKTOP, false);
+    // θ = 360°: q = cos 180° + û sin 180° = −1 (to rounding), so q p = −p, with v not ⊥ axis.
+    set_state(&mut h, json!({"angle_deg": 360.0})).unwrap();
+    let q = Quat::from_axis_angle(Vec3::new(1.0, 1.0, 1.0), 360f64.to_radians()).unwrap();
+    assert!((q.w + 1.0).abs() < 1e-12);
+    assert_shows(
+        &h,
+        "q = ±1 here (θ is a multiple of 360°), so q p = ±p is pure.",
+    );
+    assert!(!shows(&h, "v is perpendicular to the axis, so"));
+    assert_shows(&h, "or θ is a multiple of 360° (q = ±1) (as here).");
+    // With the full angle, q = cos θ + û sin θ is −1 already at θ = 180°.
+    set_state(&mut h, json!({"angle_deg": 180.0, "full_angle": true})).unwrap();
+    assert_shows(&h, "θ is a multiple of 180°, with the full angle");
+    // v = 0: p = 0.
+    set_state(
+        &mut h,
+        json!({"angle_deg": 120.0, "full_angle": false, "v": [0.0, 0.0, 0.0]}),
+    )
+    .unwrap();
+    assert_shows(&h, "v = 0, so p = 0 and q p = 0");
+    assert!(!shows(&h, "(as here)"));
+    // back to the start: Re(q p) = −0.7, not zero, no erratum
+    set_state(&mut h, json!({"v": [0.8, 0.0, 0.6]})).unwrap();
+    assert_shows(&h, "= \u{2212}0.7: not zero");
+    assert!(!shows(&h, "inevitably"));
 }
 
 #[test]
@@ -55,7 +93,16 @@ fn rotating_vectors_full_angle_turns_twice_and_minus_q_is_the_same() {
     let v = Vec3::new(0.8, 0.0, 0.6);
     assert!((wrong.rotate_literal(v).result - twice.rotate(v)).length() < 1e-12);
     assert_shows(&h, "v turned by 240° (= 2θ mod 360°)");
+    // The r printed is the pink arrow; the figure draws pink only in this mode.
+    assert_shows(
+        &h,
+        "The pink arrow in the figure (orange is the correct turn by θ).",
+    );
+    assert_shows(&h, "Pink: q p q* built with the full angle.");
     click(&mut h, "Build q with the full angle θ (the mistake)");
+    assert!(!shows(&h, "Pink:"));
+    assert!(!shows(&h, "The pink arrow"));
+    assert_shows(&h, "The orange arrow in the figure.");
     click(&mut h, "Use −q");
     assert_eq!(state(&h)["negate"], json!(true));
     assert_shows(

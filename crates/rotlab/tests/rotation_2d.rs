@@ -10,7 +10,18 @@ fn rotation_2d_classifies_what_the_learner_builds() {
     let mut h = app("rotation-2d", DESKTOP, false);
     assert!(
         h.query_by_label("a shear (or uneven stretch)").is_some(),
-        "the essay's 30°/45° axes are a shear"
+        "the essay's 30°/45° axes are not a rotation: the badge names a shear or uneven stretch"
+    );
+    assert_shows(&h, "and det M = cos 15°, not 1.");
+    // Rotating the axes (30°): v = (1, 0) read in the turned axes is R v = (cos 30°, sin 30°).
+    assert_shows(
+        &h,
+        &format!(
+            "The coordinates (1.000, 0.000) read in the turned axes give R v = ({}, {}) in the \
+             original ones; read in the original axes they give v.",
+            fixed3(30f64.to_radians().cos()),
+            fixed3(30f64.to_radians().sin())
+        ),
     );
     h.get_by_label("Make it a rotation (30°)").scroll_to_me();
     h.run();

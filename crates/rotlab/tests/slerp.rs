@@ -128,3 +128,44 @@ fn slerp_play_advances_t_and_stops_at_one() {
     assert_shows(&h, "not a finite number");
     assert!(set_state(&mut h, json!({"t": 2.0})).is_err());
 }
+
+/// The text under the values follows the arc setting and the sign of q_a·q_b, and says when
+/// the raw lerp happens to be a unit quaternion.
+#[test]
+fn slerp_path_text_follows_the_arc_setting() {
+    let mut h = app("slerp", DESKTOP, false);
+    let (a, b) = slerp_quats(&state(&h));
+    let (ga, gb) = (glam(a), glam(b));
+    assert!(ga.dot(gb) > 0.0);
+    assert_shows(&h, "slerp, nlerp and lerp follow the same great circle");
+    // The whole turn is the rotation angle, 2θ with cos θ = q_a·q_b (glam measures it).
+    let turn = ga.angle_between(gb).to_degrees();
+    assert!((turn - 2.0 * ga.dot(gb).acos().to_degrees()).abs() < 1e-9);
+    assert_shows(&h, &format!("(2θ = {}° in all", trimmed(turn, 3)));
+    assert_shows(&h, "Without that sign check");
+    // At t = ½ the raw lerp is shorter than 1; at t = 0 it is q_a itself.
+    assert_shows(&h, "The raw lerp has |q| = ");
+    set_number(&mut h, "t", 0.0);
+    assert_shows(&h, "At this t the raw lerp is a unit quaternion");
+    assert!(!shows(&h, "The raw lerp has |q| = "));
+    click(&mut h, "the long arc");
+    assert_eq!(state(&h)["arc"], json!("Long"));
+    assert_shows(
+        &h,
+        "slerp is set to the long arc, so it goes the other way round",
+    );
+    assert!(!shows(
+        &h,
+        "slerp, nlerp and lerp follow the same great circle"
+    ));
+    // q_a·q_b < 0 with the long arc: the raw lerp and slerp both go the long way.
+    click(&mut h, "Across ±180° yaw");
+    let (a, b) = slerp_quats(&state(&h));
+    assert!(a.dot(b) < 0.0);
+    assert_shows(
+        &h,
+        "goes the long way, as slerp (set to the long arc) and the essay's formula do.",
+    );
+    click(&mut h, "the shortest arc");
+    assert_shows(&h, "nlerp (like slerp) first flips q_b");
+}

@@ -202,8 +202,8 @@ impl Basis3d {
              puts them into M as rows.",
             &format!(
                 "The image of {name}₀ is column {} of M, {name}_r = ({}, {}, {}); row {} is ({}, {}, {}). \
-                 They agree only when M is symmetric, which a turn is only at 0° or 180°: the vectors \
-                 are M's columns.",
+                 They agree only when sin θ = 0, at 0° or 180°: the vectors are M's columns, not its \
+                 rows.",
                 i + 1,
                 f(m.get(0, i)),
                 f(m.get(1, i)),

@@ -210,7 +210,7 @@ impl Converter {
     fn error(&mut self, ui: &mut Ui, e: &ConvertError) {
         w::inline_error(ui, &e.message);
         if let Some(m) = e.near_rotation {
-            ui.label("It is close to a rotation (orthonormality error below 0.1).");
+            ui.label("It is close to a rotation (orthonormality error below 0.1 and det > 0).");
             let clicked = ui
                 .horizontal(|ui| {
                     ui.button("Orthonormalize")

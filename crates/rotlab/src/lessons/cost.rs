@@ -82,7 +82,8 @@ fn row<'a>(table: &'a [CostRow], name: &str) -> Option<&'a CostRow> {
     table.iter().find(|r| r.name == name)
 }
 
-fn counts_text(c: &OpCounts) -> String {
+/// The counts as the lessons write them: `18 ×, 12 +`, then ÷, √ and trig where nonzero.
+pub(crate) fn counts_text(c: &OpCounts) -> String {
     let mut parts = vec![format!("{} ×", c.mul), format!("{} +", c.add)];
     if c.div > 0 {
         parts.push(format!("{} ÷", c.div));
@@ -95,6 +96,39 @@ fn counts_text(c: &OpCounts) -> String {
     }
     parts.join(", ")
 }
+
+/// Who needs trigonometry, from the counted rows.
+fn trig_text(
+    q2m: Option<OpCounts>,
+    e2m: Option<OpCounts>,
+    e2m3: Option<OpCounts>,
+    e2q: Option<OpCounts>,
+) -> String {
+    let (Some(q2m), Some(e2m), Some(e2m3), Some(e2q)) = (q2m, e2m, e2m3, e2q) else {
+        return "The counts differ.".to_owned();
+    };
+    let euler = if e2m.trig == e2m3.trig {
+        format!("{} times", e2m.trig)
+    } else {
+        format!(
+            "{} times in closed form, {} by the products",
+            e2m.trig, e2m3.trig
+        )
+    };
+    let in_hand = if q2m.trig == 0 {
+        "none".to_owned()
+    } else {
+        format!("{} trig calls", q2m.trig)
+    };
+    format!(
+        "The counts differ. The Euler route calls sin/cos {euler}; a quaternion already in hand needs {in_hand}, \
+         but building it from Euler angles costs {} trig calls too (Euler → quaternion, above).",
+        e2q.trig
+    )
+}
+
+/// How long the benchmark may run in one frame.
+const BENCH_SLICE: Duration = Duration::from_millis(8);
 
 impl Cost {
     fn counts(&mut self, ui: &mut Ui, narrow: bool) {
@@ -154,6 +188,7 @@ impl Cost {
         )
         .map(|r| r.counts);
         let qlit = row(t, "q p q* literal (two Hamilton products)").map(|r| r.counts);
+        let e2q = row(t, "Euler → quaternion").map(|r| r.counts);
         let show =
             |c: Option<OpCounts>| c.map_or_else(|| "(not counted)".to_owned(), |c| counts_text(&c));
         let rows =
@@ -170,10 +205,11 @@ impl Cost {
              multiplications and additions\"",
             &format!(
                 "Counted: the quaternion's matrix takes {}; from Euler angles it takes {} in closed form, or {} \
-                 multiplying the three matrices. The counts differ, and only the Euler route needs trigonometry.",
+                 multiplying the three matrices. {}",
                 show(q2m),
                 show(e2m),
-                show(e2m3)
+                show(e2m3),
+                trig_text(q2m, e2m, e2m3, e2q)
             ),
         );
         ui.add_space(6.0);
@@ -193,9 +229,10 @@ impl Cost {
             };
             ui.label(format!(
                 "Converting q to a matrix costs {} multiplications and additions once (fewer factored, as \
-                 glam does) and saves {} per point, so it pays off from about {} points on. That is why engines \
-                 store quaternions (4 numbers, easy to interpolate and \
-                 renormalize) but convert them to matrices to transform many vertices.",
+                 glam does) and saves {} per point, so it pays off from about {} points on. Hence the usual \
+                 design: keep an orientation as a quaternion (4 numbers, easy to interpolate and \
+                 renormalize) and convert it to a matrix once to transform many vertices. (What each engine \
+                 stores and shows differs; this page does not claim it for any one.)",
                 q2m.total(),
                 fmt(saving),
                 fmt(points)
@@ -257,9 +294,9 @@ impl Cost {
                     .color(ui.visuals().warn_fg_color),
             );
         }
-        // Advance the run by at most ~8 ms this frame.
+        // Advance the run by at most about BENCH_SLICE this frame.
         if let Bench::Running(run) = &mut self.bench {
-            run.step(Duration::from_millis(8));
+            run.step(BENCH_SLICE);
             let p = run.progress();
             let what = run.current().map_or("finishing", Method::name);
             ui.add(
@@ -327,15 +364,16 @@ impl Cost {
         let _ = narrow;
         ui.add_space(4.0);
         ui.label(RichText::new("What this does and does not show").strong());
-        ui.label(
+        ui.label(format!(
             "Each method rotates the same N random f32 points in place, on one thread, and is timed for at least \
              60 ms and one full pass; time per point includes reading and writing memory (for large N the points do \
              not fit in cache, so memory speed dominates). Only the page's own work is measured, in slices of about \
-             8 ms per frame so the page stays responsive. In a browser the timer is coarse (often 0.1 ms or worse) \
+             {} ms per frame so the page stays responsive. In a browser the timer is coarse (often 0.1 ms or worse) \
              and the code runs as WebAssembly, which may not use the same SIMD instructions; natively it is \
              compiled ahead of time. Results vary from run to run: compare the bars with each other, not with \
              another machine.",
-        );
+            BENCH_SLICE.as_millis()
+        ));
     }
 
     fn drift_section(&mut self, ui: &mut Ui) {
@@ -348,6 +386,14 @@ impl Cost {
         w::math(
             ui,
             "matrix error = largest entry of |M^{T}M − I|     quaternion error = | |q| − 1 |",
+        );
+        ui.label(
+            RichText::new(
+                "The two are not on one scale: |q| = 1 + ε makes q p q* stretch vectors by (1 + ε)^2, a matrix error \
+                 of about 4ε, while a matrix (1 + ε)R has error about 2ε. Compare how each curve grows, not their \
+                 heights.",
+            )
+            .weak(),
         );
         ui.horizontal_wrapped(|ui| {
             ui.label("steps");

@@ -14,13 +14,31 @@ pub struct Erratum {
     pub section: &'static str,
     pub title: &'static str,
     pub essay_says: &'static str,
-    pub in_fact: &'static str,
+    pub in_fact: String,
     /// Buttons: (label, lesson id, state to open it in).
     pub links: Vec<(&'static str, &'static str, Option<Value>)>,
 }
 
 fn state<T: serde::Serialize>(s: T) -> Option<Value> {
     serde_json::to_value(s).ok()
+}
+
+/// Erratum 13's counts, from rotmath's counted table (as the cost lesson shows them).
+fn operation_counts() -> String {
+    let table = rotmath::cost_table();
+    let counts = |name: &str| {
+        table.iter().find(|r| r.name == name).map_or_else(
+            || "(not counted)".to_owned(),
+            |r| super::cost::counts_text(&r.counts),
+        )
+    };
+    format!(
+        "Counted by running the code: quaternion → matrix {}; Euler → matrix {} (closed form) or {} (three \
+         products). Per point the matrix is cheapest.",
+        counts("quaternion → matrix"),
+        counts("Euler → matrix (closed form)"),
+        counts("Euler → matrix (three matrix products)")
+    )
 }
 
 /// Every erratum, in the essay's order.
@@ -38,7 +56,7 @@ pub fn errata() -> Vec<Erratum> {
             essay_says: "\"one may also choose to rotate the axes about a different point to the origin … without any \
                          changes to how the model is evaluated\"",
             in_fact: "A 2×2 matrix always fixes the origin (M·0 = 0). Rotating about a point c ≠ 0, or translating, moves \
-                      the origin, so it needs a 3×3 homogeneous matrix acting on (x, y, 1): T(c)·R(θ)·T(−c).",
+                      the origin, so it needs a 3×3 homogeneous matrix acting on (x, y, 1): T(c)·R(θ)·T(−c).".into(),
             links: vec![("Open: Rotation in two dimensions", "rotation-2d", None)],
         },
         Erratum {
@@ -47,7 +65,7 @@ pub fn errata() -> Vec<Erratum> {
             title: "The 3D basis vectors are transposed relative to the matrix",
             essay_says: "x = (x_x, y_x, z_x), … and M = [[x_x, y_x, z_x], [x_y, y_y, z_y], [x_z, y_z, z_z]]",
             in_fact: "M·(1, 0, 0) is M's first column, (x_x, x_y, x_z). The matrix is the usual one (columns are the images \
-                      of the basis vectors); the vectors should read x = (x_x, x_y, x_z) and so on.",
+                      of the basis vectors); the vectors should read x = (x_x, x_y, x_z) and so on.".into(),
             links: vec![("Open: Basis vectors in three dimensions", "basis-3d", None)],
         },
         Erratum {
@@ -56,7 +74,7 @@ pub fn errata() -> Vec<Erratum> {
             title: "A set of Euler angles is not a vector",
             essay_says: "\"A set of Euler angles is a 3D vector containing the yaw, pitch and roll\"",
             in_fact: "It is a triple of numbers, but adding two triples does not compose the rotations (in either order) \
-                      and scaling one is not \"more of the same turn\".",
+                      and scaling one is not \"more of the same turn\".".into(),
             links: vec![("Open: Euler angles", "euler-angles", None)],
         },
         Erratum {
@@ -65,7 +83,7 @@ pub fn errata() -> Vec<Erratum> {
             title: "z_r is labelled x_r",
             essay_says: "\"y_r = (0, cos θ, sin θ)   x_r = (0, −sin θ, cos θ)\"",
             in_fact: "(0, −sin θ, cos θ) is z_r = Rx(θ)·z₀, the third column of Rx(θ); x_r = (1, 0, 0), as the line \
-                      before says.",
+                      before says.".into(),
             links: vec![("Open: Basis vectors, turning about x", "basis-3d", Some(serde_json::json!({"axis": "X", "theta_deg": 40.0})))],
         },
         Erratum {
@@ -75,7 +93,7 @@ pub fn errata() -> Vec<Erratum> {
             essay_says: "\"the Euler angles α, β and γ representing yaw, pitch and roll respectively … \
                          R(α, β, γ) = Rz(γ)Ry(β)Rx(α)\"",
             in_fact: "With the essay's axes (y forward, z up), α turns about x: pitch; β about y, the nose: roll; γ about z: \
-                      yaw.",
+                      yaw.".into(),
             links: vec![("Open: Euler angles", "euler-angles", None)],
         },
         Erratum {
@@ -84,7 +102,7 @@ pub fn errata() -> Vec<Erratum> {
             title: "Only the middle angle causes gimbal lock",
             essay_says: "\"the same can be shown for the case where one of α, β or γ is equal to aπ/2\"",
             in_fact: "Only the middle angle (β) locks, at ±90° (0° or 180° for orders like ZXZ). With α or γ at 90° all three \
-                      degrees of freedom remain.",
+                      degrees of freedom remain.".into(),
             links: vec![("Open: the lock at β = 90°", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]}))), ("Open: α = 90° does not lock", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [20.0, 0.0, 90.0]})))],
         },
         Erratum {
@@ -93,7 +111,7 @@ pub fn errata() -> Vec<Erratum> {
             title: "Gimbal lock can always be left",
             essay_says: "\"the system … may even be unable to escape the gimball lock\"",
             in_fact: "At the lock the three turning axes still span a plane and the middle angle still works; turning it by \
-                      any small amount restores all three freedoms. What is lost is turning about one axis instantly.",
+                      any small amount restores all three freedoms. What is lost is turning about one axis instantly.".into(),
             links: vec![("Open: Gimbal lock at β = 90° (then try to escape)", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]})))],
         },
         Erratum {
@@ -104,7 +122,7 @@ pub fn errata() -> Vec<Erratum> {
                          rotation occurs by angle θ.\"",
             in_fact: "Where one vector lands does not name a rotation's axis: R(0) also sends x₀ to −z₀, and it is a \
                       quarter turn about y. −z₀ is the axis because R(θ) is R(0) followed by a turn by θ about \
-                      −z₀ = R(0)x₀: changing α or γ adds a turn about that fixed world axis.",
+                      −z₀ = R(0)x₀: changing α or γ adds a turn about that fixed world axis.".into(),
             links: vec![(
                 "Show the lock at β = 90°",
                 "gimbal-lock",
@@ -119,7 +137,7 @@ pub fn errata() -> Vec<Erratum> {
                          out of the gimbal lock position using the stars\"",
             in_fact: "The sources read (docs/sources.md §2) say the crew came close and manoeuvred around it (Collins' \
                       \"fourth gimbal for Christmas\"); the manual realignment describes what would have been needed. \
-                      The gyros held the platform still; the attitude was read from the gimbal angles.",
+                      The gyros held the platform still; the attitude was read from the gimbal angles.".into(),
             links: vec![("Open: Gimbal lock at β = 90°", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]})))],
         },
         Erratum {
@@ -128,7 +146,7 @@ pub fn errata() -> Vec<Erratum> {
             title: "Table 1 is transposed",
             essay_says: "Table 1: row i (−1, −k, j), row j (k, −1, −i), row k (−j, i, −1)",
             in_fact: "Read row × column (the row's unit on the left), i·j = k, as the essay's own derivation says. Table 1 \
-                      lists column × row: every off-diagonal sign is flipped.",
+                      lists column × row: every off-diagonal sign is flipped.".into(),
             links: vec![(
                 "Show the two tables side by side",
                 "quaternions",
@@ -141,7 +159,7 @@ pub fn errata() -> Vec<Erratum> {
             title: "Distributivity does not follow from associativity",
             essay_says: "\"This associativity allows for application of useful algebraic techniques like the distributive law.\"",
             in_fact: "They are separate properties (+ is associative but does not distribute over +). Quaternions have both, \
-                      so the 16-term expansion is valid — for another reason.",
+                      so the 16-term expansion is valid — for another reason.".into(),
             links: vec![(
                 "Open the 16-term expansion",
                 "quaternions",
@@ -156,7 +174,7 @@ pub fn errata() -> Vec<Erratum> {
                          3D rotation\"",
             in_fact: "Hamilton found them in 1843 looking for an algebra that extends the complex numbers to three \
                       dimensions. Rodrigues had published the four parameters of a rotation in 1840, and Cayley \
-                      published the rotation q p q⁻¹ in 1845 (docs/sources.md).",
+                      published the rotation q p q⁻¹ in 1845 (docs/sources.md).".into(),
             links: vec![("Show q p q*", "rotating-vectors", None)],
         },
         Erratum {
@@ -164,8 +182,9 @@ pub fn errata() -> Vec<Erratum> {
             section: "§3.4",
             title: "Re(q p) is not \"inevitably\" nonzero",
             essay_says: "\"the transformation inevitably distorts it into the fourth dimension … Re(qp) ≠ 0\"",
-            in_fact: "Re(q p) = −sin(θ/2)(û·v): zero whenever v is perpendicular to the axis. Then q p is pure — v turned by \
-                      θ/2 only; q* supplies the other half.",
+            in_fact: "Re(q p) = −sin(θ/2)(û·v): zero whenever v is perpendicular to the axis (or θ is a multiple of \
+                      360°, q = ±1). Then q p is pure — for v perpendicular, v turned by θ/2 only; q* supplies the \
+                      other half.".into(),
             links: vec![(
                 "Show v perpendicular to the axis",
                 "rotating-vectors",
@@ -178,8 +197,7 @@ pub fn errata() -> Vec<Erratum> {
             title: "The operation counts are not the same",
             essay_says: "\"compared to constructing a rotation matrix from Euler angles, it comprises of the same number of \
                          multiplications and additions\"",
-            in_fact: "Counted by running the code: quaternion → matrix 18 ×, 12 +; Euler → matrix 14 ×, 4 + and 6 trig calls \
-                      (closed form) or 54 ×, 36 +, 6 trig (three products). Per point the matrix is cheapest.",
+            in_fact: operation_counts(),
             links: vec![("Show the counts", "cost", None)],
         },
         Erratum {
@@ -189,7 +207,7 @@ pub fn errata() -> Vec<Erratum> {
             essay_says: "q = sin((1 − t)θ)/sin θ · q_a + sin(tθ)/sin θ · q_b, \"following the shortest arc\"",
             in_fact: "The essay never says what θ is; with Shoemake's cos θ = q_a·q_b: when q_a·q_b < 0 it turns by more \
                       than 180° (negate q_b first for the short way), and when q_a = q_b, sin θ = 0 and it gives \
-                      0/0 = NaN (fall back to lerp for tiny θ).",
+                      0/0 = NaN (fall back to lerp for tiny θ).".into(),
             links: vec![
                 ("Show the long way (q_a·q_b < 0)", "slerp", state(slerp::Slerp::far_apart())),
                 ("Show NaN for equal ends", "slerp", state(slerp::Slerp::equal())),
@@ -201,8 +219,10 @@ pub fn errata() -> Vec<Erratum> {
             title: "Lerping quaternion coefficients does not jump",
             essay_says: "\"linear interpolation with the coefficients of quaternions … will result in non-smooth and \
                          unexpected jumps\"",
-            in_fact: "Normalized, it follows slerp's great circle smoothly; only its speed varies (fastest in the middle) and \
-                      the raw lerp is shorter than unit length.",
+            in_fact: "With q_b replaced by −q_b when q_a·q_b < 0, it is smooth: normalized, it follows slerp's great \
+                      circle with no jumps; only its speed varies (fastest in the middle) and the raw lerp is shorter \
+                      than unit length. Without that sign check, between nearly opposite quaternions it passes close \
+                      to 0 and whips round almost at once: that is the jump.".into(),
             links: vec![("Show lerp beside slerp", "slerp", state(slerp::Slerp::lerp_smooth()))],
         },
         Erratum {
@@ -212,7 +232,7 @@ pub fn errata() -> Vec<Erratum> {
             essay_says: "\"linearly interpolating between each individual Euler angle also results in non-smooth movement and \
                          unexpected jumps\"",
             in_fact: "It is smooth, but not the shortest path and not at constant speed. Wrap-around makes it go the long way: \
-                      from yaw 170° to −170° it turns 340° through 0°.",
+                      from yaw 170° to −170° it turns 340° through 0°.".into(),
             links: vec![("Show Euler lerp across ±180°", "slerp", state(slerp_euler))],
         },
     ]
@@ -273,7 +293,7 @@ impl Lesson for Errata {
                     });
                     ui.horizontal_wrapped(|ui| {
                         ui.label(RichText::new("In fact:").strong());
-                        ui.label(e.in_fact);
+                        ui.label(e.in_fact.as_str());
                     });
                     ui.horizontal_wrapped(|ui| {
                         for (label, id, state) in &e.links {

@@ -571,8 +571,8 @@ impl EulerAngles {
             "§2.3.1: \"a set of Euler angles is a 3D vector containing the yaw, pitch and roll\".",
             &format!(
                 "Add the triple to itself and you get twice the angles, R(2a); do the turn twice and you get \
-                 R(a)·R(a). Here they differ by {apart_twice:.1}°: adding triples does not compose rotations, \
-                 so a triple is not a vector."
+                 R(a)·R(a). Here they differ by {apart_twice:.1}°. Adding triples does not compose rotations: \
+                 the angles can be stored as three numbers, but adding or scaling them has no meaning for the turn."
             ),
         );
     }

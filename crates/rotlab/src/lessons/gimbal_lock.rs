@@ -44,8 +44,10 @@ pub struct Escape {
     pub reachable: f64,
 }
 
-/// The radians of a turn asked for by "try to escape".
+/// The degrees of the turn asked for by "try to escape".
 const ESCAPE_TURN_DEG: f64 = 5.0;
+/// The "which angle can lock" table: the angles (degrees) that are not being tried.
+const OTHER_ANGLES_DEG: [f64; 3] = [25.0, 50.0, -40.0];
 
 fn axis_name(letter: char) -> &'static str {
     match letter {
@@ -242,8 +244,8 @@ impl GimbalLock {
             }
         });
         let sigma = analysis.min_singular_value;
-        ui.horizontal(|ui| {
-            ui.label("Closeness to lock: σ_min");
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Distance from lock: σ_min (0 = locked)");
             ui.add(
                 egui::ProgressBar::new(sigma.clamp(0.0, 1.0) as f32)
                     .desired_width(140.0)
@@ -289,7 +291,10 @@ impl GimbalLock {
 
         ui.add_space(6.0);
         if ui
-            .button("Try to escape: turn 5° about the lost axis")
+            .button(format!(
+                "Try to escape: turn {}° about the lost axis",
+                widgets::fmt(ESCAPE_TURN_DEG)
+            ))
             .on_hover_text("Ask for a small turn in the direction the angles reach least")
             .clicked()
         {
@@ -343,7 +348,7 @@ impl GimbalLock {
         }
     }
 
-    /// Turns the aircraft 5° about the lost axis with a quaternion, then reads the angles back.
+    /// Turns the aircraft ESCAPE_TURN_DEG about the lost axis with a quaternion, then reads the angles back.
     fn apply_escape(&mut self, escape: &Escape) {
         let axis = rotmath::Vec3::new(escape.axis[0], escape.axis[1], escape.axis[2]);
         let Ok(turn) = rotmath::Quat::from_axis_angle(axis, ESCAPE_TURN_DEG.to_radians()) else {
@@ -405,12 +410,13 @@ impl GimbalLock {
     /// For every order, which angle locks the gimbal: computed by the analysis, not typed in.
     fn which_angles_lock(&self, ui: &mut egui::Ui) {
         ui.label(RichText::new("Which angle can lock? Checked now for all 12 orders").strong());
-        ui.label(
-            "For each order, one angle at a time is set to a candidate lock value (the others stay at 25°, 50°, \
-             −40°) and the Jacobian's smallest singular value σ_min is computed: 0 means locked. \"Locks at\" lists \
+        let [a, b, c] = OTHER_ANGLES_DEG.map(widgets::fmt);
+        ui.label(format!(
+            "For each order, one angle at a time is set to a candidate lock value (the others stay at {a}°, {b}°, \
+             {c}°) and the Jacobian's smallest singular value σ_min is computed: 0 means locked. \"Locks at\" lists \
              the middle angle's values that lock; the last two columns give σ_min with the first or the third \
-             angle at 90° instead.",
-        );
+             angle at 90° instead."
+        ));
         egui::Grid::new("gimbal-which")
             .striped(true)
             .spacing([10.0, 2.0])
@@ -456,11 +462,7 @@ fn lock_table() -> &'static [LockRow] {
             .into_iter()
             .map(|order| {
                 let min_sv = |k: usize, v: f64| {
-                    let mut a = [
-                        25f64.to_radians(),
-                        50f64.to_radians(),
-                        (-40f64).to_radians(),
-                    ];
+                    let mut a = OTHER_ANGLES_DEG.map(f64::to_radians);
                     a[k] = v.to_radians();
                     analyze_gimbal(&Euler::new(order, Frame::Intrinsic, a)).min_singular_value
                 };

@@ -304,12 +304,24 @@ impl Quaternions {
                 .show(ui, |ui| {
                     ui.label("");
                     for c in 0..4 {
-                        let t = format!("{}{} = {}", coef2[c], unit_suffix(c), fmt(a2[c]));
+                        let t = format!(
+                            "{}{} = {}{}",
+                            coef2[c],
+                            unit_suffix(c),
+                            fmt(a2[c]),
+                            unit_suffix(c)
+                        );
                         ui.label(RichText::new(t).strong().monospace());
                     }
                     ui.end_row();
                     for r in 0..4 {
-                        let t = format!("{}{} = {}", coef1[r], unit_suffix(r), fmt(a1[r]));
+                        let t = format!(
+                            "{}{} = {}{}",
+                            coef1[r],
+                            unit_suffix(r),
+                            fmt(a1[r]),
+                            unit_suffix(r)
+                        );
                         ui.label(RichText::new(t).strong().monospace());
                         for c in 0..4 {
                             term_cell(ui, r, c, 12.5, None);
@@ -326,12 +338,24 @@ impl Quaternions {
                 .striped(true)
                 .show(ui, |ui| {
                     for c in 0..4 {
-                        let t = format!("{}{} = {}", coef2[c], unit_suffix(c), fmt(a2[c]));
+                        let t = format!(
+                            "{}{} = {}{}",
+                            coef2[c],
+                            unit_suffix(c),
+                            fmt(a2[c]),
+                            unit_suffix(c)
+                        );
                         ui.label(RichText::new(t).strong().monospace().size(12.5));
                     }
                     ui.end_row();
                     for r in 0..4 {
-                        let t = format!("{}{} = {}", coef1[r], unit_suffix(r), fmt(a1[r]));
+                        let t = format!(
+                            "{}{} = {}{}",
+                            coef1[r],
+                            unit_suffix(r),
+                            fmt(a1[r]),
+                            unit_suffix(r)
+                        );
                         ui.label(
                             RichText::new(format!("× {t}"))
                                 .strong()

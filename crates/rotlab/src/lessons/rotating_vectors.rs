@@ -228,11 +228,16 @@ impl RotatingVectors {
         .max_height(420.0)
         .show(ui, &mut self.camera);
         self.drag_axis(&resp, before);
+        let pink = if self.full_angle {
+            " Pink: q p q* built with the full angle."
+        } else {
+            ""
+        };
         ui.label(
-            RichText::new(
-                "Purple: p = v. Orange: r = q p q*, reached along the orange arc about the axis. \
-                 Drag the teal handle to turn the axis; drag elsewhere to turn the view.",
-            )
+            RichText::new(format!(
+                "Purple: p = v. Orange: v turned by θ about the axis (q p q* with the half angle).{pink} \
+                 Drag the teal handle to turn the axis; drag elsewhere to turn the view."
+            ))
             .weak(),
         );
     }
@@ -405,28 +410,56 @@ impl RotatingVectors {
                 ui.label(RichText::new("3. q p: the product leaves the pure quaternions").strong());
                 w::math(ui, &format!("q p = {}", fmt_quat(lit.qp)));
                 let re = lit.qp.w;
-                let scale = v.length().max(1e-300);
-                if re.abs() <= 1e-12 * scale {
+                // Re(q p) = −(q's vector part)·v = −sin(angle)(û·v); −q flips the sign.
+                let sign = if s.negate { "+" } else { "−" };
+                let (angle, whole) = if s.full_angle {
+                    ("θ", "θ is a multiple of 180°, with the full angle")
+                } else {
+                    ("θ/2", "θ is a multiple of 360°")
+                };
+                let v_len = v.length();
+                let sin_part = Vec3::new(q.x, q.y, q.z).length();
+                // Why q p is pure, if it is: v = 0, v ⊥ axis, or q = ±1.
+                let pure = if v_len == 0.0 {
+                    Some((
+                        "v = 0, so p = 0 and q p = 0, trivially pure.".to_owned(),
+                        ["", ""],
+                    ))
+                } else if n.dot(v).abs() <= 1e-12 * v_len {
+                    Some((
+                        "(to rounding): v is perpendicular to the axis, so q p is still a pure quaternion."
+                            .to_owned(),
+                        [" (as here)", ""],
+                    ))
+                } else if sin_part <= 1e-12 {
+                    Some((
+                        format!("q = ±1 here ({whole}), so q p = ±p is pure."),
+                        ["", " (as here)"],
+                    ))
+                } else {
+                    None
+                };
+                if let Some((why, [here_perp, here_one])) = pure {
+                    let sep = if why.starts_with('(') { " " } else { ": " };
                     ui.label(
-                        RichText::new(format!(
-                            "Re(q p) = {} exactly: v is perpendicular to the axis, so q p is still a pure quaternion.",
-                            fmt_sci(re)
-                        ))
-                        .color(w::palette::TEAL),
+                        RichText::new(format!("Re(q p) = {}{sep}{why}", fmt_sci(re)))
+                            .color(w::palette::TEAL),
                     );
+                    let with = if s.negate { " (with −q)" } else { "" };
                     crate::widgets::erratum(
                         ui,
                         "\"the transformation inevitably distorts it into the fourth dimension … Re(qp) ≠ 0\"",
-                        "Re(q p) = −sin(θ/2)(û·v): it is zero whenever v is perpendicular to the axis (as here), \
-                         or the angle is 0. Only then does q p stay pure; in general it does not.",
+                        &format!(
+                            "Re(q p) = {sign}sin({angle})(û·v){with}: it is zero whenever v is perpendicular to the \
+                             axis{here_perp}, or {whole} (q = ±1){here_one}. Only then does q p stay pure; in general \
+                             it does not."
+                        ),
                     );
                 } else {
-                    // Re(q p) = −(q's vector part)·v; −q flips the sign.
-                    let sign = if self.negate { "+" } else { "−" };
                     ui.label(format!(
                         "Re(q p) = {sign}sin({}°)(û·v) = {}: not zero, so q p is not a pure quaternion (not a 3D vector).",
                         fmt(half),
-                        fmt(re)
+                        if re.abs() < 1e-3 { fmt_sci(re) } else { fmt(re) }
                     ));
                     ui.label(
                         RichText::new("It would be 0 if v were perpendicular to the axis: try the button above.").weak(),
@@ -454,8 +487,13 @@ impl RotatingVectors {
                     ui,
                     &format!("r = Im(q p q*) = {}", fmt_vec(lit.result.to_array())),
                 );
+                let arrow = if s.full_angle {
+                    "The pink arrow in the figure (orange is the correct turn by θ)."
+                } else {
+                    "The orange arrow in the figure."
+                };
                 ui.label(format!(
-                    "|r| = {} = |v| = {}: a rotation keeps lengths. The orange arrow in the figure.",
+                    "|r| = {} = |v| = {}: a rotation keeps lengths. {arrow}",
                     w::fmt_dec(lit.result.length(), 6),
                     w::fmt_dec(v.length(), 6)
                 ));

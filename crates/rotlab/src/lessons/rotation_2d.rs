@@ -1,6 +1,6 @@
 //! Rotation in two dimensions (essay §2.1, Figures 1–3): rotate a vector, rotate the axes
 //! instead, turn about another point (erratum 1, in `rotation_2d/pivot.rs`), give each axis its
-//! own angle (a shear), and compose two transforms both ways.
+//! own angle (not a rotation), and compose two transforms both ways.
 
 use crate::lesson::{Lesson, LessonContext, LessonInfo};
 use crate::widgets::color32;
@@ -69,10 +69,15 @@ pub struct Rotation2d {
     pub t2: Simple,
 }
 
+/// The essay's Figure 3: the x axis turned by this many degrees…
+pub const FIG3_X_DEG: f64 = 30.0;
+/// …and the y axis by this many.
+pub const FIG3_Y_DEG: f64 = 45.0;
+
 impl Default for Rotation2d {
     fn default() -> Self {
-        let (s30, c30) = 30f64.to_radians().sin_cos();
-        let (s45, c45) = 45f64.to_radians().sin_cos();
+        let (s30, c30) = FIG3_X_DEG.to_radians().sin_cos();
+        let (s45, c45) = FIG3_Y_DEG.to_radians().sin_cos();
         Self {
             theta_deg: 45.0,
             frame_deg: 30.0,
@@ -171,7 +176,7 @@ impl Lesson for Rotation2d {
         section(
             ui,
             narrow,
-            "4. Each axis its own angle: a shear",
+            "4. Each axis its own angle: not a rotation",
             self,
             Self::figure3,
             Self::controls3,
@@ -330,7 +335,8 @@ impl Rotation2d {
         let [a, b] = self.coords;
         let rv = r.mul_vec2(Vec2::new(a, b));
         ui.label(format!(
-            "v = ({}, {}) in the turned axes is ({}, {}) in the original ones.",
+            "The coordinates ({}, {}) read in the turned axes give R v = ({}, {}) in the original ones; read in \
+             the original axes they give v.",
             widgets::fmt_fixed(a, 3),
             widgets::fmt_fixed(b, 3),
             widgets::fmt_fixed(rv.x, 3),
@@ -419,10 +425,15 @@ impl Rotation2d {
     }
 
     fn controls3(&mut self, ui: &mut Ui) {
-        ui.label(
-            "Drag the ringed tips: the matrix's columns are where (1, 0) and (0, 1) go, M = [x y]. \
-             Turning the two axes by different angles shears the plane (the essay's Figure 3: 30° and 45°).",
-        );
+        let f = widgets::fmt;
+        ui.label(format!(
+            "Drag the ringed tips: the matrix's columns are where (1, 0) and (0, 1) go, M = [x y]. The essay's \
+             Figure 3 turns x by {}° and y by {}°. That M is not a rotation: shapes change (a shear or uneven \
+             stretch, combined with a turn), and det M = cos {}°, not 1.",
+            f(FIG3_X_DEG),
+            f(FIG3_Y_DEG),
+            f(FIG3_Y_DEG - FIG3_X_DEG)
+        ));
         ui.horizontal(|ui| {
             let [a, b] = &mut self.x_image;
             ui.label(RichText::new("image of (1, 0):").color(x_color()));
@@ -467,7 +478,12 @@ impl Rotation2d {
                 self.x_image = [c, s];
                 self.y_image = [-s, c];
             }
-            if ui.button("Essay's shear (30°, 45°)").clicked() {
+            let essay = format!(
+                "Essay's axes ({}°, {}°)",
+                widgets::fmt(FIG3_X_DEG),
+                widgets::fmt(FIG3_Y_DEG)
+            );
+            if ui.button(essay).clicked() {
                 let d = Rotation2d::default();
                 self.x_image = d.x_image;
                 self.y_image = d.y_image;

@@ -383,17 +383,41 @@ impl Slerp {
             ));
         }
         w::kv_rows(ui, "slerp-values", narrow, &rows);
-        ui.label(format!(
-            "The raw lerp has |q| = {} here: it is not a unit quaternion, so it is not a rotation as it stands; it is \
-             normalized only to draw the aircraft and its path.",
-            w::fmt_dec(interpolate(&s, Method::Lerp, s.t).norm(), 4)
-        ));
-        let same_path = if a.dot(b) >= 0.0 {
-            "slerp, nlerp and lerp follow the same great circle (q_a·q_b ≥ 0 here) and differ only in speed: \
-             see where their markers sit. The Euler lerp takes another path."
+        let lerp_norm = interpolate(&s, Method::Lerp, s.t).norm();
+        if (lerp_norm - 1.0).abs() < 1e-9 {
+            ui.label(
+                "At this t the raw lerp is a unit quaternion (an end point, or equal ends); in between it is shorter \
+                 than 1 (unless the ends are equal) and is normalized only to draw the aircraft and its path.",
+            );
         } else {
-            "Here q_a·q_b < 0: nlerp (like slerp) first flips q_b and takes the short way; the raw lerp has no \
-             sign check, so it goes the long way round — as the essay's formula does (below)."
+            ui.label(format!(
+                "The raw lerp has |q| = {} here: it is not a unit quaternion, so it is not a rotation as it stands; \
+                 it is normalized only to draw the aircraft and its path.",
+                w::fmt_dec(lerp_norm, 4)
+            ));
+        }
+        let dot = a.dot(b);
+        // slerp's arc setting only matters when q_a·q_b ≠ 0 (at 0 both arcs are half circles and
+        // rotmath's slerp does not flip q_b).
+        let same_path = match (s.arc, dot) {
+            (Arc::Long, d) if d > 0.0 => {
+                "nlerp and lerp follow the shortest great-circle arc, at the same rotation for every t (only |q| \
+                 differs); slerp is set to the long arc, so it goes the other way round. The Euler lerp takes \
+                 another path."
+            }
+            (Arc::Long, d) if d < 0.0 => {
+                "Here q_a·q_b < 0: nlerp first flips q_b and takes the short way; the raw lerp has no sign check \
+                 and goes the long way, as slerp (set to the long arc) and the essay's formula do."
+            }
+            (_, d) if d < 0.0 => {
+                "Here q_a·q_b < 0: nlerp (like slerp) first flips q_b and takes the short way; the raw lerp has no \
+                 sign check, so it goes the long way round — as the essay's formula does (below)."
+            }
+            _ => {
+                "slerp, nlerp and lerp follow the same great circle (q_a·q_b ≥ 0 here): slerp differs from the \
+                 other two only in speed (see where their markers sit), and nlerp and lerp are the same rotation \
+                 at every t. The Euler lerp takes another path."
+            }
         };
         ui.label(RichText::new(same_path).weak());
         ui.add_space(4.0);
@@ -442,7 +466,8 @@ impl Slerp {
         } else {
             ui.label(format!(
                 "slerp's speed stays at {}° per unit t (from {} to {}): constant. The others speed up and slow \
-                 down (nlerp's curve lies under lerp's when q_a·q_b ≥ 0: normalizing does not change the direction).",
+                 down (when q_a·q_b ≥ 0 nlerp and lerp have the same curve, drawn one over the other: normalizing \
+                 changes the length, not the rotation).",
                 fmt(first),
                 fmt(lo),
                 fmt(hi)
@@ -452,9 +477,11 @@ impl Slerp {
             ui,
             "\"one cannot naively use linear interpolation with the coefficients of quaternions, as that will result \
              in non-smooth and unexpected jumps\"",
-            "Linear interpolation of the coefficients is smooth: it moves along the same great circle as slerp (after \
-             normalizing, when q_a·q_b ≥ 0), with no jumps. What goes wrong is its speed (fastest in the middle, see the \
-             plot) and its length (|q| dips below 1). Lerping Euler angles is smooth too, but follows a different path.",
+            "With q_b replaced by −q_b when q_a·q_b < 0, linear interpolation of the coefficients is smooth: \
+             normalized, it follows slerp's great circle with no jumps; what goes wrong is its speed (fastest in the \
+             middle, see the plot) and its length (|q| dips below 1). Without that sign check, between nearly \
+             opposite quaternions it passes close to 0 and whips round almost at once: that is the jump. Lerping \
+             Euler angles is smooth too, but follows a different path.",
         );
     }
 
@@ -519,7 +546,8 @@ impl Slerp {
             );
         } else {
             ui.label(format!(
-                "Here q_a·q_b ≥ 0, so the essay's formula agrees with slerp on the shortest arc ({}° in all). \
+                "Here q_a·q_b ≥ 0, so the essay's formula agrees with slerp on the shortest arc (2θ = {}° in all: \
+                 a rotation angle is twice the quaternion angle). \
                  Try the preset 'Across ±180° yaw' or 'Equal ends'.",
                 fmt(shortest)
             ));

@@ -62,6 +62,13 @@ pub fn snapshot_options() -> SnapshotOptions {
 
 pub type H = Harness<'static, RotlabApp>;
 
+/// A lesson value as its state reads (through JSON text, as `AnyLesson::state` does: an `f32`
+/// in its shortest form).
+pub fn as_state<T: serde::Serialize>(lesson: &T) -> Value {
+    serde_json::from_str(&serde_json::to_string(lesson).expect("a lesson serializes"))
+        .expect("JSON text reads back")
+}
+
 /// The current lesson's state, as links and storage see it.
 pub fn state(h: &H) -> Value {
     h.state().current_lesson().state()

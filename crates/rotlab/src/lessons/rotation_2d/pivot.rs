@@ -104,7 +104,7 @@ impl Rotation2d {
              \"without any changes to how the model is evaluated\".",
             "A 2×2 matrix always sends (0, 0) to (0, 0): it can turn, stretch or shear about the origin, never \
              translate. Turning about another point c needs a translation too: v → R(v − c) + c, which is one \
-             3×3 matrix in homogeneous coordinates (above): the origin moves unless c = 0.",
+             3×3 matrix in homogeneous coordinates (above): the origin moves unless c = 0 or the turn is 0° (or a whole turn).",
         );
     }
 }
