@@ -540,6 +540,18 @@ impl RotlabApp {
                 ui.label(
                     "An interactive reading of \"Applications of Quaternions in 3D Rotation\".",
                 );
+                // First, so its place does not depend on the adapter's name or the link's length.
+                ui.separator();
+                ui.label(
+                    "rotlab remembers the lesson you were on, every lesson's settings and the theme.",
+                );
+                if ui
+                    .button("Start over")
+                    .on_hover_text("Every lesson back to its start, and nothing remembered")
+                    .clicked()
+                {
+                    self.start_over();
+                }
                 ui.separator();
                 match &self.gpu {
                     Some(gpu) => {
@@ -565,17 +577,6 @@ impl RotlabApp {
                         .wrap_mode(egui::TextWrapMode::Wrap)
                         .selectable(true),
                 );
-                ui.separator();
-                ui.label(
-                    "rotlab remembers the lesson you were on, every lesson's settings and the theme.",
-                );
-                if ui
-                    .button("Start over")
-                    .on_hover_text("Every lesson back to its start, and nothing remembered")
-                    .clicked()
-                {
-                    self.start_over();
-                }
             });
         self.show_about = open;
     }

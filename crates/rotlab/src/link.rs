@@ -337,8 +337,8 @@ mod tests {
         now["escape"] = json!({"to": [1.0, 2.0]});
         assert_eq!(
             encode("gimbal-lock", &now, &start()),
-            "#gimbal-lock?v=1&camera.yaw=0.25&escape=%7B%22to%22%3A%5B1.0%2C2.0%5D%7D\
-             &order=XYZ&text=0%20-1%200%0A1%20%262"
+            "#gimbal-lock?v=1&camera.yaw=0.25&escape=%7B%22to%22:%5B1.0%2C2.0%5D%7D\
+             &order=XYZ&text=0%20-1%200%0A1%20%26%202"
         );
     }
 
@@ -385,7 +385,8 @@ mod tests {
         assert!(decode("order=XYZ", &start())
             .unwrap_err()
             .contains("no version"));
-        assert!(decode("v=1&step=1e999", &start()).unwrap().1[0].contains("not a finite"));
+        let (_, problems) = decode("v=1&angles_deg=1e999,0,0", &start()).unwrap();
+        assert!(problems[0].contains("not a finite"), "{problems:?}");
     }
 
     #[test]
