@@ -12,7 +12,7 @@ import { constants, gzipSync, brotliCompressSync } from 'node:zlib';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const dir = path.resolve(process.argv[2] ?? path.join(here, '..', 'dist'));
-const COMPRESSIBLE = new Set(['.wasm', '.js', '.html', '.css', '.svg', '.json']);
+const COMPRESSIBLE = new Set(['.wasm', '.js', '.html', '.css', '.svg', '.json', '.webmanifest']);
 
 /** Every plain file below `folder`, as paths relative to `dir`, sorted. */
 async function files(folder) {

@@ -12,7 +12,8 @@
 // request target gets 400 and one line on stderr, even with --quiet (which silences the log of
 // ordinary requests). Where the build left FILE.br or FILE.gz beside FILE, a client that accepts
 // them gets the compressed bytes. Every response carries a strict Content-Security-Policy and the
-// other security headers below.
+// other security headers below. Files named by their content hash (rotlab-<16 hex>.js|.wasm,
+// see scripts/stamp.mjs) are sent as immutable; everything else as no-cache.
 
 import { createServer } from 'node:http';
 import { createReadStream } from 'node:fs';
@@ -72,7 +73,11 @@ const MIME = {
   '.ico': 'image/x-icon',
   '.txt': 'text/plain; charset=utf-8',
   '.map': 'application/json; charset=utf-8',
+  '.webmanifest': 'application/manifest+json; charset=utf-8',
 };
+
+/** A file named by its content (scripts/stamp.mjs): it never changes under that name. */
+const CONTENT_HASHED = /-[0-9a-f]{16}\.(js|wasm)$/;
 
 export const CONTENT_SECURITY_POLICY = [
   "default-src 'self'",
@@ -80,6 +85,8 @@ export const CONTENT_SECURITY_POLICY = [
   "style-src 'self'",
   "img-src 'self' data:",
   "connect-src 'self'",
+  "worker-src 'self'",
+  "manifest-src 'self'",
   "object-src 'none'",
   "base-uri 'none'",
   "frame-ancestors 'none'",
@@ -213,8 +220,9 @@ export function createRotlabServer({ root, quiet = true }) {
       const headers = {
         ...SECURITY_HEADERS,
         'Content-Type': type,
-        // File names carry no content hash: let the browser keep copies but ask each time.
-        'Cache-Control': 'no-cache',
+        // Hashed names never change: keep them a year without asking. The rest (the page,
+        // main.js, sw.js) may change under its name: keep copies, but ask each time.
+        'Cache-Control': CONTENT_HASHED.test(file) ? 'public, max-age=31536000, immutable' : 'no-cache',
         ETag: etag,
         'Last-Modified': info.mtime.toUTCString(),
         Vary: 'Accept-Encoding',

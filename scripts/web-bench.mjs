@@ -75,7 +75,7 @@ async function coldLoad(server, backend, { walk }) {
     if (data.backend !== backend.expect) throw new Error(`${backend.name}: got backend ${data.backend}`);
     const timing = await page.evaluate(() => {
       const nav = performance.getEntriesByType('navigation')[0];
-      const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('rotlab_bg.wasm'));
+      const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm'));
       const transferred = [nav, ...performance.getEntriesByType('resource')].reduce((s, e) => s + (e.transferSize || 0), 0);
       const marks = Object.fromEntries(performance.getEntriesByType('mark').map((m) => [m.name.replace('rotlab:', ''), m.startTime]));
       return {

@@ -7,9 +7,12 @@
 #   bash scripts/web.sh page       only copy web/ into the dist/ already built, and compress it
 #                                  (after editing the page: no compiling)
 #
-# The build is wasm-bindgen's output (rotlab.js, rotlab_bg.wasm) and a copy of the page folder
-# web/ (every file in it but hidden ones); each text or wasm file of 1 KiB or more also gets a
-# gzip and a brotli copy (scripts/compress.mjs).
+# The build is wasm-bindgen's output and a copy of the page folder web/ (every file in it but
+# hidden ones). scripts/stamp.mjs then names the module and its glue by their content
+# (rotlab-<hash>.wasm, rotlab-<hash>.js), points index.html and main.js at them, and writes the
+# service worker's file list and build hash into sw.js (the app works offline after one visit).
+# Each text or wasm file of 1 KiB or more also gets a gzip and a brotli copy
+# (scripts/compress.mjs).
 #
 # Environment: PORT (default 8080) and ROTLAB_HOST (default 127.0.0.1) for scripts/serve.mjs;
 # CARGO_TARGET_DIR as cargo reads it; WASM_PROFILE (default wasm-release, see Cargo.toml);
@@ -75,10 +78,15 @@ copy_page() {
         say "warning: not copying web/$name/, left from the old layout (builds go to dist/, npm packages to scripts/node_modules/ now): delete it with rm -rf web/$name"
         continue
         ;;
-      rotlab.js | rotlab_bg.wasm) die "web/$name would replace wasm-bindgen's output of that name in the build: rename it" ;;
+      rotlab.js | rotlab_bg.wasm | rotlab-*.js | rotlab-*.wasm) die "web/$name would be taken for the module or its glue in the build: rename it" ;;
     esac
     cp -R "$entry" "$DIST/"
   done
+}
+
+stamp() {
+  say "naming the module by its content and writing the service worker's list (scripts/stamp.mjs)"
+  node scripts/stamp.mjs "$DIST"
 }
 
 compress() {
@@ -113,18 +121,20 @@ build() {
 
   say "copying the page folder web/ into the build"
   copy_page
+  stamp
   compress
   say "built $DIST"
 }
 
 # Only the page: after editing web/, without compiling again.
 page() {
-  [ -f "$DIST/rotlab.js" ] && [ -f "$DIST/rotlab_bg.wasm" ] \
+  compgen -G "$DIST/rotlab-*.js" >/dev/null && compgen -G "$DIST/rotlab-*.wasm" >/dev/null \
     || die "no build in $DIST to copy the page into: run bash scripts/web.sh build first"
   need_node "$NODE_MIN"
   say "replacing the page in $DIST with web/ (the module stays)"
-  find "$DIST" -mindepth 1 -maxdepth 1 ! -name rotlab.js ! -name rotlab_bg.wasm -exec rm -rf {} +
+  find "$DIST" -mindepth 1 -maxdepth 1 ! -regex '.*/rotlab-[0-9a-f]*\.\(js\|wasm\)' -exec rm -rf {} +
   copy_page
+  stamp
   compress
   say "updated $DIST"
 }

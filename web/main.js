@@ -1,6 +1,7 @@
 // Starts rotlab: downloads the module with a progress display and hands the canvas to Rust
 // (crates/rotlab/src/web.rs). Every failure ends in the page's error box, never a blank page;
 // when starting fails, the box says what the browser lacks (WebAssembly, WebGPU, WebGL2).
+// Once it runs, it registers the service worker (sw.js: offline copies).
 // performance.mark()s: rotlab:main, rotlab:instantiated, rotlab:started here; web.rs adds
 // rotlab:app-created and rotlab:first-frame (scripts/web-bench.mjs reads them).
 
@@ -112,6 +113,17 @@ async function main() {
     throw err;
   }
   performance.mark('rotlab:started');
+  registerWorker();
+}
+
+/** The service worker (sw.js) keeps a copy of the app for visits with no network. Registered
+ * once the app runs, so it never delays the first frame; without it the app still works
+ * online, so a failure is only a warning. */
+function registerWorker() {
+  if (!('serviceWorker' in navigator)) return;
+  navigator.serviceWorker.register('sw.js').catch((err) => {
+    console.warn(`rotlab: no offline copy (the service worker did not register: ${err?.message ?? err})`);
+  });
 }
 
 window.addEventListener('error', (event) => {

@@ -64,8 +64,8 @@ for (const backend of BACKENDS) {
         await waitForLesson(page, id);
         await waitForHash(page, `#${id}`);
       }
-      // The address is replaced, not pushed: Back still leaves the page.
-      assert.equal(await page.evaluate(() => history.length), historyLength);
+      // Each change of lesson is a history entry (Back returns to the lesson before).
+      assert.equal(await page.evaluate(() => history.length), historyLength + 5);
     });
 
     test('editing the fragment opens the lesson it names; a bad one opens the first lesson', async () => {

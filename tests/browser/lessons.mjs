@@ -32,3 +32,25 @@ export const DRAG_LESSON = 'basis-3d';
 
 /** The lesson the app opens first (no fragment, or a fragment that names no lesson). */
 export const FIRST_LESSON = 'rotation-2d';
+
+/** Two controls per lesson that change its state when clicked, as points at the window size
+ * given (1280×800 unless `viewport` says), read off the browser's screenshots of the page at
+ * that size (test-results/browser/). The links
+ * test clicks them and fails naming the lesson when its state did not change in two places:
+ * after a layout change, update the points here. The errata page has no settings. */
+export const CONTROLS = {
+  'rotation-2d': { clicks: [[800, 149], [949, 578]] }, // the θ slider's left end; "rotate the vector"
+  'basis-3d': { clicks: [[990, 214], [860, 238]] }, // "Z axis"; the θ slider
+  'euler-angles': { clicks: [[979, 422], [900, 147]] }, // "fixed (world) axes"; the yaw slider
+  'gimbal-lock': { clicks: [[832, 298], [1162, 178]] }, // "Middle angle to 90°"; "extrinsic"
+  quaternions: { clicks: [[392, 174], [1016, 333]] }, // "Next step"; "Show the essay's Table 1"
+  'rotating-vectors': { clicks: [[962, 186], [1016, 358]] }, // "z axis"; "Use −q"
+  cost: { viewport: { width: 1280, height: 1400 }, clicks: [[471, 1029], [600, 1339]] }, // "1e3"; "Renormalize"
+  slerp: { clicks: [[1018, 334], [850, 310]] }, // "the long arc"; the t slider
+  converter: { clicks: [[872, 196], [910, 144]] }, // "radians"; "Quaternion"
+  errata: { clicks: [] },
+};
+
+/** At 1280×800: the top bar's About button, and the About box's "Start over". */
+export const ABOUT_BUTTON = [1243, 12];
+export const START_OVER_BUTTON = [64, 177];

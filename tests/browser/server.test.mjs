@@ -4,11 +4,20 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
-import { mkdir, mkdtemp, readFile, rm, symlink, writeFile } from 'node:fs/promises';
+import { mkdir, mkdtemp, readdir, readFile, rm, symlink, writeFile } from 'node:fs/promises';
 import { request } from 'node:http';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { REPO, SERVER, startServer, useServer } from './helpers.mjs';
+import { DIST, REPO, SERVER, startServer, useServer } from './helpers.mjs';
+
+/** The build's content-hashed module and glue (scripts/stamp.mjs), as paths on the server. */
+async function hashedFiles() {
+  const names = await readdir(DIST);
+  const wasm = names.find((n) => /^rotlab-[0-9a-f]{16}\.wasm$/.test(n));
+  const js = names.find((n) => /^rotlab-[0-9a-f]{16}\.js$/.test(n));
+  assert.ok(wasm && js, `the build has rotlab-<hash>.wasm and .js: ${names.join(', ')}`);
+  return { wasm: `/${wasm}`, js: `/${js}` };
+}
 
 const server = useServer();
 let scratch; // temporary folders for the roots made here
@@ -95,8 +104,22 @@ test('the page and its files have the right types and strict headers', async () 
   assert.equal(page.headers['cache-control'], 'no-cache');
   assert.ok(page.headers.etag);
 
-  assert.equal((await get('/rotlab_bg.wasm')).headers['content-type'], 'application/wasm');
-  assert.equal((await get('/rotlab.js')).headers['content-type'], 'text/javascript; charset=utf-8');
+  for (const directive of ["worker-src 'self'", "manifest-src 'self'"]) {
+    assert.ok(csp.includes(directive), `CSP has ${directive}: ${csp}`);
+  }
+  const { wasm, js } = await hashedFiles();
+  for (const [file, type] of [[wasm, 'application/wasm'], [js, 'text/javascript; charset=utf-8']]) {
+    const res = await get(file);
+    assert.equal(res.headers['content-type'], type, file);
+    assert.equal(res.headers['cache-control'], 'public, max-age=31536000, immutable', `${file} never changes under its name`);
+  }
+  assert.ok(page.body.includes(js.slice(1)) && page.body.includes(wasm.slice(1)), 'index.html names the hashed files');
+  const worker = await get('/sw.js');
+  assert.equal(worker.headers['content-type'], 'text/javascript; charset=utf-8');
+  assert.equal(worker.headers['cache-control'], 'no-cache', 'the worker is checked for a new build on every visit');
+  assert.ok(worker.body.includes(js.slice(1)) && !worker.body.includes('__BUILD__'), 'sw.js is stamped with the build');
+  assert.equal((await get('/manifest.webmanifest')).headers['content-type'], 'application/manifest+json; charset=utf-8');
+  assert.equal((await get('/icon-192.png')).headers['content-type'], 'image/png');
   assert.equal((await get('/main.js')).headers['content-type'], 'text/javascript; charset=utf-8');
   assert.equal((await get('/style.css')).headers['content-type'], 'text/css; charset=utf-8');
 });
@@ -121,10 +144,11 @@ test("index.html's CSP <meta> is the header's policy, less what only a header ca
 });
 
 test('compressed copies go to clients that accept them, with Vary', async () => {
-  const raw = await get('/rotlab_bg.wasm');
-  const br = await get('/rotlab_bg.wasm', { headers: { 'Accept-Encoding': 'gzip, deflate, br' } });
-  const gz = await get('/rotlab_bg.wasm', { headers: { 'Accept-Encoding': 'gzip' } });
-  const refused = await get('/rotlab_bg.wasm', { headers: { 'Accept-Encoding': 'br;q=0, gzip;q=0' } });
+  const { wasm } = await hashedFiles();
+  const raw = await get(wasm);
+  const br = await get(wasm, { headers: { 'Accept-Encoding': 'gzip, deflate, br' } });
+  const gz = await get(wasm, { headers: { 'Accept-Encoding': 'gzip' } });
+  const refused = await get(wasm, { headers: { 'Accept-Encoding': 'br;q=0, gzip;q=0' } });
   assert.equal(raw.headers['content-encoding'], undefined);
   assert.equal(br.headers['content-encoding'], 'br');
   assert.equal(gz.headers['content-encoding'], 'gzip');

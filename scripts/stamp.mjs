@@ -1,0 +1,69 @@
+#!/usr/bin/env node
+// Gives the web build its content hashes and its service worker's list, after wasm-bindgen and
+// the copy of web/ (scripts/web.sh runs it):
+//
+//   node scripts/stamp.mjs [DIR]        (default dist/)
+//
+// - rotlab.js and rotlab_bg.wasm become rotlab-<hash>.js and rotlab-<hash>.wasm (16 hex digits
+//   of their SHA-256), and index.html and main.js are rewritten to name them: the server sends
+//   hashed files as immutable, and a new build never meets an old file under the same name;
+// - sw.js gets FILES (everything the page needs offline) and BUILD (a hash over those files'
+//   names and contents), so a new build is a new cache.
+// Run again on a build already stamped (scripts/web.sh page), it keeps the hashed module and
+// stamps the freshly copied page.
+
+import { createHash } from 'node:crypto';
+import { readdir, readFile, rename, writeFile } from 'node:fs/promises';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const dir = path.resolve(process.argv[2] ?? path.join(here, '..', 'dist'));
+
+const sha = (bytes) => createHash('sha256').update(bytes).digest('hex').slice(0, 16);
+const HASHED = /^rotlab-[0-9a-f]{16}\.(js|wasm)$/;
+
+function fail(message) {
+  console.error(`stamp.mjs: ${message}`);
+  process.exit(1);
+}
+
+/** The hashed name of wasm-bindgen's `plain` output (renaming it), or the one already there. */
+async function hashed(plain, ext, names) {
+  if (names.includes(plain)) {
+    const name = `rotlab-${sha(await readFile(path.join(dir, plain)))}${ext}`;
+    await rename(path.join(dir, plain), path.join(dir, name));
+    return name;
+  }
+  const found = names.filter((n) => HASHED.test(n) && n.endsWith(ext));
+  if (found.length !== 1) fail(`expected ${plain} or one rotlab-<hash>${ext} in ${dir}, found ${found.length ? found.join(', ') : 'none'}`);
+  return found[0];
+}
+
+/** Replaces each `from` in `file` by its `to`; every `from` must be there. */
+async function rewrite(file, replacements) {
+  let text = await readFile(path.join(dir, file), 'utf8');
+  for (const [from, to] of replacements) {
+    if (!text.includes(from)) fail(`${file} does not name ${from}`);
+    text = text.split(from).join(to);
+  }
+  await writeFile(path.join(dir, file), text);
+}
+
+const before = (await readdir(dir)).sort();
+const js = await hashed('rotlab.js', '.js', before);
+const wasm = await hashed('rotlab_bg.wasm', '.wasm', before);
+await rewrite('index.html', [['"rotlab.js"', `"${js}"`], ['"rotlab_bg.wasm"', `"${wasm}"`]]);
+await rewrite('main.js', [["'./rotlab.js'", `'./${js}'`], ["'rotlab_bg.wasm'", `'${wasm}'`]]);
+
+// Everything but the worker itself and the compressed copies (made after this, from these).
+const entries = await readdir(dir, { withFileTypes: true });
+const files = entries
+  .filter((e) => e.isFile() && e.name !== 'sw.js' && !/\.(gz|br)$/.test(e.name))
+  .map((e) => e.name)
+  .sort();
+const build = createHash('sha256');
+for (const name of files) build.update(`${name}\0${sha(await readFile(path.join(dir, name)))}\0`);
+const version = build.digest('hex').slice(0, 16);
+await rewrite('sw.js', [["'__BUILD__'", `'${version}'`], ['__FILES__', JSON.stringify(['./', ...files])]]);
+console.log(`stamp.mjs: ${js}, ${wasm}; service worker build ${version}, ${files.length + 1} files`);

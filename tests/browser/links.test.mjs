@@ -1,0 +1,295 @@
+// Share, remember, work offline (issue 12), in each backend: a link made by using the page
+// reopens the same view in a fresh browser; lesson changes are history entries and drags are
+// not; a visit comes back where it was left, until "Start over"; with the network gone the app
+// still starts and changes lesson; a new build replaces the cached one on the next reload;
+// and mutated links never stop the app.
+
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { cp, mkdtemp, readdir, readFile, rename, rm, writeFile } from 'node:fs/promises';
+import { execFileSync } from 'node:child_process';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { ABOUT_BUTTON, CONTROLS, FIRST_LESSON, LESSONS, START_OVER_BUTTON } from './lessons.mjs';
+import {
+  BACKENDS,
+  DIST,
+  REPO,
+  VIEWPORT,
+  assertNoProblems,
+  assertNonBlank,
+  dataset,
+  differingFraction,
+  launch,
+  openPage,
+  screenshot,
+  settle,
+  startServer,
+  useBrowser,
+  useServer,
+  waitForFirstFrame,
+  waitForLesson,
+  withBrowser,
+} from './helpers.mjs';
+
+const server = useServer();
+
+const lessonState = async (page) => JSON.parse((await dataset(page)).lessonState ?? 'null');
+
+/** The top-level settings whose values differ between two states. */
+const changedKeys = (a, b) => Object.keys(b).filter((k) => JSON.stringify(a[k]) !== JSON.stringify(b[k]));
+
+/** Waits until the address bar shows what the app shows (writes are throttled to 250 ms). */
+async function waitForAddress(page) {
+  await page.waitForFunction(() => location.hash === document.documentElement.dataset.link, null, { timeout: 5_000, polling: 20 });
+  return page.evaluate(() => location.href);
+}
+
+/** A point where the pointer hovers over nothing (the lesson list's empty foot). */
+const PARK = [10, 780];
+
+async function click(page, [x, y]) {
+  await page.mouse.click(x, y);
+  await settle(page, 3);
+  await page.mouse.move(...PARK);
+  await settle(page, 3);
+}
+
+for (const backend of BACKENDS) {
+  describe(`${backend.name}: links, history, memory, offline`, () => {
+    const browser = useBrowser(backend.flags);
+
+    test('every lesson: two controls changed through the page, and the link opens the same view in a fresh browser', async () => {
+      const { page, problems } = await openPage(browser.context, server.url);
+      const fresh = await launch(backend.flags);
+      try {
+        for (const id of Object.keys(LESSONS)) {
+          const { clicks, viewport = VIEWPORT } = CONTROLS[id];
+          await page.setViewportSize(viewport);
+          await page.goto(`${server.url}?backend=${backend.query}#${id}`);
+          await waitForFirstFrame(page);
+          await page.mouse.move(...PARK);
+          const start = await lessonState(page);
+          for (const at of clicks) await click(page, at);
+          const state = await lessonState(page);
+          const changed = changedKeys(start, state);
+          if (id !== 'errata') {
+            assert.ok(changed.length >= 2, `${id}: clicking ${JSON.stringify(clicks)} changed ${JSON.stringify(changed)}; want two settings (update CONTROLS in lessons.mjs if the layout moved)`);
+          }
+          const link = await waitForAddress(page);
+          assert.ok(id === 'errata' ? link.endsWith(`#errata`) : link.includes(`#${id}?v=1&`), `${id}: the address names the state: ${link}`);
+          const here = await screenshot(page, `${backend.name}/link-${id}-made`);
+
+          const other = await openPage(fresh.context, server.url);
+          await other.page.setViewportSize(viewport);
+          await other.page.goto(link);
+          await waitForFirstFrame(other.page);
+          await other.page.mouse.move(...PARK);
+          await settle(other.page, 3);
+          assert.equal((await dataset(other.page)).lesson, id);
+          assert.deepEqual(await lessonState(other.page), state, `${id}: the link gives the same state`);
+          const there = await screenshot(other.page, `${backend.name}/link-${id}-opened`);
+          const lessonArea = { x: 231, y: 30, width: viewport.width - 231, height: viewport.height - 30 };
+          const differ = differingFraction(here, there, lessonArea);
+          assert.ok(differ < 0.002, `${id}: ${(100 * differ).toFixed(2)}% of the lesson's pixels differ; see ${here.file} and ${there.file}`);
+          assertNoProblems(other.problems, `${backend.name} ${id} opened from its link`);
+          await other.page.close();
+        }
+        assertNoProblems(problems, `${backend.name} links`);
+      } finally {
+        await page.setViewportSize(VIEWPORT);
+        await page.close();
+        await fresh.close();
+      }
+    });
+
+    test('a change of lesson is a history entry; a slider drag is not; Back and Forward restore both', async () => {
+      const { page, problems } = await openPage(browser.context, server.url);
+      await page.goto(`${server.url}?backend=${backend.query}#basis-3d`);
+      await waitForFirstFrame(page);
+      const length = await page.evaluate(() => history.length);
+      await page.focus('#rotlab-canvas');
+      await page.keyboard.press('PageDown');
+      await waitForLesson(page, 'euler-angles');
+      await waitForAddress(page);
+      assert.equal(await page.evaluate(() => history.length), length + 1, 'a new lesson, a new entry');
+      // Drag the yaw slider in many small moves: many states, one entry.
+      await page.mouse.move(880, 147);
+      await page.mouse.down();
+      for (let x = 880; x <= 960; x += 10) await page.mouse.move(x, 147);
+      await page.mouse.up();
+      await page.mouse.move(...PARK);
+      await settle(page, 3);
+      const dragged = await lessonState(page);
+      const link = await waitForAddress(page);
+      assert.match(link, /#euler-angles\?v=1&attitude\.yaw_deg=/);
+      assert.equal(await page.evaluate(() => history.length), length + 1, 'the drag added no entry');
+      await page.goBack();
+      await waitForLesson(page, 'basis-3d');
+      await page.goForward();
+      await waitForLesson(page, 'euler-angles');
+      await settle(page, 3);
+      assert.deepEqual(await lessonState(page), dragged, 'Forward brings back the dragged state');
+      assertNoProblems(problems, `${backend.name} history`);
+      await page.close();
+    });
+
+    test('a visit comes back to the last lesson and its settings; Start over forgets them', async () => {
+      const { page, problems } = await openPage(browser.context, server.url);
+      await page.goto(`${server.url}?backend=${backend.query}#slerp`);
+      await waitForFirstFrame(page);
+      await click(page, CONTROLS.slerp.clicks[0]); // the long arc
+      assert.equal((await lessonState(page)).arc, 'Long');
+      await page.focus('#rotlab-canvas');
+      await page.keyboard.press('PageDown');
+      await waitForLesson(page, 'converter');
+      // No fragment: what is stored decides.
+      await page.goto(`${server.url}?backend=${backend.query}`);
+      await waitForFirstFrame(page);
+      assert.equal((await dataset(page)).lesson, 'converter', 'the last lesson');
+      await page.focus('#rotlab-canvas');
+      await page.keyboard.press('PageUp');
+      await waitForLesson(page, 'slerp');
+      assert.equal((await lessonState(page)).arc, 'Long', "slerp's setting is remembered");
+      // Start over, in the About box.
+      await click(page, ABOUT_BUTTON);
+      await click(page, START_OVER_BUTTON);
+      await waitForLesson(page, FIRST_LESSON);
+      await page.goto(`${server.url}?backend=${backend.query}`);
+      await waitForFirstFrame(page);
+      assert.equal((await dataset(page)).lesson, FIRST_LESSON, 'after Start over: the first lesson');
+      await page.evaluate(() => {
+        location.hash = '#slerp';
+      });
+      await waitForLesson(page, 'slerp');
+      assert.equal((await lessonState(page)).arc, 'Shortest', "slerp's setting is forgotten");
+      assertNoProblems(problems, `${backend.name} memory`);
+      await page.close();
+    });
+
+    test('mutated links never stop the app or leave the page blank', async () => {
+      const { page, problems } = await openPage(browser.context, server.url);
+      await page.goto(`${server.url}?backend=${backend.query}#gimbal-lock`);
+      await waitForFirstFrame(page);
+      let seed = backend.name === 'WebGL2' ? 0x5eed0001 : 0x5eed0002;
+      const random = () => {
+        seed = (Math.imul(seed ^ (seed >>> 15), 0x2c1b3c6d) + 0x6d2b79f5) >>> 0;
+        return seed / 2 ** 32;
+      };
+      const pick = (list) => list[Math.floor(random() * list.length)];
+      const bases = [
+        '#gimbal-lock?v=1&angles_deg=0,90,0&order=XYZ',
+        '#slerp?v=1&t=0.25&arc=Long&camera.yaw=0.5',
+        '#converter?v=1&kind=Matrix&matrix_text=0%200%201%0A0%201%200%0A-1%200%200',
+        '#rotating-vectors?v=1&axis=0,0,1&negate=true',
+        '#quaternions?v=1&q1=0,1,0,0&step=5',
+        '#basis-3d?{"axis":"Z","theta_deg":120}',
+      ];
+      const junk = ['%', '%zz', '&', '=', '?', '#', ',', 'NaN', '1e999', '-', '💥', '{', ']', 'v=2', '..', ' ', '%00'];
+      const links = 60;
+      for (let n = 0; n < links; n++) {
+        let link = pick(bases);
+        for (let k = 0; k < 1 + Math.floor(random() * 3); k++) {
+          const at = 1 + Math.floor(random() * (link.length - 1));
+          const cut = Math.floor(random() * 3);
+          link = link.slice(0, at) + (random() < 0.7 ? pick(junk) : '') + link.slice(at + cut);
+        }
+        await page.evaluate((l) => {
+          location.hash = l;
+        }, link);
+        await settle(page, 2);
+        const data = await dataset(page);
+        assert.notEqual(data.state, 'error', `link ${n} stopped the app: ${link}`);
+        assert.ok(data.lesson in LESSONS, `link ${n} (${link}) left no lesson: ${data.lesson}`);
+        if (n % 15 === 14) assertNonBlank(await screenshot(page, `${backend.name}/mutated-link-${n}`), `after link ${n}: ${link}`);
+      }
+      assertNoProblems(problems, `${backend.name} mutated links`);
+      await page.close();
+    });
+  });
+}
+
+/** The page's service worker has taken control (it claims the page once installed). */
+async function waitForWorker(page) {
+  await page.waitForFunction(() => !!navigator.serviceWorker?.controller, null, { timeout: 30_000, polling: 100 });
+  return page.evaluate(() => caches.keys());
+}
+
+for (const backend of BACKENDS) {
+  test(`${backend.name}: with the network gone, the app starts and changes lesson`, async () => {
+    const own = await startServer({ root: DIST });
+    const browser = await launch(backend.flags);
+    try {
+      const { page, problems } = await openPage(browser.context, own.url);
+      await page.goto(`${own.url}?backend=${backend.query}#quaternions`);
+      await waitForFirstFrame(page);
+      const cachesBefore = await waitForWorker(page);
+      assert.equal(cachesBefore.length, 1, `one cache: ${cachesBefore}`);
+      // Nothing left to answer: the server is gone and the browser is offline.
+      await own.close();
+      await browser.context.setOffline(true);
+      await page.reload();
+      const data = await waitForFirstFrame(page);
+      assert.equal(data.backend, backend.expect);
+      assert.equal(data.lesson, 'quaternions');
+      await page.focus('#rotlab-canvas');
+      await page.keyboard.press('PageDown');
+      await waitForLesson(page, 'rotating-vectors');
+      assertNonBlank(await screenshot(page, `${backend.name}/offline`), 'offline');
+      assertNoProblems(problems, `${backend.name} offline`);
+    } finally {
+      await browser.close();
+      await own.close();
+    }
+  });
+}
+
+/** A copy of the build whose module glue differs by one comment: new hashed names, a new
+ * service-worker build (scripts/stamp.mjs run on it as scripts/web.sh does). */
+async function anotherBuild() {
+  const dir = await mkdtemp(path.join(tmpdir(), 'rotlab-build-b-'));
+  await cp(DIST, dir, { recursive: true });
+  for (const name of await readdir(dir)) {
+    if (/\.(gz|br)$/.test(name)) await rm(path.join(dir, name));
+  }
+  const names = await readdir(dir);
+  const js = names.find((n) => /^rotlab-[0-9a-f]{16}\.js$/.test(n));
+  const wasm = names.find((n) => /^rotlab-[0-9a-f]{16}\.wasm$/.test(n));
+  await rename(path.join(dir, wasm), path.join(dir, 'rotlab_bg.wasm'));
+  await rm(path.join(dir, js));
+  const glue = await readFile(path.join(DIST, js), 'utf8');
+  await writeFile(path.join(dir, 'rotlab.js'), `${glue}\n// build B\n`);
+  for (const page of ['index.html', 'main.js', 'sw.js']) await cp(path.join(REPO, 'web', page), path.join(dir, page));
+  execFileSync('node', [path.join(REPO, 'scripts', 'stamp.mjs'), dir]);
+  const after = await readdir(dir);
+  return { dir, js: after.find((n) => /^rotlab-[0-9a-f]{16}\.js$/.test(n)), old: js };
+}
+
+test('a new build replaces the cached one on the next reload', async () => {
+  const served = await mkdtemp(path.join(tmpdir(), 'rotlab-served-'));
+  const b = await anotherBuild();
+  const own = await startServer({ root: served });
+  try {
+    await cp(DIST, served, { recursive: true });
+    await withBrowser(BACKENDS[0].flags, async (context) => {
+      const { page, problems } = await openPage(context, own.url);
+      await page.goto(`${own.url}?backend=webgl`);
+      await waitForFirstFrame(page);
+      const [oldCache] = await waitForWorker(page);
+      // The server now has build B only.
+      for (const name of await readdir(served)) await rm(path.join(served, name), { recursive: true });
+      await cp(b.dir, served, { recursive: true });
+      await page.reload();
+      await waitForFirstFrame(page);
+      const glue = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname));
+      assert.ok(glue.includes(`/${b.js}`), `the reload loaded build B's ${b.js}: ${glue.join(', ')}`);
+      assert.ok(!glue.includes(`/${b.old}`), `and not the old ${b.old}`);
+      await page.waitForFunction((old) => caches.keys().then((k) => k.length === 1 && k[0] !== old), oldCache, { timeout: 30_000, polling: 200 });
+      assertNoProblems(problems, 'new build');
+    });
+  } finally {
+    await own.close();
+    await rm(served, { recursive: true, force: true });
+    await rm(b.dir, { recursive: true, force: true });
+  }
+});
