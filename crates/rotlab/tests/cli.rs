@@ -1073,3 +1073,34 @@ fn odd_arguments_never_panic() {
         }
     }
 }
+
+/// `render --open`: a link that cannot be followed in full is bad input (status 2, one line
+/// naming the part), found before any GPU starts; `--lesson` and `--open` are one or the other.
+#[test]
+fn render_open_refuses_a_link_it_cannot_follow() {
+    let o = rotlab(&["render", "--open", "#slerp?v=1&t=7", "--out", "x.png"]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr
+            .starts_with("error: --open #slerp?v=1&t=7: Part of the link was not followed: t: "),
+        "{}",
+        o.stderr
+    );
+    let o = rotlab(&[
+        "render",
+        "--open",
+        "https://example.org/#no-such-lesson",
+        "--out",
+        "x.png",
+    ]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(o.stderr.contains("no-such-lesson"), "{}", o.stderr);
+    let o = rotlab(&["render", "--out", "x.png"]);
+    assert_eq!(o.code, 2, "{}", o.stderr);
+    assert!(
+        o.stderr.contains("--lesson") && o.stderr.contains("--open"),
+        "{}",
+        o.stderr
+    );
+    assert!(!std::path::Path::new("x.png").exists(), "nothing written");
+}

@@ -144,3 +144,26 @@ fn bench_frames_prints_a_table_that_parses() {
         assert!(last.ends_with(&format!(" on {want}")), "{last}");
     }
 }
+
+/// A handout from a link: `render --open` draws the link's state, not the lesson's start.
+#[test]
+fn render_open_draws_the_state_the_link_names() {
+    let start = render("gimbal-lock", &["--size=640x400"], "open-start");
+    let out = temp_png("open-link");
+    let out_s = out.to_str().unwrap();
+    let link = "https://example.org/rotlab/#gimbal-lock?v=1&angles_deg=0,90,0&order=XYZ";
+    let (code, _, stderr) = rotlab(&["render", "--open", link, "--size=640x400", "--out", out_s]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stderr.contains("lesson gimbal-lock"), "{stderr}");
+    let linked = image::open(&out).expect("the PNG was written").to_rgba8();
+    let _ = std::fs::remove_file(&out);
+    let differ = start
+        .pixels()
+        .zip(linked.pixels())
+        .filter(|(a, b)| a != b)
+        .count();
+    assert!(
+        differ > 640 * 400 / 50,
+        "the locked gimbal looks different from the start: {differ} pixels differ"
+    );
+}

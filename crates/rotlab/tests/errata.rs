@@ -31,7 +31,9 @@ fn errata_buttons_open_the_lessons_in_their_states() {
         (
             "Show the two tables side by side",
             "quaternions",
-            Some(as_state(&rotlab::lessons::quaternions::Quaternions::essay_table())),
+            Some(as_state(
+                &rotlab::lessons::quaternions::Quaternions::essay_table(),
+            )),
         ),
         ("Show the counts", "cost", None),
         ("Open: Rotation in two dimensions", "rotation-2d", None),
