@@ -4,8 +4,10 @@
 use crate::lesson::{AnyLesson, LessonContext};
 use crate::lessons::{self, LessonGroup};
 use crate::link::{self, LinkState};
+use crate::practice::{self, Progress};
 use egui::{RichText, Ui};
 use serde_json::{json, Map, Value};
+use std::collections::BTreeMap;
 
 /// Below this width (points) the layout switches to the phone layout.
 pub const NARROW_WIDTH: f32 = 760.0;
@@ -58,6 +60,8 @@ pub struct RotlabApp {
     link_base: Option<String>,
     /// When "Copy link" was last pressed (egui's time, seconds), to say "copied" for a moment.
     copied_at: Option<f64>,
+    /// Practice done, per lesson id (remembered with the rest).
+    progress: BTreeMap<String, Progress>,
     notice: Option<String>,
     gpu: Option<GpuInfo>,
     show_about: bool,
@@ -94,6 +98,7 @@ impl RotlabApp {
             theme_applied: None,
             link_base: options.link_base,
             copied_at: None,
+            progress: BTreeMap::new(),
             notice: None,
             gpu,
             show_about: false,
@@ -285,6 +290,9 @@ impl RotlabApp {
             "lesson": self.current_lesson().id(),
             "lessons": lessons,
         });
+        if !self.progress.is_empty() {
+            stored["practice"] = serde_json::to_value(&self.progress).unwrap_or(Value::Null);
+        }
         if self.theme_chosen {
             stored["dark"] = json!(self.dark);
         }
@@ -318,6 +326,15 @@ impl RotlabApp {
             self.dark = dark;
             self.theme_chosen = true;
         }
+        if let Some(progress) = stored.get("practice") {
+            self.progress = serde_json::from_value(progress.clone()).unwrap_or_default();
+        }
+    }
+
+    /// Practice done, per lesson id.
+    #[must_use]
+    pub fn progress(&self) -> &BTreeMap<String, Progress> {
+        &self.progress
     }
 
     /// "Start over": every lesson back at its start, the first lesson, the system's theme, and
@@ -330,6 +347,7 @@ impl RotlabApp {
         self.dark = self.system_dark;
         self.theme_chosen = false;
         self.notice = None;
+        self.progress.clear();
     }
 
     fn step(&mut self, delta: isize) {
@@ -382,6 +400,7 @@ impl RotlabApp {
             let mut cx = LessonContext {
                 narrow: narrow || ui.available_width() < LESSON_NARROW_WIDTH,
                 open_request: None,
+                attempts: Vec::new(),
             };
             let mut copy_link = false;
             let copied = self
@@ -425,6 +444,14 @@ impl RotlabApp {
                 self.copied_at = Some(ui.input(|i| i.time));
                 ui.ctx()
                     .request_repaint_after(std::time::Duration::from_secs_f64(2.1));
+            }
+            for attempt in cx.attempts.drain(..) {
+                self.progress
+                    .entry(attempt.lesson.to_owned())
+                    .or_default()
+                    .tried
+                    .entry(format!("{}-{}", attempt.kind, attempt.number))
+                    .or_insert(attempt.right);
             }
             if let Some((id, state)) = cx.open_request.take() {
                 if self.select(&id).is_ok() {
@@ -523,6 +550,12 @@ impl RotlabApp {
                 clicked = Some(i);
             }
         }
+        let sections: Vec<(&'static str, &'static str)> =
+            self.lessons().map(|(_, l)| (l.id(), l.section())).collect();
+        if let Some(id) = practice::overview(ui, &sections, &self.progress) {
+            let _ = self.select(id);
+            ui.close();
+        }
         if let Some(i) = clicked {
             self.current = i;
             ui.close();
@@ -543,7 +576,7 @@ impl RotlabApp {
                 // First, so its place does not depend on the adapter's name or the link's length.
                 ui.separator();
                 ui.label(
-                    "rotlab remembers the lesson you were on, every lesson's settings and the theme.",
+                    "rotlab remembers the lesson you were on, every lesson's settings, your practice and the theme.",
                 );
                 if ui
                     .button("Start over")

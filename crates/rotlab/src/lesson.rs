@@ -20,6 +20,8 @@ pub struct LessonContext {
     /// A request from the lesson to open another lesson (by id), optionally in a given state:
     /// the errata page uses it to open the state that demonstrates a mistake.
     pub open_request: Option<(String, Option<Value>)>,
+    /// First checks of practice exercises this frame, for the app's progress.
+    pub attempts: Vec<crate::practice::Attempt>,
 }
 
 /// What the lesson list says about a lesson.

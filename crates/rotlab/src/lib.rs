@@ -9,6 +9,7 @@ pub mod cli;
 pub mod lesson;
 pub mod lessons;
 pub mod link;
+pub mod practice;
 pub mod widgets;
 
 #[cfg(not(target_arch = "wasm32"))]

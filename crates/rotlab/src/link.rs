@@ -11,7 +11,8 @@
 //! - a key is a field of the lesson's state as its serde form names it; fields of fields are
 //!   joined with a dot (`camera.yaw=-0.5`);
 //! - a value is a number in its shortest exact form (`30`, `-0.48869222`), `true`/`false`, a
-//!   name (`XYZ`, `Slerp`), or a list of those joined by commas (`angles_deg=30,90,20`);
+//!   name (`XYZ`, `Slerp`), or a list of those joined by commas (`angles_deg=30,90,20`; the
+//!   items of a list that is empty at the lesson's start are read as text);
 //!   anything else (nothing, a list of lists) is compact JSON;
 //! - characters that would end a pair or the fragment (`&`, `=`, `#`, `%`, space, a comma
 //!   inside a list item) and every non-ASCII character are percent-encoded (UTF-8).
@@ -270,7 +271,10 @@ fn read_value(raw: &str, template: &Value) -> Result<Value, String> {
             raw.split(',')
                 .enumerate()
                 .map(|(i, item)| {
-                    let like = items.get(i).or(items.first()).unwrap_or(&Value::Null);
+                    // A list empty at the start gives no type: its items are read as text
+                    // (what such lists hold: typed answers), and the lesson says if it disagrees.
+                    let text = Value::String(String::new());
+                    let like = items.get(i).or(items.first()).unwrap_or(&text);
                     read_scalar(&percent_decode(item), like)
                 })
                 .collect::<Result<Vec<_>, _>>()

@@ -67,6 +67,7 @@ pub struct Rotation2d {
     /// Composition.
     pub t1: Simple,
     pub t2: Simple,
+    pub practice: crate::practice::Practice,
 }
 
 /// The essay's Figure 3: the x axis turned by this many degrees…
@@ -90,6 +91,7 @@ impl Default for Rotation2d {
             pivot: [1.0, 0.5],
             t1: Simple::Rotate90,
             t2: Simple::ShearX,
+            practice: crate::practice::Practice::default(),
         }
     }
 }
@@ -183,6 +185,9 @@ impl Lesson for Rotation2d {
         );
         ui.add_space(8.0);
         self.composition(ui, narrow);
+        let id = self.info().id;
+        self.practice
+            .show(ui, cx, id, crate::practice::rotation_2d::KINDS);
     }
 }
 

@@ -1,0 +1,5 @@
+//! Practice for this lesson (written next).
+
+use super::Kind;
+
+pub const KINDS: &[Kind] = &[];
