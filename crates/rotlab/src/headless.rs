@@ -24,14 +24,62 @@ impl FrameTimes {
     }
 }
 
+/// A frame with the app's shell and no lesson code: what `bench-frames` measures lessons
+/// against (the floor of egui on this machine, measured in the same run).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Floor {
+    /// The top bar and the 230-point side panel, as the app lays them out, and one short label.
+    Shell,
+    /// The shell around a page of plain paragraphs of this many characters (`bench-frames`
+    /// takes the longest lesson's count).
+    TextPage(usize),
+}
+
+impl Floor {
+    fn show(&self, ui: &mut egui::Ui) {
+        egui::Panel::top("floor-top").show(ui, |ui| {
+            ui.label(egui::RichText::new("rotlab").strong().size(18.0));
+        });
+        egui::Panel::left("floor-side")
+            .resizable(false)
+            .exact_size(230.0)
+            .show(ui, |ui| {
+                ui.label("lessons");
+            });
+        egui::CentralPanel::default().show(ui, |ui| match self {
+            Floor::Shell => {
+                ui.label("A short label.");
+            }
+            Floor::TextPage(chars) => {
+                egui::ScrollArea::vertical()
+                    .auto_shrink([false, false])
+                    .show(ui, |ui| {
+                        let sentence = "A rotation turns every vector about one axis through the                                         origin, keeping lengths and angles. ";
+                        let mut left = *chars;
+                        while left > 0 {
+                            let n = left.min(480);
+                            let paragraph: String = sentence.chars().cycle().take(n).collect();
+                            ui.label(paragraph);
+                            left -= n;
+                        }
+                    });
+            }
+        });
+    }
+}
+
 /// An app rendering into an offscreen texture.
 pub struct Headless {
     render_state: egui_wgpu::RenderState,
     ctx: egui::Context,
     pub app: RotlabApp,
+    /// Draw this instead of the app (`bench-frames`' floors).
+    floor: Option<Floor>,
     size_px: [u32; 2],
     pixels_per_point: f32,
     target: wgpu::Texture,
+    /// Characters of text egui laid out in the last frame (every galley, shown or clipped).
+    text_chars: usize,
 }
 
 impl Headless {
@@ -106,10 +154,25 @@ impl Headless {
             render_state,
             ctx,
             app,
+            floor: None,
             size_px,
             pixels_per_point,
             target,
+            text_chars: 0,
         })
+    }
+
+    /// The same device and target, drawing `floor` instead of the app.
+    pub fn floor(floor: Floor, size_points: [u32; 2]) -> Result<Self, String> {
+        let mut h = Self::new(RotlabApp::lesson_ids()[0], size_points, false, false)?;
+        h.floor = Some(floor);
+        Ok(h)
+    }
+
+    /// Characters of text laid out in the last frame.
+    #[must_use]
+    pub fn text_chars(&self) -> usize {
+        self.text_chars
     }
 
     /// The adapter in use, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) on Vulkan".
@@ -128,8 +191,12 @@ impl Headless {
             screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
             ..Default::default()
         };
-        let app = &mut self.app;
-        let mut output = self.ctx.run_ui(input, |ui| app.show(ui));
+        let (app, floor) = (&mut self.app, &self.floor);
+        let mut output = self.ctx.run_ui(input, |ui| match floor {
+            Some(floor) => floor.show(ui),
+            None => app.show(ui),
+        });
+        self.text_chars = output.shapes.iter().map(|c| text_chars(&c.shape)).sum();
         let primitives = self
             .ctx
             .tessellate(std::mem::take(&mut output.shapes), self.pixels_per_point);
@@ -207,6 +274,14 @@ impl Headless {
             px[3] = 255;
         }
         image::RgbaImage::from_raw(w, h, pixels).ok_or_else(|| "bad image size".to_owned())
+    }
+}
+
+fn text_chars(shape: &egui::Shape) -> usize {
+    match shape {
+        egui::Shape::Text(t) => t.galley.text().chars().count(),
+        egui::Shape::Vec(shapes) => shapes.iter().map(text_chars).sum(),
+        _ => 0,
     }
 }
 

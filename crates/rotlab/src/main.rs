@@ -64,7 +64,8 @@ enum Command {
     /// Render one lesson offscreen to a PNG (the same pixels as the window)
     #[command(after_help = RENDER_EXAMPLES)]
     Render(RenderArgs),
-    /// Time frames offscreen, lesson by lesson, and print a Markdown table
+    /// Time frames offscreen, lesson by lesson and against two floors (the shell alone, and a
+    /// text page as long as the longest lesson), and print a Markdown table
     #[command(after_help = BENCH_EXAMPLES)]
     BenchFrames(BenchArgs),
     #[command(flatten)]
@@ -200,7 +201,7 @@ fn main() -> ExitCode {
 
 mod native {
     use super::{BenchArgs, Failure, RenderArgs, Theme, WindowArgs};
-    use rotlab::headless::{stats, Headless};
+    use rotlab::headless::{stats, Floor, Headless};
     use rotlab::{RotlabApp, StartOptions};
 
     pub fn render(a: &RenderArgs) -> Result<(), Failure> {
@@ -254,11 +255,28 @@ mod native {
                 .map(str::to_owned)
                 .collect(),
         };
-        println!("| lesson | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) |");
-        println!("|---|---:|---:|---:|---:|---:|");
+        // The text page floor is as long as the longest lesson's text: counted in a window
+        // tall enough to show each lesson whole (egui paints only what is in view).
+        let mut longest = 0;
+        for lesson in RotlabApp::lesson_ids() {
+            let mut h = Headless::new(lesson, [size[0], 4096], false, false)?;
+            h.frame()?;
+            h.frame()?;
+            longest = longest.max(h.text_chars());
+        }
+        let floors = [Floor::Shell, Floor::TextPage(longest)];
+        let mut rows = Vec::new();
         let mut adapter = String::new();
-        for lesson in &lessons {
-            let mut h = Headless::new(lesson, size, false, false)?;
+        for page in floors
+            .iter()
+            .map(|f| (floor_name(f), Some(f.clone())))
+            .chain(lessons.iter().map(|l| (l.clone(), None)))
+        {
+            let (name, floor) = page;
+            let mut h = match floor {
+                Some(f) => Headless::floor(f, size)?,
+                None => Headless::new(&name, size, false, false)?,
+            };
             adapter = h.adapter();
             for _ in 0..3 {
                 h.frame()?; // warm-up: layout, font atlas, GPU resources
@@ -272,21 +290,36 @@ mod native {
                 prepare.push(t.prepare);
                 gpu.push(t.gpu);
             }
-            let s = stats(&totals);
+            rows.push((
+                name,
+                stats(&totals),
+                [&egui, &prepare, &gpu].map(|s| stats(s).median_ms),
+            ));
+        }
+        let text_page = rows[1].1.median_ms;
+        println!("| page | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) | × text page |");
+        println!("|---|---:|---:|---:|---:|---:|---:|");
+        // Lessons first, in the app's order, then the two floors.
+        for (name, s, [egui, prepare, gpu]) in rows[2..].iter().chain(&rows[..2]) {
             println!(
-                "| {lesson} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} |",
+                "| {name} | {:.2} | {:.2} | {egui:.2} | {prepare:.2} | {gpu:.2} | {:.2} |",
                 s.median_ms,
                 s.p95_ms,
-                stats(&egui).median_ms,
-                stats(&prepare).median_ms,
-                stats(&gpu).median_ms
+                s.median_ms / text_page
             );
         }
         println!(
-            "\n{frames} frames per lesson at {}x{} on {adapter}",
+            "\n{frames} frames per page at {}x{} on {adapter}; the text page has {longest} characters, as many as the longest lesson",
             size[0], size[1]
         );
         Ok(())
+    }
+
+    fn floor_name(floor: &Floor) -> String {
+        match floor {
+            Floor::Shell => "floor: shell".to_owned(),
+            Floor::TextPage(_) => "floor: text page".to_owned(),
+        }
     }
 
     pub fn open_window(a: &WindowArgs) -> Result<(), String> {

@@ -107,21 +107,26 @@ fn bench_frames_prints_a_table_that_parses() {
     assert_eq!(code, 0, "{stderr}");
     let lines: Vec<&str> = stdout.lines().collect();
     let ids = rotlab::RotlabApp::lesson_ids();
-    assert_eq!(lines.len(), 2 + ids.len() + 2, "{stdout}");
+    let pages: Vec<&str> = ids
+        .iter()
+        .copied()
+        .chain(["floor: shell", "floor: text page"])
+        .collect();
+    assert_eq!(lines.len(), 2 + pages.len() + 2, "{stdout}");
     assert_eq!(
         lines[0],
-        "| lesson | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) |"
+        "| page | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) | × text page |"
     );
-    assert_eq!(lines[1], "|---|---:|---:|---:|---:|---:|");
-    for (line, id) in lines[2..2 + ids.len()].iter().zip(&ids) {
+    assert_eq!(lines[1], "|---|---:|---:|---:|---:|---:|---:|");
+    for (line, id) in lines[2..2 + pages.len()].iter().zip(&pages) {
         let cells: Vec<&str> = line
             .strip_prefix("| ")
             .and_then(|l| l.strip_suffix(" |"))
             .unwrap_or_else(|| panic!("not a table row: {line}"))
             .split(" | ")
             .collect();
-        assert_eq!(cells.len(), 6, "{line}");
-        assert_eq!(cells[0], *id, "lessons in the app's order");
+        assert_eq!(cells.len(), 7, "{line}");
+        assert_eq!(cells[0], *id, "lessons in the app's order, then the floors");
         let ms: Vec<f64> = cells[1..]
             .iter()
             .map(|c| c.parse().unwrap_or_else(|_| panic!("'{c}' in {line}")))
@@ -133,15 +138,28 @@ fn bench_frames_prints_a_table_that_parses() {
             (ms[2] + ms[3] + ms[4] - ms[0]).abs() <= 0.021,
             "the parts sum to the total (rounding aside): {line}"
         );
+        if *id == "floor: text page" {
+            assert_eq!(cells[6], "1.00", "the text page against itself: {line}");
+        }
     }
-    assert_eq!(lines[2 + ids.len()], "");
-    let last = lines[3 + ids.len()];
+    assert_eq!(lines[2 + pages.len()], "");
+    let last = lines[3 + pages.len()];
     assert!(
-        last.starts_with("1 frames per lesson at 200x200 on "),
+        last.starts_with("1 frames per page at 200x200 on "),
         "{last}"
     );
+    let chars: usize = last
+        .split("the text page has ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("the text page's length: {last}"));
+    assert!(
+        chars > 1000,
+        "as long as the longest lesson: {chars} characters"
+    );
     if let Ok(want) = std::env::var("ROTLAB_EXPECT_BACKEND") {
-        assert!(last.ends_with(&format!(" on {want}")), "{last}");
+        assert!(last.contains(&format!(" on {want};")), "{last}");
     }
 }
 
