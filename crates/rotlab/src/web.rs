@@ -15,7 +15,8 @@
 //! - a panic shows its message in the page (`#error`), never a frozen or blank canvas;
 //! - for tests and measurements, on `<html>`: `data-backend` (`BrowserWebGpu` or `Gl`),
 //!   `data-lesson` (the current lesson id), `data-link` (the fragment for what is shown,
-//!   unthrottled), `data-lesson-state` (the lesson's state as JSON), `data-first-frame-ms` (`performance.now()` at the
+//!   unthrottled), `data-lesson-state` (the lesson's state as JSON), `data-exercise` (the
+//!   practice exercise last shown: lesson, kind, number and its parameters), `data-first-frame-ms` (`performance.now()` at the
 //!   end of the first frame, i.e. milliseconds since navigation), `data-wasm-memory-bytes`
 //!   (the module's linear memory, updated when the lesson changes), and one console line
 //!   `rotlab: backend=… adapter=…`.
@@ -198,6 +199,8 @@ struct WebApp {
     seen_lesson: &'static str,
     /// A fragment waiting to replace the address (replacements are throttled).
     pending_replace: Option<String>,
+    /// The practice exercise last put in `data-exercise`.
+    seen_exercise: String,
     last_write_ms: f64,
     first_frame_done: bool,
     _on_hashchange: Closure<dyn FnMut()>,
@@ -241,6 +244,7 @@ impl WebApp {
             inner,
             hash_request,
             pending_replace: None,
+            seen_exercise: String::new(),
             last_write_ms: f64::NEG_INFINITY,
             seen_fragment: String::new(),
             first_frame_done: false,
@@ -280,6 +284,12 @@ impl WebApp {
 
     /// Keeps the address bar and the `data-*` attributes in step with the app.
     fn sync_page(&mut self, ctx: &egui::Context) {
+        let exercise: Option<String> =
+            ctx.data(|d| d.get_temp(egui::Id::unique(crate::practice::EXERCISE_SUMMARY)));
+        if let Some(exercise) = exercise.filter(|e| *e != self.seen_exercise) {
+            set_data("exercise", &exercise);
+            self.seen_exercise = exercise;
+        }
         let fragment = self.inner.fragment();
         if fragment != self.seen_fragment {
             if self.inner.current_lesson().id() != self.seen_lesson {

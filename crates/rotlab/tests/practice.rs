@@ -1,0 +1,163 @@
+//! Practice: the answer reader, the §2.1 exercises against glam, progress through the page,
+//! and the generated exercises against a committed list (the same seed gives the same
+//! exercise everywhere; the browser tests check the web build against the same list).
+
+mod common;
+
+use common::*;
+use egui_kittest::kittest::Queryable;
+use rotlab::practice::{kinds, parse_exact, parse_numbers, Answer};
+
+/// `key=value` from an exercise's summary.
+fn param<'a>(summary: &'a str, key: &str) -> &'a str {
+    summary
+        .split_whitespace()
+        .find_map(|kv| kv.strip_prefix(key).and_then(|r| r.strip_prefix('=')))
+        .unwrap_or_else(|| panic!("no {key}= in '{summary}'"))
+}
+
+fn num(summary: &str, key: &str) -> f64 {
+    param(summary, key).parse().unwrap()
+}
+
+#[test]
+fn answers_are_read_as_people_write_them_by_hand() {
+    let half_root2 = std::f64::consts::SQRT_2 / 2.0;
+    assert_eq!(parse_exact("1/2"), Ok(0.5));
+    assert!((parse_exact("√2/2").unwrap() - half_root2).abs() < 1e-15);
+    assert!((parse_exact("−sqrt(3)/2").unwrap() + 3f64.sqrt() / 2.0).abs() < 1e-15);
+    assert!((parse_exact("3√2/4").unwrap() - 3.0 * half_root2 / 2.0).abs() < 1e-15);
+    assert_eq!(parse_exact(" -0.25 "), Ok(-0.25));
+    for bad in ["", "abc", "1/0", "1e999", "√-2", "nan", "2√"] {
+        assert!(parse_exact(bad).is_err(), "{bad:?} should be refused");
+    }
+    assert_eq!(parse_numbers("[1, -1/2, 0]", 3), Ok(vec![1.0, -0.5, 0.0]));
+    assert_eq!(parse_numbers("1 2", 2), Ok(vec![1.0, 2.0]));
+    assert_eq!(
+        parse_numbers("1, 2", 3),
+        Err("2 numbers given, 3 wanted".to_owned())
+    );
+}
+
+#[test]
+fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
+    let k = kinds("rotation-2d");
+    for n in 0..20 {
+        // read the angle
+        let ex = k[0].exercise("rotation-2d", 0, n);
+        let theta = num(&ex.summary, "theta");
+        let right = (ex.check)(&[Answer::Numbers(vec![theta + 360.0])]);
+        assert!(right.correct, "{}: {}", ex.summary, right.message);
+        if theta.rem_euclid(180.0) != 0.0 {
+            let back = (ex.check)(&[Answer::Numbers(vec![-theta])]);
+            assert!(
+                !back.correct && back.message.contains("the turn back"),
+                "{}",
+                back.message
+            );
+        }
+        let rad = (ex.check)(&[Answer::Numbers(vec![theta.to_radians()])]);
+        assert!(!rad.correct);
+        // build the matrix: glam's columns
+        let ex = k[1].exercise("rotation-2d", 1, n);
+        let m = glam::DMat2::from_angle(num(&ex.summary, "theta").to_radians());
+        let col = |c: glam::DVec2| Answer::Numbers(vec![c.x, c.y]);
+        assert!(
+            (ex.check)(&[col(m.x_axis), col(m.y_axis)]).correct,
+            "{}",
+            ex.summary
+        );
+        let t = m.transpose();
+        if (m.x_axis - t.x_axis).length() > 0.01 {
+            let rows = (ex.check)(&[col(t.x_axis), col(t.y_axis)]);
+            assert!(rows.message.contains("rows of R"), "{}", rows.message);
+        }
+        // rotate a vector
+        let ex = k[3].exercise("rotation-2d", 3, n);
+        let v: Vec<f64> = param(&ex.summary, "v")
+            .split(',')
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let r = glam::DMat2::from_angle(num(&ex.summary, "theta").to_radians())
+            * glam::DVec2::new(v[0], v[1]);
+        let right = (ex.check)(&[Answer::Numbers(vec![r.x, r.y])]);
+        assert!(right.correct, "{}: {}", ex.summary, right.message);
+    }
+    // rotation, reflection or shear: the kind generated is the choice that is right
+    for n in 0..30 {
+        let ex = k[2].exercise("rotation-2d", 2, n);
+        let which: usize = param(&ex.summary, "kind").parse().unwrap();
+        assert!((ex.check)(&[Answer::Choice(which)]).correct);
+        assert!(!(ex.check)(&[Answer::Choice((which + 1) % 3)]).correct);
+    }
+}
+
+/// Every lesson's generated exercises for the first numbers, one line each, against
+/// `tests/practice_instances.txt`. A change of any exercise shows here; when it is meant,
+/// rewrite the file with `ROTLAB_WRITE_INSTANCES=1` and say so in the commit.
+#[test]
+fn exercises_are_the_committed_ones() {
+    let mut lines = Vec::new();
+    for id in rotlab::RotlabApp::lesson_ids() {
+        for (k, kind) in kinds(id).iter().enumerate() {
+            for n in 0..3 {
+                lines.push(format!("{id} {k} {n}: {}", kind.exercise(id, k, n).summary));
+            }
+        }
+    }
+    let text = lines.join("\n") + "\n";
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/practice_instances.txt");
+    if std::env::var_os("ROTLAB_WRITE_INSTANCES").is_some() {
+        std::fs::write(&path, &text).unwrap();
+    }
+    let committed = std::fs::read_to_string(&path).expect("tests/practice_instances.txt");
+    assert_eq!(text, committed, "the generated exercises changed");
+    assert!(
+        lines.len() >= 8 * 3 * 3,
+        "three kinds in each essay lesson: {}",
+        lines.len()
+    );
+}
+
+fn input<'a>(h: &'a H, label: &'a str) -> egui_kittest::Node<'a> {
+    h.get_by_role_and_label(egui::accesskit::Role::TextInput, label)
+}
+
+/// Through the page: an answer typed and checked counts in the overview under the lesson
+/// list, once per exercise; it is remembered, and Start over clears it.
+#[test]
+fn progress_is_counted_remembered_and_cleared() {
+    let mut h = app("#rotation-2d?v=1&practice.kind=0", DESKTOP, false);
+    let ex = kinds("rotation-2d")[0].exercise("rotation-2d", 0, 0);
+    let theta = num(&ex.summary, "theta");
+    let field = "θ in degrees:";
+    input(&h, field).scroll_to_me();
+    h.run();
+    input(&h, field).set_text_value_accesskit(&theta.to_string());
+    h.run();
+    click(&mut h, "Check");
+    assert!(has_label_containing(&h, "Right."));
+    click(&mut h, "Check");
+    assert!(has_label(&h, "§2.1  1 tried, 1 first time"));
+    // The next exercise, wrong first: tried, not first time.
+    click(&mut h, "Next exercise");
+    let ex = kinds("rotation-2d")[0].exercise("rotation-2d", 0, 1);
+    let theta = num(&ex.summary, "theta");
+    input(&h, field).set_text_value_accesskit(&(theta + 7.0).to_string());
+    h.run();
+    click(&mut h, "Check");
+    assert!(has_label_containing(&h, "Not yet."));
+    input(&h, field).set_text_value_accesskit(&theta.to_string());
+    h.run();
+    click(&mut h, "Check");
+    assert!(has_label(&h, "§2.1  2 tried, 1 first time"));
+    let stored: serde_json::Value = serde_json::from_str(&h.state().stored()).unwrap();
+    assert_eq!(
+        stored["practice"]["rotation-2d"]["tried"],
+        serde_json::json!({"0-0": true, "0-1": false})
+    );
+    h.state_mut().start_over();
+    h.run();
+    assert!(has_label(&h, "§2.1  0 tried, 0 first time"));
+}

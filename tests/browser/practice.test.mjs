@@ -1,0 +1,45 @@
+// Practice on the web: the exercise a link names is the one the native build generates, for
+// every lesson's kinds (crates/rotlab/tests/practice_instances.txt is the committed list that
+// the cargo tests check natively), in each backend.
+
+import { describe, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import path from 'node:path';
+import { BACKENDS, REPO, assertNoProblems, dataset, openPage, settle, useBrowser, useServer, waitForFirstFrame } from './helpers.mjs';
+
+const server = useServer();
+
+/** "lesson kind number: summary" lines. */
+async function instances() {
+  const text = await readFile(path.join(REPO, 'crates', 'rotlab', 'tests', 'practice_instances.txt'), 'utf8');
+  return text.split('\n').filter(Boolean);
+}
+
+for (const backend of BACKENDS) {
+  describe(`${backend.name}: practice`, () => {
+    const browser = useBrowser(backend.flags);
+
+    test('a link to an exercise shows the same exercise as the native build', async () => {
+      const lines = await instances();
+      assert.ok(lines.length >= 72, `the committed list has every lesson's kinds: ${lines.length} lines`);
+      const { page, problems } = await openPage(browser.context, server.url);
+      await page.goto(`${server.url}?backend=${backend.query}`);
+      await waitForFirstFrame(page);
+      // Every kind, two numbers each (number 0 is the start; 2 needs the link).
+      const wanted = lines.filter((l) => / [02]: /.test(l));
+      for (const line of wanted) {
+        const [lesson, kind, number] = line.split(':')[0].split(' ');
+        await page.evaluate((h) => {
+          location.hash = h;
+        }, `#${lesson}?v=1&practice.kind=${kind}&practice.number=${number}`);
+        await page.waitForFunction((want) => document.documentElement.dataset.exercise === want, line, { timeout: 10_000, polling: 50 }).catch(async () => {
+          throw new Error(`expected exercise '${line}', the page shows '${(await dataset(page)).exercise}'`);
+        });
+      }
+      await settle(page, 2);
+      assertNoProblems(problems, `${backend.name} practice`);
+      await page.close();
+    });
+  });
+}
