@@ -127,6 +127,10 @@ struct BenchArgs {
     /// The frame size in pixels, WIDTHxHEIGHT, each from 200 to 8192
     #[arg(long, value_name = "WxH", value_parser = parse_size, default_value = "1280x800")]
     size: Size,
+    /// Turn each lesson's figure a little before every frame, as a drag does, so its 3D pass
+    /// runs every frame (without it, an unchanged figure is not drawn again)
+    #[arg(long)]
+    turn: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -284,6 +288,9 @@ mod native {
             let mut totals = Vec::with_capacity(frames);
             let (mut egui, mut prepare, mut gpu) = (Vec::new(), Vec::new(), Vec::new());
             for _ in 0..frames {
+                if a.turn {
+                    turn_figure(&mut h);
+                }
                 let t = h.frame()?;
                 totals.push(t.total());
                 egui.push(t.egui);
@@ -309,10 +316,22 @@ mod native {
             );
         }
         println!(
-            "\n{frames} frames per page at {}x{} on {adapter}; the text page has {longest} characters, as many as the longest lesson",
-            size[0], size[1]
+            "\n{frames} frames per page at {}x{} on {adapter}; the text page has {longest} characters, as many as the longest lesson{}",
+            size[0],
+            size[1],
+            if a.turn { "; figures turned every frame" } else { "" }
         );
         Ok(())
+    }
+
+    /// Turns the current lesson's figure camera by 1° of yaw (lessons without one: nothing).
+    fn turn_figure(h: &mut Headless) {
+        let lesson = h.app.current_lesson_mut();
+        let mut state = lesson.state();
+        if let Some(yaw) = state["camera"]["yaw"].as_f64() {
+            state["camera"]["yaw"] = serde_json::json!(yaw + 1f64.to_radians());
+            let _ = lesson.set_state(state);
+        }
     }
 
     fn floor_name(floor: &Floor) -> String {

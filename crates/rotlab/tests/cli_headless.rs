@@ -185,3 +185,63 @@ fn render_open_draws_the_state_the_link_names() {
         "the locked gimbal looks different from the start: {differ} pixels differ"
     );
 }
+
+/// The two MSAA paths: a software rasterizer (lavapipe here, what the image tests and CI see)
+/// draws figures without MSAA; `ROTLAB_MSAA=4` takes the GPU path (4×, what a GPU user sees),
+/// whose edges blend: more distinct colours in the figure.
+#[test]
+fn figures_take_the_msaa_path_of_their_adapter() {
+    let draw = |msaa: Option<&str>, name: &str| {
+        let out = temp_png(name);
+        let mut cmd = Command::new(env!("CARGO_BIN_EXE_rotlab"));
+        cmd.args([
+            "render",
+            "--lesson",
+            "gimbal-lock",
+            "--size=640x400",
+            "--out",
+        ])
+        .arg(&out)
+        .env_remove("ROTLAB_MSAA");
+        if let Some(m) = msaa {
+            cmd.env("ROTLAB_MSAA", m);
+        }
+        let o = cmd.output().expect("run rotlab");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let img = image::open(&out).expect("a PNG").to_rgba8();
+        let _ = std::fs::remove_file(&out);
+        img
+    };
+    let (plain, one, four) = (
+        draw(None, "msaa-auto"),
+        draw(Some("1"), "msaa-1"),
+        draw(Some("4"), "msaa-4"),
+    );
+    let lavapipe = std::env::var("ROTLAB_EXPECT_BACKEND").is_ok_and(|b| b == "Vulkan");
+    if lavapipe {
+        assert!(
+            plain == one,
+            "lavapipe (a CPU adapter) draws figures without MSAA"
+        );
+    } else {
+        println!(
+            "skipped: the default path is checked on lavapipe only (ROTLAB_EXPECT_BACKEND=Vulkan)"
+        );
+    }
+    // The figure: the top 200 rows of the narrow layout.
+    let colours = |img: &image::RgbaImage| {
+        let mut set = std::collections::HashSet::new();
+        for y in 200..400 {
+            for x in 0..640 {
+                set.insert(img.get_pixel(x, y).0);
+            }
+        }
+        set.len()
+    };
+    let (c1, c4) = (colours(&one), colours(&four));
+    assert!(one != four, "ROTLAB_MSAA=4 draws differently");
+    assert!(
+        c4 > c1 + c1 / 4,
+        "4× blends edges: {c4} colours against {c1} without MSAA"
+    );
+}

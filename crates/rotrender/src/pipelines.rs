@@ -18,19 +18,76 @@ pub const SHADERS: [(&str, &str); 2] = [("scene.wgsl", SCENE_WGSL), ("blit.wgsl"
 pub(crate) const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// 4 if the adapter can multisample [`COLOR_FORMAT`] and [`DEPTH_FORMAT`] 4×, else 1.
+/// The figures' MSAA sample count: 4 on a GPU that can multisample [`COLOR_FORMAT`] and
+/// [`DEPTH_FORMAT`] 4×, 1 on a software rasterizer (lavapipe, SwiftShader, WARP: adapter type
+/// CPU), where 4× made a figure's frame about 1.5–2× slower for smoother edges
+/// (docs/benchmarks.md). `ROTLAB_MSAA=1` or `=4` chooses, e.g. to see or test the other path.
 #[must_use]
 pub(crate) fn best_sample_count(adapter: &wgpu::Adapter) -> u32 {
-    let ok = |f| {
-        adapter
-            .get_texture_format_features(f)
-            .flags
-            .sample_count_supported(4)
-    };
-    if ok(COLOR_FORMAT) && ok(DEPTH_FORMAT) {
-        4
-    } else {
-        1
+    let info = adapter.get_info();
+    sample_count_for(
+        info.device_type,
+        |f| {
+            adapter
+                .get_texture_format_features(f)
+                .flags
+                .sample_count_supported(4)
+        },
+        requested_sample_count(),
+    )
+}
+
+/// `ROTLAB_MSAA` when it is 1 or 4 (natively; the browser has no environment).
+fn requested_sample_count() -> Option<u32> {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        match std::env::var("ROTLAB_MSAA").ok()?.trim() {
+            "1" => Some(1),
+            "4" => Some(4),
+            _ => None,
+        }
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        None
+    }
+}
+
+/// The choice itself: `requested` if the adapter can do it, else 4 on GPUs that can, else 1.
+fn sample_count_for(
+    device_type: wgpu::DeviceType,
+    supports_4x: impl Fn(wgpu::TextureFormat) -> bool,
+    requested: Option<u32>,
+) -> u32 {
+    let can_4x = supports_4x(COLOR_FORMAT) && supports_4x(DEPTH_FORMAT);
+    match requested {
+        Some(4) if can_4x => 4,
+        Some(_) => 1,
+        None if can_4x && device_type != wgpu::DeviceType::Cpu => 4,
+        None => 1,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn software_rasterizers_draw_figures_without_msaa() {
+        let yes = |_| true;
+        let no = |_| false;
+        use wgpu::DeviceType::*;
+        assert_eq!(sample_count_for(DiscreteGpu, yes, None), 4);
+        assert_eq!(sample_count_for(IntegratedGpu, yes, None), 4);
+        assert_eq!(sample_count_for(Cpu, yes, None), 1);
+        assert_eq!(sample_count_for(DiscreteGpu, no, None), 1);
+        assert_eq!(sample_count_for(Cpu, yes, Some(4)), 4);
+        assert_eq!(sample_count_for(DiscreteGpu, yes, Some(1)), 1);
+        assert_eq!(
+            sample_count_for(Cpu, no, Some(4)),
+            1,
+            "never more than the adapter can"
+        );
     }
 }
 
