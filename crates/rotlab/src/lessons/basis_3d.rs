@@ -18,6 +18,7 @@ pub struct Basis3d {
     /// The point carried along, v = (x, y, z).
     pub point: [f64; 3],
     pub camera: OrbitCamera,
+    pub practice: crate::practice::Practice,
 }
 
 impl Default for Basis3d {
@@ -28,6 +29,7 @@ impl Default for Basis3d {
             theta_deg: 40.0,
             point: [0.6, 0.8, 0.5],
             camera: OrbitCamera::default(),
+            practice: crate::practice::Practice::default(),
         }
     }
 }
@@ -138,6 +140,9 @@ impl Lesson for Basis3d {
         widgets::conventions(ui);
         ui.add_space(6.0);
         widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
+        let id = self.info().id;
+        self.practice
+            .show(ui, cx, id, crate::practice::basis_3d::KINDS);
     }
 }
 

@@ -59,6 +59,7 @@ pub struct EulerAngles {
     pub preset: Option<usize>,
     pub camera: OrbitCamera,
     pub other_camera: OrbitCamera,
+    pub practice: crate::practice::Practice,
 }
 
 /// Seen from in front of the right wing, so the nose and the wings both read clearly.
@@ -87,6 +88,7 @@ impl Default for EulerAngles {
             preset: None,
             camera: aircraft_camera(),
             other_camera: aircraft_camera(),
+            practice: crate::practice::Practice::default(),
         }
     }
 }
@@ -334,6 +336,9 @@ impl Lesson for EulerAngles {
              Ry(β) turns about the nose: β is roll; Rz(γ) swings the nose sideways: γ is yaw. The sliders \
              here are named by what they do.",
         );
+        let id = self.info().id;
+        self.practice
+            .show(ui, cx, id, crate::practice::euler_angles::KINDS);
     }
 }
 

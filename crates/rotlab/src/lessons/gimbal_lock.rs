@@ -20,6 +20,7 @@ pub struct GimbalLock {
     /// The last "try to escape" result, shown until the angles change.
     pub escape: Option<Escape>,
     pub camera: OrbitCamera,
+    pub practice: crate::practice::Practice,
 }
 
 impl Default for GimbalLock {
@@ -31,6 +32,7 @@ impl Default for GimbalLock {
             angles_deg: [30.0, 60.0, 20.0],
             escape: None,
             camera: OrbitCamera::with_distance(5.2),
+            practice: crate::practice::Practice::default(),
         }
     }
 }
@@ -168,6 +170,9 @@ impl Lesson for GimbalLock {
         self.which_angles_lock(ui);
         ui.add_space(10.0);
         apollo_note(ui);
+        let id = self.info().id;
+        self.practice
+            .show(ui, cx, id, crate::practice::gimbal_lock::KINDS);
     }
 }
 

@@ -335,13 +335,13 @@ impl Practice {
             );
         });
         ui.label(&exercise.question);
-        for given in &exercise.given {
+        for (g, given) in exercise.given.iter().enumerate() {
             match given {
                 Given::Math(text) => {
                     widgets::math(ui, text);
                 }
-                Given::Matrix2(m) => widgets::matrix2(ui, "practice-given2", m),
-                Given::Matrix3(m) => widgets::matrix3(ui, "practice-given3", m),
+                Given::Matrix2(m) => widgets::matrix2(ui, &format!("practice-given-{g}"), m),
+                Given::Matrix3(m) => widgets::matrix3(ui, &format!("practice-given-{g}"), m),
             }
         }
         self.answers.resize(exercise.inputs.len(), String::new());
@@ -456,8 +456,8 @@ fn ghost_figure(
 ) {
     let dark = ui.visuals().dark_mode;
     let mut scene = Scene::themed(dark);
-    let left = glam::Vec3::new(-1.3, 0.0, 0.0);
-    let right = glam::Vec3::new(1.3, 0.0, 0.0);
+    let left = glam::Vec3::new(-1.1, 0.0, 0.0);
+    let right = glam::Vec3::new(1.1, 0.0, 0.0);
     let to_glam = |q: Quat<f64>| glam::Mat3::from(q.to_mat3().cast::<f32>());
     scene.axis_triad(left, to_glam(target), 1.0, colors::AXES, ["x", "y", "z"]);
     scene.label(
@@ -475,7 +475,11 @@ fn ghost_figure(
                 colors::VECTOR_RESULT,
             );
         }
-        None => scene.label(right, "yours: type an answer", colors::VECTOR_RESULT),
+        None => scene.label(
+            right + glam::Vec3::new(0.0, 0.0, -1.1),
+            "yours: none yet",
+            colors::VECTOR_RESULT,
+        ),
     }
     Figure::new(
         scene,

@@ -1,0 +1,598 @@
+//! The practice kinds of §2.2 (basis-3d), §2.3 (euler-angles) and §2.4 (gimbal-lock), checked
+//! against glam: for every kind and exercises 0..20, the answer worked out here with glam alone
+//! (from the parameters in the exercise's summary, or from the matrix it shows) is counted
+//! right, a known mistake is refused with its own reason, and the same exercise comes out the
+//! same every time.
+//!
+//! glam's Euler names, proved in `glam_euler_names_mean_these_products` below (and in
+//! rotmath's tests/glam_agreement.rs): `EulerRot::ABC` with (a, b, c) is R_A(a)·R_B(b)·R_C(c),
+//! rotmath's intrinsic ABC; `EulerRot::ABCEx` is R_C(c)·R_B(b)·R_A(a), rotmath's extrinsic ABC.
+
+mod common;
+
+use std::collections::HashMap;
+
+use egui::accesskit::Role;
+use egui_kittest::kittest::{By, NodeT, Queryable};
+use glam::{DMat3, DQuat, DVec3, EulerRot};
+use rotlab::practice::{kinds, Answer, Exercise, Given};
+
+const NUMBERS: u64 = 20;
+
+// ---------------------------------------------------------------------------------------------
+// Reading an exercise
+
+/// `key=value` pairs of a summary.
+fn params(ex: &Exercise) -> HashMap<String, String> {
+    ex.summary
+        .split_whitespace()
+        .filter_map(|p| p.split_once('='))
+        .map(|(k, v)| (k.to_owned(), v.to_owned()))
+        .collect()
+}
+
+fn num(p: &HashMap<String, String>, key: &str) -> f64 {
+    p[key]
+        .parse()
+        .unwrap_or_else(|_| panic!("{key}={} is a number", p[key]))
+}
+
+fn nums(p: &HashMap<String, String>, key: &str) -> Vec<f64> {
+    p[key]
+        .split(',')
+        .map(|s| s.parse().expect("a number"))
+        .collect()
+}
+
+/// The `n`-th matrix the exercise shows, as glam.
+fn given_matrix(ex: &Exercise, n: usize) -> DMat3 {
+    let m = ex
+        .given
+        .iter()
+        .filter_map(|g| match g {
+            Given::Matrix3(m) => Some(*m),
+            _ => None,
+        })
+        .nth(n)
+        .expect("the exercise shows a matrix");
+    DMat3::from(m)
+}
+
+/// The `n`-th matrix the exercise prints as three `[ a b c ]` lines of math, as glam (to the
+/// three decimals printed).
+fn printed_matrix(ex: &Exercise, n: usize) -> DMat3 {
+    let rows: Vec<Vec<f64>> = ex
+        .given
+        .iter()
+        .filter_map(|g| match g {
+            Given::Math(t) if t.starts_with('[') => Some(
+                t.trim_matches(['[', ']'])
+                    .split_whitespace()
+                    .map(|x| x.replace('−', "-").parse().expect("a number"))
+                    .collect(),
+            ),
+            _ => None,
+        })
+        .skip(3 * n)
+        .take(3)
+        .collect();
+    assert_eq!(rows.len(), 3, "[{}] prints matrix {n}", ex.summary);
+    DMat3::from_cols_array_2d(&[
+        [rows[0][0], rows[1][0], rows[2][0]],
+        [rows[0][1], rows[1][1], rows[2][1]],
+        [rows[0][2], rows[1][2], rows[2][2]],
+    ])
+}
+
+fn check(ex: &Exercise, answers: &[Answer]) -> (bool, String) {
+    let v = (ex.check)(answers);
+    (v.correct, v.message)
+}
+
+fn numbers(v: &[f64]) -> Answer {
+    Answer::Numbers(v.to_vec())
+}
+
+/// Asserts the answer is right.
+fn assert_right(ex: &Exercise, answers: &[Answer]) -> String {
+    let (ok, msg) = check(ex, answers);
+    assert!(
+        ok,
+        "[{}] {answers:?} should be right, got: {msg}",
+        ex.summary
+    );
+    msg
+}
+
+/// Asserts the answer is refused with a message containing `phrase`.
+fn assert_refused(ex: &Exercise, answers: &[Answer], phrase: &str) {
+    let (ok, msg) = check(ex, answers);
+    assert!(
+        !ok,
+        "[{}] {answers:?} should be refused, got right: {msg}",
+        ex.summary
+    );
+    assert!(
+        msg.contains(phrase),
+        "[{}] {answers:?}: the message should say \"{phrase}\": {msg}",
+        ex.summary
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// glam, on its own
+
+fn unit(letter: char) -> DVec3 {
+    match letter {
+        'x' | 'X' => DVec3::X,
+        'y' | 'Y' => DVec3::Y,
+        _ => DVec3::Z,
+    }
+}
+
+fn glam_rot_axis(letter: char, deg: f64) -> DMat3 {
+    let t = deg.to_radians();
+    match letter {
+        'x' | 'X' => DMat3::from_rotation_x(t),
+        'y' | 'Y' => DMat3::from_rotation_y(t),
+        _ => DMat3::from_rotation_z(t),
+    }
+}
+
+/// glam's name for an order, intrinsic or extrinsic.
+fn euler_rot(order: &str, intrinsic: bool) -> EulerRot {
+    use EulerRot::*;
+    match (order, intrinsic) {
+        ("XYZ", true) => XYZ,
+        ("XZY", true) => XZY,
+        ("YXZ", true) => YXZ,
+        ("YZX", true) => YZX,
+        ("ZXY", true) => ZXY,
+        ("ZYX", true) => ZYX,
+        ("XYX", true) => XYX,
+        ("XZX", true) => XZX,
+        ("YXY", true) => YXY,
+        ("YZY", true) => YZY,
+        ("ZXZ", true) => ZXZ,
+        ("ZYZ", true) => ZYZ,
+        ("XYZ", false) => XYZEx,
+        ("XZY", false) => XZYEx,
+        ("YXZ", false) => YXZEx,
+        ("YZX", false) => YZXEx,
+        ("ZXY", false) => ZXYEx,
+        ("ZYX", false) => ZYXEx,
+        ("XYX", false) => XYXEx,
+        ("XZX", false) => XZXEx,
+        ("YXY", false) => YXYEx,
+        ("YZY", false) => YZYEx,
+        ("ZXZ", false) => ZXZEx,
+        ("ZYZ", false) => ZYZEx,
+        _ => panic!("no order {order}"),
+    }
+}
+
+fn glam_quat(order: &str, intrinsic: bool, deg: &[f64]) -> DQuat {
+    let [a, b, c] = [deg[0], deg[1], deg[2]].map(f64::to_radians);
+    DQuat::from_euler(euler_rot(order, intrinsic), a, b, c)
+}
+
+/// The angles (degrees) glam reads from `q` for an order.
+fn glam_angles(q: DQuat, order: &str, intrinsic: bool) -> [f64; 3] {
+    let (a, b, c) = q.to_euler(euler_rot(order, intrinsic));
+    [a, b, c].map(f64::to_degrees)
+}
+
+/// The angle between two rotations in degrees: that of a^-1 b, by atan2 (acos loses the
+/// small angles).
+fn off_deg(a: DQuat, b: DQuat) -> f64 {
+    let r = a.conjugate() * b;
+    (2.0 * r.xyz().length().atan2(r.w.abs())).to_degrees()
+}
+
+#[test]
+fn glam_euler_names_mean_these_products() {
+    let (a, b, c) = (37.0, -21.0, 113.0);
+    for order in ["ZYX", "XYZ", "YXZ", "ZXY", "ZXZ", "ZYZ", "XYX", "YZY"] {
+        let l: Vec<char> = order.chars().collect();
+        let intrinsic = glam_rot_axis(l[0], a) * glam_rot_axis(l[1], b) * glam_rot_axis(l[2], c);
+        let extrinsic = glam_rot_axis(l[2], c) * glam_rot_axis(l[1], b) * glam_rot_axis(l[0], a);
+        let [ra, rb, rc] = [a, b, c].map(f64::to_radians);
+        assert!(
+            DMat3::from_euler(euler_rot(order, true), ra, rb, rc).abs_diff_eq(intrinsic, 1e-14),
+            "{order}"
+        );
+        assert!(
+            DMat3::from_euler(euler_rot(order, false), ra, rb, rc).abs_diff_eq(extrinsic, 1e-14),
+            "{order} extrinsic"
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Every kind: determinism and variety
+
+#[test]
+fn the_same_exercise_every_time() {
+    for lesson in ["basis-3d", "euler-angles", "gimbal-lock"] {
+        let ks = kinds(lesson);
+        assert!(ks.len() >= 3, "{lesson} has at least three kinds");
+        for (i, kind) in ks.iter().enumerate() {
+            let mut seen = std::collections::BTreeSet::new();
+            for n in 0..NUMBERS {
+                let a = kind.exercise(lesson, i, n);
+                let b = kind.exercise(lesson, i, n);
+                assert_eq!(a.summary, b.summary, "{lesson} kind {i} number {n}");
+                assert_eq!(a.question, b.question, "{lesson} kind {i} number {n}");
+                assert_eq!(a.solution, b.solution, "{lesson} kind {i} number {n}");
+                assert!(!a.tolerance.is_empty() && !a.hint.is_empty());
+                assert!(!a.solution.is_empty());
+                seen.insert(a.summary);
+            }
+            assert!(
+                seen.len() >= 8,
+                "{lesson} kind {i}: only {} different exercises in {NUMBERS}",
+                seen.len()
+            );
+        }
+    }
+}
+
+/// Exercises `0..NUMBERS` of kind `index` of `lesson`.
+fn each(lesson: &str, index: usize) -> impl Iterator<Item = Exercise> + '_ {
+    let kind = &kinds(lesson)[index];
+    (0..NUMBERS).map(move |n| kind.exercise(lesson, index, n))
+}
+
+// ---------------------------------------------------------------------------------------------
+// §2.2 basis vectors
+
+#[test]
+fn basis_missing_column() {
+    for ex in each("basis-3d", 0) {
+        let p = params(&ex);
+        let axis = p["axis"].chars().next().unwrap();
+        let (theta, col) = (num(&p, "theta"), num(&p, "col") as usize - 1);
+        let m = glam_rot_axis(axis, theta);
+        let want = m.col(col).to_array();
+        assert_right(&ex, &[numbers(&want)]);
+        // The row for the column: R^T's column, i.e. R(−θ)'s.
+        let row = m.row(col).to_array();
+        assert_refused(&ex, &[numbers(&row)], "row");
+        let back = glam_rot_axis(axis, -theta).col(col).to_array();
+        assert_refused(&ex, &[numbers(&back)], "sign of sin");
+        // Off by a little, anywhere: the entry is named.
+        let mut near = want;
+        near[(col + 1) % 3] += 0.1;
+        assert_refused(&ex, &[numbers(&near)], "Wrong entry");
+    }
+}
+
+#[test]
+fn basis_send_vector() {
+    for ex in each("basis-3d", 1) {
+        let p = params(&ex);
+        let axis = p["axis"].chars().next().unwrap();
+        let theta = num(&p, "theta");
+        let v = DVec3::from_slice(&nums(&p, "v"));
+        let m = glam_rot_axis(axis, theta);
+        assert!(
+            given_matrix(&ex, 0).abs_diff_eq(m, 1e-12),
+            "[{}] shows R_{axis}({theta})",
+            ex.summary
+        );
+        let want = (m * v).to_array();
+        assert_right(&ex, &[numbers(&want)]);
+        assert_refused(&ex, &[numbers(&(m.transpose() * v).to_array())], "M^T v");
+        // The same numbers in other places (when that is neither M v nor M^T v).
+        let back = (m.transpose() * v).to_array();
+        let close = |a: &[f64; 3], b: &[f64; 3]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 0.01);
+        for perm in [[1, 0, 2], [0, 2, 1], [2, 1, 0], [1, 2, 0], [2, 0, 1]] {
+            let g = perm.map(|i| want[i]);
+            if !close(&g, &want) && !close(&g, &back) && !close(&g, &v.to_array()) {
+                assert_refused(&ex, &[numbers(&g)], "wrong places");
+                break;
+            }
+        }
+    }
+}
+
+#[test]
+fn basis_axis_and_angle() {
+    for ex in each("basis-3d", 2) {
+        let p = params(&ex);
+        // Read the axis and the angle from the matrix shown, with glam.
+        let m = given_matrix(&ex, 0);
+        let (axis, angle) = DQuat::from_mat3(&m).to_axis_angle();
+        let (i, sign) = (0..3)
+            .map(|i| (i, axis[i]))
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .unwrap();
+        let deg = angle.to_degrees() * sign.signum();
+        assert_eq!(
+            ["x", "y", "z"][i],
+            p["axis"],
+            "[{}] glam reads the axis",
+            ex.summary
+        );
+        let msg = assert_right(&ex, &[Answer::Choice(i), numbers(&[deg])]);
+        assert!(msg.contains("R_"), "{msg}");
+        // Whole turns do not matter.
+        assert_right(&ex, &[Answer::Choice(i), numbers(&[deg + 360.0])]);
+        assert_refused(&ex, &[Answer::Choice(i), numbers(&[-deg])], "transposed");
+        assert_refused(
+            &ex,
+            &[Answer::Choice(i), numbers(&[deg.to_radians()])],
+            "radians",
+        );
+        assert_refused(
+            &ex,
+            &[Answer::Choice((i + 1) % 3), numbers(&[deg])],
+            "leaves alone",
+        );
+        // The figure: the target is the matrix's rotation; yours follows the answer.
+        let ghost = ex.ghost.as_ref().expect("an orientation kind has a figure");
+        let (target, yours) = ghost(&[Answer::Choice(i), numbers(&[deg])]);
+        let target = DQuat::from(target);
+        assert!(off_deg(target, DQuat::from_mat3(&m)) < 1e-6);
+        assert!(yours.is_some());
+        assert!(ghost(&[]).1.is_none());
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// §2.3 Euler angles
+
+#[test]
+fn euler_match_the_ghost() {
+    let mut extrinsic_seen = 0;
+    for ex in each("euler-angles", 0) {
+        let p = params(&ex);
+        assert_eq!(p["order"], "ZYX");
+        let t = nums(&p, "angles");
+        let q = glam_quat("ZYX", true, &t);
+        // glam's own reading of the target: Rz(yaw)·Ry(roll)·Rx(pitch).
+        let mine = glam_angles(q, "ZYX", true);
+        assert_right(&ex, &[numbers(&mine)]);
+        // Another triple for the same rotation.
+        let other = [mine[0] + 180.0, 180.0 - mine[1], mine[2] + 180.0];
+        assert!(off_deg(glam_quat("ZYX", true, &other), q) < 1e-6);
+        let msg = assert_right(&ex, &[numbers(&other)]);
+        assert!(msg.contains("different triple"), "{msg}");
+        // 1.5° off is still right; 3° off is not.
+        let mut near = mine;
+        near[0] += 1.5;
+        assert_right(&ex, &[numbers(&near)]);
+        near[0] += 1.5;
+        assert_refused(&ex, &[numbers(&near)], "away from the target");
+        // Radians typed for degrees.
+        assert_refused(&ex, &[numbers(&mine.map(f64::to_radians))], "radians");
+        // Angles that work about the fixed axes.
+        let fixed = glam_angles(q, "ZYX", false);
+        if off_deg(glam_quat("ZYX", true, &fixed), q) > 2.5 {
+            assert_refused(&ex, &[numbers(&fixed)], "fixed axes");
+            extrinsic_seen += 1;
+        }
+        // The figure shows the target and the answer's rotation.
+        let ghost = ex.ghost.as_ref().expect("a figure");
+        let (target, yours) = ghost(&[numbers(&mine)]);
+        let target = DQuat::from(target);
+        let yours = DQuat::from(yours.unwrap());
+        assert!(off_deg(target, q) < 1e-9 && off_deg(yours, q) < 1e-9);
+    }
+    assert!(
+        extrinsic_seen >= 15,
+        "only {extrinsic_seen} extrinsic mistakes"
+    );
+}
+
+#[test]
+fn euler_matrix_to_angles() {
+    let mut extrinsic_seen = 0;
+    let mut orders = std::collections::BTreeSet::new();
+    for ex in each("euler-angles", 1) {
+        let p = params(&ex);
+        let order = p["order"].clone();
+        orders.insert(order.clone());
+        let t = nums(&p, "angles");
+        let [a, b, c] = [t[0], t[1], t[2]].map(f64::to_radians);
+        let m = DMat3::from_euler(euler_rot(&order, true), a, b, c);
+        assert!(
+            given_matrix(&ex, 0).abs_diff_eq(m, 1e-12),
+            "[{}] shows intrinsic {order}",
+            ex.summary
+        );
+        let q = DQuat::from_mat3(&m);
+        let mine = glam_angles(q, &order, true);
+        assert_right(&ex, &[numbers(&mine)]);
+        let other = [mine[0] + 180.0, 180.0 - mine[1], mine[2] + 180.0];
+        let msg = assert_right(&ex, &[numbers(&other)]);
+        assert!(msg.contains("different triple"), "{msg}");
+        let mut near = mine;
+        near[2] += 1.0;
+        assert_refused(&ex, &[numbers(&near)], "away from M");
+        assert_refused(&ex, &[numbers(&mine.map(f64::to_radians))], "radians");
+        let fixed = glam_angles(q, &order, false);
+        if off_deg(glam_quat(&order, true, &fixed), q) > 1.0 {
+            assert_refused(&ex, &[numbers(&fixed)], "fixed axes");
+            extrinsic_seen += 1;
+        }
+    }
+    assert!(
+        extrinsic_seen >= 15,
+        "only {extrinsic_seen} extrinsic mistakes"
+    );
+    assert!(orders.len() >= 3, "orders used: {orders:?}");
+}
+
+#[test]
+fn euler_which_order() {
+    for ex in each("euler-angles", 2) {
+        let p = params(&ex);
+        let (z, y, x) = (num(&p, "z"), num(&p, "y"), num(&p, "x"));
+        let [rz, ry, rx] = [z, y, x].map(f64::to_radians);
+        let zyx = DMat3::from_euler(EulerRot::ZYX, rz, ry, rx);
+        let xyz = DMat3::from_euler(EulerRot::XYZ, rx, ry, rz);
+        let (a, b) = (printed_matrix(&ex, 0), printed_matrix(&ex, 1));
+        let right = if a.abs_diff_eq(zyx, 6e-4) && b.abs_diff_eq(xyz, 6e-4) {
+            0
+        } else {
+            assert!(
+                a.abs_diff_eq(xyz, 6e-4) && b.abs_diff_eq(zyx, 6e-4),
+                "[{}] A and B are the two orders",
+                ex.summary
+            );
+            1
+        };
+        assert_eq!(p["a"], ["ZYX", "XYZ"][right]);
+        assert_right(&ex, &[Answer::Choice(right)]);
+        assert_refused(&ex, &[Answer::Choice(1 - right)], "third row");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// §2.4 gimbal lock
+
+/// The axes of the first and (carried) third turn of intrinsic `order` at `deg`, by glam.
+fn outer_axes(order: &str, deg: &[f64]) -> (DVec3, DVec3) {
+    let l: Vec<char> = order.chars().collect();
+    let q0 = DQuat::from_axis_angle(unit(l[0]), deg[0].to_radians());
+    let q1 = DQuat::from_axis_angle(unit(l[1]), deg[1].to_radians());
+    (unit(l[0]), (q0 * q1) * unit(l[2]))
+}
+
+#[test]
+fn gimbal_lock_it() {
+    for ex in each("gimbal-lock", 0) {
+        let p = params(&ex);
+        let order = p["order"].clone();
+        let l: Vec<char> = order.chars().collect();
+        let proper = l[0] == l[2];
+        let t = [25.0, if proper { 180.0 } else { -90.0 }, -40.0];
+        let (u0, u2) = outer_axes(&order, &t);
+        assert!(u0.cross(u2).length() < 1e-12, "glam: locked at {t:?}");
+        let msg = assert_right(&ex, &[numbers(&t)]);
+        assert!(msg.contains("family"), "{msg}");
+        // Within 0.5° counts.
+        assert_right(&ex, &[numbers(&[t[0], t[1] + 0.4, t[2]])]);
+        let (u0, u2) = outer_axes(&order, &[t[0], t[1] + 1.0, t[2]]);
+        assert!(u0.cross(u2).length() > 0.01);
+        assert_refused(&ex, &[numbers(&[t[0], t[1] + 1.0, t[2]])], "from the lock");
+        assert_refused(&ex, &[numbers(&[t[0], t[1].to_radians(), t[2]])], "radians");
+        if proper {
+            assert_refused(&ex, &[numbers(&[10.0, 90.0, 20.0])], "Tait–Bryan orders");
+        } else {
+            assert_refused(&ex, &[numbers(&[10.0, 0.0, 20.0])], "proper Euler orders");
+            assert_refused(&ex, &[numbers(&[90.0, 30.0, 20.0])], "outer angle");
+        }
+    }
+}
+
+#[test]
+fn gimbal_coupled_pair() {
+    let mut sums = [0, 0];
+    for ex in each("gimbal-lock", 1) {
+        let p = params(&ex);
+        let order = p["order"].clone();
+        let t = nums(&p, "angles");
+        let (u0, u2) = outer_axes(&order, &t);
+        assert!(u0.cross(u2).length() < 1e-12, "[{}] locked", ex.summary);
+        let right = usize::from(u0.dot(u2) < 0.0);
+        sums[right] += 1;
+        assert_right(&ex, &[Answer::Choice(right)]);
+        let wrong = if right == 0 { "difference" } else { "sum" };
+        assert_refused(
+            &ex,
+            &[Answer::Choice(1 - right)],
+            &format!("Not the {wrong}"),
+        );
+        assert_refused(&ex, &[Answer::Choice(2)], "right angles");
+        assert_refused(&ex, &[Answer::Choice(3)], "right angles");
+    }
+    assert!(sums[0] > 0 && sums[1] > 0, "sums and differences: {sums:?}");
+}
+
+#[test]
+fn gimbal_leave_the_lock() {
+    for ex in each("gimbal-lock", 2) {
+        let p = params(&ex);
+        let order = p["order"].clone();
+        let (start, target) = (nums(&p, "start"), nums(&p, "target"));
+        let (u0, u2) = outer_axes(&order, &start);
+        assert!(
+            u0.cross(u2).length() < 1e-12,
+            "[{}] starts locked",
+            ex.summary
+        );
+        let q = glam_quat(&order, true, &target);
+        assert!(
+            given_matrix(&ex, 0).abs_diff_eq(DMat3::from_quat(q), 1e-12),
+            "[{}] shows the target",
+            ex.summary
+        );
+        let mine = glam_angles(q, &order, true);
+        let msg = assert_right(&ex, &[numbers(&mine)]);
+        assert!(msg.contains("changing the middle angle"), "{msg}");
+        // Only the outer angles moved: still locked.
+        let stuck = [mine[0], start[1], mine[2]];
+        assert_refused(&ex, &[numbers(&stuck)], "still");
+        assert_refused(&ex, &[numbers(&mine.map(f64::to_radians))], "radians");
+        let mut near = mine;
+        near[0] += 3.0;
+        assert_refused(&ex, &[numbers(&near)], "away from the target");
+        let fixed = glam_angles(q, &order, false);
+        if off_deg(glam_quat(&order, true, &fixed), q) > 2.5 {
+            assert_refused(&ex, &[numbers(&fixed)], "fixed axes");
+        }
+        let ghost = ex.ghost.as_ref().expect("a figure");
+        let (t, yours) = ghost(&[numbers(&mine)]);
+        assert!(off_deg(DQuat::from(t), q) < 1e-9);
+        assert!(off_deg(DQuat::from(yours.unwrap()), q) < 1e-6);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// On a phone: every kind, with its hint and solution open, stays inside the window
+
+#[test]
+fn every_kind_fits_a_phone() {
+    let width = 320.0;
+    let mut problems = Vec::new();
+    for lesson in ["basis-3d", "euler-angles", "gimbal-lock"] {
+        for kind in 0..kinds(lesson).len() {
+            for number in 0..2 {
+                let link = format!(
+                    "{lesson}?v=1&practice.kind={kind}&practice.number={number}\
+                     &practice.hint=true&practice.solution=true"
+                );
+                let mut h = common::app(&link, [width, 800.0], false);
+                common::show_whole_lesson(&mut h);
+                let state = common::state(&h);
+                assert_eq!(state["practice"]["kind"], kind, "{link} opens the kind");
+                let ex = kinds(lesson)[kind].exercise(lesson, kind, number);
+                let first_step = ex.solution[0].clone();
+                assert!(
+                    h.query_by_label(&first_step).is_some(),
+                    "{link}: the solution is shown"
+                );
+                assert!(
+                    h.query_by_label_contains("Hint:").is_some(),
+                    "{link}: the hint is shown"
+                );
+                for node in h.query_all(By::new().predicate(|n| n.role() == Role::Label)) {
+                    let r = node.rect();
+                    if r.max.x > width + 1.0 || r.min.x < -1.0 {
+                        let ak = node.accesskit_node();
+                        let text = ak.label().or_else(|| ak.value()).unwrap_or_default();
+                        problems.push(format!(
+                            "{link}: \"{}\" spans x = {:.0} to {:.0}",
+                            text.chars().take(60).collect::<String>(),
+                            r.min.x,
+                            r.max.x
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
