@@ -100,3 +100,63 @@ fn interesting_states() {
     }
     results.unwrap();
 }
+
+/// One exercise per essay lesson, as a learner sees it after a wrong answer: the question, the
+/// answer with its feedback, and the worked solution (the first kind that takes numbers, each
+/// input answered 1, 2, 3…, which none of those exercises accepts).
+#[test]
+fn practice_wrong_answer_and_solution() {
+    use egui_kittest::kittest::{NodeT, Queryable};
+    use rotlab::practice::{kinds, read_answers, Input};
+    let mut results = egui_kittest::SnapshotResults::new();
+    for id in RotlabApp::lesson_ids() {
+        let Some((k, kind)) = kinds(id).iter().enumerate().find(|(k, kind)| {
+            let ex = kind.exercise(id, *k, 0);
+            ex.inputs.iter().all(|i| matches!(i, Input::Numbers { .. }))
+        }) else {
+            continue;
+        };
+        let ex = kind.exercise(id, k, 0);
+        let answers: Vec<String> = ex
+            .inputs
+            .iter()
+            .map(|i| match i {
+                Input::Numbers { count, .. } => (1..=*count)
+                    .map(|k| k.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                Input::Choice { .. } => String::new(),
+            })
+            .collect();
+        let read = read_answers(&ex.inputs, &answers).expect("1, 2, 3… read");
+        assert!(
+            !(ex.check)(&read).correct,
+            "{id}: 1, 2, 3… is a wrong answer"
+        );
+        let mut h = app(
+            &format!("#{id}?v=1&practice.kind={k}&practice.solution=true"),
+            DESKTOP,
+            false,
+        );
+        // Typed through the page: the practice part's fields are the lesson's only text boxes.
+        let fields: Vec<_> = h
+            .query_all_by_role(egui::accesskit::Role::TextInput)
+            .map(|n| n.accesskit_node().id())
+            .collect();
+        assert_eq!(fields.len(), answers.len(), "{id}: one text box per input");
+        for (field, text) in fields.into_iter().zip(&answers) {
+            h.get_by(|n| n.id() == field).set_text_value_accesskit(text);
+            h.run();
+        }
+        h.get_by_label("Check").scroll_to_me();
+        h.run();
+        h.get_by_label("Check").click();
+        h.run();
+        assert!(
+            h.query_by_label_contains("Not yet.").is_some(),
+            "{id}: the feedback is shown"
+        );
+        results.add(h.try_snapshot_options(format!("practice-{id}"), &snapshot_options()));
+    }
+    results.unwrap();
+}

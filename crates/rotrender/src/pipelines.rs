@@ -68,29 +68,6 @@ fn sample_count_for(
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn software_rasterizers_draw_figures_without_msaa() {
-        let yes = |_| true;
-        let no = |_| false;
-        use wgpu::DeviceType::*;
-        assert_eq!(sample_count_for(DiscreteGpu, yes, None), 4);
-        assert_eq!(sample_count_for(IntegratedGpu, yes, None), 4);
-        assert_eq!(sample_count_for(Cpu, yes, None), 1);
-        assert_eq!(sample_count_for(DiscreteGpu, no, None), 1);
-        assert_eq!(sample_count_for(Cpu, yes, Some(4)), 4);
-        assert_eq!(sample_count_for(DiscreteGpu, yes, Some(1)), 1);
-        assert_eq!(
-            sample_count_for(Cpu, no, Some(4)),
-            1,
-            "never more than the adapter can"
-        );
-    }
-}
-
 /// One uploaded mesh.
 pub(crate) struct GpuMesh {
     pub vertices: wgpu::Buffer,
@@ -371,5 +348,28 @@ fn upload(device: &wgpu::Device, data: &MeshData) -> GpuMesh {
         vertices,
         indices,
         index_count: data.indices.len() as u32,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn software_rasterizers_draw_figures_without_msaa() {
+        let yes = |_| true;
+        let no = |_| false;
+        use wgpu::DeviceType::*;
+        assert_eq!(sample_count_for(DiscreteGpu, yes, None), 4);
+        assert_eq!(sample_count_for(IntegratedGpu, yes, None), 4);
+        assert_eq!(sample_count_for(Cpu, yes, None), 1);
+        assert_eq!(sample_count_for(DiscreteGpu, no, None), 1);
+        assert_eq!(sample_count_for(Cpu, yes, Some(4)), 4);
+        assert_eq!(sample_count_for(DiscreteGpu, yes, Some(1)), 1);
+        assert_eq!(
+            sample_count_for(Cpu, no, Some(4)),
+            1,
+            "never more than the adapter can"
+        );
     }
 }

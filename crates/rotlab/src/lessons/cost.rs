@@ -23,6 +23,7 @@ pub struct Cost {
     pub drift_step_deg: f64,
     /// Drift: also show the runs renormalized after every step.
     pub renormalize: bool,
+    pub practice: crate::practice::Practice,
     #[serde(skip)]
     table: Vec<CostRow>,
     #[serde(skip)]
@@ -42,6 +43,7 @@ impl Default for Cost {
             drift_steps: 10_000.0,
             drift_step_deg: 1.0,
             renormalize: false,
+            practice: crate::practice::Practice::default(),
             table: cost_table(),
             bench: Bench::Idle,
             drift: None,
@@ -527,5 +529,7 @@ impl Lesson for Cost {
         self.claims(ui, cx.narrow);
         self.benchmark(ui, cx.narrow);
         self.drift_section(ui);
+        let id = self.info().id;
+        self.practice.show(ui, cx, id, crate::practice::cost::KINDS);
     }
 }

@@ -25,6 +25,7 @@ pub struct Quaternions {
     pub q2: [f64; 4],
     /// Show the essay's Table 1 beside the computed one.
     pub show_essay_table: bool,
+    pub practice: crate::practice::Practice,
     #[serde(skip)]
     field_error: [Option<String>; 2],
     #[serde(skip)]
@@ -40,6 +41,7 @@ impl Default for Quaternions {
             q1: [1.0, 2.0, 3.0, 4.0],
             q2: [5.0, 6.0, 7.0, 8.0],
             show_essay_table: false,
+            practice: crate::practice::Practice::default(),
             field_error: [None, None],
             last_good: [None, None],
             hovered: None,
@@ -579,5 +581,8 @@ impl Lesson for Quaternions {
         }
         self.calculator(ui, cx.narrow);
         self.properties(ui, cx.narrow);
+        let id = self.info().id;
+        self.practice
+            .show(ui, cx, id, crate::practice::quaternions::KINDS);
     }
 }

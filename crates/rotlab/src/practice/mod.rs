@@ -267,7 +267,9 @@ pub struct Practice {
     pub kind: usize,
     /// Which exercise of that kind: 0 is the first.
     pub number: u64,
-    /// The text of each input (a choice as its index).
+    /// The text of each input (a choice as its index). Not part of links or storage: a class
+    /// link gives the exercise, not the sender's answers.
+    #[serde(skip)]
     pub answers: Vec<String>,
     pub hint: bool,
     pub solution: bool,
@@ -344,7 +346,8 @@ impl Practice {
                 Given::Matrix3(m) => widgets::matrix3(ui, &format!("practice-given-{g}"), m),
             }
         }
-        self.answers.resize(exercise.inputs.len(), String::new());
+        // What was typed is resized only when something is typed: showing changes nothing.
+        let typed = |answers: &[String], i: usize| answers.get(i).cloned().unwrap_or_default();
         let mut edited = false;
         for (i, input) in exercise.inputs.iter().enumerate() {
             match input {
@@ -355,23 +358,27 @@ impl Practice {
                             1 => "a number".to_owned(),
                             n => format!("{n} numbers, e.g. 1, -1/2, √2/2"),
                         };
+                        let mut text = typed(&self.answers, i);
                         let r = ui
                             .add(
-                                egui::TextEdit::singleline(&mut self.answers[i])
+                                egui::TextEdit::singleline(&mut text)
                                     .hint_text(hint)
                                     .desired_width(230.0),
                             )
                             .labelled_by(name);
-                        edited |= r.changed();
+                        if r.changed() {
+                            self.set_answer(exercise.inputs.len(), i, text);
+                            edited = true;
+                        }
                     });
                 }
                 Input::Choice { label, options } => {
                     ui.horizontal_wrapped(|ui| {
                         ui.label(format!("{label}:"));
                         for (k, option) in options.iter().enumerate() {
-                            let on = self.answers[i] == k.to_string();
+                            let on = typed(&self.answers, i) == k.to_string();
                             if ui.selectable_label(on, option).clicked() {
-                                self.answers[i] = k.to_string();
+                                self.set_answer(exercise.inputs.len(), i, k.to_string());
                                 edited = true;
                             }
                         }
@@ -429,6 +436,12 @@ impl Practice {
         }
     }
 
+    /// Sets answer `i` of `count`.
+    fn set_answer(&mut self, count: usize, i: usize, text: String) {
+        self.answers.resize(count.max(i + 1), String::new());
+        self.answers[i] = text;
+    }
+
     /// A new exercise: nothing typed, nothing revealed.
     fn fresh(&mut self) {
         self.answers.clear();
@@ -461,7 +474,7 @@ fn ghost_figure(
     let to_glam = |q: Quat<f64>| glam::Mat3::from(q.to_mat3().cast::<f32>());
     scene.axis_triad(left, to_glam(target), 1.0, colors::AXES, ["x", "y", "z"]);
     scene.label(
-        left + glam::Vec3::new(0.0, 0.0, -1.1),
+        left + glam::Vec3::new(0.0, 0.0, -1.35),
         "target",
         colors::VECTOR,
     );
@@ -470,13 +483,13 @@ fn ghost_figure(
             scene.axis_triad(right, to_glam(q), 1.0, colors::AXES_FAINT, ["x", "y", "z"]);
             let off = q.angle_to(target).to_degrees();
             scene.label(
-                right + glam::Vec3::new(0.0, 0.0, -1.1),
+                right + glam::Vec3::new(0.0, 0.0, -1.35),
                 format!("yours ({}° off)", widgets::fmt_fixed(off, 1)),
                 colors::VECTOR_RESULT,
             );
         }
         None => scene.label(
-            right + glam::Vec3::new(0.0, 0.0, -1.1),
+            right + glam::Vec3::new(0.0, 0.0, -1.35),
             "yours: none yet",
             colors::VECTOR_RESULT,
         ),

@@ -1,0 +1,441 @@
+//! The practice exercises of §3.1–3.7 (quaternions, rotating vectors, cost, slerp): for every
+//! kind and exercises 0..20, the answer computed independently — with glam, or from counts
+//! written out by hand — is accepted, and a known mistake is refused with its own reason.
+//! Each exercise's parameters are read back from its `summary`.
+
+use std::collections::HashMap;
+
+use glam::{DQuat, DVec3};
+use rotlab::practice::{kinds, Answer, Exercise, Input, Kind, Verdict};
+
+const NUMBERS: std::ops::Range<u64> = 0..20;
+
+/// The kind of `lesson` called `name`, with its index.
+fn kind(lesson: &str, name: &str) -> (usize, &'static Kind) {
+    kinds(lesson)
+        .iter()
+        .enumerate()
+        .find(|(_, k)| k.name == name)
+        .unwrap_or_else(|| panic!("{lesson} has no kind {name:?}"))
+}
+
+/// `key=value` pairs of a summary.
+fn params(ex: &Exercise) -> HashMap<String, String> {
+    ex.summary
+        .split_whitespace()
+        .filter_map(|kv| kv.split_once('='))
+        .map(|(k, v)| (k.to_owned(), v.to_owned()))
+        .collect()
+}
+
+fn nums(s: &str) -> Vec<f64> {
+    s.split(',')
+        .map(|x| x.parse().unwrap_or_else(|_| panic!("not a number: {x}")))
+        .collect()
+}
+
+fn num(p: &HashMap<String, String>, key: &str) -> f64 {
+    nums(&p[key])[0]
+}
+
+/// `[w, x, y, z]` (glam stores x, y, z, w).
+fn wxyz(q: DQuat) -> Vec<f64> {
+    vec![q.w, q.x, q.y, q.z]
+}
+
+fn quat(v: &[f64]) -> DQuat {
+    DQuat::from_xyzw(v[1], v[2], v[3], v[0])
+}
+
+fn vec3(v: &[f64]) -> DVec3 {
+    DVec3::new(v[0], v[1], v[2])
+}
+
+fn check(ex: &Exercise, answers: &[Answer]) -> Verdict {
+    (ex.check)(answers)
+}
+
+fn numbers(v: Vec<f64>) -> Answer {
+    Answer::Numbers(v)
+}
+
+/// The index of the choice whose text is `text`.
+fn choice(ex: &Exercise, text: &str) -> Answer {
+    let Input::Choice { options, .. } = &ex.inputs[0] else {
+        panic!("{}: not a choice", ex.summary)
+    };
+    let at = options
+        .iter()
+        .position(|o| o == text)
+        .unwrap_or_else(|| panic!("{}: no option {text:?} in {options:?}", ex.summary));
+    Answer::Choice(at)
+}
+
+fn accepted(ex: &Exercise, answers: &[Answer]) {
+    let v = check(ex, answers);
+    assert!(
+        v.correct,
+        "{}: {answers:?} refused: {}",
+        ex.summary, v.message
+    );
+}
+
+fn refused(ex: &Exercise, answers: &[Answer], phrase: &str) {
+    let v = check(ex, answers);
+    assert!(!v.correct, "{}: {answers:?} accepted", ex.summary);
+    assert!(
+        v.message.contains(phrase),
+        "{}: {answers:?}: {:?} lacks {phrase:?}",
+        ex.summary,
+        v.message
+    );
+}
+
+/// Every exercise of a kind for the numbers 0..20.
+fn each(lesson: &str, name: &str, mut f: impl FnMut(&Exercise, &HashMap<String, String>)) {
+    let (index, k) = kind(lesson, name);
+    for number in NUMBERS {
+        let ex = k.exercise(lesson, index, number);
+        assert!(!ex.hint.is_empty() && !ex.solution.is_empty() && !ex.tolerance.is_empty());
+        f(&ex, &params(&ex));
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// §3.1–3.3 quaternions
+
+#[test]
+fn quaternions_fill_the_table() {
+    // Hamilton's rules, written out: ij = k, jk = i, ki = j, the reverses negated, squares −1.
+    let table: HashMap<(&str, &str), &str> = [
+        (("i", "i"), "−1"),
+        (("j", "j"), "−1"),
+        (("k", "k"), "−1"),
+        (("i", "j"), "k"),
+        (("j", "k"), "i"),
+        (("k", "i"), "j"),
+        (("j", "i"), "−k"),
+        (("k", "j"), "−i"),
+        (("i", "k"), "−j"),
+    ]
+    .into_iter()
+    .collect();
+    let mut seen = (0, 0);
+    each("quaternions", "fill the table", |ex, p| {
+        let (r, c) = (p["row"].as_str(), p["col"].as_str());
+        accepted(ex, &[choice(ex, table[&(r, c)])]);
+        if r == c {
+            seen.0 += 1;
+            refused(ex, &[choice(ex, "1")], "each unit squared is −1");
+        } else {
+            seen.1 += 1;
+            refused(
+                ex,
+                &[choice(ex, table[&(c, r)])],
+                "the table is read row × column and quaternions do not commute",
+            );
+        }
+    });
+    assert!(seen.1 > 0, "no off-diagonal cell in 20 exercises");
+}
+
+#[test]
+fn quaternions_multiply() {
+    each("quaternions", "multiply", |ex, p| {
+        let (q1, q2) = (quat(&nums(&p["q1"])), quat(&nums(&p["q2"])));
+        accepted(ex, &[numbers(wxyz(q1 * q2))]);
+        refused(ex, &[numbers(wxyz(q2 * q1))], "wrong order");
+        let mut plus_dot = wxyz(q1 * q2);
+        plus_dot[0] = q1.w * q2.w + q1.xyz().dot(q2.xyz());
+        if q1.xyz().dot(q2.xyz()) != 0.0 {
+            refused(
+                ex,
+                &[numbers(plus_dot)],
+                "the dot product counts negatively",
+            );
+        }
+    });
+}
+
+#[test]
+fn quaternions_conjugate_norm_inverse() {
+    let mut asked = HashMap::new();
+    each("quaternions", "conjugate, norm, inverse", |ex, p| {
+        let q = quat(&nums(&p["q"]));
+        *asked.entry(p["ask"].clone()).or_insert(0) += 1;
+        match p["ask"].as_str() {
+            "conjugate" => {
+                accepted(ex, &[numbers(wxyz(q.conjugate()))]);
+                refused(ex, &[numbers(wxyz(-q))], "That is −q");
+            }
+            "norm" => {
+                accepted(ex, &[numbers(vec![q.length()])]);
+                refused(ex, &[numbers(vec![q.length_squared()])], "That is |q|²");
+            }
+            "inverse" => {
+                // glam's inverse assumes a unit quaternion (it is the conjugate): divide by |q|².
+                accepted(ex, &[numbers(wxyz(q.conjugate() / q.length_squared()))]);
+                refused(
+                    ex,
+                    &[numbers(wxyz(q.conjugate()))],
+                    "you forgot to divide by |q|²",
+                );
+            }
+            other => panic!("unknown ask {other}"),
+        }
+    });
+    assert_eq!(asked.len(), 3, "all three asked in 20: {asked:?}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// §3.4 rotating vectors
+
+#[test]
+fn rotating_vectors_build_q() {
+    each("rotating-vectors", "build q", |ex, p| {
+        let axis = vec3(&nums(&p["axis"]));
+        let theta = num(p, "angle");
+        let q = DQuat::from_axis_angle(axis.normalize(), theta.to_radians());
+        accepted(ex, &[numbers(wxyz(q))]);
+        let minus = check(ex, &[numbers(wxyz(-q))]);
+        assert!(minus.correct, "{}: −q refused", ex.summary);
+        assert!(
+            minus
+                .message
+                .contains("−q is the same rotation: unit quaternions cover the rotations twice"),
+            "{}",
+            minus.message
+        );
+        let full = DQuat::from_axis_angle(axis.normalize(), (2.0 * theta).to_radians());
+        refused(ex, &[numbers(wxyz(full))], "your q turns by 2θ");
+        let radians = DQuat::from_axis_angle(axis.normalize(), theta);
+        refused(ex, &[numbers(wxyz(radians))], "as radians");
+        if (axis.length() - 1.0).abs() > 1e-9 {
+            let (s, c) = (theta / 2.0).to_radians().sin_cos();
+            let raw = vec![c, axis.x * s, axis.y * s, axis.z * s];
+            refused(ex, &[numbers(raw)], "normalise the axis first");
+        }
+    });
+}
+
+#[test]
+fn rotating_vectors_predict() {
+    each("rotating-vectors", "predict q p q*", |ex, p| {
+        let axis = vec3(&nums(&p["axis"])).normalize();
+        let theta = num(p, "angle").to_radians();
+        let v = vec3(&nums(&p["v"]));
+        let q = DQuat::from_axis_angle(axis, theta);
+        let r = q.mul_vec3(v);
+        accepted(ex, &[numbers(r.to_array().to_vec())]);
+        let back = q.conjugate().mul_vec3(v);
+        if (back - r).length() > 0.05 {
+            refused(ex, &[numbers(back.to_array().to_vec())], "turned by −θ");
+        } else {
+            let half = DQuat::from_axis_angle(axis, theta / 2.0).mul_vec3(v);
+            refused(
+                ex,
+                &[numbers(half.to_array().to_vec())],
+                "holds half the angle",
+            );
+        }
+    });
+}
+
+#[test]
+fn rotating_vectors_axis_and_angle() {
+    each("rotating-vectors", "axis and angle of q", |ex, p| {
+        let axis = vec3(&nums(&p["axis"])).normalize();
+        let theta = num(p, "angle");
+        let a = |v: DVec3| numbers(v.to_array().to_vec());
+        let deg = |d: f64| numbers(vec![d]);
+        accepted(ex, &[a(axis), deg(theta)]);
+        for (other, d) in [
+            (-axis, -theta),
+            (-axis, 360.0 - theta),
+            (axis, theta - 360.0),
+        ] {
+            let v = check(ex, &[a(other), deg(d)]);
+            assert!(v.correct, "{}: ({other}, {d}) refused", ex.summary);
+            assert!(v.message.contains("The same rotation"), "{}", v.message);
+        }
+        refused(ex, &[a(axis), deg(theta / 2.0)], "That is θ/2");
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// §3.5 cost. The counts written out by hand, as docs/errata.md §13 tabulates them (the factored
+// matrix is counted by hand in rotmath's count.rs: 3 doublings, 9 products, 15 additions).
+
+const MATRIX_VECTOR: (u64, u64) = (9, 6);
+const LITERAL: (u64, u64) = (32, 24);
+const OPTIMIZED: (u64, u64) = (18, 12);
+const TO_MATRIX: (u64, u64) = (18, 12);
+const TO_MATRIX_FACTORED: (u64, u64) = (9, 15);
+
+fn pair((m, a): (u64, u64)) -> Answer {
+    Answer::Numbers(vec![m as f64, a as f64])
+}
+
+fn one(n: u64) -> Answer {
+    Answer::Numbers(vec![n as f64])
+}
+
+#[test]
+fn cost_count_per_point() {
+    each("cost", "count per point", |ex, p| {
+        match p["method"].as_str() {
+            "matrix" => {
+                accepted(ex, &[pair(MATRIX_VECTOR)]);
+                let with_conversion =
+                    (MATRIX_VECTOR.0 + TO_MATRIX.0, MATRIX_VECTOR.1 + TO_MATRIX.1);
+                refused(ex, &[pair(with_conversion)], "counts building M");
+            }
+            "literal" => {
+                accepted(ex, &[pair(LITERAL)]);
+                refused(ex, &[pair((16, 12))], "one Hamilton product");
+            }
+            "optimized" => {
+                accepted(ex, &[pair(OPTIMIZED)]);
+                refused(ex, &[pair(LITERAL)], "literally");
+            }
+            other => panic!("unknown method {other}"),
+        }
+    });
+}
+
+#[test]
+fn cost_n_points() {
+    each("cost", "N points", |ex, p| {
+        let n = num(p, "n") as u64;
+        let a = n * OPTIMIZED.0;
+        let b = TO_MATRIX.0 + n * MATRIX_VECTOR.0;
+        accepted(ex, &[one(a), one(b)]);
+        refused(
+            ex,
+            &[one(a), one(n * MATRIX_VECTOR.0)],
+            "leaves out building M",
+        );
+    });
+}
+
+#[test]
+fn cost_break_even() {
+    each("cost", "break-even", |ex, p| {
+        let conv = match p["conversion"].as_str() {
+            "essay" => TO_MATRIX,
+            "factored" => TO_MATRIX_FACTORED,
+            other => panic!("unknown conversion {other}"),
+        };
+        let of = |(m, a): (u64, u64)| match p["measure"].as_str() {
+            "both" => m + a,
+            "mul" => m,
+            "add" => a,
+            other => panic!("unknown measure {other}"),
+        };
+        let (k, m, q) = (of(conv), of(MATRIX_VECTOR), of(OPTIMIZED));
+        // By counting up: the first N at which the matrix route is strictly cheaper.
+        let n = (1..).find(|n| k + n * m < n * q).unwrap_or(0);
+        accepted(ex, &[one(n)]);
+        if n > 1 {
+            let tie = k + (n - 1) * m == (n - 1) * q;
+            refused(
+                ex,
+                &[one(n - 1)],
+                if tie { "cost the same" } else { "round up" },
+            );
+        }
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// §3.7 slerp
+
+#[test]
+fn slerp_midpoint() {
+    each("slerp", "the midpoint", |ex, p| {
+        let axis = vec3(&nums(&p["axis"])).normalize();
+        let theta = num(p, "angle");
+        let qb = DQuat::from_axis_angle(axis, theta.to_radians());
+        let mid = DQuat::IDENTITY.slerp(qb, 0.5);
+        let (_, angle) = mid.to_axis_angle();
+        accepted(ex, &[numbers(vec![angle.to_degrees()])]);
+        refused(ex, &[numbers(vec![theta])], "whole turn");
+        refused(ex, &[numbers(vec![theta / 4.0])], "halved twice");
+    });
+}
+
+#[test]
+fn slerp_which_method() {
+    each("slerp", "which method", |ex, p| {
+        let (right, wrong, phrase) = match p["ask"].as_str() {
+            "0" => ("slerp", "nlerp", "fastest in the middle"),
+            "1" => ("Euler lerp", "slerp", "constant angular speed"),
+            "2" => ("lerp (raw)", "slerp", "constant angular speed"),
+            "3" => ("nlerp", "slerp", "constant angular speed"),
+            other => panic!("unknown ask {other}"),
+        };
+        accepted(ex, &[choice(ex, right)]);
+        refused(ex, &[choice(ex, wrong)], phrase);
+    });
+}
+
+#[test]
+fn slerp_short_or_long() {
+    each("slerp", "short or long", |ex, p| {
+        let (qa, qb) = (
+            quat(&nums(&p["qa"])).normalize(),
+            quat(&nums(&p["qb"])).normalize(),
+        );
+        let negative = qa.dot(qb) < 0.0;
+        match p["ask"].as_str() {
+            "0" => {
+                let (right, wrong) = if negative {
+                    ("yes: q_a·q_b < 0", "no: q_a·q_b > 0")
+                } else {
+                    ("no: q_a·q_b > 0", "yes: q_a·q_b < 0")
+                };
+                accepted(ex, &[choice(ex, right)]);
+                refused(ex, &[choice(ex, wrong)], "q_a·q_b =");
+                refused(
+                    ex,
+                    &[choice(ex, "no: −q_b is another rotation")],
+                    "unit quaternions cover the rotations twice",
+                );
+            }
+            "1" => {
+                let short = "the short way (≤ 180°)";
+                let long = "the long way (> 180°)";
+                let (right, wrong) = if negative {
+                    (long, short)
+                } else {
+                    (short, long)
+                };
+                accepted(ex, &[choice(ex, right)]);
+                refused(ex, &[choice(ex, wrong)], "q_a·q_b =");
+            }
+            other => panic!("unknown ask {other}"),
+        }
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Determinism
+
+#[test]
+fn the_same_lesson_kind_and_number_give_the_same_exercise() {
+    for lesson in ["quaternions", "rotating-vectors", "cost", "slerp"] {
+        let ks = kinds(lesson);
+        assert!(ks.len() >= 3, "{lesson} has {} kinds", ks.len());
+        for (index, k) in ks.iter().enumerate() {
+            let mut summaries = std::collections::BTreeSet::new();
+            for number in NUMBERS {
+                let a = k.exercise(lesson, index, number);
+                let b = k.exercise(lesson, index, number);
+                assert_eq!(a.summary, b.summary, "{lesson} {index} {number}");
+                assert_eq!(a.question, b.question, "{lesson} {index} {number}");
+                summaries.insert(a.summary);
+            }
+            assert!(summaries.len() > 1, "{lesson} {}: always the same", k.name);
+        }
+    }
+}
