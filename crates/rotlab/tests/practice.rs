@@ -58,8 +58,28 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
         }
         let rad = (ex.check)(&[Answer::Numbers(vec![theta.to_radians()])]);
         assert!(!rad.correct);
-        // build the matrix: glam's columns
+        // drag the basis to M: M's columns, from the summary's entries as glam reads them
         let ex = k[1].exercise("rotation-2d", 1, n);
+        let m: Vec<f64> = param(&ex.summary, "m")
+            .split(',')
+            .map(|x| x.replace('\u{2212}', "-").parse().unwrap())
+            .collect();
+        let cols = glam::DMat2::from_cols_array(&[m[0], m[1], m[2], m[3]]);
+        let dragged =
+            |c: glam::DMat2| Answer::Numbers(vec![c.x_axis.x, c.x_axis.y, c.y_axis.x, c.y_axis.y]);
+        // snapped to 0.05, as the tips are
+        let snap = |v: f64| (v * 20.0).round() / 20.0;
+        let snapped =
+            glam::DMat2::from_cols_array(&[snap(m[0]), snap(m[1]), snap(m[2]), snap(m[3])]);
+        assert!((ex.check)(&[dragged(snapped)]).correct, "{}", ex.summary);
+        if (cols - cols.transpose()).abs_diff_eq(glam::DMat2::ZERO, 0.1) {
+            // symmetric: rows and columns agree
+        } else {
+            let rows = (ex.check)(&[dragged(cols.transpose())]);
+            assert!(rows.message.contains("M's rows"), "{}", rows.message);
+        }
+        // build the matrix: glam's columns
+        let ex = k[2].exercise("rotation-2d", 2, n);
         let m = glam::DMat2::from_angle(num(&ex.summary, "theta").to_radians());
         let col = |c: glam::DVec2| Answer::Numbers(vec![c.x, c.y]);
         assert!(
@@ -73,7 +93,7 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
             assert!(rows.message.contains("rows of R"), "{}", rows.message);
         }
         // rotate a vector
-        let ex = k[3].exercise("rotation-2d", 3, n);
+        let ex = k[4].exercise("rotation-2d", 4, n);
         let v: Vec<f64> = param(&ex.summary, "v")
             .split(',')
             .map(|x| x.parse().unwrap())
@@ -85,7 +105,7 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
     }
     // rotation, reflection or shear: the kind generated is the choice that is right
     for n in 0..30 {
-        let ex = k[2].exercise("rotation-2d", 2, n);
+        let ex = k[3].exercise("rotation-2d", 3, n);
         let which: usize = param(&ex.summary, "kind").parse().unwrap();
         assert!((ex.check)(&[Answer::Choice(which)]).correct);
         assert!(!(ex.check)(&[Answer::Choice((which + 1) % 3)]).correct);
@@ -160,4 +180,36 @@ fn progress_is_counted_remembered_and_cleared() {
     h.state_mut().start_over();
     h.run();
     assert!(has_label(&h, "§2.1  0 tried, 0 first time"));
+}
+
+/// The dragged answer: the tips of x and y moved with the pointer onto M's columns.
+#[test]
+fn dragging_the_basis_tips_answers_the_exercise() {
+    let mut h = app("#rotation-2d?v=1&practice.kind=1", DESKTOP, false);
+    let ex = kinds("rotation-2d")[1].exercise("rotation-2d", 1, 0);
+    let m: Vec<f64> = param(&ex.summary, "m")
+        .split(',')
+        .map(|x| x.replace('\u{2212}', "-").parse().unwrap())
+        .collect();
+    let name = "the images of (1, 0) and (0, 1)";
+    h.get_by_label(name).scroll_to_me();
+    h.run();
+    for (from, to) in [([1.0, 0.0], [m[0], m[1]]), ([0.0, 1.0], [m[2], m[3]])] {
+        let rect = h.get_by_label(name).rect();
+        // The plot shows −2..2 on both axes, y up.
+        let at = |p: [f64; 2]| {
+            rect.center() + egui::vec2(p[0] as f32, -(p[1] as f32)) * (rect.width() / 4.0)
+        };
+        h.drag_at(at(from));
+        h.run();
+        h.hover_at(at(to));
+        h.run();
+        h.drop_at(at(to));
+        h.run();
+    }
+    click(&mut h, "Check");
+    assert!(
+        has_label_containing(&h, "Right. M = [x y] is"),
+        "dragged onto the columns of {m:?}"
+    );
 }

@@ -125,7 +125,7 @@ fn practice_wrong_answer_and_solution() {
                     .map(|k| k.to_string())
                     .collect::<Vec<_>>()
                     .join(", "),
-                Input::Choice { .. } => String::new(),
+                Input::Choice { .. } | Input::Tips { .. } => String::new(),
             })
             .collect();
         let read = read_answers(&ex.inputs, &answers).expect("1, 2, 3… read");

@@ -102,6 +102,16 @@ pub fn read_answers(inputs: &[Input], texts: &[String]) -> Result<Vec<Answer>, S
                 Input::Numbers { label, count } => parse_numbers(text, *count)
                     .map(Answer::Numbers)
                     .map_err(|e| format!("{label}: {e}")),
+                Input::Tips { label } => {
+                    let text = if text.is_empty() {
+                        super::tips::START
+                    } else {
+                        text
+                    };
+                    parse_numbers(text, 4)
+                        .map(Answer::Numbers)
+                        .map_err(|e| format!("{label}: {e}"))
+                }
                 Input::Choice { label, options } => text
                     .parse::<usize>()
                     .ok()

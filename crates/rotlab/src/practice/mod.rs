@@ -23,6 +23,7 @@ pub mod quaternions;
 pub mod rotating_vectors;
 pub mod rotation_2d;
 pub mod slerp;
+mod tips;
 
 use std::collections::BTreeMap;
 
@@ -115,6 +116,8 @@ pub enum Input {
         label: &'static str,
         options: Vec<String>,
     },
+    /// The images of (1, 0) and (0, 1), dragged on a plot: four numbers, `x₁, y₁, x₂, y₂`.
+    Tips { label: &'static str },
 }
 
 /// One answer, as read from its input.
@@ -371,6 +374,12 @@ impl Practice {
                             edited = true;
                         }
                     });
+                }
+                Input::Tips { label } => {
+                    if let Some(text) = tips::tips(ui, label, &typed(&self.answers, i)) {
+                        self.set_answer(exercise.inputs.len(), i, text);
+                        edited = true;
+                    }
                 }
                 Input::Choice { label, options } => {
                     ui.horizontal_wrapped(|ui| {

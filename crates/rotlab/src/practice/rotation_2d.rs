@@ -1,5 +1,6 @@
-//! Practice for §2.1, rotation in two dimensions: read a rotation's angle, build a matrix from
-//! where the basis vectors go, say what kind of map a matrix is, and rotate a vector by hand.
+//! Practice for §2.1, rotation in two dimensions: read a rotation's angle, drag the basis
+//! vectors' tips until the figure's matrix is a given M, build a matrix from where the basis
+//! vectors go, say what kind of map a matrix is, and rotate a vector by hand.
 
 use super::{close, list, wrong_entries, Answer, Exercise, Given, Input, Kind, Rng, Verdict};
 use rotmath::{Mat2, Quat, Vec2, Vec3};
@@ -8,6 +9,10 @@ pub const KINDS: &[Kind] = &[
     Kind {
         name: "read the angle",
         generate: read_angle,
+    },
+    Kind {
+        name: "drag the basis to M",
+        generate: drag_to_matrix,
     },
     Kind {
         name: "build the matrix",
@@ -101,6 +106,66 @@ fn read_angle(rng: &mut Rng) -> Exercise {
             (about_z(theta), yours)
         })),
         summary: format!("theta={theta}"),
+    }
+}
+
+fn drag_to_matrix(rng: &mut Rng) -> Exercise {
+    // A rotation most of the time; sometimes a shear or a mirror, so the columns are not
+    // always a turned pair.
+    let (m, what) = match rng.below(4) {
+        0 => {
+            let k = rng.pick(&[-1.0, -0.5, 0.5, 1.0]);
+            (
+                Mat2::from_rows([[1.0, k], [0.0, 1.0]]),
+                format!("a shear along x by {k}"),
+            )
+        }
+        1 => (
+            Mat2::from_rows([[-1.0, 0.0], [0.0, 1.0]]),
+            "the mirror in the y axis".to_owned(),
+        ),
+        _ => {
+            let theta = rng.pick(&ANGLES) as f64;
+            (Mat2::from_angle(theta.to_radians()), format!("R({theta}°)"))
+        }
+    };
+    let (x, y) = ([m.get(0, 0), m.get(1, 0)], [m.get(0, 1), m.get(1, 1)]);
+    let (rx, ry) = ([m.get(0, 0), m.get(0, 1)], [m.get(1, 0), m.get(1, 1)]);
+    let summary = format!("m={}", list(&[x[0], x[1], y[0], y[1]]).replace(' ', ""));
+    Exercise {
+        question: "Drag the tips of x and y until the figure's matrix M = [x y] is the one                    below (the letter F shows what it does to the plane)."
+            .to_owned(),
+        given: vec![Given::Matrix2(m)],
+        inputs: vec![Input::Tips {
+            label: "the images of (1, 0) and (0, 1)",
+        }],
+        tolerance: "within 0.05 per entry (the tips snap to 0.05)".to_owned(),
+        hint: "Each column of M is where a basis vector goes: the first column is the tip of x."
+            .to_owned(),
+        solution: vec![
+            format!("The first column ({}) is the image of (1, 0): put the tip of x there.", list(&x)),
+            format!("The second column ({}) is the image of (0, 1): put the tip of y there.", list(&y)),
+            format!("That M is {what}."),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let g = a[0].numbers();
+            let (gx, gy) = (&g[..2], &g[2..]);
+            if close(gx, &x, 0.05) && close(gy, &y, 0.05) {
+                return Verdict::right(format!("M = [x y] is {what}."));
+            }
+            if close(gx, &rx, 0.05) && close(gy, &ry, 0.05) {
+                return Verdict::wrong(
+                    "The tips are at M's rows: x goes to the first column (read down), not the                      first row.",
+                );
+            }
+            Verdict::wrong(format!(
+                "x is off in {}, y in {}.",
+                wrong_entries(gx, &x, 0.05),
+                wrong_entries(gy, &y, 0.05)
+            ))
+        }),
+        ghost: None,
+        summary,
     }
 }
 
