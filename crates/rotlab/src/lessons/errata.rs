@@ -202,6 +202,21 @@ pub fn errata() -> Vec<Erratum> {
         },
         Erratum {
             number: 14,
+            section: "§3.5",
+            title: "Quaternions are not the stored rotation in all three engines",
+            essay_says: "quaternions \"are the preferred rotation option in game popular game-making frameworks like the \
+                         Unity Game Engine, Unreal Engine and Godot\"",
+            in_fact: "Their documentation says otherwise for two of the three. Unity stores a Transform's rotation as a \
+                      Quaternion and shows Euler angles in the Inspector. Unreal's scene component stores its relative \
+                      rotation as an FRotator (pitch, yaw, roll: Euler angles), with FQuat overloads for computing. \
+                      Godot's Node3D stores a Basis (a 3×3 matrix) and offers both Euler angles and a quaternion \
+                      as properties. All three use quaternions to interpolate and compose; only Unity stores one \
+                      (sources: docs/sources.md §5)."
+                .into(),
+            links: vec![("Open the engine presets", "euler-angles", None)],
+        },
+        Erratum {
+            number: 15,
             section: "§3.7",
             title: "The slerp formula as written takes the long way, and divides 0 by 0",
             essay_says: "q = sin((1 − t)θ)/sin θ · q_a + sin(tθ)/sin θ · q_b, \"following the shortest arc\"",
@@ -214,7 +229,7 @@ pub fn errata() -> Vec<Erratum> {
             ],
         },
         Erratum {
-            number: 15,
+            number: 16,
             section: "§3.7",
             title: "Lerping quaternion coefficients does not jump",
             essay_says: "\"linear interpolation with the coefficients of quaternions … will result in non-smooth and \
@@ -226,7 +241,7 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![("Show lerp beside slerp", "slerp", state(slerp::Slerp::lerp_smooth()))],
         },
         Erratum {
-            number: 16,
+            number: 17,
             section: "§3.7",
             title: "Lerping Euler angles does not jump either",
             essay_says: "\"linearly interpolating between each individual Euler angle also results in non-smooth movement and \
