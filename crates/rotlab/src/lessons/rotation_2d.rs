@@ -373,31 +373,9 @@ impl Rotation2d {
             "Figure 3: drag the tips of the transformed basis vectors",
         );
         // Drag whichever tip the pointer started nearest to.
-        let drag_id = response.id.with("tip");
-        if response.drag_started() {
-            if let Some(p) = response.interact_pointer_pos() {
-                let dx = plot.to_screen(self.x_image).distance(p);
-                let dy = plot.to_screen(self.y_image).distance(p);
-                let pick = if dx.min(dy) > 30.0 {
-                    0u8
-                } else if dx <= dy {
-                    1
-                } else {
-                    2
-                };
-                ui.data_mut(|d| d.insert_temp(drag_id, pick));
-            }
-        }
-        if response.dragged() {
-            let pick: u8 = ui.data(|d| d.get_temp(drag_id).unwrap_or(0));
-            if let Some(p) = response.interact_pointer_pos() {
-                let w = plot.to_world(p).map(|c| (c * 100.0).round() / 100.0);
-                match pick {
-                    1 => self.x_image = w,
-                    2 => self.y_image = w,
-                    _ => {}
-                }
-            }
+        let mut tips = [self.x_image, self.y_image];
+        if plot.drag_points(ui, &response, &mut tips, 100.0, 1e3) {
+            [self.x_image, self.y_image] = tips;
         }
         let painter = ui.painter_at(plot.rect);
         plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 3, faint(ui));

@@ -2,9 +2,12 @@
 //! lesson's intrinsic ZYX, essay axes: z up, y the nose, x the right wing), read the angles of
 //! a matrix in a given order, and tell two orders of the same three turns apart.
 
-use super::{list, Answer, Exercise, Given, Input, Kind, Rng, Verdict};
+use super::{
+    degrees, euler_ghost, euler_quat, list, off_deg, radians_typed, wrap_deg, Answer, Exercise,
+    Given, Input, Kind, Rng, Verdict,
+};
 use crate::widgets::fmt;
-use rotmath::{Euler, EulerOrder, Frame, Mat3, Quat};
+use rotmath::{Euler, EulerOrder, Frame, Mat3};
 
 pub const KINDS: &[Kind] = &[
     Kind {
@@ -28,43 +31,14 @@ const MIDDLE: [i64; 6] = [-60, -45, -30, 30, 45, 60];
 /// Small turns (pitch in the first kind).
 const SMALL: [i64; 7] = [-60, -45, -30, 0, 30, 45, 60];
 
-/// `d` brought into (−180°, 180°].
-fn wrap_deg(d: f64) -> f64 {
-    let r = (d + 180.0).rem_euclid(360.0) - 180.0;
-    if r <= -180.0 {
-        r + 360.0
-    } else {
-        r
-    }
-}
-
-/// The rotation of a triple in degrees.
-fn quat(order: EulerOrder, frame: Frame, deg: &[f64]) -> Quat<f64> {
-    let t = [deg[0], deg[1], deg[2]].map(f64::to_radians);
-    Euler::new(order, frame, t).to_quat()
-}
-
 fn matrix(order: EulerOrder, frame: Frame, deg: &[f64]) -> Mat3<f64> {
     let t = [deg[0], deg[1], deg[2]].map(f64::to_radians);
     Euler::new(order, frame, t).to_mat3()
 }
 
-/// The angle between two rotations, in degrees.
-fn off_deg(a: Quat<f64>, b: Quat<f64>) -> f64 {
-    a.angle_to(b).to_degrees()
-}
-
 /// The same three angles, each to `tol` degrees (whole turns aside).
 fn same_triple(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| wrap_deg(x - y).abs() <= tol)
-}
-
-/// Degrees as the page prints them in prose (`30°, −45°, 60°`).
-fn degrees(deg: &[f64]) -> String {
-    deg.iter()
-        .map(|d| format!("{}°", fmt(*d)))
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 /// The field's label for the angles of `order` (a label must be `'static`).
@@ -88,12 +62,12 @@ fn match_ghost(rng: &mut Rng) -> Exercise {
             rng.pick(&SMALL) as f64,
         ];
         // Two turns at least, so that the order and the frame matter.
-        let fixed = quat(order, Frame::Extrinsic, &t);
-        if off_deg(quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
+        let fixed = euler_quat(order, Frame::Extrinsic, &t);
+        if off_deg(euler_quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
             break t;
         }
     };
-    let target = quat(order, Frame::Intrinsic, &want);
+    let target = euler_quat(order, Frame::Intrinsic, &want);
     let m = target.to_mat3();
     let (nose, wing) = (m.col(1).to_array(), m.col(0).to_array());
     Exercise {
@@ -133,7 +107,7 @@ fn match_ghost(rng: &mut Rng) -> Exercise {
         ],
         check: Box::new(move |a: &[Answer]| {
             let g = a[0].numbers();
-            let off = off_deg(target, quat(order, Frame::Intrinsic, g));
+            let off = off_deg(target, euler_quat(order, Frame::Intrinsic, g));
             if off <= 2.0 {
                 if same_triple(g, &want, 2.0) {
                     return Verdict::right(format!(
@@ -148,7 +122,7 @@ fn match_ghost(rng: &mut Rng) -> Exercise {
                     degrees(&want)
                 ));
             }
-            if off_deg(target, quat(order, Frame::Extrinsic, g)) <= 2.0 {
+            if off_deg(target, euler_quat(order, Frame::Extrinsic, g)) <= 2.0 {
                 return Verdict::wrong(
                     "Those angles reach the target if every turn is about the fixed axes \
                      (extrinsic, Rx(pitch)·Ry(roll)·Rz(yaw)). Here each turn is about the \
@@ -156,31 +130,20 @@ fn match_ghost(rng: &mut Rng) -> Exercise {
                 );
             }
             let swapped = [g[2], g[1], g[0]];
-            if off_deg(target, quat(order, Frame::Intrinsic, &swapped)) <= 2.0 {
+            if off_deg(target, euler_quat(order, Frame::Intrinsic, &swapped)) <= 2.0 {
                 return Verdict::wrong(
                     "Yaw and pitch are swapped: the first number turns about z (yaw), the last \
                      about x (pitch).",
                 );
             }
-            let as_deg: Vec<f64> = g.iter().map(|r| r.to_degrees()).collect();
-            if off_deg(target, quat(order, Frame::Intrinsic, &as_deg)) <= 2.0 {
-                return Verdict::wrong(format!(
-                    "Those are the angles in radians ({}); type degrees.",
-                    degrees(&as_deg)
-                ));
+            if let Some(v) = radians_typed(order, target, g, 2.0) {
+                return v;
             }
             Verdict::wrong(format!(
                 "Your angles give an orientation {off:.1}° away from the target."
             ))
         }),
-        ghost: Some(Box::new(move |a: &[Answer]| {
-            let yours = a
-                .first()
-                .map(Answer::numbers)
-                .filter(|g| g.len() == 3)
-                .map(|g| quat(order, Frame::Intrinsic, g));
-            (target, yours)
-        })),
+        ghost: Some(euler_ghost(order, target)),
         summary: format!("order=ZYX angles={},{},{}", want[0], want[1], want[2]),
     }
 }
@@ -199,13 +162,13 @@ fn matrix_to_angles(rng: &mut Rng) -> Exercise {
             rng.pick(&OUTER) as f64,
         ];
         // The extrinsic reading must give another rotation, or it is no mistake.
-        let fixed = quat(order, Frame::Extrinsic, &t);
-        if off_deg(quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
+        let fixed = euler_quat(order, Frame::Extrinsic, &t);
+        if off_deg(euler_quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
             break t;
         }
     };
     let m = matrix(order, Frame::Intrinsic, &want);
-    let target = quat(order, Frame::Intrinsic, &want);
+    let target = euler_quat(order, Frame::Intrinsic, &want);
     let [a0, a1, a2] = order.axes();
     let (i, k) = (a0.index(), a2.index());
     // Even orders (XYZ, YZX, ZXY) have +sin t2 at row a0, column a2; odd ones −sin t2.
@@ -252,7 +215,7 @@ fn matrix_to_angles(rng: &mut Rng) -> Exercise {
         ],
         check: Box::new(move |a: &[Answer]| {
             let g = a[0].numbers();
-            let off = off_deg(target, quat(order, Frame::Intrinsic, g));
+            let off = off_deg(target, euler_quat(order, Frame::Intrinsic, g));
             if off <= 0.5 {
                 if same_triple(g, &want, 0.5) {
                     return Verdict::right(format!("t1, t2, t3 = {}.", degrees(&want)));
@@ -264,32 +227,21 @@ fn matrix_to_angles(rng: &mut Rng) -> Exercise {
                     degrees(&want)
                 ));
             }
-            if off_deg(target, quat(order, Frame::Extrinsic, g)) <= 0.5 {
+            if off_deg(target, euler_quat(order, Frame::Extrinsic, g)) <= 0.5 {
                 return Verdict::wrong(format!(
                     "Those angles give M about the fixed axes (extrinsic {order}, \
                      R_{l2}(t3)·R_{l1}(t2)·R_{l0}(t1)): the turns applied in reverse. Intrinsic \
                      {order} multiplies in the letters' order, R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3)."
                 ));
             }
-            let as_deg: Vec<f64> = g.iter().map(|r| r.to_degrees()).collect();
-            if off_deg(target, quat(order, Frame::Intrinsic, &as_deg)) <= 0.5 {
-                return Verdict::wrong(format!(
-                    "Those are the angles in radians ({}); type degrees.",
-                    degrees(&as_deg)
-                ));
+            if let Some(v) = radians_typed(order, target, g, 0.5) {
+                return v;
             }
             Verdict::wrong(format!(
                 "Your angles give a rotation {off:.1}° away from M."
             ))
         }),
-        ghost: Some(Box::new(move |a: &[Answer]| {
-            let yours = a
-                .first()
-                .map(Answer::numbers)
-                .filter(|g| g.len() == 3)
-                .map(|g| quat(order, Frame::Intrinsic, g));
-            (target, yours)
-        })),
+        ghost: Some(euler_ghost(order, target)),
         summary: format!(
             "order={order} angles={},{},{}",
             want[0], want[1], want[2]

@@ -2,9 +2,12 @@
 //! couple at a lock (and whether by their sum or their difference), and leave a lock for a
 //! target orientation. Every check asks rotmath's [`analyze_gimbal`] or compares rotations.
 
-use super::{list, Answer, Exercise, Given, Input, Kind, Rng, Verdict};
+use super::{
+    degrees, euler_ghost, euler_quat, list, off_deg, radians_typed, wrap_deg, Answer, Exercise,
+    Given, Input, Kind, Rng, Verdict,
+};
 use crate::widgets::fmt;
-use rotmath::{analyze_gimbal, Euler, EulerOrder, Frame, GimbalAnalysis, Quat};
+use rotmath::{analyze_gimbal, Euler, EulerOrder, Frame, GimbalAnalysis};
 
 pub const KINDS: &[Kind] = &[
     Kind {
@@ -24,24 +27,9 @@ pub const KINDS: &[Kind] = &[
 /// Outer angles.
 const OUTER: [i64; 12] = [0, 10, 20, 30, 40, 45, 60, -10, -20, -30, -45, -60];
 
-/// `d` brought into (−180°, 180°].
-fn wrap_deg(d: f64) -> f64 {
-    let r = (d + 180.0).rem_euclid(360.0) - 180.0;
-    if r <= -180.0 {
-        r + 360.0
-    } else {
-        r
-    }
-}
-
 fn euler(order: EulerOrder, deg: &[f64]) -> Euler<f64> {
     let t = [deg[0], deg[1], deg[2]].map(f64::to_radians);
     Euler::new(order, Frame::Intrinsic, t)
-}
-
-fn quat(order: EulerOrder, frame: Frame, deg: &[f64]) -> Quat<f64> {
-    let t = [deg[0], deg[1], deg[2]].map(f64::to_radians);
-    Euler::new(order, frame, t).to_quat()
 }
 
 fn analyze(order: EulerOrder, deg: &[f64]) -> GimbalAnalysis {
@@ -52,18 +40,6 @@ fn analyze(order: EulerOrder, deg: &[f64]) -> GimbalAnalysis {
 /// lock value.
 fn counts_as_locked(g: &GimbalAnalysis) -> bool {
     g.locked || g.margin_deg < 0.5
-}
-
-fn off_deg(a: Quat<f64>, b: Quat<f64>) -> f64 {
-    a.angle_to(b).to_degrees()
-}
-
-/// Degrees in prose: `30°, 90°, −45°`.
-fn degrees(deg: &[f64]) -> String {
-    deg.iter()
-        .map(|d| format!("{}°", fmt(*d)))
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 /// The middle angle's lock values, as the page says them.
@@ -311,12 +287,12 @@ fn leave_lock(rng: &mut Rng) -> Exercise {
             rng.pick(&OUTER) as f64,
         ];
         // The extrinsic reading must be another rotation, or it is no mistake.
-        let fixed = quat(order, Frame::Extrinsic, &t);
-        if off_deg(quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
+        let fixed = euler_quat(order, Frame::Extrinsic, &t);
+        if off_deg(euler_quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
             break t;
         }
     };
-    let target = quat(order, Frame::Intrinsic, &want);
+    let target = euler_quat(order, Frame::Intrinsic, &want);
     let m = target.to_mat3();
     let [a0, _, a2] = order.axes();
     let [l0, l1, l2] = order.axes().map(|a| a.letter());
@@ -369,7 +345,7 @@ fn leave_lock(rng: &mut Rng) -> Exercise {
         ],
         check: Box::new(move |a: &[Answer]| {
             let g = a[0].numbers();
-            let off = off_deg(target, quat(order, Frame::Intrinsic, g));
+            let off = off_deg(target, euler_quat(order, Frame::Intrinsic, g));
             if off <= 2.0 {
                 let same = g
                     .iter()
@@ -398,32 +374,21 @@ fn leave_lock(rng: &mut Rng) -> Exercise {
                     fmt(g[1])
                 ));
             }
-            if off_deg(target, quat(order, Frame::Extrinsic, g)) <= 2.0 {
+            if off_deg(target, euler_quat(order, Frame::Extrinsic, g)) <= 2.0 {
                 return Verdict::wrong(format!(
                     "Those angles reach the target about the fixed axes (extrinsic {order}, \
                      R_{l2}(t3)·R_{l1}(t2)·R_{l0}(t1)). Intrinsic multiplies in the letters' \
                      order: R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3)."
                 ));
             }
-            let as_deg: Vec<f64> = g.iter().map(|r| r.to_degrees()).collect();
-            if off_deg(target, quat(order, Frame::Intrinsic, &as_deg)) <= 2.0 {
-                return Verdict::wrong(format!(
-                    "Those are the angles in radians ({}); type degrees.",
-                    degrees(&as_deg)
-                ));
+            if let Some(v) = radians_typed(order, target, g, 2.0) {
+                return v;
             }
             Verdict::wrong(format!(
                 "Your triple gives an orientation {off:.1}° away from the target."
             ))
         }),
-        ghost: Some(Box::new(move |a: &[Answer]| {
-            let yours = a
-                .first()
-                .map(Answer::numbers)
-                .filter(|g| g.len() == 3)
-                .map(|g| quat(order, Frame::Intrinsic, g));
-            (target, yours)
-        })),
+        ghost: Some(euler_ghost(order, target)),
         summary: format!(
             "order={order} start={},{},{} target={},{},{}",
             start[0], start[1], start[2], want[0], want[1], want[2]

@@ -2,7 +2,9 @@
 //! vectors' tips until the figure's matrix is a given M, build a matrix from where the basis
 //! vectors go, say what kind of map a matrix is, and rotate a vector by hand.
 
-use super::{close, list, wrong_entries, Answer, Exercise, Given, Input, Kind, Rng, Verdict};
+use super::{
+    close, list, wrap_deg, wrong_entries, Answer, Exercise, Given, Input, Kind, Rng, Verdict,
+};
 use rotmath::{Mat2, Quat, Vec2, Vec3};
 
 pub const KINDS: &[Kind] = &[
@@ -32,16 +34,6 @@ pub const KINDS: &[Kind] = &[
 const ANGLES: [i64; 14] = [
     30, 45, 60, 90, 120, 135, 150, 180, -30, -45, -60, -90, -120, -150,
 ];
-
-/// `a − b` brought into (−180°, 180°].
-fn wrap_deg(d: f64) -> f64 {
-    let r = (d + 180.0).rem_euclid(360.0) - 180.0;
-    if r <= -180.0 {
-        r + 360.0
-    } else {
-        r
-    }
-}
 
 fn about_z(deg: f64) -> Quat<f64> {
     Quat::from_unit_axis_angle(Vec3::new(0.0, 0.0, 1.0), deg.to_radians())

@@ -2,7 +2,7 @@
 //! which property, and whether slerp must negate q_b to take the short way.
 
 use super::quaternions::{exact, exact_list, plain, quat_text, small_quat};
-use super::{list, Answer, Exercise, Given, Input, Kind, Rng, Verdict};
+use super::{list, wrap_deg, Answer, Exercise, Given, Input, Kind, Rng, Verdict};
 use rotmath::{slerp, Arc, Quat, Vec3};
 
 pub const KINDS: &[Kind] = &[
@@ -30,16 +30,6 @@ const AXES: [[f64; 3]; 7] = [
     [0.0, 0.0, -1.0],
     [1.0, 1.0, 1.0],
 ];
-
-/// `d` brought into (−180°, 180°].
-fn wrap_deg(d: f64) -> f64 {
-    let r = (d + 180.0).rem_euclid(360.0) - 180.0;
-    if r <= -180.0 {
-        r + 360.0
-    } else {
-        r
-    }
-}
 
 // ---------------------------------------------------------------------------------------------
 // 1. The midpoint

@@ -15,40 +15,14 @@ pub const START: &str = "1, 0, 0, 1";
 pub fn tips(ui: &mut Ui, label: &str, text: &str) -> Option<String> {
     let values = super::parse_numbers(if text.is_empty() { START } else { text }, 4)
         .unwrap_or_else(|_| vec![1.0, 0.0, 0.0, 1.0]);
-    let (mut x, mut y) = ([values[0], values[1]], [values[2], values[3]]);
+    let (x, y) = ([values[0], values[1]], [values[2], values[3]]);
     ui.label(format!("{label}: drag the ringed tips."));
     let side = ui.available_width().min(300.0);
     let (plot, response) = Plot2d::new(ui, side, 2.0, Sense::drag(), label);
-    let pick_id = response.id.with("tip");
-    if response.drag_started() {
-        if let Some(p) = response.interact_pointer_pos() {
-            let (dx, dy) = (plot.to_screen(x).distance(p), plot.to_screen(y).distance(p));
-            let pick: u8 = if dx.min(dy) > 30.0 {
-                0
-            } else if dx <= dy {
-                1
-            } else {
-                2
-            };
-            ui.data_mut(|d| d.insert_temp(pick_id, pick));
-        }
-    }
-    let mut changed = false;
-    if response.dragged() {
-        let pick: u8 = ui.data(|d| d.get_temp(pick_id).unwrap_or(0));
-        if let Some(p) = response.interact_pointer_pos() {
-            // Snapped to 0.05: the exercises' tolerance is wider than that.
-            let w = plot
-                .to_world(p)
-                .map(|c| ((c * 20.0).round() / 20.0).clamp(-1.9, 1.9));
-            match pick {
-                1 => x = w,
-                2 => y = w,
-                _ => {}
-            }
-            changed = pick != 0;
-        }
-    }
+    let mut tips = [x, y];
+    // Snapped to 0.05: the exercises' tolerance is wider than that.
+    let changed = plot.drag_points(ui, &response, &mut tips, 20.0, 1.9);
+    let [x, y] = tips;
     let painter = ui.painter_at(plot.rect);
     let faint = Stroke::new(1.0, ui.visuals().weak_text_color().gamma_multiply(0.35));
     plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 2, faint);

@@ -45,6 +45,44 @@ impl Plot2d {
         [f64::from(d.x), f64::from(-d.y)]
     }
 
+    /// Lets the pointer drag whichever of `points` it pressed nearest to (within 30 points),
+    /// snapped to `1/snap` and kept within ±`limit`. Returns whether a point moved.
+    pub fn drag_points(
+        &self,
+        ui: &Ui,
+        response: &egui::Response,
+        points: &mut [[f64; 2]],
+        snap: f64,
+        limit: f64,
+    ) -> bool {
+        let pick_id = response.id.with("dragged point");
+        if response.drag_started() {
+            if let Some(p) = response.interact_pointer_pos() {
+                let nearest = points
+                    .iter()
+                    .enumerate()
+                    .map(|(i, q)| (i, self.to_screen(*q).distance(p)))
+                    .filter(|(_, d)| *d <= 30.0)
+                    .min_by(|a, b| a.1.total_cmp(&b.1))
+                    .map(|(i, _)| i);
+                ui.data_mut(|d| d.insert_temp(pick_id, nearest));
+            }
+        }
+        if !response.dragged() {
+            return false;
+        }
+        let pick: Option<usize> = ui.data(|d| d.get_temp(pick_id).flatten());
+        match (pick, response.interact_pointer_pos()) {
+            (Some(i), Some(p)) if i < points.len() => {
+                points[i] = self
+                    .to_world(p)
+                    .map(|c| ((c * snap).round() / snap).clamp(-limit, limit));
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// Grid lines of the lattice spanned by columns `a`, `b` (integer combinations).
     pub fn lattice(&self, painter: &Painter, a: [f64; 2], b: [f64; 2], n: i32, stroke: Stroke) {
         let n_f = f64::from(n);
