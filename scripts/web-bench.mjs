@@ -1,6 +1,9 @@
 #!/usr/bin/env node
 // Measures rotlab's web build: download sizes, time from navigation to the first frame in each
-// backend (headless chromium, from localhost), and memory after visiting every lesson.
+// backend (headless chromium, from localhost), and memory after visiting every lesson; and the
+// same first frame and sizes for an empty eframe + wgpu app (crates/floor-web: a heading and a
+// side panel of ten labels, built with the same profile and wasm-bindgen settings, once, into
+// target/floor-web-dist/), interleaved with rotlab run by run, as ratios.
 //
 //   bash scripts/web.sh build && node scripts/web-bench.mjs [--runs 5] [--json FILE]
 //
@@ -8,7 +11,7 @@
 // figures. Every run uses a fresh chromium profile, so nothing is cached between runs.
 
 import { execFileSync } from 'node:child_process';
-import { readdir, readFile, stat, writeFile } from 'node:fs/promises';
+import { cp, mkdir, readdir, readFile, rm, stat, writeFile } from 'node:fs/promises';
 import { cpus, loadavg, totalmem } from 'node:os';
 import path from 'node:path';
 import { brotliCompressSync, constants, gzipSync } from 'node:zlib';
@@ -16,6 +19,7 @@ import {
   BACKENDS,
   CHROMIUM,
   DIST,
+  REPO,
   dataset,
   launch,
   openPage,
@@ -40,15 +44,40 @@ const median = (xs) => {
 const mb = (n) => (n / 1e6).toFixed(2);
 const kb = (n) => (n / 1e3).toFixed(1);
 
-/** Raw, gzip -9 and brotli q11 sizes of every file the page loads. */
-async function sizes() {
+/** The empty app's build (crates/floor-web), made once: kept while no source is newer. */
+const FLOOR_DIST = path.join(REPO, 'target', 'floor-web-dist');
+async function buildFloor() {
+  const crate = path.join(REPO, 'crates', 'floor-web');
+  const newest = async (dir) => {
+    let t = 0;
+    for (const e of await readdir(dir, { withFileTypes: true })) {
+      const p = path.join(dir, e.name);
+      t = Math.max(t, e.isDirectory() ? await newest(p) : (await stat(p)).mtimeMs);
+    }
+    return t;
+  };
+  const built = await stat(path.join(FLOOR_DIST, 'floor_bg.wasm')).then((s) => s.mtimeMs, () => 0);
+  if (built > (await newest(crate))) return;
+  process.stderr.write('building the empty app (crates/floor-web) for the floor, once\n');
+  const profile = process.env.WASM_PROFILE ?? 'wasm-release';
+  execFileSync('cargo', ['build', '-p', 'rotlab-floor-web', '--lib', '--target', 'wasm32-unknown-unknown', '--profile', profile], { stdio: 'inherit', cwd: REPO });
+  const targetDir = process.env.CARGO_TARGET_DIR ?? path.join(REPO, 'target');
+  await rm(FLOOR_DIST, { recursive: true, force: true });
+  await mkdir(FLOOR_DIST, { recursive: true });
+  execFileSync('wasm-bindgen', ['--target', 'web', '--no-typescript', '--remove-name-section', '--remove-producers-section', '--out-dir', FLOOR_DIST, '--out-name', 'floor', path.join(targetDir, 'wasm32-unknown-unknown', profile, 'rotlab_floor_web.wasm')], { stdio: 'inherit' });
+  await cp(path.join(crate, 'web'), FLOOR_DIST, { recursive: true });
+  execFileSync('node', [path.join(REPO, 'scripts', 'compress.mjs'), FLOOR_DIST], { stdio: 'ignore' });
+}
+
+/** Raw, gzip -9 and brotli q11 sizes of every file the page in `dir` loads. */
+async function sizes(dir = DIST) {
   const rows = [];
-  for (const name of (await readdir(DIST)).sort()) {
+  for (const name of (await readdir(dir)).sort()) {
     if (name.endsWith('.gz') || name.endsWith('.br')) continue;
-    const raw = await readFile(path.join(DIST, name));
+    const raw = await readFile(path.join(dir, name));
     const variant = async (ext, make) => {
       try {
-        return (await stat(path.join(DIST, name + ext))).size;
+        return (await stat(path.join(dir, name + ext))).size;
       } catch {
         return make(raw).length;
       }
@@ -136,17 +165,39 @@ async function warmLoads(server, backend, n) {
   }
 }
 
+/** The empty app's cold load: fresh profile, navigation to the end of its first frame. */
+async function floorLoad(server, backend) {
+  const browser = await launch(backend.flags);
+  try {
+    const { page, problems } = await openPage(browser.context, server.url);
+    await page.goto(`${server.url}?backend=${backend.query}`);
+    const data = await waitForFirstFrame(page);
+    if (data.backend !== backend.expect) throw new Error(`floor ${backend.name}: got backend ${data.backend}`);
+    if (problems.length) throw new Error(`floor ${backend.name}: ${problems.join('; ')}`);
+    return Number(data.firstFrameMs);
+  } finally {
+    await browser.close();
+  }
+}
+
+await buildFloor();
 const loadAtStart = loadavg()[0];
 const server = await startServer();
+const floorServer = await startServer({ root: FLOOR_DIST });
 try {
   const files = await sizes();
+  const floorFiles = await sizes(FLOOR_DIST);
   const backends = {};
+  const floors = {};
   const warm = {};
   for (const backend of BACKENDS) {
     const runs = [];
+    floors[backend.name] = [];
     for (let i = 0; i < RUNS; i++) {
+      // Interleaved: rotlab, then the empty app, run by run.
       runs.push(await coldLoad(server, backend, { walk: i === RUNS - 1 }));
-      process.stderr.write(`${backend.name} run ${i + 1}/${RUNS}: first frame ${runs.at(-1).firstFrameMs} ms\n`);
+      floors[backend.name].push(await floorLoad(floorServer, backend));
+      process.stderr.write(`${backend.name} run ${i + 1}/${RUNS}: first frame ${runs.at(-1).firstFrameMs} ms, empty app ${floors[backend.name].at(-1)} ms\n`);
     }
     backends[backend.name] = runs;
     warm[backend.name] = await warmLoads(server, backend, RUNS);
@@ -167,6 +218,17 @@ try {
       `| ${name} | ${median(ff).toFixed(0)} | ${Math.min(...ff).toFixed(0)} | ${Math.max(...ff).toFixed(0)} | ${median(w).toFixed(0)} | ${Math.min(...w).toFixed(0)} | ${Math.max(...w).toFixed(0)} | ${runs[0].transferred} |`,
     );
   }
+  const total = (rows) => rows.at(-1);
+  const [rt, ft] = [total(files), total(floorFiles)];
+  console.log('\nAgainst the empty eframe + wgpu app (crates/floor-web), same run, interleaved:\n');
+  console.log('| measure | rotlab | empty app | ratio | difference |\n|---|---:|---:|---:|---:|');
+  for (const [name, runs] of Object.entries(backends)) {
+    const [r, f] = [median(runs.map((x) => x.firstFrameMs)), median(floors[name])];
+    console.log(`| ${name} first frame, cold, median ms | ${r.toFixed(0)} | ${f.toFixed(0)} | ${(r / f).toFixed(2)} | ${(r - f).toFixed(0)} ms |`);
+  }
+  for (const k of ['gzip', 'brotli']) {
+    console.log(`| download, ${k} MB | ${mb(rt[k])} | ${mb(ft[k])} | ${(rt[k] / ft[k]).toFixed(2)} | ${mb(rt[k] - ft[k])} MB |`);
+  }
   const STEPS = ['main', 'fetch', 'wasm downloaded', 'instantiated', 'app-created', 'started', 'first-ui', 'first-frame'];
   console.log('\nWhere the time goes (median ms since navigation; wasm downloaded = the last byte of the module):\n');
   console.log(`| backend | ${STEPS.join(' | ')} |\n|---|${STEPS.map(() => '---:').join('|')}|`);
@@ -181,9 +243,10 @@ try {
     console.log(`| ${name} | ${r.lessonsVisited} | ${mb(r.jsHeapUsed)} | ${mb(r.jsHeapTotal)} | ${mb(r.wasmMemory)} |`);
   }
   if (JSON_OUT) {
-    await writeFile(JSON_OUT, JSON.stringify({ date: new Date().toISOString(), machine, files, backends, warm }, null, 2));
+    await writeFile(JSON_OUT, JSON.stringify({ date: new Date().toISOString(), machine, files, floorFiles, backends, floors, warm }, null, 2));
     console.error(`wrote ${JSON_OUT}`);
   }
 } finally {
   await server.close();
+  await floorServer.close();
 }
