@@ -288,8 +288,8 @@ fn axis_and_angle(rng: &mut Rng) -> Exercise {
         ],
         tolerance: "the right axis, and θ within 0.5° (any whole turn added or taken away)"
             .to_owned(),
-        hint: "The axis is the basis vector the matrix leaves alone: the column that is still \
-               (1, 0, 0), (0, 1, 0) or (0, 0, 1). Then read cos θ and sin θ from the column of \
+        hint: "The axis is the basis vector the matrix leaves alone: the column k that is still \
+               the k-th basis vector (a 1 on the diagonal, zeros in its row and column). Then read cos θ and sin θ from the column of \
                the next basis vector round (x → y → z → x)."
             .to_owned(),
         solution: vec![

@@ -139,11 +139,24 @@ fn lock_it(rng: &mut Rng) -> Exercise {
                 ));
             }
             let margin = an.margin_deg;
-            if lock_margin(order, g[1].to_degrees()) < 0.5 {
+            // Read as radians (|t2| up to about 2π), t2 locks: degrees were meant.
+            if g[1].abs() <= 7.0 && lock_margin(order, g[1].to_degrees()) < 0.5 {
                 return Verdict::wrong(format!(
                     "t2 = {} is {}° in radians: the lock is right, but type degrees.",
                     g[1],
                     fmt(g[1].to_degrees())
+                ));
+            }
+            let outer_at_lock =
+                !order.is_proper() && [g[0], g[2]].iter().any(|t| lock_margin(order, *t) < 0.5);
+            if outer_at_lock {
+                return Verdict::wrong(format!(
+                    "An outer angle at {locks} does not lock {order}: t1 and t3 only turn the \
+                     whole gimbal or the innermost ring. Only the middle angle, t2, can line up \
+                     the axes of t1 and t3 (the essay's §2.4 says any angle at ±90° locks: see the \
+                     errata). \
+                     Your t2 is {:.1}° from the lock.",
+                    margin
                 ));
             }
             let other = if order.is_proper() {
@@ -160,21 +173,9 @@ fn lock_it(rng: &mut Rng) -> Exercise {
                     lock_values(other)
                 ));
             }
-            let outer_at_lock =
-                !order.is_proper() && [g[0], g[2]].iter().any(|t| lock_margin(order, *t) < 0.5);
-            if outer_at_lock {
-                return Verdict::wrong(format!(
-                    "An outer angle at {locks} does not lock {order}: t1 and t3 only turn the \
-                     whole gimbal or the innermost ring. Only the middle angle, t2, can line up \
-                     the axes of t1 and t3 (the essay's §2.4 says any angle at ±90° locks: see the \
-                     errata). \
-                     Your t2 is {:.1}° from the lock.",
-                    margin
-                ));
-            }
             Verdict::wrong(format!(
                 "Not locked: the middle angle t2 = {}° is {margin:.1}° from the lock value \
-                 ({locks}); t1 and t3 make no difference.",
+                 ({locks}); t1 and t3 do not affect the lock.",
                 fmt(g[1])
             ))
         }),

@@ -483,7 +483,7 @@ fn ghost_figure(
     let to_glam = |q: Quat<f64>| glam::Mat3::from(q.to_mat3().cast::<f32>());
     scene.axis_triad(left, to_glam(target), 1.0, colors::AXES, ["x", "y", "z"]);
     scene.label(
-        left + glam::Vec3::new(0.0, 0.0, -1.35),
+        left + glam::Vec3::new(0.0, 0.0, -1.15),
         "target",
         colors::VECTOR,
     );
@@ -492,13 +492,13 @@ fn ghost_figure(
             scene.axis_triad(right, to_glam(q), 1.0, colors::AXES_FAINT, ["x", "y", "z"]);
             let off = q.angle_to(target).to_degrees();
             scene.label(
-                right + glam::Vec3::new(0.0, 0.0, -1.35),
+                right + glam::Vec3::new(0.0, 0.0, -1.15),
                 format!("yours ({}° off)", widgets::fmt_fixed(off, 1)),
                 colors::VECTOR_RESULT,
             );
         }
         None => scene.label(
-            right + glam::Vec3::new(0.0, 0.0, -1.35),
+            right + glam::Vec3::new(0.0, 0.0, -1.15),
             "yours: none yet",
             colors::VECTOR_RESULT,
         ),

@@ -220,9 +220,11 @@ fn predict(rng: &mut Rng) -> Exercise {
     let axis = rng.pick(&AXES);
     let diagonal = axis.iter().all(|x| *x != 0.0);
     let theta = if diagonal {
-        rng.pick(&[120i64, -120, 180])
+        // Positive angles: the axes already come in both directions (±x, ±y, ±z), and
+        // w = cos(θ/2) then gives θ/2 without a sign to choose.
+        rng.pick(&[120i64, 180])
     } else {
-        rng.pick(&[90i64, -90, 180, 60, 120])
+        rng.pick(&[90i64, 180, 60, 120])
     } as f64;
     let u = unit(axis);
     // v is not along the axis, so the turn moves it.
@@ -298,7 +300,7 @@ fn predict(rng: &mut Rng) -> Exercise {
             if close(g, &double, tol) {
                 return Verdict::wrong(format!(
                     "You turned v by 2θ = {}°, as a q built with the full angle would: this q \
-                     holds θ/2, so q p q* turns by θ = 2 acos(w) = {theta}°.",
+                     holds θ/2, so q p q* turns by θ = {theta}°.",
                     2.0 * theta
                 ));
             }
@@ -328,7 +330,7 @@ fn axis_angle(rng: &mut Rng) -> Exercise {
     let tol_deg = 0.5;
     Exercise {
         question: "This unit quaternion is a rotation. About which unit axis û, and by what angle \
-                   θ (in degrees, anticlockwise looking down û)?"
+                   θ (in degrees, anticlockwise seen from the tip of û, looking back at the origin)?"
             .to_owned(),
         given: vec![Given::Math(format!("q = {}", quat_text(q.to_array())))],
         inputs: vec![

@@ -125,7 +125,7 @@ fn drag_to_matrix(rng: &mut Rng) -> Exercise {
     let (rx, ry) = ([m.get(0, 0), m.get(0, 1)], [m.get(1, 0), m.get(1, 1)]);
     let summary = format!("m={}", list(&[x[0], x[1], y[0], y[1]]).replace(' ', ""));
     Exercise {
-        question: "Drag the tips of x and y until the figure's matrix M = [x y] is the one                    below (the letter F shows what it does to the plane)."
+        question: "Drag the tips of x and y until the figure's matrix M = [x y] is the one below (the letter F shows what it does to the plane)."
             .to_owned(),
         given: vec![Given::Matrix2(m)],
         inputs: vec![Input::Tips {
@@ -147,14 +147,17 @@ fn drag_to_matrix(rng: &mut Rng) -> Exercise {
             }
             if close(gx, &rx, 0.05) && close(gy, &ry, 0.05) {
                 return Verdict::wrong(
-                    "The tips are at M's rows: x goes to the first column (read down), not the                      first row.",
+                    "The tips are at M's rows: x goes to the first column (read down), not the first row.",
                 );
             }
-            Verdict::wrong(format!(
-                "x is off in {}, y in {}.",
-                wrong_entries(gx, &x, 0.05),
-                wrong_entries(gy, &y, 0.05)
-            ))
+            let part = |name: &str, g: &[f64], want: &[f64; 2]| {
+                if close(g, want, 0.05) {
+                    format!("{name} is right")
+                } else {
+                    format!("{name} is off in {}", wrong_entries(g, want, 0.05))
+                }
+            };
+            Verdict::wrong(format!("{}; {}.", part("x", gx, &x), part("y", gy, &y)))
         }),
         ghost: None,
         summary,

@@ -36,7 +36,8 @@ const AXES: [[f64; 3]; 7] = [
 
 fn midpoint(rng: &mut Rng) -> Exercise {
     let axis = rng.pick(&AXES);
-    let theta = rng.pick(&[60i64, 90, 120, 180]) as f64;
+    // Not 180°: there q_a·q_b = 0 and the arcs to q_b and −q_b are equally short.
+    let theta = rng.pick(&[60i64, 90, 120, 150]) as f64;
     let len = Vec3::from_array(axis).length();
     let u = Vec3::from_array(axis.map(|x| x / len));
     let about = move |deg: f64| Quat::from_unit_axis_angle(u, deg.to_radians());
@@ -132,8 +133,9 @@ const PROPERTIES: [&str; 4] = [
      length 1.",
     "nlerp follows the same great circle, normalized, but not at constant speed: it turns \
      fastest in the middle.",
-    "lerp (raw) points where nlerp does (as a rotation it stays on the great circle, at nlerp's \
-     speed), but its quaternion is shorter than 1 in the middle.",
+    "lerp (raw), when q_a·q_b ≥ 0, points where nlerp does (as a rotation it stays on the great \
+     circle, at nlerp's speed), but its quaternion is shorter than 1 in the middle; with \
+     q_a·q_b < 0 it has no sign check and goes the long way.",
     "Euler lerp interpolates the three angles: its path leaves the great circle between the \
      ends, and its speed varies.",
 ];
@@ -146,8 +148,8 @@ fn which_method(rng: &mut Rng) -> Exercise {
             0,
         ),
         1 => (
-            "Which method leaves the great circle between the two ends (the shortest path of \
-             rotations)?",
+            "Which method's rotations leave the great circle between the two ends (the shortest \
+             path of rotations), even after normalising?",
             3,
         ),
         2 => (
@@ -171,8 +173,8 @@ fn which_method(rng: &mut Rng) -> Exercise {
             options: METHODS.iter().map(|s| (*s).to_owned()).collect(),
         }],
         tolerance: "exactly one is right".to_owned(),
-        hint: "nlerp is lerp normalized: the same direction, so the same rotations; only slerp \
-               spaces them evenly; Euler lerp works on angles, not on the quaternion sphere."
+        hint: "nlerp is lerp normalized (after flipping q_b if q_a·q_b < 0): only slerp spaces \
+               the rotations evenly; Euler lerp works on angles, not on the quaternion sphere."
             .to_owned(),
         solution: PROPERTIES.iter().map(|s| (*s).to_owned()).collect(),
         check: Box::new(move |ans: &[Answer]| {
