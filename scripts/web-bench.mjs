@@ -57,7 +57,8 @@ async function buildFloor() {
     return t;
   };
   const built = await stat(path.join(FLOOR_DIST, 'floor_bg.wasm')).then((s) => s.mtimeMs, () => 0);
-  if (built > (await newest(crate))) return;
+  const styleTime = (await stat(path.join(REPO, 'web', 'style.css'))).mtimeMs;
+  if (built > Math.max(await newest(crate), styleTime)) return;
   process.stderr.write('building the empty app (crates/floor-web) for the floor, once\n');
   const profile = process.env.WASM_PROFILE ?? 'wasm-release';
   execFileSync('cargo', ['build', '-p', 'rotlab-floor-web', '--lib', '--target', 'wasm32-unknown-unknown', '--profile', profile], { stdio: 'inherit', cwd: REPO });
@@ -66,6 +67,8 @@ async function buildFloor() {
   await mkdir(FLOOR_DIST, { recursive: true });
   execFileSync('wasm-bindgen', ['--target', 'web', '--no-typescript', '--remove-name-section', '--remove-producers-section', '--out-dir', FLOOR_DIST, '--out-name', 'floor', path.join(targetDir, 'wasm32-unknown-unknown', profile, 'rotlab_floor_web.wasm')], { stdio: 'inherit' });
   await cp(path.join(crate, 'web'), FLOOR_DIST, { recursive: true });
+  // The same page style as rotlab's (one file, not a copy that drifts).
+  await cp(path.join(REPO, 'web', 'style.css'), path.join(FLOOR_DIST, 'style.css'));
   execFileSync('node', [path.join(REPO, 'scripts', 'compress.mjs'), FLOOR_DIST], { stdio: 'ignore' });
 }
 

@@ -11,8 +11,7 @@
 //! - a key is a field of the lesson's state as its serde form names it; fields of fields are
 //!   joined with a dot (`camera.yaw=-0.5`);
 //! - a value is a number in its shortest exact form (`30`, `-0.48869222`), `true`/`false`, a
-//!   name (`XYZ`, `Slerp`), or a list of those joined by commas (`angles_deg=30,90,20`; the
-//!   items of a list that is empty at the lesson's start are read as text);
+//!   name (`XYZ`, `Slerp`), or a list of those joined by commas (`angles_deg=30,90,20`);
 //!   anything else (nothing, a list of lists) is compact JSON;
 //! - characters that would end a pair or the fragment (`&`, `=`, `#`, `%`, space, a comma
 //!   inside a list item) and every non-ASCII character are percent-encoded (UTF-8).
@@ -271,10 +270,7 @@ fn read_value(raw: &str, template: &Value) -> Result<Value, String> {
             raw.split(',')
                 .enumerate()
                 .map(|(i, item)| {
-                    // A list empty at the start gives no type: its items are read as text
-                    // (what such lists hold: typed answers), and the lesson says if it disagrees.
-                    let text = Value::String(String::new());
-                    let like = items.get(i).or(items.first()).unwrap_or(&text);
+                    let like = items.get(i).or(items.first()).unwrap_or(&Value::Null);
                     read_scalar(&percent_decode(item), like)
                 })
                 .collect::<Result<Vec<_>, _>>()

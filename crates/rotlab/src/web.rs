@@ -299,7 +299,6 @@ impl WebApp {
                 }
                 write_address(&fragment, true);
                 self.last_write_ms = now_ms();
-                self.seen_fragment.clone_from(&fragment);
                 self.shown(fragment.clone(), fragment);
             } else {
                 let address = current_hash();

@@ -21,7 +21,7 @@ pub const KINDS: &[Kind] = &[
 ];
 
 /// Axes whose quaternions are worked by hand: ±x, ±y, ±z and four diagonals (length √3).
-const AXES: [[f64; 3]; 10] = [
+pub(super) const AXES: [[f64; 3]; 10] = [
     [1.0, 0.0, 0.0],
     [-1.0, 0.0, 0.0],
     [0.0, 1.0, 0.0],

@@ -2,6 +2,7 @@
 //! which property, and whether slerp must negate q_b to take the short way.
 
 use super::quaternions::{exact, exact_list, plain, quat_text, small_quat};
+use super::rotating_vectors;
 use super::{list, wrap_deg, Answer, Exercise, Given, Input, Kind, Rng, Verdict};
 use rotmath::{slerp, Arc, Quat, Vec3};
 
@@ -20,22 +21,14 @@ pub const KINDS: &[Kind] = &[
     },
 ];
 
-/// ±x, ±y, ±z and the diagonal (1, 1, 1), normalised where used.
-const AXES: [[f64; 3]; 7] = [
-    [1.0, 0.0, 0.0],
-    [-1.0, 0.0, 0.0],
-    [0.0, 1.0, 0.0],
-    [0.0, -1.0, 0.0],
-    [0.0, 0.0, 1.0],
-    [0.0, 0.0, -1.0],
-    [1.0, 1.0, 1.0],
-];
+/// ±x, ±y, ±z and the diagonal (1, 1, 1): the first seven of the q p q* exercises' axes.
+const AXES: &[[f64; 3]] = rotating_vectors::AXES.split_at(7).0;
 
 // ---------------------------------------------------------------------------------------------
 // 1. The midpoint
 
 fn midpoint(rng: &mut Rng) -> Exercise {
-    let axis = rng.pick(&AXES);
+    let axis = rng.pick(AXES);
     // Not 180°: there q_a·q_b = 0 and the arcs to q_b and −q_b are equally short.
     let theta = rng.pick(&[60i64, 90, 120, 150]) as f64;
     let len = Vec3::from_array(axis).length();
