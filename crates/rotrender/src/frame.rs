@@ -2,6 +2,7 @@
 //! GPU reads. Pure (no device, no queue), so it is tested without a GPU.
 
 use crate::camera::OrbitCamera;
+use crate::mesh::Detail;
 use crate::scene::{MeshKind, Scene};
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Vec3};
@@ -36,6 +37,7 @@ pub(crate) struct LineVertex {
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Batch {
     pub mesh: MeshKind,
+    pub detail: Detail,
     pub translucent: bool,
     pub range: std::ops::Range<u32>,
 }
@@ -51,6 +53,8 @@ pub(crate) struct FrameData {
     pub lines: Vec<LineVertex>,
     pub batches: Vec<Batch>,
     order: Vec<usize>,
+    /// Each scene instance's [`Detail`], by the scene's order.
+    details: Vec<Detail>,
 }
 
 impl FrameData {
@@ -79,19 +83,33 @@ impl FrameData {
             light_dir: light.extend(0.0).to_array(),
         };
 
+        // Each round mesh is cut as finely as its radius on screen needs: the radius is the
+        // model's x scale (a sphere's or ring's radius, a shaft's or head's), times the focal
+        // length in pixels over the depth of its centre.
+        let focal_px = size[1] as f32 * 0.5 / (camera.fov_y * 0.5).tan();
+        let eye = camera.eye();
+        let forward = -eye_dir;
+        self.details.clear();
+        self.details.extend(scene.instances.iter().map(|inst| {
+            let radius = inst.model.x_axis.truncate().length();
+            let depth = (inst.model.w_axis.truncate() - eye).dot(forward).max(0.05);
+            Detail::for_radius(inst.mesh, radius * focal_px / depth)
+        }));
+
         // Opaque first (they fill the depth buffer), then translucent (blended over them);
-        // within each, grouped by mesh so each group is one draw. The sort is stable, so
-        // translucent instances of one mesh blend in the order the lesson added them.
+        // within each, grouped by mesh and detail so each group is one draw. The sort is
+        // stable, so translucent instances of one mesh blend in the order the lesson added them.
         self.order.clear();
         self.order.extend(0..scene.instances.len());
         self.order.sort_by_key(|&i| {
             let inst = &scene.instances[i];
-            (inst.color[3] < 1.0, inst.mesh)
+            (inst.color[3] < 1.0, inst.mesh, self.details[i])
         });
         self.instances.clear();
         self.batches.clear();
         for &i in &self.order {
             let inst = &scene.instances[i];
+            let detail = self.details[i];
             let translucent = inst.color[3] < 1.0;
             let m3 = Mat3::from_mat4(inst.model);
             let normal = if m3.determinant().abs() > 1e-12 {
@@ -110,11 +128,16 @@ impl FrameData {
                 color: inst.color,
             });
             match self.batches.last_mut() {
-                Some(b) if b.mesh == inst.mesh && b.translucent == translucent => {
+                Some(b)
+                    if b.mesh == inst.mesh
+                        && b.detail == detail
+                        && b.translucent == translucent =>
+                {
                     b.range.end = index + 1;
                 }
                 _ => self.batches.push(Batch {
                     mesh: inst.mesh,
+                    detail,
                     translucent,
                     range: index..index + 1,
                 }),
@@ -232,6 +255,7 @@ mod tests {
         assert_eq!(frame.instances.len(), 2 * n);
         let mesh = |k| Batch {
             mesh: k,
+            detail: Detail::Low,
             translucent: false,
             range: 0..0,
         };
@@ -253,6 +277,37 @@ mod tests {
         for i in 0..n as usize {
             assert_eq!(frame.instances[i].color, colors::AXES[i % 3]);
         }
+    }
+
+    /// The default camera is 4.2 units from the target with a 38° field of view: in a target
+    /// 300 pixels tall the focal length is 150 / tan 19° ≈ 435.6 px, so a sphere of radius
+    /// 0.01 at the target has a radius of 1.04 px on screen (8 slices suffice, π √1.04 ≈ 3.2),
+    /// one of 0.1 is 10.4 px (16 slices, π √10.4 ≈ 10.1) and the unit sphere 104 px (the
+    /// finest, 32).
+    #[test]
+    fn each_instance_is_cut_as_finely_as_its_size_on_screen_needs() {
+        let mut scene = Scene::default();
+        scene.unit_sphere();
+        scene.sphere(Vec3::ZERO, 0.1, colors::Y);
+        scene.sphere(Vec3::ZERO, 0.01, colors::X);
+        scene.sphere(Vec3::new(0.0, 0.0, 0.02), 0.01, colors::Z);
+        let frame = packed(&scene);
+        let opaque: Vec<(Detail, std::ops::Range<u32>)> = frame
+            .batches
+            .iter()
+            .filter(|b| !b.translucent)
+            .map(|b| (b.detail, b.range.clone()))
+            .collect();
+        assert_eq!(opaque, [(Detail::Low, 0..2), (Detail::Medium, 2..3)]);
+        assert_eq!(frame.instances[2].color, colors::Y);
+        let last = frame.batches.last().unwrap();
+        assert!(last.translucent && last.detail == Detail::High);
+        // The same sphere ten times farther away is ten times smaller on screen.
+        let mut far = OrbitCamera::default();
+        far.distance *= 10.0;
+        let mut frame = FrameData::default();
+        frame.pack(&scene, &far, [400, 300]);
+        assert!(frame.batches.iter().all(|b| b.detail <= Detail::Medium));
     }
 
     #[test]

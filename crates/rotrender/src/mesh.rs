@@ -1,5 +1,6 @@
 //! Meshes built in code, once, at start-up: no downloaded assets.
 
+use crate::scene::MeshKind;
 use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 use std::f32::consts::{PI, TAU};
@@ -89,6 +90,69 @@ impl MeshData {
         self.flat_quad(c, d, h, g, color); // +y
         self.flat_quad(b, c, g, f, color); // +x
         self.flat_quad(d, a, e, h, color); // -x
+    }
+}
+
+/// How finely a round mesh is cut: chosen per instance from its radius on screen, so a joint
+/// sphere a few pixels across is not drawn with the thousand triangles of a globe. On a
+/// software rasterizer the cost of a figure follows its triangle count (docs/benchmarks.md).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub(crate) enum Detail {
+    Low,
+    Medium,
+    High,
+}
+
+impl Detail {
+    pub const ALL: [Detail; 3] = [Detail::Low, Detail::Medium, Detail::High];
+
+    /// The coarsest level at which `kind`'s largest circle, `radius_px` pixels on screen,
+    /// strays from the true circle by at most half a pixel. A chord of a circle of radius r
+    /// cut into n segments lies r (1 − cos(π/n)) ≈ π² r / (2 n²) inside it, so n ≥ π √r.
+    /// Meshes with a single level (the quad, the aircraft) are always [`Detail::High`].
+    #[must_use]
+    pub fn for_radius(kind: MeshKind, radius_px: f32) -> Detail {
+        let needed = PI * radius_px.max(0.0).sqrt();
+        Detail::ALL
+            .into_iter()
+            .find(|&d| segments(kind, d).is_some_and(|n| n as f32 >= needed))
+            .unwrap_or(Detail::High)
+    }
+}
+
+/// Segments around `kind`'s largest circle at `detail` (for a torus, around its ring);
+/// `None` for meshes that have one level only.
+#[must_use]
+pub(crate) fn segments(kind: MeshKind, detail: Detail) -> Option<u32> {
+    let [low, medium, high] = match kind {
+        // The high levels are the counts used before levels existed, so large figures look
+        // as they did.
+        MeshKind::Cylinder | MeshKind::Cone => [8, 16, 20],
+        MeshKind::Sphere => [8, 16, 32],
+        MeshKind::Torus => [24, 48, 96],
+        MeshKind::Quad | MeshKind::Aircraft => return None,
+    };
+    Some(match detail {
+        Detail::Low => low,
+        Detail::Medium => medium,
+        Detail::High => high,
+    })
+}
+
+/// `kind`'s mesh at `detail` (see [`segments`]).
+#[must_use]
+pub(crate) fn build(kind: MeshKind, detail: Detail) -> MeshData {
+    let n = segments(kind, detail).unwrap_or(0);
+    match kind {
+        MeshKind::Cylinder => cylinder(n),
+        MeshKind::Cone => cone(n),
+        // Stacks about half the slices: square-ish cells at the equator.
+        MeshKind::Sphere => sphere(n, n / 2 + 2),
+        // The tube is 0.035 of the ring's radius: an eighth of the ring's segments round it
+        // (at least six) keep it as smooth as the ring.
+        MeshKind::Torus => torus(0.035, n, (n / 8).max(6)),
+        MeshKind::Quad => quad(),
+        MeshKind::Aircraft => aircraft(),
     }
 }
 
@@ -323,6 +387,68 @@ mod tests {
         ] {
             check(&mesh);
         }
+    }
+
+    /// The chosen level keeps every chord within half a pixel of the true circle (the exact
+    /// sagitta r (1 − cos(π/n)), not the π √r estimate the choice uses), and the level below
+    /// it would not; past the finest level the finest is used.
+    #[test]
+    fn the_chosen_detail_is_the_coarsest_within_half_a_pixel() {
+        let sagitta = |r: f32, n: u32| r * (1.0 - (PI / n as f32).cos());
+        for kind in [
+            MeshKind::Cylinder,
+            MeshKind::Cone,
+            MeshKind::Sphere,
+            MeshKind::Torus,
+        ] {
+            for tenth in 1..20_000 {
+                let r = tenth as f32 / 10.0;
+                let detail = Detail::for_radius(kind, r);
+                let n = segments(kind, detail).unwrap();
+                if detail != Detail::High {
+                    assert!(sagitta(r, n) <= 0.5, "{kind:?} r = {r} px: {n} segments");
+                }
+                if let Some(coarser) = Detail::ALL.into_iter().rev().find(|&d| d < detail) {
+                    let m = segments(kind, coarser).unwrap();
+                    // The estimate is within 2 % of the exact sagitta at these counts.
+                    assert!(sagitta(r, m) > 0.49, "{kind:?} r = {r} px: {m} would do");
+                }
+            }
+        }
+        assert_eq!(Detail::for_radius(MeshKind::Sphere, 2.0), Detail::Low);
+        assert_eq!(Detail::for_radius(MeshKind::Sphere, 150.0), Detail::High);
+        assert_eq!(Detail::for_radius(MeshKind::Torus, 150.0), Detail::Medium);
+        assert_eq!(Detail::for_radius(MeshKind::Aircraft, 1.0), Detail::High);
+        assert_eq!(segments(MeshKind::Quad, Detail::Low), None);
+    }
+
+    #[test]
+    fn every_level_is_well_formed_and_finer_levels_have_more_triangles() {
+        for kind in MeshKind::ALL {
+            let counts: Vec<usize> = Detail::ALL
+                .into_iter()
+                .map(|d| {
+                    let mesh = build(kind, d);
+                    check(&mesh);
+                    mesh.indices.len()
+                })
+                .collect();
+            if segments(kind, Detail::High).is_some() {
+                assert!(
+                    counts.windows(2).all(|w| w[0] < w[1]),
+                    "{kind:?}: {counts:?}"
+                );
+            }
+        }
+        // The finest levels are the counts used before levels existed.
+        assert_eq!(
+            build(MeshKind::Sphere, Detail::High).indices.len(),
+            32 * 18 * 6
+        );
+        assert_eq!(
+            build(MeshKind::Torus, Detail::High).indices.len(),
+            96 * 12 * 6
+        );
     }
 
     #[test]

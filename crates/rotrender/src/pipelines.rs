@@ -2,7 +2,7 @@
 //! the first frame that shows a figure and kept for as long as the app runs.
 
 use crate::frame::{InstanceRaw, LineVertex};
-use crate::mesh::{self, MeshData, MeshVertex};
+use crate::mesh::{self, Detail, MeshData, MeshVertex};
 use crate::scene::MeshKind;
 use egui_wgpu::wgpu;
 use std::collections::HashMap;
@@ -98,7 +98,8 @@ pub(crate) struct Pipelines {
     pub globals_layout: wgpu::BindGroupLayout,
     pub blit_layout: wgpu::BindGroupLayout,
     pub sampler: wgpu::Sampler,
-    pub meshes: HashMap<MeshKind, GpuMesh>,
+    /// Every mesh at every [`Detail`] it has.
+    pub meshes: HashMap<(MeshKind, Detail), GpuMesh>,
     pub sample_count: u32,
 }
 
@@ -241,17 +242,15 @@ impl Pipelines {
 
         let meshes = MeshKind::ALL
             .into_iter()
-            .map(|kind| {
-                let data = match kind {
-                    MeshKind::Cylinder => mesh::cylinder(20),
-                    MeshKind::Cone => mesh::cone(20),
-                    MeshKind::Sphere => mesh::sphere(32, 18),
-                    MeshKind::Torus => mesh::torus(0.035, 96, 12),
-                    MeshKind::Quad => mesh::quad(),
-                    MeshKind::Aircraft => mesh::aircraft(),
+            .flat_map(|kind| {
+                let details: &[Detail] = if mesh::segments(kind, Detail::High).is_some() {
+                    &Detail::ALL
+                } else {
+                    &[Detail::High]
                 };
-                (kind, upload(device, &data))
+                details.iter().map(move |&d| (kind, d))
             })
+            .map(|(kind, detail)| ((kind, detail), upload(device, &mesh::build(kind, detail))))
             .collect();
 
         Self {

@@ -133,7 +133,7 @@ impl View {
                 .iter()
                 .filter(|b| b.translucent == translucent)
             {
-                let mesh = &pipelines.meshes[&batch.mesh];
+                let mesh = &pipelines.meshes[&(batch.mesh, batch.detail)];
                 pass.set_vertex_buffer(0, mesh.vertices.slice(..));
                 pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
                 pass.set_index_buffer(mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
