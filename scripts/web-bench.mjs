@@ -177,7 +177,12 @@ async function floorLoad(server, backend) {
     const data = await waitForFirstFrame(page);
     if (data.backend !== backend.expect) throw new Error(`floor ${backend.name}: got backend ${data.backend}`);
     if (problems.length) throw new Error(`floor ${backend.name}: ${problems.join('; ')}`);
-    return Number(data.firstFrameMs);
+    const timing = await page.evaluate(() => {
+      const wasm = performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm'));
+      const marks = Object.fromEntries(performance.getEntriesByType('mark').map((m) => [m.name.replace('rotlab:', ''), m.startTime]));
+      return { marks, wasmDownloaded: wasm?.responseEnd };
+    });
+    return { firstFrameMs: Number(data.firstFrameMs), ...timing };
   } finally {
     await browser.close();
   }
@@ -193,6 +198,7 @@ try {
   const backends = {};
   const floors = {};
   const warm = {};
+  const floorWarm = {};
   for (const backend of BACKENDS) {
     const runs = [];
     floors[backend.name] = [];
@@ -200,11 +206,12 @@ try {
       // Interleaved: rotlab, then the empty app, run by run.
       runs.push(await coldLoad(server, backend, { walk: i === RUNS - 1 }));
       floors[backend.name].push(await floorLoad(floorServer, backend));
-      process.stderr.write(`${backend.name} run ${i + 1}/${RUNS}: first frame ${runs.at(-1).firstFrameMs} ms, empty app ${floors[backend.name].at(-1)} ms\n`);
+      process.stderr.write(`${backend.name} run ${i + 1}/${RUNS}: first frame ${runs.at(-1).firstFrameMs} ms, empty app ${floors[backend.name].at(-1).firstFrameMs} ms\n`);
     }
     backends[backend.name] = runs;
     warm[backend.name] = await warmLoads(server, backend, RUNS);
-    process.stderr.write(`${backend.name} repeat visits: ${warm[backend.name].join(', ')} ms\n`);
+    floorWarm[backend.name] = await warmLoads(floorServer, backend, RUNS);
+    process.stderr.write(`${backend.name} repeat visits: ${warm[backend.name].join(', ')} ms; empty app ${floorWarm[backend.name].join(', ')} ms\n`);
   }
   const version = execFileSync(CHROMIUM, ['--version'], { encoding: 'utf8' }).trim();
 
@@ -226,18 +233,32 @@ try {
   console.log('\nAgainst the empty eframe + wgpu app (crates/floor-web), same run, interleaved:\n');
   console.log('| measure | rotlab | empty app | ratio | difference |\n|---|---:|---:|---:|---:|');
   for (const [name, runs] of Object.entries(backends)) {
-    const [r, f] = [median(runs.map((x) => x.firstFrameMs)), median(floors[name])];
+    const [r, f] = [median(runs.map((x) => x.firstFrameMs)), median(floors[name].map((x) => x.firstFrameMs))];
     console.log(`| ${name} first frame, cold, median ms | ${r.toFixed(0)} | ${f.toFixed(0)} | ${(r / f).toFixed(2)} | ${(r - f).toFixed(0)} ms |`);
+    const [rw, fw] = [median(warm[name]), median(floorWarm[name])];
+    console.log(`| ${name} first frame, repeat visit, median ms | ${rw.toFixed(0)} | ${fw.toFixed(0)} | ${(rw / fw).toFixed(2)} | ${(rw - fw).toFixed(0)} ms |`);
   }
   for (const k of ['gzip', 'brotli']) {
     console.log(`| download, ${k} MB | ${mb(rt[k])} | ${mb(ft[k])} | ${(rt[k] / ft[k]).toFixed(2)} | ${mb(rt[k] - ft[k])} MB |`);
   }
   const STEPS = ['main', 'fetch', 'wasm downloaded', 'instantiated', 'app-created', 'started', 'first-ui', 'first-frame'];
-  console.log('\nWhere the time goes (median ms since navigation; wasm downloaded = the last byte of the module):\n');
-  console.log(`| backend | ${STEPS.join(' | ')} |\n|---|${STEPS.map(() => '---:').join('|')}|`);
+  console.log('\nWhere the time goes (median ms since navigation; wasm downloaded = the last byte of the module; the empty app sets the same marks):\n');
+  console.log(`| backend | app | ${STEPS.join(' | ')} |\n|---|---|${STEPS.map(() => '---:').join('|')}|`);
+  const at = (loads, step) => median(loads.map((r) => (step === 'wasm downloaded' ? r.wasmDownloaded : r.marks[step]))).toFixed(0);
   for (const [name, runs] of Object.entries(backends)) {
-    const at = (step) => median(runs.map((r) => (step === 'wasm downloaded' ? r.wasmDownloaded : r.marks[step]))).toFixed(0);
-    console.log(`| ${name} | ${STEPS.map(at).join(' | ')} |`);
+    console.log(`| ${name} | rotlab | ${STEPS.map((s) => at(runs, s)).join(' | ')} |`);
+    console.log(`| ${name} | empty app | ${STEPS.map((s) => at(floors[name], s)).join(' | ')} |`);
+  }
+  // Each step's own duration (from the step before), rotlab against the empty app.
+  console.log(`\nEach step's own time (median ms from the step before):\n\n| backend | app | ${STEPS.slice(1).join(' | ')} |\n|---|---|${STEPS.slice(1).map(() => '---:').join('|')}|`);
+  const step = (loads, i) => median(loads.map((r) => {
+    const t = (k) => (k === 'wasm downloaded' ? r.wasmDownloaded : r.marks[k]);
+    return t(STEPS[i]) - t(STEPS[i - 1]);
+  })).toFixed(0);
+  for (const [name, runs] of Object.entries(backends)) {
+    for (const [label, loads] of [['rotlab', runs], ['empty app', floors[name]]]) {
+      console.log(`| ${name} | ${label} | ${STEPS.slice(1).map((_, i) => step(loads, i + 1)).join(' | ')} |`);
+    }
   }
   console.log('\nMemory after visiting every lesson once (after a forced GC):\n');
   console.log('| backend | lessons | JS heap used MB | JS heap total MB | wasm linear memory MB |\n|---|---:|---:|---:|---:|');
@@ -246,7 +267,7 @@ try {
     console.log(`| ${name} | ${r.lessonsVisited} | ${mb(r.jsHeapUsed)} | ${mb(r.jsHeapTotal)} | ${mb(r.wasmMemory)} |`);
   }
   if (JSON_OUT) {
-    await writeFile(JSON_OUT, JSON.stringify({ date: new Date().toISOString(), machine, files, floorFiles, backends, floors, warm }, null, 2));
+    await writeFile(JSON_OUT, JSON.stringify({ date: new Date().toISOString(), machine, files, floorFiles, backends, floors, warm, floorWarm }, null, 2));
     console.error(`wrote ${JSON_OUT}`);
   }
 } finally {

@@ -18,12 +18,22 @@ fn set_data(key: &str, value: &str) {
     }
 }
 
+/// A `performance.mark()`, named as rotlab's are.
+fn mark(name: &str) {
+    if let Some(performance) = web_sys::window().and_then(|w| w.performance()) {
+        let _ = performance.mark(name);
+    }
+}
+
 struct Floor {
     first_frame_done: bool,
 }
 
 impl eframe::App for Floor {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        if !self.first_frame_done {
+            mark("rotlab:first-ui");
+        }
         egui::Panel::left("floor-side").show(ui, |ui| {
             for i in 1..=10 {
                 ui.label(format!("Label {i}"));
@@ -38,6 +48,7 @@ impl eframe::App for Floor {
                 .and_then(|w| w.performance())
                 .map_or(0.0, |p| p.now());
             set_data("firstFrameMs", &format!("{now:.1}"));
+            mark("rotlab:first-frame");
             set_data("state", "running");
         }
     }
@@ -76,6 +87,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
                         format!("{:?}", rs.adapter.get_info().backend)
                     });
                 set_data("backend", &backend);
+                mark("rotlab:app-created");
                 Ok(Box::new(Floor {
                     first_frame_done: false,
                 }))

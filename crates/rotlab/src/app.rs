@@ -618,6 +618,11 @@ impl RotlabApp {
 /// egui's default proportional font (Ubuntu Light) lacks arrows and some super- and
 /// subscripts the lessons use (→, ←, ⁻¹, ‖); the built-in monospace font (Hack) has them, so
 /// it is added as a fallback. No extra font file: both ship inside egui.
+///
+/// Glyphs are drawn unhinted: running the fonts' TrueType hinting programs was over half of
+/// the CPU time of a lesson's first frame (each size of each glyph is hinted once, and a lesson
+/// uses many), and unhinted text differs only by a slightly softer stem at one pixel per point
+/// (docs/benchmarks.md, "First frame").
 pub fn install_fonts(ctx: &egui::Context) {
     let mut fonts = egui::FontDefinitions::default();
     if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
@@ -626,6 +631,7 @@ pub fn install_fonts(ctx: &egui::Context) {
         }
     }
     ctx.set_fonts(fonts);
+    ctx.all_styles_mut(|style| style.visuals.text_options.font_hinting = false);
 }
 
 /// A person's name for a wgpu backend.

@@ -282,8 +282,11 @@ mod native {
                 None => Headless::new(&name, size, false, false)?,
             };
             adapter = h.adapter();
-            for _ in 0..3 {
-                h.frame()?; // warm-up: layout, font atlas, GPU resources
+            // The first frame starts cold (a new egui context: fonts, glyph atlas, layout, GPU
+            // resources); two more warm up before the timed ones.
+            let first = h.frame()?;
+            for _ in 0..2 {
+                h.frame()?;
             }
             let mut totals = Vec::with_capacity(frames);
             let (mut egui, mut prepare, mut gpu) = (Vec::new(), Vec::new(), Vec::new());
@@ -301,18 +304,23 @@ mod native {
                 name,
                 stats(&totals),
                 [&egui, &prepare, &gpu].map(|s| stats(s).median_ms),
+                [first.total(), first.egui].map(|d| d.as_secs_f64() * 1e3),
             ));
         }
         let text_page = rows[1].1.median_ms;
-        println!("| page | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) | × text page |");
-        println!("|---|---:|---:|---:|---:|---:|---:|");
+        let [text_page_first, _] = rows[1].3;
+        println!("| page | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) | × text page | first frame ms | its egui ms | first frame × text page's |");
+        println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
         // Lessons first, in the app's order, then the two floors.
-        for (name, s, [egui, prepare, gpu]) in rows[2..].iter().chain(&rows[..2]) {
+        for (name, s, [egui, prepare, gpu], [first, first_egui]) in
+            rows[2..].iter().chain(&rows[..2])
+        {
             println!(
-                "| {name} | {:.2} | {:.2} | {egui:.2} | {prepare:.2} | {gpu:.2} | {:.2} |",
+                "| {name} | {:.2} | {:.2} | {egui:.2} | {prepare:.2} | {gpu:.2} | {:.2} | {first:.1} | {first_egui:.1} | {:.2} |",
                 s.median_ms,
                 s.p95_ms,
-                s.median_ms / text_page
+                s.median_ms / text_page,
+                first / text_page_first,
             );
         }
         println!(

@@ -96,14 +96,22 @@ impl FrameData {
             Detail::for_radius(inst.mesh, radius * focal_px / depth)
         }));
 
-        // Opaque first (they fill the depth buffer), then translucent (blended over them);
-        // within each, grouped by mesh and detail so each group is one draw. The sort is
-        // stable, so translucent instances of one mesh blend in the order the lesson added them.
+        // Opaque first (they fill the depth buffer), then translucent (blended over them).
+        // Opaque instances are grouped by mesh and detail, so each group is one draw.
+        // Translucent ones are grouped by mesh only: the sort is stable, so they blend in the
+        // order the lesson added them (a joint sphere added after the unit sphere stays over
+        // it), and a change of detail within the group starts a new draw.
         self.order.clear();
         self.order.extend(0..scene.instances.len());
         self.order.sort_by_key(|&i| {
             let inst = &scene.instances[i];
-            (inst.color[3] < 1.0, inst.mesh, self.details[i])
+            let translucent = inst.color[3] < 1.0;
+            let detail = if translucent {
+                Detail::High
+            } else {
+                self.details[i]
+            };
+            (translucent, inst.mesh, detail)
         });
         self.instances.clear();
         self.batches.clear();
@@ -302,6 +310,19 @@ mod tests {
         assert_eq!(frame.instances[2].color, colors::Y);
         let last = frame.batches.last().unwrap();
         assert!(last.translucent && last.detail == Detail::High);
+
+        // Translucent instances of one mesh keep the lesson's order whatever their detail: a
+        // small sphere added after the unit sphere is blended over it, in a draw of its own.
+        let mut scene = Scene::default();
+        scene.unit_sphere();
+        scene.sphere(Vec3::X, 0.01, [0.9, 0.5, 0.1, 0.9]);
+        let frame = packed(&scene);
+        let order: Vec<(Detail, std::ops::Range<u32>)> = frame
+            .batches
+            .iter()
+            .map(|b| (b.detail, b.range.clone()))
+            .collect();
+        assert_eq!(order, [(Detail::High, 0..1), (Detail::Low, 1..2)]);
         // The same sphere ten times farther away is ten times smaller on screen.
         let mut far = OrbitCamera::default();
         far.distance *= 10.0;
