@@ -188,6 +188,39 @@ async function floorLoad(server, backend) {
   }
 }
 
+/** Frame time while something changes every frame, in a fresh browser at 1280×800: `lesson`
+ * opened, then for `ms` milliseconds the mouse moves back and forth by 40 px at (x, y), with
+ * the button held when `drag` (turning a 3D figure) or not (a hover over text). Returns the
+ * milliseconds per frame: elapsed time over the frames the app ran (`data-frames`). */
+async function frameTime(server, backend, { lesson, x, y, drag, ms = 4000 }) {
+  const browser = await launch(backend.flags);
+  try {
+    const { page, problems } = await openPage(browser.context, server.url);
+    await page.goto(`${server.url}?backend=${backend.query}#${lesson}`);
+    await waitForFirstFrame(page);
+    await waitForLesson(page, lesson);
+    await page.mouse.move(x, y);
+    if (drag) await page.mouse.down();
+    const frames = async () => Number((await dataset(page)).frames);
+    const [f0, t0] = [await frames(), performance.now()];
+    for (let i = 0; performance.now() - t0 < ms; i++) {
+      await page.mouse.move(x + (i % 2 ? 40 : 0), y + (i % 2 ? 10 : 0));
+      await new Promise((r) => setTimeout(r, 5));
+    }
+    const [f1, t1] = [await frames(), performance.now()];
+    if (drag) await page.mouse.up();
+    if (problems.length) throw new Error(`${backend.name} ${lesson}: ${problems.join('; ')}`);
+    return { msPerFrame: (t1 - t0) / Math.max(1, f1 - f0), frames: f1 - f0 };
+  } finally {
+    await browser.close();
+  }
+}
+
+// The drag comparison: basis-3d's figure (its centre at 1280×800) against the errata page,
+// text only, hovered at the same window size.
+const DRAG = { lesson: 'basis-3d', x: 495, y: 395, drag: true };
+const TEXT = { lesson: 'errata', x: 700, y: 330, drag: false };
+
 await buildFloor();
 const loadAtStart = loadavg()[0];
 const server = await startServer();
@@ -199,6 +232,7 @@ try {
   const floors = {};
   const warm = {};
   const floorWarm = {};
+  const drags = {};
   for (const backend of BACKENDS) {
     const runs = [];
     floors[backend.name] = [];
@@ -209,6 +243,13 @@ try {
       process.stderr.write(`${backend.name} run ${i + 1}/${RUNS}: first frame ${runs.at(-1).firstFrameMs} ms, empty app ${floors[backend.name].at(-1).firstFrameMs} ms\n`);
     }
     backends[backend.name] = runs;
+    drags[backend.name] = [];
+    for (let i = 0; i < Math.min(RUNS, 3); i++) {
+      // Interleaved too: the figure dragged, then the text page hovered.
+      const pair = { drag: await frameTime(server, backend, DRAG), text: await frameTime(server, backend, TEXT) };
+      drags[backend.name].push(pair);
+      process.stderr.write(`${backend.name} frame times ${i + 1}: figure dragged ${pair.drag.msPerFrame.toFixed(0)} ms (${pair.drag.frames} frames), text page ${pair.text.msPerFrame.toFixed(0)} ms (${pair.text.frames} frames)\n`);
+    }
     warm[backend.name] = await warmLoads(server, backend, RUNS);
     floorWarm[backend.name] = await warmLoads(floorServer, backend, RUNS);
     process.stderr.write(`${backend.name} repeat visits: ${warm[backend.name].join(', ')} ms; empty app ${floorWarm[backend.name].join(', ')} ms\n`);
@@ -241,6 +282,12 @@ try {
   for (const k of ['gzip', 'brotli']) {
     console.log(`| download, ${k} MB | ${mb(rt[k])} | ${mb(ft[k])} | ${(rt[k] / ft[k]).toFixed(2)} | ${mb(rt[k] - ft[k])} MB |`);
   }
+  console.log(`\nFrame time while something changes every frame (1280×800, a fresh browser each; ms per frame = elapsed time / frames the app ran, median of ${Math.min(RUNS, 3)}): ${DRAG.lesson}'s figure dragged back and forth, against ${TEXT.lesson} (text only) hovered:\n`);
+  console.log('| backend | figure dragged: ms per frame | text page hovered: ms per frame | ratio |\n|---|---:|---:|---:|');
+  for (const [name, pairs] of Object.entries(drags)) {
+    const [d, t] = [median(pairs.map((p) => p.drag.msPerFrame)), median(pairs.map((p) => p.text.msPerFrame))];
+    console.log(`| ${name} | ${d.toFixed(0)} | ${t.toFixed(0)} | ${(d / t).toFixed(2)} |`);
+  }
   const STEPS = ['main', 'fetch', 'wasm downloaded', 'instantiated', 'app-created', 'started', 'first-ui', 'first-frame'];
   console.log('\nWhere the time goes (median ms since navigation; wasm downloaded = the last byte of the module; the empty app sets the same marks):\n');
   console.log(`| backend | app | ${STEPS.join(' | ')} |\n|---|---|${STEPS.map(() => '---:').join('|')}|`);
@@ -267,7 +314,7 @@ try {
     console.log(`| ${name} | ${r.lessonsVisited} | ${mb(r.jsHeapUsed)} | ${mb(r.jsHeapTotal)} | ${mb(r.wasmMemory)} |`);
   }
   if (JSON_OUT) {
-    await writeFile(JSON_OUT, JSON.stringify({ date: new Date().toISOString(), machine, files, floorFiles, backends, floors, warm, floorWarm }, null, 2));
+    await writeFile(JSON_OUT, JSON.stringify({ date: new Date().toISOString(), machine, files, floorFiles, backends, floors, warm, floorWarm, drags }, null, 2));
     console.error(`wrote ${JSON_OUT}`);
   }
 } finally {

@@ -80,6 +80,13 @@ pub struct Headless {
     target: wgpu::Texture,
     /// Characters of text egui laid out in the last frame (every galley, shown or clipped).
     text_chars: usize,
+    /// 3D figures (paint callbacks) in the last frame.
+    figures: usize,
+    /// Where the pointer is, for the next frame (`None`: not over the window).
+    pub pointer: Option<egui::Pos2>,
+    /// Drop the 3D figures' paint callbacks before drawing: the same frame with the figures'
+    /// rectangles left empty (`bench-frames --idle-pair`'s "figure off-screen" side).
+    pub drop_figures: bool,
 }
 
 impl Headless {
@@ -159,6 +166,9 @@ impl Headless {
             pixels_per_point,
             target,
             text_chars: 0,
+            figures: 0,
+            pointer: None,
+            drop_figures: false,
         })
     }
 
@@ -175,6 +185,12 @@ impl Headless {
         self.text_chars
     }
 
+    /// 3D figures the last frame showed (counted before [`Self::drop_figures`] removes them).
+    #[must_use]
+    pub fn figures(&self) -> usize {
+        self.figures
+    }
+
     /// The adapter in use, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) on Vulkan".
     #[must_use]
     pub fn adapter(&self) -> String {
@@ -189,6 +205,11 @@ impl Headless {
             egui::vec2(self.size_px[0] as f32, self.size_px[1] as f32) / self.pixels_per_point;
         let input = egui::RawInput {
             screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
+            events: self
+                .pointer
+                .map(egui::Event::PointerMoved)
+                .into_iter()
+                .collect(),
             ..Default::default()
         };
         let (app, floor) = (&mut self.app, &self.floor);
@@ -197,6 +218,12 @@ impl Headless {
             None => app.show(ui),
         });
         self.text_chars = output.shapes.iter().map(|c| text_chars(&c.shape)).sum();
+        let is_figure =
+            |c: &egui::epaint::ClippedShape| matches!(c.shape, egui::Shape::Callback(_));
+        self.figures = output.shapes.iter().filter(|c| is_figure(c)).count();
+        if self.drop_figures {
+            output.shapes.retain(|c| !is_figure(c));
+        }
         let primitives = self
             .ctx
             .tessellate(std::mem::take(&mut output.shapes), self.pixels_per_point);

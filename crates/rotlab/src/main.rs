@@ -32,6 +32,8 @@ Examples:
 const BENCH_EXAMPLES: &str = "\
 Examples:
   rotlab bench-frames                                  # every lesson, 60 frames each
+  rotlab bench-frames --turn                           # figures turned every frame, as in a drag
+  rotlab bench-frames --idle-pair                      # an unchanged figure against none
   rotlab bench-frames --frames 200 --lesson cost --size 390x844";
 
 const COMPLETIONS_EXAMPLES: &str = "\
@@ -129,8 +131,13 @@ struct BenchArgs {
     size: Size,
     /// Turn each lesson's figure a little before every frame, as a drag does, so its 3D pass
     /// runs every frame (without it, an unchanged figure is not drawn again)
-    #[arg(long)]
+    #[arg(long, conflicts_with = "idle_pair")]
     turn: bool,
+    /// Instead of the floors: for each lesson with a 3D figure, frames while the pointer moves
+    /// between two entries of the lesson list (a hover changes, the figure does not), against
+    /// the same frames with the figures removed
+    #[arg(long)]
+    idle_pair: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -259,6 +266,9 @@ mod native {
                 .map(str::to_owned)
                 .collect(),
         };
+        if a.idle_pair {
+            return idle_pair(&lessons, frames, size);
+        }
         // The text page floor is as long as the longest lesson's text: counted in a window
         // tall enough to show each lesson whole (egui paints only what is in view).
         let mut longest = 0;
@@ -328,6 +338,57 @@ mod native {
             size[0],
             size[1],
             if a.turn { "; figures turned every frame" } else { "" }
+        );
+        Ok(())
+    }
+
+    /// The issue's "idle figure" pair: a figure whose content did not change should cost nothing
+    /// to show again. Each lesson with a figure runs twice, in alternating blocks of five frames
+    /// (so a change of machine load falls on both): with its figures, and with their paint
+    /// callbacks removed (the figure's rectangle left empty). In both, every frame the pointer
+    /// moves between two lesson-list entries, so egui repaints a hover while the figure stays
+    /// the same.
+    fn idle_pair(lessons: &[String], frames: usize, size: [u32; 2]) -> Result<(), String> {
+        // Two entries of the side panel's lesson list (points, at any window of 760+ points wide).
+        let hovers = [egui::pos2(100.0, 140.0), egui::pos2(100.0, 163.0)];
+        println!(
+            "| lesson | figures | idle figure: median ms | figure removed: median ms | ratio |"
+        );
+        println!("|---|---:|---:|---:|---:|");
+        let mut adapter = String::new();
+        for lesson in lessons {
+            let mut runs = [true, false].map(|drop| -> Result<Headless, String> {
+                let mut h = Headless::new(lesson, size, false, false)?;
+                h.drop_figures = drop;
+                for _ in 0..3 {
+                    h.frame()?;
+                }
+                Ok(h)
+            });
+            let figures = runs[1].as_ref().map_err(Clone::clone)?.figures();
+            if figures == 0 {
+                continue;
+            }
+            let mut times = [Vec::new(), Vec::new()];
+            for block in 0..frames.div_ceil(5) {
+                for (h, t) in runs.iter_mut().zip(&mut times) {
+                    let h = h.as_mut().map_err(|e| e.clone())?;
+                    adapter = h.adapter();
+                    for i in 0..5.min(frames - block * 5) {
+                        h.pointer = Some(hovers[i % 2]);
+                        t.push(h.frame()?.total());
+                    }
+                }
+            }
+            let [removed, idle] = times.map(|t| stats(&t).median_ms);
+            println!(
+                "| {lesson} | {figures} | {idle:.2} | {removed:.2} | {:.2} |",
+                idle / removed
+            );
+        }
+        println!(
+            "\n{frames} frames per side at {}x{} on {adapter}; the pointer moves between two lesson-list entries every frame",
+            size[0], size[1]
         );
         Ok(())
     }

@@ -16,8 +16,10 @@
 //! - for tests and measurements, on `<html>`: `data-backend` (`BrowserWebGpu` or `Gl`),
 //!   `data-lesson` (the current lesson id), `data-link` (the fragment for what is shown,
 //!   unthrottled), `data-lesson-state` (the lesson's state as JSON), `data-exercise` (the
-//!   practice exercise last shown: lesson, kind, number and its parameters), `data-first-frame-ms` (`performance.now()` at the
-//!   end of the first frame, i.e. milliseconds since navigation), `data-wasm-memory-bytes`
+//!   practice exercise last shown: lesson, kind, number and its parameters),
+//!   `data-first-frame-ms` (`performance.now()` at the end of the first frame, i.e.
+//!   milliseconds since navigation), `data-frames` (frames run so far, for
+//!   scripts/web-bench.mjs's frame times), `data-wasm-memory-bytes`
 //!   (the module's linear memory, updated when the lesson changes), and one console line
 //!   `rotlab: backend=… adapter=…`.
 
@@ -203,6 +205,8 @@ struct WebApp {
     seen_exercise: String,
     last_write_ms: f64,
     first_frame_done: bool,
+    /// Frames run so far (`data-frames`).
+    frames: u64,
     _on_hashchange: Closure<dyn FnMut()>,
 }
 
@@ -248,6 +252,7 @@ impl WebApp {
             last_write_ms: f64::NEG_INFINITY,
             seen_fragment: String::new(),
             first_frame_done: false,
+            frames: 0,
             _on_hashchange: on_hashchange,
         };
         // The address names what is shown: a link that named no lesson, a part of it that was
@@ -364,6 +369,8 @@ impl eframe::App for WebApp {
         }
         self.inner.show(ui);
         self.sync_page(ui.ctx());
+        self.frames += 1;
+        set_data("frames", &self.frames.to_string());
         if !self.first_frame_done {
             self.first_frame_done = true;
             mark("rotlab:first-frame");

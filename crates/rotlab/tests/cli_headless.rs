@@ -102,6 +102,43 @@ fn render_writes_a_png_of_the_requested_size_with_the_figure_drawn() {
 }
 
 #[test]
+fn bench_frames_idle_pair_times_a_figure_against_its_removal() {
+    let (code, stdout, stderr) = rotlab(&[
+        "bench-frames",
+        "--idle-pair",
+        "--frames=2",
+        "--lesson=basis-3d",
+        "--size=800x600",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(
+        lines[..2],
+        [
+            "| lesson | figures | idle figure: median ms | figure removed: median ms | ratio |",
+            "|---|---:|---:|---:|---:|"
+        ],
+        "{stdout}"
+    );
+    let cells: Vec<&str> = lines[2].trim_matches(['|', ' ']).split(" | ").collect();
+    assert_eq!(cells[0], "basis-3d", "{stdout}");
+    assert!(
+        cells[1].parse::<usize>().unwrap() >= 1,
+        "it has a figure: {stdout}"
+    );
+    let [idle, removed, ratio] = [2, 3, 4].map(|i| cells[i].parse::<f64>().unwrap());
+    assert!(idle > 0.0 && removed > 0.0, "{stdout}");
+    assert!((idle / removed - ratio).abs() < 0.006, "{stdout}");
+    assert!(
+        lines[4].starts_with("2 frames per side at 800x600 on "),
+        "{stdout}"
+    );
+    // --turn redraws the figure every frame, which is not an idle figure.
+    let (code, _, stderr) = rotlab(&["bench-frames", "--idle-pair", "--turn"]);
+    assert_eq!(code, 2, "{stderr}");
+}
+
+#[test]
 fn bench_frames_prints_a_table_that_parses() {
     let (code, stdout, stderr) = rotlab(&["bench-frames", "--frames=1", "--size", "200x200"]);
     assert_eq!(code, 0, "{stderr}");
@@ -115,9 +152,12 @@ fn bench_frames_prints_a_table_that_parses() {
     assert_eq!(lines.len(), 2 + pages.len() + 2, "{stdout}");
     assert_eq!(
         lines[0],
-        "| page | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) | × text page |"
+        "| page | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) | × text page | first frame ms | its egui ms | first frame × text page's |"
     );
-    assert_eq!(lines[1], "|---|---:|---:|---:|---:|---:|---:|");
+    assert_eq!(
+        lines[1],
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
     for (line, id) in lines[2..2 + pages.len()].iter().zip(&pages) {
         let cells: Vec<&str> = line
             .strip_prefix("| ")
@@ -125,7 +165,7 @@ fn bench_frames_prints_a_table_that_parses() {
             .unwrap_or_else(|| panic!("not a table row: {line}"))
             .split(" | ")
             .collect();
-        assert_eq!(cells.len(), 7, "{line}");
+        assert_eq!(cells.len(), 10, "{line}");
         assert_eq!(cells[0], *id, "lessons in the app's order, then the floors");
         let ms: Vec<f64> = cells[1..]
             .iter()
@@ -138,8 +178,13 @@ fn bench_frames_prints_a_table_that_parses() {
             (ms[2] + ms[3] + ms[4] - ms[0]).abs() <= 0.021,
             "the parts sum to the total (rounding aside): {line}"
         );
+        assert!(
+            ms[7] <= ms[6],
+            "the first frame's egui part is within it: {line}"
+        );
         if *id == "floor: text page" {
             assert_eq!(cells[6], "1.00", "the text page against itself: {line}");
+            assert_eq!(cells[9], "1.00", "its first frame against itself: {line}");
         }
     }
     assert_eq!(lines[2 + pages.len()], "");
