@@ -7,6 +7,17 @@
 
 const $ = (id) => document.getElementById(id);
 
+/** The smallest module that needs WebAssembly SIMD (rotlab is built with simd128, see
+ * .cargo/config.toml): one function returning a v128, `i32.const 0; i8x16.splat`. Bytes: the
+ * header; a type section (one type, () -> v128); a function section (one function of type 0);
+ * a code section (one 6-byte body: no locals, 0x41 0x00, 0xfd 0x0f, end). */
+const SIMD_PROBE = new Uint8Array([
+  0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00,
+  0x01, 0x05, 0x01, 0x60, 0x00, 0x01, 0x7b,
+  0x03, 0x02, 0x01, 0x00,
+  0x0a, 0x08, 0x01, 0x06, 0x00, 0x41, 0x00, 0xfd, 0x0f, 0x0b,
+]);
+
 function fail(message, detail = '', title = 'rotlab could not start') {
   if (document.documentElement.dataset.state === 'error') return; // keep the first cause
   document.documentElement.dataset.state = 'error';
@@ -94,6 +105,10 @@ async function main() {
   performance.mark('rotlab:main');
   if (typeof WebAssembly !== 'object') {
     fail('This browser does not run WebAssembly, which rotlab is written in.');
+    return;
+  }
+  if (!WebAssembly.validate(SIMD_PROBE)) {
+    fail('This browser runs WebAssembly without its SIMD instructions, which rotlab is built with (Chrome and Edge 91+, Firefox 89+ and Safari 16.4+ have them). Updating the browser fixes it.');
     return;
   }
   const param = new URLSearchParams(location.search).get('backend')?.toLowerCase();

@@ -78,3 +78,17 @@ test('a lost WebGL context stops the app with a message, not a frozen canvas', (
     await screenshot(page, 'error/context-lost');
     assert.deepEqual(problems, await expectedProblems(page), 'the page reports its own account of the loss and nothing else');
   }));
+
+test('a browser whose WebAssembly lacks SIMD is told so before the download fails', () =>
+  withBrowser(BASE_FLAGS, async (context) => {
+    // No flag turns SIMD off in this chromium, so the page is given a WebAssembly.validate that
+    // refuses every module, as an engine without SIMD refuses main.js's probe. The probe itself
+    // is real: every other test starts the app, which means it validated.
+    await context.addInitScript(() => {
+      WebAssembly.validate = () => false;
+    });
+    const { message, text } = await errorText(context, server.url, 'no-simd');
+    assert.match(text, /rotlab could not start/);
+    assert.match(message, /WebAssembly without its SIMD instructions/);
+    assert.match(message, /Safari 16\.4/);
+  }));
