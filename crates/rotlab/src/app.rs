@@ -622,7 +622,7 @@ impl RotlabApp {
 /// Glyphs are drawn unhinted: running the fonts' TrueType hinting programs was over half of
 /// the CPU time of a lesson's first frame (each size of each glyph is hinted once, and a lesson
 /// uses many), and unhinted text differs only by a slightly softer stem at one pixel per point
-/// (docs/benchmarks.md, "First frame").
+/// (docs/benchmarks.md, "Issue 14").
 pub fn install_fonts(ctx: &egui::Context) {
     let mut fonts = egui::FontDefinitions::default();
     if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
