@@ -113,21 +113,39 @@ fn show_figure(
             frame: ui.ctx().cumulative_frame_nr(),
         },
     ));
+    let mut placed = Vec::new();
     for label in &labels {
         if let Some([x, y]) = camera.project(label.position, rect.width(), rect.height()) {
             let pos = rect.min + Vec2::new(x, y);
             if rect.shrink(4.0).contains(pos) {
-                painter.text(
-                    pos,
-                    Align2::CENTER_CENTER,
-                    &label.text,
+                let galley = painter.layout_no_wrap(
+                    label.text.clone(),
                     FontId::proportional(16.0),
                     color32(label.color),
                 );
+                let at = place_label(
+                    Align2::CENTER_CENTER.anchor_size(pos, galley.size()),
+                    &placed,
+                );
+                placed.push(at);
+                painter.galley(at.min, galley, color32(label.color));
             }
         }
     }
     response
+}
+
+/// Where a label whose natural place is `want` goes so that it covers none of the labels
+/// already `placed`: there, or moved down (then up) by whole label heights, up to three. Two
+/// tips that coincide on screen (x₀ and x_r while turning about x) then read as two lines
+/// instead of one smudge. When every place nearby is taken, the natural one is used.
+fn place_label(want: egui::Rect, placed: &[egui::Rect]) -> egui::Rect {
+    let step = want.height();
+    [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0]
+        .into_iter()
+        .map(|k| want.translate(Vec2::new(0.0, k * step)))
+        .find(|r| placed.iter().all(|p| !p.intersect(*r).is_positive()))
+        .unwrap_or(want)
 }
 
 /// Lays out `figure` and `controls` side by side on wide screens, stacked on narrow ones. Both
@@ -149,5 +167,30 @@ pub fn figure_and_controls<T: ?Sized>(
             figure(state, &mut cols[0]);
             controls(state, &mut cols[1]);
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::place_label;
+    use egui::{pos2, vec2, Rect};
+
+    #[test]
+    fn labels_on_the_same_tip_are_stacked_and_a_free_label_stays_put() {
+        let at = |x, y| Rect::from_center_size(pos2(x, y), vec2(30.0, 20.0));
+        let first = place_label(at(100.0, 100.0), &[]);
+        assert_eq!(first, at(100.0, 100.0));
+        // The same spot: one label height lower, touching but not covering.
+        let second = place_label(at(100.0, 100.0), &[first]);
+        assert_eq!(second, at(100.0, 120.0));
+        assert!(!second.intersect(first).is_positive());
+        // Below is taken too: above.
+        let third = place_label(at(100.0, 100.0), &[first, second]);
+        assert_eq!(third, at(100.0, 80.0));
+        // Far from the others: where it was asked for.
+        assert_eq!(
+            place_label(at(300.0, 100.0), &[first, second]),
+            at(300.0, 100.0)
+        );
     }
 }
