@@ -357,23 +357,23 @@ mod native {
         println!("|---|---:|---:|---:|---:|");
         let mut adapter = String::new();
         for lesson in lessons {
-            let mut runs = [true, false].map(|drop| -> Result<Headless, String> {
+            let start = |drop_figures| -> Result<Headless, String> {
                 let mut h = Headless::new(lesson, size, false, false)?;
-                h.drop_figures = drop;
+                h.drop_figures = drop_figures;
                 for _ in 0..3 {
                     h.frame()?;
                 }
                 Ok(h)
-            });
-            let figures = runs[1].as_ref().map_err(Clone::clone)?.figures();
+            };
+            let mut runs = [start(true)?, start(false)?];
+            let figures = runs[1].figures();
             if figures == 0 {
                 continue;
             }
+            adapter = runs[0].adapter();
             let mut times = [Vec::new(), Vec::new()];
             for block in 0..frames.div_ceil(5) {
                 for (h, t) in runs.iter_mut().zip(&mut times) {
-                    let h = h.as_mut().map_err(|e| e.clone())?;
-                    adapter = h.adapter();
                     for i in 0..5.min(frames - block * 5) {
                         h.pointer = Some(hovers[i % 2]);
                         t.push(h.frame()?.total());

@@ -12,8 +12,7 @@ mod common;
 
 use std::collections::HashMap;
 
-use egui::accesskit::Role;
-use egui_kittest::kittest::{By, NodeT, Queryable};
+use egui_kittest::kittest::Queryable;
 use glam::{DMat3, DQuat, DVec3, EulerRot};
 use rotlab::practice::{kinds, Answer, Exercise, Given};
 
@@ -578,18 +577,8 @@ fn every_kind_fits_a_phone() {
                     h.query_by_label_contains("Hint:").is_some(),
                     "{link}: the hint is shown"
                 );
-                for node in h.query_all(By::new().predicate(|n| n.role() == Role::Label)) {
-                    let r = node.rect();
-                    if r.max.x > width + 1.0 || r.min.x < -1.0 {
-                        let ak = node.accesskit_node();
-                        let text = ak.label().or_else(|| ak.value()).unwrap_or_default();
-                        problems.push(format!(
-                            "{link}: \"{}\" spans x = {:.0} to {:.0}",
-                            text.chars().take(60).collect::<String>(),
-                            r.min.x,
-                            r.max.x
-                        ));
-                    }
+                for problem in common::labels_past_the_edges(&h, width) {
+                    problems.push(format!("{link}: {problem}"));
                 }
             }
         }

@@ -24,6 +24,18 @@ pub const KINDS: &[Kind] = &[
     },
 ];
 
+/// Three angles drawn from `lists` (one each, in order), drawn again until reading them on
+/// moving and on fixed axes gives rotations more than 5° apart.
+fn frames_differ(rng: &mut Rng, order: EulerOrder, lists: [&[i64]; 3]) -> [f64; 3] {
+    loop {
+        let t = lists.map(|l| rng.pick(l) as f64);
+        let fixed = euler_quat(order, Frame::Extrinsic, &t);
+        if off_deg(euler_quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
+            return t;
+        }
+    }
+}
+
 /// Outer angles (yaw and the like): whole-turn-friendly values.
 const OUTER: [i64; 13] = [0, 30, 45, 60, 90, 120, 150, 180, -30, -45, -60, -90, -120];
 /// Middle angles, kept away from the lock at ±90°.
@@ -55,18 +67,8 @@ fn angles_label(order: EulerOrder) -> &'static str {
 fn match_ghost(rng: &mut Rng) -> Exercise {
     let order = EulerOrder::ZYX;
     // yaw about z, roll about y (the nose), pitch about x (the wing): ZYX's letter order.
-    let want = loop {
-        let t = [
-            rng.pick(&OUTER) as f64,
-            rng.pick(&SMALL) as f64,
-            rng.pick(&SMALL) as f64,
-        ];
-        // Two turns at least, so that the order and the frame matter.
-        let fixed = euler_quat(order, Frame::Extrinsic, &t);
-        if off_deg(euler_quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
-            break t;
-        }
-    };
+    // Two turns at least, so that the order and the frame matter.
+    let want = frames_differ(rng, order, [&OUTER, &SMALL, &SMALL]);
     let target = euler_quat(order, Frame::Intrinsic, &want);
     let m = target.to_mat3();
     let (nose, wing) = (m.col(1).to_array(), m.col(0).to_array());
@@ -155,18 +157,8 @@ fn matrix_to_angles(rng: &mut Rng) -> Exercise {
         EulerOrder::YXZ,
         EulerOrder::ZXY,
     ]);
-    let want = loop {
-        let t = [
-            rng.pick(&OUTER) as f64,
-            rng.pick(&MIDDLE) as f64,
-            rng.pick(&OUTER) as f64,
-        ];
-        // The extrinsic reading must give another rotation, or it is no mistake.
-        let fixed = euler_quat(order, Frame::Extrinsic, &t);
-        if off_deg(euler_quat(order, Frame::Intrinsic, &t), fixed) > 5.0 {
-            break t;
-        }
-    };
+    // The extrinsic reading must give another rotation, or it is no mistake.
+    let want = frames_differ(rng, order, [&OUTER, &MIDDLE, &OUTER]);
     let m = matrix(order, Frame::Intrinsic, &want);
     let target = euler_quat(order, Frame::Intrinsic, &want);
     let [a0, a1, a2] = order.axes();

@@ -214,3 +214,25 @@ pub fn quat_text([w, x, y, z]: [f64; 4]) -> String {
 pub fn wxyz(q: glam::DQuat) -> [f64; 4] {
     [q.w, q.x, q.y, q.z]
 }
+
+/// Every label that reaches past the left or right edge of a window `width` points wide, as
+/// `"text" spans x = a to b` (the first 60 characters), for a test to list.
+pub fn labels_past_the_edges(h: &H, width: f32) -> Vec<String> {
+    use egui::accesskit::Role;
+    use egui_kittest::kittest::{By, NodeT};
+    h.query_all(By::new().predicate(|n| n.role() == Role::Label))
+        .filter_map(|node| {
+            let r = node.rect();
+            (r.max.x > width + 1.0 || r.min.x < -1.0).then(|| {
+                let ak = node.accesskit_node();
+                let text = ak.label().or_else(|| ak.value()).unwrap_or_default();
+                format!(
+                    "\"{}\" spans x = {:.0} to {:.0}",
+                    text.chars().take(60).collect::<String>(),
+                    r.min.x,
+                    r.max.x
+                )
+            })
+        })
+        .collect()
+}
