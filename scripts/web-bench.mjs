@@ -191,7 +191,7 @@ async function floorLoad(server, backend) {
 /** Frame time while something changes every frame, in a fresh browser at 1280×800: `lesson`
  * opened, then for `ms` milliseconds the mouse moves back and forth by 40 px at (x, y), with
  * the button held when `drag` (turning a 3D figure) or not (a hover over text). Returns the
- * milliseconds per frame: elapsed time over the frames the app ran (`data-frames`). */
+ * milliseconds per frame: elapsed time over the frames the app ran (`window.rotlabFrames`). */
 async function frameTime(server, backend, { lesson, x, y, drag, ms = 4000 }) {
   const browser = await launch(backend.flags);
   try {
@@ -201,7 +201,7 @@ async function frameTime(server, backend, { lesson, x, y, drag, ms = 4000 }) {
     await waitForLesson(page, lesson);
     await page.mouse.move(x, y);
     if (drag) await page.mouse.down();
-    const frames = async () => Number((await dataset(page)).frames);
+    const frames = () => page.evaluate(() => window.rotlabFrames);
     const [f0, t0] = [await frames(), performance.now()];
     for (let i = 0; performance.now() - t0 < ms; i++) {
       await page.mouse.move(x + (i % 2 ? 40 : 0), y + (i % 2 ? 10 : 0));

@@ -18,10 +18,10 @@
 //!   unthrottled), `data-lesson-state` (the lesson's state as JSON), `data-exercise` (the
 //!   practice exercise last shown: lesson, kind, number and its parameters),
 //!   `data-first-frame-ms` (`performance.now()` at the end of the first frame, i.e.
-//!   milliseconds since navigation), `data-frames` (frames run so far, for
-//!   scripts/web-bench.mjs's frame times), `data-wasm-memory-bytes`
+//!   milliseconds since navigation), `data-wasm-memory-bytes`
 //!   (the module's linear memory, updated when the lesson changes), and one console line
-//!   `rotlab: backend=… adapter=…`.
+//!   `rotlab: backend=… adapter=…`; and `window.rotlabFrames`, the frames run so far (for
+//!   scripts/web-bench.mjs's frame times).
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -205,7 +205,7 @@ struct WebApp {
     seen_exercise: String,
     last_write_ms: f64,
     first_frame_done: bool,
-    /// Frames run so far (`data-frames`).
+    /// Frames run so far (`window.rotlabFrames`).
     frames: u64,
     _on_hashchange: Closure<dyn FnMut()>,
 }
@@ -369,8 +369,16 @@ impl eframe::App for WebApp {
         }
         self.inner.show(ui);
         self.sync_page(ui.ctx());
+        // A plain property, not a data attribute: no string and no change to the document
+        // (an attribute of <html> can invalidate the page's style) on every frame.
         self.frames += 1;
-        set_data("frames", &self.frames.to_string());
+        if let Some(window) = web_sys::window() {
+            let _ = js_sys::Reflect::set(
+                &window,
+                &"rotlabFrames".into(),
+                &(self.frames as f64).into(),
+            );
+        }
         if !self.first_frame_done {
             self.first_frame_done = true;
             mark("rotlab:first-frame");
