@@ -128,12 +128,30 @@ async function main() {
     throw err;
   }
   performance.mark('rotlab:started');
-  registerWorker();
+  afterFirstFrame(registerWorker);
+}
+
+/** Runs `then` once the app has drawn its first frame (web.rs's rotlab:first-frame mark) and
+ * the browser is next idle. */
+function afterFirstFrame(then) {
+  const idle = () => (window.requestIdleCallback ? requestIdleCallback(then, { timeout: 3000 }) : setTimeout(then, 500));
+  if (performance.getEntriesByName('rotlab:first-frame').length) {
+    idle();
+    return;
+  }
+  const observer = new PerformanceObserver((list) => {
+    if (list.getEntriesByName('rotlab:first-frame').length) {
+      observer.disconnect();
+      idle();
+    }
+  });
+  observer.observe({ type: 'mark' });
 }
 
 /** The service worker (sw.js) keeps a copy of the app for visits with no network. Registered
- * once the app runs, so it never delays the first frame; without it the app still works
- * online, so a failure is only a warning. */
+ * after the first frame, when the browser is idle: installing it downloads every file again
+ * (measured: registering it before the first frame slowed that frame), and without it the app
+ * still works online, so a failure is only a warning. */
 function registerWorker() {
   if (!('serviceWorker' in navigator)) return;
   navigator.serviceWorker.register('sw.js').catch((err) => {

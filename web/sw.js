@@ -17,7 +17,9 @@ self.addEventListener('install', (event) => {
   event.waitUntil(
     caches
       .open(CACHE)
-      .then((cache) => cache.addAll(FILES.map((f) => new Request(f, { cache: 'reload' }))))
+      // A hashed file never changes under its name, so the copy the page has just downloaded
+      // (HTTP cache, immutable) is taken; the rest is revalidated, so it matches this build.
+      .then((cache) => cache.addAll(FILES.map((f) => new Request(f, { cache: HASHED.test(f) ? 'default' : 'no-cache' }))))
       .then(() => self.skipWaiting()),
   );
 });

@@ -51,19 +51,23 @@ export const BACKENDS = [
 
 /** The page's base URL: $ROTLAB_URL (scripts/browser-tests.sh starts the server), or a server
  * on a free port started here, in this process, from `root` (default dist/). `root` given,
- * $ROTLAB_URL is not used. */
+ * $ROTLAB_URL is not used. `.requests`: the paths asked of a server started here. */
 export async function startServer({ root } = {}) {
   if (process.env.ROTLAB_URL && root === undefined) {
     return { url: process.env.ROTLAB_URL.replace(/\/?$/, '/'), close: async () => {} };
   }
   const { createRotlabServer } = await import(SERVER);
   const server = createRotlabServer({ root: root ?? DIST });
+  // Every path asked of this server, in order (a test can count what the browser fetched).
+  const requests = [];
+  server.on('request', (req) => requests.push(req.url));
   await new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(0, '127.0.0.1', resolve);
   });
   return {
     url: `http://127.0.0.1:${server.address().port}/`,
+    requests,
     close: () =>
       new Promise((resolve) => {
         server.close(resolve);

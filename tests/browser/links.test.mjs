@@ -225,6 +225,9 @@ for (const backend of BACKENDS) {
       await waitForFirstFrame(page);
       const cachesBefore = await waitForWorker(page);
       assert.equal(cachesBefore.length, 1, `one cache: ${cachesBefore}`);
+      // Installing the worker took the module from the HTTP cache, not from the server again.
+      const modules = own.requests.filter((u) => /\.wasm$/.test(u));
+      assert.equal(modules.length, 1, `the module was downloaded once, not ${modules.length} times: ${modules}`);
       // Nothing left to answer: the server is gone and the browser is offline.
       await own.close();
       await browser.context.setOffline(true);
