@@ -5,7 +5,7 @@
 // side panel of ten labels, built with the same profile and wasm-bindgen settings, once, into
 // target/floor-web-dist/), interleaved with rotlab run by run, as ratios.
 //
-//   bash scripts/web.sh build && node scripts/web-bench.mjs [--runs 5] [--json FILE]
+//   bash scripts/web.sh build && node scripts/web-bench.mjs [--runs 5] [--json FILE] [--starts-only]
 //
 // Prints Markdown tables (for docs/benchmarks.md, "## Web") and, with --json, writes the raw
 // figures. Every run uses a fresh chromium profile, so nothing is cached between runs.
@@ -35,6 +35,8 @@ const opt = (name, fallback) => {
 };
 const RUNS = Number(opt('--runs', '5'));
 const JSON_OUT = opt('--json', null);
+// --starts-only: only the first frames (cold and repeat visits) and sizes: no drag, no walk.
+const STARTS_ONLY = args.includes('--starts-only');
 
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -238,13 +240,13 @@ try {
     floors[backend.name] = [];
     for (let i = 0; i < RUNS; i++) {
       // Interleaved: rotlab, then the empty app, run by run.
-      runs.push(await coldLoad(server, backend, { walk: i === RUNS - 1 }));
+      runs.push(await coldLoad(server, backend, { walk: !STARTS_ONLY && i === RUNS - 1 }));
       floors[backend.name].push(await floorLoad(floorServer, backend));
       process.stderr.write(`${backend.name} run ${i + 1}/${RUNS}: first frame ${runs.at(-1).firstFrameMs} ms, empty app ${floors[backend.name].at(-1).firstFrameMs} ms\n`);
     }
     backends[backend.name] = runs;
     drags[backend.name] = [];
-    for (let i = 0; i < Math.min(RUNS, 3); i++) {
+    for (let i = 0; i < (STARTS_ONLY ? 0 : Math.min(RUNS, 3)); i++) {
       // Interleaved too: the figure dragged, then the text page hovered.
       const pair = { drag: await frameTime(server, backend, DRAG), text: await frameTime(server, backend, TEXT) };
       drags[backend.name].push(pair);
@@ -282,8 +284,8 @@ try {
   for (const k of ['gzip', 'brotli']) {
     console.log(`| download, ${k} MB | ${mb(rt[k])} | ${mb(ft[k])} | ${(rt[k] / ft[k]).toFixed(2)} | ${mb(rt[k] - ft[k])} MB |`);
   }
-  console.log(`\nFrame time while something changes every frame (1280×800, a fresh browser each; ms per frame = elapsed time / frames the app ran, median of ${Math.min(RUNS, 3)}): ${DRAG.lesson}'s figure dragged back and forth, against ${TEXT.lesson} (text only) hovered:\n`);
-  console.log('| backend | figure dragged: ms per frame | text page hovered: ms per frame | ratio |\n|---|---:|---:|---:|');
+  if (!STARTS_ONLY) console.log(`\nFrame time while something changes every frame (1280×800, a fresh browser each; ms per frame = elapsed time / frames the app ran, median of ${Math.min(RUNS, 3)}): ${DRAG.lesson}'s figure dragged back and forth, against ${TEXT.lesson} (text only) hovered:\n`);
+  if (!STARTS_ONLY) console.log('| backend | figure dragged: ms per frame | text page hovered: ms per frame | ratio |\n|---|---:|---:|---:|');
   for (const [name, pairs] of Object.entries(drags)) {
     const [d, t] = [median(pairs.map((p) => p.drag.msPerFrame)), median(pairs.map((p) => p.text.msPerFrame))];
     console.log(`| ${name} | ${d.toFixed(0)} | ${t.toFixed(0)} | ${(d / t).toFixed(2)} |`);
@@ -307,9 +309,10 @@ try {
       console.log(`| ${name} | ${label} | ${STEPS.slice(1).map((_, i) => step(loads, i + 1)).join(' | ')} |`);
     }
   }
-  console.log('\nMemory after visiting every lesson once (after a forced GC):\n');
-  console.log('| backend | lessons | JS heap used MB | JS heap total MB | wasm linear memory MB |\n|---|---:|---:|---:|---:|');
+  if (!STARTS_ONLY) console.log('\nMemory after visiting every lesson once (after a forced GC):\n');
+  if (!STARTS_ONLY) console.log('| backend | lessons | JS heap used MB | JS heap total MB | wasm linear memory MB |\n|---|---:|---:|---:|---:|');
   for (const [name, runs] of Object.entries(backends)) {
+    if (STARTS_ONLY) break;
     const r = runs.at(-1);
     console.log(`| ${name} | ${r.lessonsVisited} | ${mb(r.jsHeapUsed)} | ${mb(r.jsHeapTotal)} | ${mb(r.wasmMemory)} |`);
   }
