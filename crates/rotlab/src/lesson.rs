@@ -17,6 +17,9 @@ pub struct LessonContext {
     /// The lesson's column is narrow (a phone, or a small window beside the sidebar: see
     /// `app::LESSON_NARROW_WIDTH`): stack figures and controls vertically.
     pub narrow: bool,
+    /// The lesson's first frame on screen (the app started, or the lesson was just opened):
+    /// blocks below the visible part may wait for the next frame ([`crate::widgets::below_the_fold`]).
+    pub first_frame: bool,
     /// A request from the lesson to open another lesson (by id), optionally in a given state:
     /// the errata page uses it to open the state that demonstrates a mistake.
     pub open_request: Option<(String, Option<Value>)>,

@@ -27,3 +27,62 @@ fn no_text_runs_past_the_window_at_any_width() {
         problems.join("\n")
     );
 }
+
+/// A lesson's first frame lays out what is in view and leaves the rest for the next one
+/// (`widgets::below_the_fold`), counted in labels: each is a text egui laid out and a node of
+/// the accessibility tree, in view or not. egui alone, frame by frame (kittest's harness runs
+/// until nothing changes before a test sees it). At 1280×800 rotation-2d is over three screens
+/// tall.
+#[test]
+fn the_first_frame_lays_out_the_first_screen_and_the_next_frame_the_rest() {
+    let mut report = Vec::new();
+    for id in RotlabApp::lesson_ids() {
+        let ctx = egui::Context::default();
+        ctx.enable_accesskit();
+        rotlab::app::install_fonts(&ctx);
+        let mut app = RotlabApp::new(
+            None,
+            rotlab::StartOptions {
+                link: Some(id.to_owned()),
+                ..Default::default()
+            },
+        );
+        let mut labels = || {
+            let input = egui::RawInput {
+                screen_rect: Some(egui::Rect::from_min_size(
+                    egui::Pos2::ZERO,
+                    egui::Vec2::from(common::DESKTOP),
+                )),
+                ..Default::default()
+            };
+            let mut output = ctx.run_ui(input, |ui| app.show(ui));
+            output.textures_delta.clear(); // nothing draws here
+            let tree = output
+                .platform_output
+                .accesskit_update
+                .expect("accesskit is on");
+            tree.nodes
+                .iter()
+                .filter(|(_, n)| n.role() == egui::accesskit::Role::Label)
+                .count()
+        };
+        let first = labels();
+        let (second, third) = (labels(), labels());
+        report.push(format!("{id}: {first} of {third}"));
+        assert_eq!(
+            second, third,
+            "{id}: the second frame did not draw the whole lesson"
+        );
+        assert!(
+            first <= third,
+            "{id}: the first frame had more labels ({first}) than all ({third})"
+        );
+        if id == "rotation-2d" {
+            assert!(
+                2 * first < third,
+                "rotation-2d's first frame laid out {first} of its {third} labels (at most half)"
+            );
+        }
+    }
+    println!("labels on the first frame, of all: {}", report.join(", "));
+}

@@ -469,6 +469,9 @@ impl Lesson for Converter {
                 this.error(ui, e);
             }
         });
-        self.results(ui, cx, &result);
+        let first_frame = cx.first_frame;
+        w::below_the_fold(ui, first_frame, "results", |ui| {
+            self.results(ui, cx, &result);
+        });
     }
 }

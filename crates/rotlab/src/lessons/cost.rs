@@ -525,10 +525,13 @@ impl Lesson for Cost {
             "The essay compares quaternions and Euler-angle matrices by how much work they take. Here the work is \
              counted by running the formulas, then measured on your machine.",
         );
-        self.counts(ui, cx.narrow);
-        self.claims(ui, cx.narrow);
-        self.benchmark(ui, cx.narrow);
-        self.drift_section(ui);
+        let (narrow, first_frame) = (cx.narrow, cx.first_frame);
+        self.counts(ui, narrow);
+        w::below_the_fold(ui, first_frame, "claims", |ui| self.claims(ui, narrow));
+        w::below_the_fold(ui, first_frame, "benchmark", |ui| {
+            self.benchmark(ui, narrow);
+        });
+        w::below_the_fold(ui, first_frame, "drift", |ui| self.drift_section(ui));
         let id = self.info().id;
         self.practice.show(ui, cx, id, crate::practice::cost::KINDS);
     }

@@ -278,46 +278,48 @@ impl Lesson for Errata {
              and opens the lesson that shows it. The proofs and the tests that check them are in docs/errata.md \
              (crates/rotmath/tests/errata.rs).",
         );
-        for e in &self.errata {
+        for (i, e) in self.errata.iter().enumerate() {
             ui.add_space(8.0);
-            egui::Frame::new()
-                .fill(ui.visuals().faint_bg_color)
-                .stroke(egui::Stroke::new(
-                    1.0,
-                    ui.visuals().widgets.noninteractive.bg_stroke.color,
-                ))
-                .corner_radius(6.0)
-                .inner_margin(10.0)
-                .show(ui, |ui| {
-                    ui.set_width(ui.available_width());
-                    let number = if e.number > 0 {
-                        format!("{}. ", e.number)
-                    } else {
-                        String::new()
-                    };
-                    ui.label(
-                        RichText::new(format!("{number}{}  {}", e.section, e.title))
-                            .strong()
-                            .size(16.0),
-                    );
-                    ui.horizontal_wrapped(|ui| {
+            w::below_the_fold(ui, cx.first_frame, &format!("erratum-{i}"), |ui| {
+                egui::Frame::new()
+                    .fill(ui.visuals().faint_bg_color)
+                    .stroke(egui::Stroke::new(
+                        1.0,
+                        ui.visuals().widgets.noninteractive.bg_stroke.color,
+                    ))
+                    .corner_radius(6.0)
+                    .inner_margin(10.0)
+                    .show(ui, |ui| {
+                        ui.set_width(ui.available_width());
+                        let number = if e.number > 0 {
+                            format!("{}. ", e.number)
+                        } else {
+                            String::new()
+                        };
                         ui.label(
-                            RichText::new("The essay says:").color(ui.visuals().warn_fg_color),
+                            RichText::new(format!("{number}{}  {}", e.section, e.title))
+                                .strong()
+                                .size(16.0),
                         );
-                        ui.label(RichText::new(e.essay_says).italics());
-                    });
-                    ui.horizontal_wrapped(|ui| {
-                        ui.label(RichText::new("In fact:").strong());
-                        ui.label(e.in_fact.as_str());
-                    });
-                    ui.horizontal_wrapped(|ui| {
-                        for (label, id, state) in &e.links {
-                            if ui.button(*label).clicked() {
-                                cx.open_request = Some(((*id).to_owned(), state.clone()));
+                        ui.horizontal_wrapped(|ui| {
+                            ui.label(
+                                RichText::new("The essay says:").color(ui.visuals().warn_fg_color),
+                            );
+                            ui.label(RichText::new(e.essay_says).italics());
+                        });
+                        ui.horizontal_wrapped(|ui| {
+                            ui.label(RichText::new("In fact:").strong());
+                            ui.label(e.in_fact.as_str());
+                        });
+                        ui.horizontal_wrapped(|ui| {
+                            for (label, id, state) in &e.links {
+                                if ui.button(*label).clicked() {
+                                    cx.open_request = Some(((*id).to_owned(), state.clone()));
+                                }
                             }
-                        }
+                        });
                     });
-                });
+            });
         }
         ui.add_space(6.0);
         w::note(

@@ -327,15 +327,18 @@ impl Lesson for EulerAngles {
         ui.add_space(6.0);
         widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
         ui.add_space(10.0);
-        self.compare(ui, cx);
+        let first_frame = cx.first_frame;
+        widgets::below_the_fold(ui, first_frame, "compare", |ui| self.compare(ui, cx));
         ui.add_space(10.0);
-        widgets::erratum(
-            ui,
-            "§2.3.3: \"α, β and γ representing yaw, pitch and roll respectively\" in R = Rz(γ)·Ry(β)·Rx(α).",
-            "With the essay's own axes (y is the nose, z is up), Rx(α) tilts the nose up: α is pitch; \
-             Ry(β) turns about the nose: β is roll; Rz(γ) swings the nose sideways: γ is yaw. The sliders \
-             here are named by what they do.",
-        );
+        widgets::below_the_fold(ui, first_frame, "erratum", |ui| {
+            widgets::erratum(
+                ui,
+                "§2.3.3: \"α, β and γ representing yaw, pitch and roll respectively\" in R = Rz(γ)·Ry(β)·Rx(α).",
+                "With the essay's own axes (y is the nose, z is up), Rx(α) tilts the nose up: α is pitch; \
+                 Ry(β) turns about the nose: β is roll; Rz(γ) swings the nose sideways: γ is yaw. The sliders \
+                 here are named by what they do.",
+            );
+        });
         let id = self.info().id;
         self.practice
             .show(ui, cx, id, crate::practice::euler_angles::KINDS);

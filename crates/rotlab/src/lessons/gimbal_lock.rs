@@ -167,9 +167,11 @@ impl Lesson for GimbalLock {
             |me, ui| me.controls(ui, &analysis),
         );
         ui.add_space(10.0);
-        self.which_angles_lock(ui);
+        widgets::below_the_fold(ui, cx.first_frame, "which-angles-lock", |ui| {
+            self.which_angles_lock(ui);
+        });
         ui.add_space(10.0);
-        apollo_note(ui);
+        widgets::below_the_fold(ui, cx.first_frame, "apollo", apollo_note);
         let id = self.info().id;
         self.practice
             .show(ui, cx, id, crate::practice::gimbal_lock::KINDS);

@@ -579,8 +579,13 @@ impl Lesson for Quaternions {
                 self.table(&mut c[1]);
             });
         }
-        self.calculator(ui, cx.narrow);
-        self.properties(ui, cx.narrow);
+        let (narrow, first_frame) = (cx.narrow, cx.first_frame);
+        w::below_the_fold(ui, first_frame, "calculator", |ui| {
+            self.calculator(ui, narrow);
+        });
+        w::below_the_fold(ui, first_frame, "properties", |ui| {
+            self.properties(ui, narrow);
+        });
         let id = self.info().id;
         self.practice
             .show(ui, cx, id, crate::practice::quaternions::KINDS);

@@ -548,8 +548,9 @@ impl Lesson for RotatingVectors {
             cx.open_request = Some(("basis-3d".to_owned(), None));
         }
         w::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
-        self.steps(ui);
-        self.matrix(ui, cx.narrow);
+        let (narrow, first_frame) = (cx.narrow, cx.first_frame);
+        w::below_the_fold(ui, first_frame, "steps", |ui| self.steps(ui));
+        w::below_the_fold(ui, first_frame, "matrix", |ui| self.matrix(ui, narrow));
         let id = self.info().id;
         self.practice
             .show(ui, cx, id, crate::practice::rotating_vectors::KINDS);

@@ -150,10 +150,10 @@ impl Lesson for Rotation2d {
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
-        let narrow = cx.narrow;
+        let (narrow, first_frame) = (cx.narrow, cx.first_frame);
         section(
             ui,
-            narrow,
+            (narrow, first_frame),
             "1. Turn the vector (1, 0)",
             self,
             Self::figure1,
@@ -161,7 +161,7 @@ impl Lesson for Rotation2d {
         );
         section(
             ui,
-            narrow,
+            (narrow, first_frame),
             "2. Or turn the axes",
             self,
             Self::figure2,
@@ -169,7 +169,7 @@ impl Lesson for Rotation2d {
         );
         section(
             ui,
-            narrow,
+            (narrow, first_frame),
             "3. Turning about another point",
             self,
             Self::pivot_figure,
@@ -177,31 +177,37 @@ impl Lesson for Rotation2d {
         );
         section(
             ui,
-            narrow,
+            (narrow, first_frame),
             "4. Each axis its own angle: not a rotation",
             self,
             Self::figure3,
             Self::controls3,
         );
         ui.add_space(8.0);
-        self.composition(ui, narrow);
+        widgets::below_the_fold(ui, first_frame, "composition", |ui| {
+            self.composition(ui, narrow);
+        });
         let id = self.info().id;
         self.practice
             .show(ui, cx, id, crate::practice::rotation_2d::KINDS);
     }
 }
 
+/// One numbered section: its heading, then figure and controls. `(narrow, first_frame)` as in
+/// [`LessonContext`].
 fn section(
     ui: &mut Ui,
-    narrow: bool,
+    (narrow, first_frame): (bool, bool),
     heading: &str,
     me: &mut Rotation2d,
     figure: fn(&mut Rotation2d, &mut Ui, bool),
     controls: fn(&mut Rotation2d, &mut Ui),
 ) {
     ui.add_space(8.0);
-    ui.label(RichText::new(heading).strong().size(17.0));
-    widgets::figure_and_controls(ui, narrow, me, |me, ui| figure(me, ui, narrow), controls);
+    widgets::below_the_fold(ui, first_frame, heading, |ui| {
+        ui.label(RichText::new(heading).strong().size(17.0));
+        widgets::figure_and_controls(ui, narrow, me, |me, ui| figure(me, ui, narrow), controls);
+    });
 }
 
 impl Rotation2d {

@@ -527,8 +527,11 @@ impl Lesson for Slerp {
             .weak(),
         );
         w::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
-        self.numbers(ui, cx.narrow);
-        self.essay_formula(ui, cx.narrow);
+        let (narrow, first_frame) = (cx.narrow, cx.first_frame);
+        w::below_the_fold(ui, first_frame, "numbers", |ui| self.numbers(ui, narrow));
+        w::below_the_fold(ui, first_frame, "essay-formula", |ui| {
+            self.essay_formula(ui, narrow);
+        });
         let id = self.info().id;
         self.practice
             .show(ui, cx, id, crate::practice::slerp::KINDS);

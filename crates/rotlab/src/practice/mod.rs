@@ -287,7 +287,9 @@ pub struct Practice {
 
 impl Practice {
     /// Shows the lesson's Practice part: the kinds, the exercise, the inputs, Check, Hint and
-    /// Show solution, and the figure where the exercise has one.
+    /// Show solution, and the figure where the exercise has one. It ends every lesson, so on a
+    /// lesson's first frame it is usually below the visible part and waits a frame
+    /// ([`widgets::below_the_fold`]).
     pub fn show(
         &mut self,
         ui: &mut Ui,
@@ -298,6 +300,13 @@ impl Practice {
         if kinds.is_empty() {
             return;
         }
+        let first_frame = cx.first_frame;
+        widgets::below_the_fold(ui, first_frame, "practice", |ui| {
+            self.draw(ui, cx, lesson, kinds);
+        });
+    }
+
+    fn draw(&mut self, ui: &mut Ui, cx: &mut LessonContext, lesson: &'static str, kinds: &[Kind]) {
         self.kind = self.kind.min(kinds.len() - 1);
         ui.add_space(16.0);
         ui.separator();

@@ -2,6 +2,7 @@
 //! charts, colours, text pieces and the 3D figure. The names are flat (`widgets::NumberField`,
 //! `widgets::fmt`); the files are one per kind of widget.
 
+mod below_the_fold;
 mod chart;
 mod colour;
 mod field;
@@ -11,6 +12,7 @@ mod matrix;
 mod plot2d;
 mod text;
 
+pub use below_the_fold::below_the_fold;
 pub use chart::{bar_chart, line_chart, Bar, ChartAxes, Series};
 pub use colour::{axis_color, axis_colors, color32, palette, rgba};
 pub use field::{
