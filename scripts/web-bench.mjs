@@ -39,7 +39,8 @@ const JSON_OUT = opt('--json', null);
 const STARTS_ONLY = args.includes('--starts-only');
 
 const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
+  const s = xs.filter(Number.isFinite).sort((a, b) => a - b);
+  if (!s.length) return NaN; // a mark the page did not set
   const m = s.length >> 1;
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 };
@@ -152,8 +153,19 @@ async function coldLoad(server, backend, { walk }) {
   }
 }
 
+/** Waits until what a page does once it runs is done (rotlab installs its service worker
+ * when the browser is idle after the first frame), as a visit on a later day would find it. */
+async function settle(page) {
+  await page.waitForTimeout(1500);
+  await page.evaluate(async () => {
+    const registration = await navigator.serviceWorker?.getRegistration();
+    if (registration) await Promise.race([navigator.serviceWorker.ready, new Promise((r) => setTimeout(r, 10_000))]);
+  });
+}
+
 /** Repeat visits: one browser, a first load to fill the HTTP cache and V8's compiled-wasm
- * cache, then `n` more navigations. Returns each one's first-frame time. */
+ * cache, then `n` more navigations, each after the one before has settled. Returns each one's
+ * first-frame time. */
 async function warmLoads(server, backend, n) {
   const browser = await launch(backend.flags);
   try {
@@ -163,6 +175,7 @@ async function warmLoads(server, backend, n) {
       await page.goto(`${server.url}?backend=${backend.query}&visit=${i}`);
       const data = await waitForFirstFrame(page);
       if (i > 0) times.push(Number(data.firstFrameMs));
+      await settle(page);
     }
     return times;
   } finally {
@@ -290,7 +303,7 @@ try {
     const [d, t] = [median(pairs.map((p) => p.drag.msPerFrame)), median(pairs.map((p) => p.text.msPerFrame))];
     console.log(`| ${name} | ${d.toFixed(0)} | ${t.toFixed(0)} | ${(d / t).toFixed(2)} |`);
   }
-  const STEPS = ['main', 'fetch', 'wasm downloaded', 'instantiated', 'app-created', 'started', 'first-ui', 'first-frame'];
+  const STEPS = ['main', 'fetch', 'wasm downloaded', 'instantiated', 'painter-ready', 'app-created', 'started', 'first-ui', 'first-frame'];
   console.log('\nWhere the time goes (median ms since navigation; wasm downloaded = the last byte of the module; the empty app sets the same marks):\n');
   console.log(`| backend | app | ${STEPS.join(' | ')} |\n|---|---|${STEPS.map(() => '---:').join('|')}|`);
   const at = (loads, step) => median(loads.map((r) => (step === 'wasm downloaded' ? r.wasmDownloaded : r.marks[step]))).toFixed(0);

@@ -3,7 +3,8 @@
 // when starting fails, the box says what the browser lacks (WebAssembly, WebGPU, WebGL2).
 // Once it runs, it registers the service worker (sw.js: offline copies).
 // performance.mark()s: rotlab:main, rotlab:instantiated, rotlab:started here; web.rs adds
-// rotlab:app-created and rotlab:first-frame (scripts/web-bench.mjs reads them).
+// rotlab:painter-ready (eframe has its GPU device), rotlab:app-created and rotlab:first-frame
+// (scripts/web-bench.mjs reads them).
 
 const $ = (id) => document.getElementById(id);
 
@@ -117,6 +118,10 @@ async function main() {
   const glue = await import('./rotlab.js');
   await glue.default({ module_or_path: fetchWasm(new URL('rotlab_bg.wasm', import.meta.url)) });
   performance.mark('rotlab:instantiated');
+  // The download is done: the loading screen goes before eframe starts. Measured (web-bench's
+  // steps, 8 cold loads each): while any of the page's own content is drawn over the canvas,
+  // creating WebGPU's adapter, device and surface took about 350 ms instead of 245.
+  $('loading').hidden = true;
   try {
     await glue.start($('rotlab-canvas'));
   } catch (err) {
@@ -149,9 +154,9 @@ function afterFirstFrame(then) {
 }
 
 /** The service worker (sw.js) keeps a copy of the app for visits with no network. Registered
- * after the first frame, when the browser is idle: installing it downloads every file again
- * (measured: registering it before the first frame slowed that frame), and without it the app
- * still works online, so a failure is only a warning. */
+ * after the first frame, when the browser is idle: installing it reads every file into its
+ * cache (measured: registering it before the first frame slowed that frame by about 80 ms), and
+ * without it the app still works online, so a failure is only a warning. */
 function registerWorker() {
   if (!('serviceWorker' in navigator)) return;
   navigator.serviceWorker.register('sw.js').catch((err) => {

@@ -80,6 +80,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
             canvas,
             options,
             Box::new(|cc| {
+                mark("rotlab:painter-ready");
                 let backend = cc
                     .wgpu_render_state
                     .as_ref()

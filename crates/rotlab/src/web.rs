@@ -73,6 +73,8 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
             canvas,
             web_options,
             Box::new(move |cc| {
+                // eframe has made its painter: adapter, device, surface, egui's pipelines.
+                mark("rotlab:painter-ready");
                 let app = WebApp::new(cc, options).map_err(|e| format!("{e:?}"))?;
                 Ok(Box::new(app))
             }),
