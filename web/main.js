@@ -118,9 +118,10 @@ async function main() {
   const glue = await import('./rotlab.js');
   await glue.default({ module_or_path: fetchWasm(new URL('rotlab_bg.wasm', import.meta.url)) });
   performance.mark('rotlab:instantiated');
-  // The download is done: the loading screen goes before eframe starts. Measured (web-bench's
-  // steps, 8 cold loads each): while any of the page's own content is drawn over the canvas,
-  // creating WebGPU's adapter, device and surface took about 350 ms instead of 245.
+  // The download is done: the loading screen goes before eframe starts (style.css shows it
+  // only after a second). Measured with the empty app's module in this page, 8 cold WebGPU
+  // loads each: with the screen drawn, making eframe's painter (adapter, device, surface) took
+  // about 260 ms, against 120 with nothing of the page drawn.
   $('loading').hidden = true;
   try {
     await glue.start($('rotlab-canvas'));

@@ -1,4 +1,5 @@
-// When rotlab cannot start, the page says why in words: never a blank page.
+// When rotlab cannot start, the page says why in words: never a blank page. When it starts
+// slowly, the page says that it is loading.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -91,4 +92,41 @@ test('a browser whose WebAssembly lacks SIMD is told so before the download fail
     assert.match(text, /rotlab could not start/);
     assert.match(message, /WebAssembly without its SIMD instructions/);
     assert.match(message, /Safari 16\.4/);
+  }));
+
+test('a slow download shows the loading screen after a second, then the app replaces it', () =>
+  withBrowser(BASE_FLAGS, async (context) => {
+    const { page, problems } = await openPage(context, server.url);
+    let release;
+    const held = new Promise((resolve) => {
+      release = resolve;
+    });
+    await page.route(/\.wasm$/, async (route) => {
+      await held;
+      await route.continue();
+    });
+    await page.goto(`${server.url}?backend=webgl`, { waitUntil: 'commit' });
+    const loading = page.locator('#loading');
+    // A load that takes under a second shows no flash of it (style.css)...
+    await page.waitForLoadState('domcontentloaded'); // the style sheet is in
+    // A load that takes under a second shows no flash of it (style.css: it appears after 1 s).
+    const early = await page.evaluate(() => {
+      const loading = document.getElementById('loading');
+      const appear = document.getAnimations().find((a) => a.effect?.target === loading);
+      return {
+        delay: appear?.effect.getTiming().delay,
+        elapsed: appear?.currentTime,
+        visibility: getComputedStyle(loading).visibility,
+      };
+    });
+    assert.equal(early.delay, 1000, `the loading screen waits a second to appear: ${JSON.stringify(early)}`);
+    assert.equal(early.visibility, early.elapsed < 1000 ? 'hidden' : 'visible', JSON.stringify(early));
+    // ...a longer one shows it, and says what is happening.
+    await loading.waitFor({ state: 'visible', timeout: 10_000 });
+    assert.match(await page.locator('#loading-text').innerText(), /Downloading/);
+    await screenshot(page, 'error/slow-download');
+    release();
+    await waitForFirstFrame(page);
+    assert.equal(await loading.isHidden(), true, 'the loading screen is gone');
+    assert.deepEqual(problems, [], 'a slow download is not a problem');
   }));
