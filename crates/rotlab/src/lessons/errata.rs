@@ -281,44 +281,7 @@ impl Lesson for Errata {
         for (i, e) in self.errata.iter().enumerate() {
             ui.add_space(8.0);
             w::below_the_fold(ui, cx.first_frame, &format!("erratum-{i}"), |ui| {
-                egui::Frame::new()
-                    .fill(ui.visuals().faint_bg_color)
-                    .stroke(egui::Stroke::new(
-                        1.0,
-                        ui.visuals().widgets.noninteractive.bg_stroke.color,
-                    ))
-                    .corner_radius(6.0)
-                    .inner_margin(10.0)
-                    .show(ui, |ui| {
-                        ui.set_width(ui.available_width());
-                        let number = if e.number > 0 {
-                            format!("{}. ", e.number)
-                        } else {
-                            String::new()
-                        };
-                        ui.label(
-                            RichText::new(format!("{number}{}  {}", e.section, e.title))
-                                .strong()
-                                .size(16.0),
-                        );
-                        ui.horizontal_wrapped(|ui| {
-                            ui.label(
-                                RichText::new("The essay says:").color(ui.visuals().warn_fg_color),
-                            );
-                            ui.label(RichText::new(e.essay_says).italics());
-                        });
-                        ui.horizontal_wrapped(|ui| {
-                            ui.label(RichText::new("In fact:").strong());
-                            ui.label(e.in_fact.as_str());
-                        });
-                        ui.horizontal_wrapped(|ui| {
-                            for (label, id, state) in &e.links {
-                                if ui.button(*label).clicked() {
-                                    cx.open_request = Some(((*id).to_owned(), state.clone()));
-                                }
-                            }
-                        });
-                    });
+                card(ui, e, cx)
             });
         }
         ui.add_space(6.0);
@@ -327,4 +290,44 @@ impl Lesson for Errata {
             "Not covered here: the essay's citations and bibliography.",
         );
     }
+}
+
+/// One erratum as a card: its title, what the essay says, what is true, and its buttons.
+fn card(ui: &mut Ui, e: &Erratum, cx: &mut LessonContext) {
+    egui::Frame::new()
+        .fill(ui.visuals().faint_bg_color)
+        .stroke(egui::Stroke::new(
+            1.0,
+            ui.visuals().widgets.noninteractive.bg_stroke.color,
+        ))
+        .corner_radius(6.0)
+        .inner_margin(10.0)
+        .show(ui, |ui| {
+            ui.set_width(ui.available_width());
+            let number = if e.number > 0 {
+                format!("{}. ", e.number)
+            } else {
+                String::new()
+            };
+            ui.label(
+                RichText::new(format!("{number}{}  {}", e.section, e.title))
+                    .strong()
+                    .size(16.0),
+            );
+            ui.horizontal_wrapped(|ui| {
+                ui.label(RichText::new("The essay says:").color(ui.visuals().warn_fg_color));
+                ui.label(RichText::new(e.essay_says).italics());
+            });
+            ui.horizontal_wrapped(|ui| {
+                ui.label(RichText::new("In fact:").strong());
+                ui.label(e.in_fact.as_str());
+            });
+            ui.horizontal_wrapped(|ui| {
+                for (label, id, state) in &e.links {
+                    if ui.button(*label).clicked() {
+                        cx.open_request = Some(((*id).to_owned(), state.clone()));
+                    }
+                }
+            });
+        });
 }
