@@ -1,7 +1,8 @@
 // Starts rotlab: downloads the module with a progress display and hands the canvas to Rust
 // (crates/rotlab/src/web.rs). Every failure ends in the page's error box, never a blank page;
 // when starting fails, the box says what the browser lacks (WebAssembly, WebGPU, WebGL2).
-// Once it runs, it registers the service worker (sw.js: offline copies).
+// After the first frame, when the browser is idle, it registers the service worker (sw.js:
+// offline copies). The loading screen shows only when loading takes over a second (style.css).
 // performance.mark()s: rotlab:main, rotlab:instantiated, rotlab:started here; web.rs adds
 // rotlab:painter-ready (eframe has its GPU device), rotlab:app-created and rotlab:first-frame
 // (scripts/web-bench.mjs reads them).
