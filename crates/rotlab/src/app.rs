@@ -380,6 +380,10 @@ impl RotlabApp {
                     .insert(egui::TextStyle::Heading, egui::FontId::proportional(24.0));
             });
             self.theme_applied = Some(self.dark);
+            // A Ui copies the style when it is made, so without this the frame that applies
+            // the style (the app's first) would still be drawn, and its text laid out, in
+            // egui's defaults: the wrong theme and sizes, all laid out again on the next frame.
+            ui.set_style(ctx.global_style());
         }
         crate::widgets::set_gpu_available(&ctx, self.gpu.is_some());
         self.handle_keys(&ctx);

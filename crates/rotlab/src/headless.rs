@@ -286,7 +286,12 @@ impl Headless {
 
     /// Runs a few frames (egui lays out over two) and reads the last one back as RGBA.
     pub fn render_image(&mut self) -> Result<image::RgbaImage, String> {
-        for _ in 0..3 {
+        self.render_frames(3)
+    }
+
+    /// Runs `frames` frames (at least one) and reads the last one back as RGBA.
+    pub fn render_frames(&mut self, frames: usize) -> Result<image::RgbaImage, String> {
+        for _ in 0..frames.max(1) {
             self.frame()?;
         }
         self.read_back()

@@ -86,3 +86,28 @@ fn the_first_frame_lays_out_the_first_screen_and_the_next_frame_the_rest() {
     }
     println!("labels on the first frame, of all: {}", report.join(", "));
 }
+
+/// What the first frame shows is what later frames show: blocks below the fold wait unseen,
+/// and the app's theme and type sizes hold from the first frame (they once took effect only on
+/// the second, which drew the first in egui's dark defaults). The real app on the GPU, pixel
+/// for pixel, for the lessons whose first screen has no 3D figure.
+#[test]
+fn the_first_frame_looks_like_the_ones_after_it() {
+    for id in ["rotation-2d", "quaternions"] {
+        let render = |frames| {
+            rotlab::headless::Headless::new(id, [1280, 800], false, true)
+                .and_then(|mut h| h.render_frames(frames))
+                .unwrap_or_else(|e| panic!("{id}: {e}"))
+        };
+        let (first, third) = (render(1), render(3));
+        let differing = first
+            .pixels()
+            .zip(third.pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert_eq!(
+            differing, 0,
+            "{id}: the first frame differs from the third in {differing} pixels"
+        );
+    }
+}
