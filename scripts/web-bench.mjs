@@ -297,11 +297,13 @@ try {
   for (const k of ['gzip', 'brotli']) {
     console.log(`| download, ${k} MB | ${mb(rt[k])} | ${mb(ft[k])} | ${(rt[k] / ft[k]).toFixed(2)} | ${mb(rt[k] - ft[k])} MB |`);
   }
-  if (!STARTS_ONLY) console.log(`\nFrame time while something changes every frame (1280×800, a fresh browser each; ms per frame = elapsed time / frames the app ran, median of ${Math.min(RUNS, 3)}): ${DRAG.lesson}'s figure dragged back and forth, against ${TEXT.lesson} (text only) hovered:\n`);
-  if (!STARTS_ONLY) console.log('| backend | figure dragged: ms per frame | text page hovered: ms per frame | ratio |\n|---|---:|---:|---:|');
-  for (const [name, pairs] of Object.entries(drags)) {
-    const [d, t] = [median(pairs.map((p) => p.drag.msPerFrame)), median(pairs.map((p) => p.text.msPerFrame))];
-    console.log(`| ${name} | ${d.toFixed(0)} | ${t.toFixed(0)} | ${(d / t).toFixed(2)} |`);
+  if (!STARTS_ONLY) {
+    console.log(`\nFrame time while something changes every frame (1280×800, a fresh browser each; ms per frame = elapsed time / frames the app ran, median of ${Math.min(RUNS, 3)}): ${DRAG.lesson}'s figure dragged back and forth, against ${TEXT.lesson} (text only) hovered:\n`);
+    console.log('| backend | figure dragged: ms per frame | text page hovered: ms per frame | ratio |\n|---|---:|---:|---:|');
+    for (const [name, pairs] of Object.entries(drags)) {
+      const [d, t] = [median(pairs.map((p) => p.drag.msPerFrame)), median(pairs.map((p) => p.text.msPerFrame))];
+      console.log(`| ${name} | ${d.toFixed(0)} | ${t.toFixed(0)} | ${(d / t).toFixed(2)} |`);
+    }
   }
   const STEPS = ['main', 'fetch', 'wasm downloaded', 'instantiated', 'painter-ready', 'app-created', 'started', 'first-ui', 'first-frame'];
   console.log('\nWhere the time goes (median ms since navigation; wasm downloaded = the last byte of the module; the empty app sets the same marks):\n');
@@ -322,12 +324,13 @@ try {
       console.log(`| ${name} | ${label} | ${STEPS.slice(1).map((_, i) => step(loads, i + 1)).join(' | ')} |`);
     }
   }
-  if (!STARTS_ONLY) console.log('\nMemory after visiting every lesson once (after a forced GC):\n');
-  if (!STARTS_ONLY) console.log('| backend | lessons | JS heap used MB | JS heap total MB | wasm linear memory MB |\n|---|---:|---:|---:|---:|');
-  for (const [name, runs] of Object.entries(backends)) {
-    if (STARTS_ONLY) break;
-    const r = runs.at(-1);
-    console.log(`| ${name} | ${r.lessonsVisited} | ${mb(r.jsHeapUsed)} | ${mb(r.jsHeapTotal)} | ${mb(r.wasmMemory)} |`);
+  if (!STARTS_ONLY) {
+    console.log('\nMemory after visiting every lesson once (after a forced GC):\n');
+    console.log('| backend | lessons | JS heap used MB | JS heap total MB | wasm linear memory MB |\n|---|---:|---:|---:|---:|');
+    for (const [name, runs] of Object.entries(backends)) {
+      const r = runs.at(-1);
+      console.log(`| ${name} | ${r.lessonsVisited} | ${mb(r.jsHeapUsed)} | ${mb(r.jsHeapTotal)} | ${mb(r.wasmMemory)} |`);
+    }
   }
   if (JSON_OUT) {
     await writeFile(JSON_OUT, JSON.stringify({ date: new Date().toISOString(), machine, files, floorFiles, backends, floors, warm, floorWarm, drags }, null, 2));

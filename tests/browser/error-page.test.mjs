@@ -107,9 +107,8 @@ test('a slow download shows the loading screen after a second, then the app repl
     });
     await page.goto(`${server.url}?backend=webgl`, { waitUntil: 'commit' });
     const loading = page.locator('#loading');
-    // A load that takes under a second shows no flash of it (style.css)...
     await page.waitForLoadState('domcontentloaded'); // the style sheet is in
-    // A load that takes under a second shows no flash of it (style.css: it appears after 1 s).
+    // A load that takes under a second shows no flash of it (style.css: it appears after 1 s)...
     const early = await page.evaluate(() => {
       const loading = document.getElementById('loading');
       const appear = document.getAnimations().find((a) => a.effect?.target === loading);

@@ -68,7 +68,7 @@ pub struct RotlabApp {
     /// How much taller the window must be to show the whole lesson without scrolling
     /// (points; 0 when it fits), measured on the last frame.
     overflow: f32,
-    /// The lesson drawn last, and the frame it was first drawn in (`None` before the first
+    /// The lesson being drawn, and the frame it was first drawn in (`None` before the first
     /// frame), to tell a lesson's first frame on screen: see [`LessonContext::first_frame`].
     /// By frame, not by call: egui may run a frame's ui twice (a pass to size a new grid).
     drawn: Option<(usize, u64)>,
@@ -406,11 +406,13 @@ impl RotlabApp {
                 });
                 ui.separator();
             }
+            let frame = ui.ctx().cumulative_frame_nr();
+            if self.drawn.is_none_or(|(lesson, _)| lesson != self.current) {
+                self.drawn = Some((self.current, frame));
+            }
             let mut cx = LessonContext {
                 narrow: narrow || ui.available_width() < LESSON_NARROW_WIDTH,
-                first_frame: self.drawn.is_none_or(|(lesson, since)| {
-                    lesson != self.current || since == ui.ctx().cumulative_frame_nr()
-                }),
+                first_frame: self.drawn == Some((self.current, frame)),
                 open_request: None,
                 attempts: Vec::new(),
             };
@@ -450,9 +452,6 @@ impl RotlabApp {
                     lesson.ui(ui, &mut cx);
                     ui.add_space(24.0);
                 });
-            if self.drawn.is_none_or(|(lesson, _)| lesson != self.current) {
-                self.drawn = Some((self.current, ui.ctx().cumulative_frame_nr()));
-            }
             self.overflow = (scrolled.content_size.y - scrolled.inner_rect.height()).max(0.0);
             if copy_link {
                 ui.ctx().copy_text(self.share_link());

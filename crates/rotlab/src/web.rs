@@ -206,8 +206,7 @@ struct WebApp {
     /// The practice exercise last put in `data-exercise`.
     seen_exercise: String,
     last_write_ms: f64,
-    first_frame_done: bool,
-    /// Frames run so far (`window.rotlabFrames`).
+    /// Frames run so far (`window.rotlabFrames`); 0 during the first.
     frames: u64,
     _on_hashchange: Closure<dyn FnMut()>,
 }
@@ -253,7 +252,6 @@ impl WebApp {
             seen_exercise: String::new(),
             last_write_ms: f64::NEG_INFINITY,
             seen_fragment: String::new(),
-            first_frame_done: false,
             frames: 0,
             _on_hashchange: on_hashchange,
         };
@@ -275,7 +273,7 @@ impl WebApp {
         );
         self.seen_fragment = fragment;
         let lesson = self.inner.current_lesson().id();
-        if lesson != self.seen_lesson || !self.first_frame_done {
+        if lesson != self.seen_lesson || self.frames == 0 {
             self.seen_lesson = lesson;
             set_data("lesson", lesson);
             set_data("wasmMemoryBytes", &wasm_memory_bytes().to_string());
@@ -359,7 +357,8 @@ impl eframe::App for WebApp {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        if !self.first_frame_done {
+        let first = self.frames == 0;
+        if first {
             mark("rotlab:first-ui");
         }
         let request = self.hash_request.borrow_mut().take();
@@ -381,8 +380,7 @@ impl eframe::App for WebApp {
                 &(self.frames as f64).into(),
             );
         }
-        if !self.first_frame_done {
-            self.first_frame_done = true;
+        if first {
             mark("rotlab:first-frame");
             set_data("firstFrameMs", &format!("{:.1}", now_ms()));
             set_data("state", "running");

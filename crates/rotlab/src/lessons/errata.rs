@@ -280,9 +280,7 @@ impl Lesson for Errata {
         );
         for (i, e) in self.errata.iter().enumerate() {
             ui.add_space(8.0);
-            w::below_the_fold(ui, cx.first_frame, &format!("erratum-{i}"), |ui| {
-                card(ui, e, cx)
-            });
+            w::below_the_fold(ui, cx.first_frame, ("erratum", i), |ui| card(ui, e, cx));
         }
         ui.add_space(6.0);
         w::note(

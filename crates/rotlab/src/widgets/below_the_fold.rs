@@ -6,7 +6,7 @@
 //! last drawn (or an estimate), and the next frame, asked for at once, draws it. What is in view
 //! is the same either way; only the scroll bar's length may differ for one frame.
 
-use egui::Ui;
+use egui::{AsIdSalt, Ui};
 
 /// The place held for a block not drawn before (points): about a paragraph and a figure.
 const UNSEEN_HEIGHT: f32 = 300.0;
@@ -22,7 +22,7 @@ const UNSEEN_HEIGHT: f32 = 300.0;
 pub fn below_the_fold<R>(
     ui: &mut Ui,
     first_frame: bool,
-    id_salt: &str,
+    id_salt: impl AsIdSalt,
     add_contents: impl FnOnce(&mut Ui) -> R,
 ) -> Option<R> {
     let id = ui.make_persistent_id(id_salt);
@@ -50,10 +50,10 @@ mod tests {
     use super::below_the_fold;
     use egui::{vec2, Context, RawInput, Rect};
 
-    /// One frame of a 400-point-tall window: a 1000-point block, then the block under test.
-    /// Returns whether the second block ran, where the frame's content ended, and whether
-    /// another frame was asked for.
-    fn frame(ctx: &Context, first_frame: bool) -> (bool, f32, bool) {
+    /// One frame of a 400-point-tall window: `lead` points of content, then the block under
+    /// test (120 points). Returns whether the block ran, where the frame's content ended, and
+    /// whether another frame was asked for.
+    fn frame(ctx: &Context, lead: f32, first_frame: bool) -> (bool, f32, bool) {
         let mut ran = false;
         let mut bottom = 0.0;
         let input = RawInput {
@@ -62,7 +62,7 @@ mod tests {
         };
         let mut output = ctx.run_ui(input, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| {
-                ui.allocate_space(vec2(100.0, 1000.0));
+                ui.allocate_space(vec2(100.0, lead));
                 below_the_fold(ui, first_frame, "block", |ui| {
                     ran = true;
                     ui.allocate_space(vec2(100.0, 120.0));
@@ -82,7 +82,7 @@ mod tests {
     fn a_block_below_the_view_waits_one_frame_then_keeps_its_place() {
         let ctx = Context::default();
         // First frame: skipped, the estimate held, the next frame asked for.
-        let (ran, unseen_bottom, repaint) = frame(&ctx, true);
+        let (ran, unseen_bottom, repaint) = frame(&ctx, 1000.0, true);
         assert!(
             !ran,
             "a block 1000 points down in a 400-point window ran on the first frame"
@@ -92,33 +92,21 @@ mod tests {
             "a skipped block must ask for the frame that draws it"
         );
         // Later frames draw it (and remember its height)...
-        let (ran, drawn_bottom, _) = frame(&ctx, false);
+        let (ran, drawn_bottom, _) = frame(&ctx, 1000.0, false);
         assert!(ran);
         assert!(
             drawn_bottom < unseen_bottom,
             "120 points drawn, 300 estimated"
         );
         // ...so the next first frame (the lesson opened again) holds exactly that height.
-        let (ran, held_bottom, _) = frame(&ctx, true);
+        let (ran, held_bottom, _) = frame(&ctx, 1000.0, true);
         assert!(!ran);
         assert_eq!(held_bottom, drawn_bottom);
     }
 
     #[test]
     fn a_block_in_view_is_drawn_on_the_first_frame() {
-        let ctx = Context::default();
-        let mut ran = false;
-        let input = RawInput {
-            screen_rect: Some(Rect::from_min_size(egui::Pos2::ZERO, vec2(600.0, 400.0))),
-            ..Default::default()
-        };
-        let mut output = ctx.run_ui(input, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                ui.allocate_space(vec2(100.0, 200.0));
-                below_the_fold(ui, true, "block", |_| ran = true);
-            });
-        });
-        output.textures_delta.clear();
+        let (ran, _, _) = frame(&Context::default(), 200.0, true);
         assert!(
             ran,
             "a block 200 points down in a 400-point window must be drawn at once"

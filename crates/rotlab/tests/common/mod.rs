@@ -15,19 +15,8 @@ pub const PHONE: [f32; 2] = [390.0, 844.0];
 /// The app at `lesson`, rendered with wgpu (lavapipe in CI: the README's test command sets
 /// WGPU_BACKEND=vulkan so a silent fallback to GL cannot pass).
 pub fn app(lesson: &str, size: [f32; 2], dark: bool) -> Harness<'static, RotlabApp> {
-    let mut harness = app_after_first_frame(lesson, size, dark);
-    harness.run();
-    harness
-}
-
-/// The app at `lesson` after its first frame only (kittest runs one when it builds).
-pub fn app_after_first_frame(
-    lesson: &str,
-    size: [f32; 2],
-    dark: bool,
-) -> Harness<'static, RotlabApp> {
     let lesson = lesson.to_owned();
-    Harness::builder()
+    let mut harness = Harness::builder()
         .with_size(egui::vec2(size[0], size[1]))
         .wgpu()
         .build_eframe(move |cc| {
@@ -39,7 +28,9 @@ pub fn app_after_first_frame(
                     ..Default::default()
                 },
             )
-        })
+        });
+    harness.run();
+    harness
 }
 
 /// Grows the window until the whole current lesson fits without scrolling, so an image test
