@@ -53,4 +53,4 @@ export const CONTROLS = {
 
 /** At 1280×800: the top bar's About button, and the About box's "Start over". */
 export const ABOUT_BUTTON = [1243, 12];
-export const START_OVER_BUTTON = [64, 177];
+export const START_OVER_BUTTON = [461, 200];

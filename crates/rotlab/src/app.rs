@@ -500,7 +500,7 @@ impl RotlabApp {
                 }
             }
         });
-        self.about_window(&ctx);
+        self.about_dialog(&ctx);
     }
 
     fn handle_keys(&mut self, ctx: &egui::Context) {
@@ -601,56 +601,68 @@ impl RotlabApp {
         }
     }
 
-    fn about_window(&mut self, ctx: &egui::Context) {
-        let mut open = self.show_about;
-        egui::Window::new("About rotlab")
-            .open(&mut open)
-            .collapsible(false)
-            .resizable(false)
-            .show(ctx, |ui| {
-                ui.label(format!("rotlab {}", env!("CARGO_PKG_VERSION")));
-                ui.label(
-                    "An interactive reading of \"Applications of Quaternions in 3D Rotation\".",
-                );
-                // First, so its place does not depend on the adapter's name or the link's length.
-                ui.separator();
-                ui.label(
-                    "rotlab remembers the lesson you were on, every lesson's settings, your practice and the theme.",
-                );
-                if ui
-                    .button("Start over")
-                    .on_hover_text("Every lesson back to its start, and nothing remembered")
-                    .clicked()
-                {
-                    self.start_over();
-                }
-                ui.separator();
-                match &self.gpu {
-                    Some(gpu) => {
-                        ui.label(format!("Graphics backend: {}", backend_name(&gpu.backend)));
-                        ui.label(format!("Adapter: {}", gpu.adapter));
-                    }
-                    None => {
-                        ui.label("No GPU renderer: 3D figures are not available.");
-                    }
-                }
-                ui.separator();
-                ui.label("Keys: ← → or Page Up / Page Down change lesson.");
-                ui.label("Figures: drag to turn, wheel or pinch to zoom, double-click to reset.");
-                ui.separator();
-                let link = self.share_link();
-                if self.link_base.is_some() {
-                    ui.label("A link to this view (the lesson and its settings):");
-                } else {
-                    ui.label("This view, for rotlab --open or after a rotlab web address:");
-                }
-                ui.add(
-                    egui::Label::new(RichText::new(link).monospace().size(12.0))
-                        .wrap_mode(egui::TextWrapMode::Wrap)
-                        .selectable(true),
-                );
+    /// The About box: a modal dialog closed by its button, a click outside it or Escape. It
+    /// hangs from a fixed point below the top bar, so its buttons do not move with its height.
+    fn about_dialog(&mut self, ctx: &egui::Context) {
+        if !self.show_about {
+            return;
+        }
+        let width = (ctx.content_rect().width() - 40.0).clamp(200.0, 440.0);
+        let id = egui::Id::unique("about rotlab");
+        let area = egui::Modal::default_area(id).anchor(egui::Align2::CENTER_TOP, [0.0, 48.0]);
+        let dialog = egui::Modal::new(id).area(area).show(ctx, |ui| {
+            ui.set_width(width);
+            let mut close = false;
+            ui.horizontal(|ui| {
+                ui.heading("About rotlab");
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    close = ui.button("Close").clicked();
+                });
             });
-        self.show_about = open;
+            ui.label(format!("rotlab {}", env!("CARGO_PKG_VERSION")));
+            ui.label("An interactive reading of \"Applications of Quaternions in 3D Rotation\".");
+            // First, so its place does not depend on the adapter's name or the link's length.
+            ui.separator();
+            ui.label(
+                "rotlab remembers the lesson you were on, every lesson's settings, your practice and the theme.",
+            );
+            if ui
+                .button("Start over")
+                .on_hover_text("Every lesson back to its start, and nothing remembered")
+                .clicked()
+            {
+                self.start_over();
+            }
+            ui.separator();
+            match &self.gpu {
+                Some(gpu) => {
+                    ui.label(format!("Graphics backend: {}", backend_name(&gpu.backend)));
+                    ui.label(format!("Adapter: {}", gpu.adapter));
+                }
+                None => {
+                    ui.label("No GPU renderer: 3D figures are not available.");
+                }
+            }
+            ui.separator();
+            ui.label("Keys: ← → or Page Up / Page Down change lesson; Escape closes this box.");
+            ui.label("Figures: drag to turn, wheel or pinch to zoom, double-click to reset.");
+            ui.separator();
+            let link = self.share_link();
+            if self.link_base.is_some() {
+                ui.label("A link to this view (the lesson and its settings):");
+            } else {
+                ui.label("This view, for rotlab --open or after a rotlab web address:");
+            }
+            ui.add(
+                egui::Label::new(RichText::new(link).monospace().size(12.0))
+                    .wrap_mode(egui::TextWrapMode::Wrap)
+                    .selectable(true),
+            );
+            close
+        });
+        if dialog.inner || dialog.should_close() {
+            self.show_about = false;
+        }
     }
 }
 

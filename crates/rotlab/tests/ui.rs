@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{app, shows_matrix, state, DESKTOP, PHONE};
+use common::{app, labels_past_the_edges, shows_matrix, state, DESKTOP, PHONE};
 use egui_kittest::kittest::Queryable;
 use rotlab::RotlabApp;
 
@@ -64,6 +64,28 @@ fn phone_layout_has_a_menu_instead_of_a_sidebar() {
     h.get_by_label_contains(second).click();
     h.run();
     assert_eq!(h.state().current_lesson().id(), RotlabApp::lesson_ids()[1]);
+}
+
+/// The About box opens from the top bar, fits a 320-point phone, and closes with its Close
+/// button and with Escape (it is modal: the lesson waits behind it).
+#[test]
+fn the_about_box_fits_a_phone_and_closes_with_its_button_or_escape() {
+    let mut h = app("rotation-2d", [320.0, 640.0], false);
+    let is_open = |h: &common::H| h.query_by_label("Start over").is_some();
+    assert!(!is_open(&h), "closed at start");
+    h.get_by_label("About").click();
+    h.run();
+    assert!(is_open(&h), "the About button opens it");
+    let problems = labels_past_the_edges(&h, 320.0);
+    assert!(problems.is_empty(), "cut off at 320 points: {problems:?}");
+    h.get_by_label("Close").click();
+    h.run();
+    assert!(!is_open(&h), "Close closes it");
+    h.get_by_label("About").click();
+    h.run();
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(!is_open(&h), "Escape closes it");
 }
 
 #[test]
