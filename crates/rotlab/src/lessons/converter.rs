@@ -18,17 +18,15 @@ use crate::widgets::Figure;
 use crate::widgets::{self as w, fmt};
 use egui::{RichText, Ui};
 use rotmath::{EulerOrder, Frame, GimbalAnalysis, Quat};
-use rotrender::{OrbitCamera, Scene};
+use rotrender::Scene;
 use serde::{Deserialize, Serialize};
 use text::{c, frame_name, vec6};
 
+/// Serialized as its [`ConverterInput`] alone (`kind`, `euler_text`, …, `camera`).
 #[derive(Serialize, Deserialize)]
-#[serde(default)]
+#[serde(transparent)]
 pub struct Converter {
-    /// What is typed; serialized as its own keys (`kind`, `euler_text`, …).
-    #[serde(flatten)]
     state: ConverterInput,
-    pub camera: OrbitCamera,
     /// The last input that converted, so the figure and the results stay while a typo is fixed.
     #[serde(skip)]
     last_good: Option<Conversion>,
@@ -42,7 +40,6 @@ impl Default for Converter {
         Self {
             last_good: convert_input(&state).ok(),
             state,
-            camera: OrbitCamera::with_distance(4.4),
             copied: None,
         }
     }
@@ -416,7 +413,7 @@ impl Converter {
             "The aircraft turned by the converted rotation, with its axis",
         )
         .max_height(360.0)
-        .show(ui, &mut self.camera);
+        .show(ui, &mut self.state.camera);
     }
 
     fn scene(&self, dark: bool) -> Scene {

@@ -1,11 +1,12 @@
-//! What is typed into the converter (its serialized state) and how it becomes a
-//! [`Conversion`]: rotmath's strict number parser for the text fields, rotmath's conversion
-//! pipeline for the rest.
+//! The converter's serialized state (what is typed, and how its figure is viewed) and how it
+//! becomes a [`Conversion`]: rotmath's strict number parser for the text fields, rotmath's
+//! conversion pipeline for the rest.
 
 use rotmath::{
     AngleUnit, Conversion, ConvertError, EulerOrder, EulerTarget, Frame, ListSyntax, Mat3, Quat,
     RotationInput, Vec3,
 };
+use rotrender::OrbitCamera;
 use serde::{Deserialize, Serialize};
 
 /// Which representation is typed in.
@@ -50,7 +51,7 @@ pub enum QuatOrder {
     WLast,
 }
 
-/// Everything typed into the converter (its serialized state).
+/// The converter's serialized state: everything typed into it, and how its figure is viewed.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct ConverterInput {
@@ -69,6 +70,7 @@ pub struct ConverterInput {
     /// The order and frame the Euler angles are shown in.
     pub out_order: EulerOrder,
     pub out_frame: Frame,
+    pub camera: OrbitCamera,
 }
 
 impl Default for ConverterInput {
@@ -88,6 +90,7 @@ impl Default for ConverterInput {
             matrix_text: "0 -1 0\n1 0 0\n0 0 1".into(),
             out_order: EulerOrder::ZYX,
             out_frame: Frame::Intrinsic,
+            camera: OrbitCamera::with_distance(4.4),
         }
     }
 }
