@@ -1,7 +1,7 @@
 //! Errata: each mistake found in the essay (docs/errata.md), what it says, what is true, and a
 //! button that opens the lesson in the state that demonstrates it.
 
-use crate::lesson::{Lesson, LessonContext, LessonInfo};
+use crate::lesson::{AnyLesson, Lesson, LessonContext, LessonInfo};
 use crate::widgets as w;
 use egui::{RichText, Ui};
 use serde::{Deserialize, Serialize};
@@ -19,8 +19,18 @@ pub struct Erratum {
     pub links: Vec<(&'static str, &'static str, Option<Value>)>,
 }
 
-fn state<T: serde::Serialize>(s: T) -> Option<Value> {
-    serde_json::to_value(s).ok()
+/// A lesson's state for a button, written as the lesson writes its own (one serializer per
+/// lesson type in the module, not two).
+fn state(lesson: impl AnyLesson) -> Option<Value> {
+    Some(lesson.state())
+}
+
+/// The gimbal-lock lesson at its order and frame (the essay's intrinsic ZYX) with these angles.
+fn gimbal_at(angles_deg: [f64; 3]) -> Option<Value> {
+    state(super::gimbal_lock::GimbalLock {
+        angles_deg,
+        ..Default::default()
+    })
 }
 
 /// Erratum 13's counts, from rotmath's counted table (as the cost lesson shows them).
@@ -44,7 +54,7 @@ fn operation_counts() -> String {
 /// Every erratum, in the essay's order.
 #[must_use]
 pub fn errata() -> Vec<Erratum> {
-    use super::{quaternions, rotating_vectors, slerp};
+    use super::{basis_3d, quaternions, rotating_vectors, slerp};
     let mut slerp_euler = slerp::Slerp::far_apart();
     slerp_euler.show = [true, false, false, true];
     slerp_euler.follow = slerp::Method::EulerLerp;
@@ -84,7 +94,10 @@ pub fn errata() -> Vec<Erratum> {
             essay_says: "\"y_r = (0, cos θ, sin θ)   x_r = (0, −sin θ, cos θ)\"",
             in_fact: "(0, −sin θ, cos θ) is z_r = Rx(θ)·z₀, the third column of Rx(θ); x_r = (1, 0, 0), as the line \
                       before says.".into(),
-            links: vec![("Open: Basis vectors, turning about x", "basis-3d", Some(serde_json::json!({"axis": "X", "theta_deg": 40.0})))],
+            links: vec![("Open: Basis vectors, turning about x", "basis-3d", state(basis_3d::Basis3d {
+                    theta_deg: 40.0,
+                    ..Default::default()
+                }))],
         },
         Erratum {
             number: 5,
@@ -103,7 +116,7 @@ pub fn errata() -> Vec<Erratum> {
             essay_says: "\"the same can be shown for the case where one of α, β or γ is equal to aπ/2\"",
             in_fact: "Only the middle angle (β) locks, at ±90° (0° or 180° for orders like ZXZ). With α or γ at 90° all three \
                       degrees of freedom remain.".into(),
-            links: vec![("Open: the lock at β = 90°", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]}))), ("Open: α = 90° does not lock", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [20.0, 0.0, 90.0]})))],
+            links: vec![("Open: the lock at β = 90°", "gimbal-lock", gimbal_at([30.0, 90.0, 20.0])), ("Open: α = 90° does not lock", "gimbal-lock", gimbal_at([20.0, 0.0, 90.0]))],
         },
         Erratum {
             number: 7,
@@ -112,7 +125,7 @@ pub fn errata() -> Vec<Erratum> {
             essay_says: "\"the system … may even be unable to escape the gimball lock\"",
             in_fact: "At the lock the three turning axes still span a plane and the middle angle still works; turning it by \
                       any small amount restores all three freedoms. What is lost is turning about one axis instantly.".into(),
-            links: vec![("Open: Gimbal lock at β = 90° (then try to escape)", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]})))],
+            links: vec![("Open: Gimbal lock at β = 90° (then try to escape)", "gimbal-lock", gimbal_at([30.0, 90.0, 20.0]))],
         },
         Erratum {
             number: 8,
@@ -126,7 +139,7 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![(
                 "Show the lock at β = 90°",
                 "gimbal-lock",
-                Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]})),
+                gimbal_at([30.0, 90.0, 20.0]),
             )],
         },
         Erratum {
@@ -138,7 +151,7 @@ pub fn errata() -> Vec<Erratum> {
             in_fact: "The sources read (docs/sources.md §2) say the crew came close and manoeuvred around it (Collins' \
                       \"fourth gimbal for Christmas\"); the manual realignment describes what would have been needed. \
                       The gyros held the platform still; the attitude was read from the gimbal angles.".into(),
-            links: vec![("Open: Gimbal lock at β = 90°", "gimbal-lock", Some(serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]})))],
+            links: vec![("Open: Gimbal lock at β = 90°", "gimbal-lock", gimbal_at([30.0, 90.0, 20.0]))],
         },
         Erratum {
             number: 9,

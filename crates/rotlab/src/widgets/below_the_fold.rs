@@ -6,7 +6,7 @@
 //! last drawn (or an estimate), and the next frame, asked for at once, draws it. What is in view
 //! is the same either way; only the scroll bar's length may differ for one frame.
 
-use egui::{AsIdSalt, Ui};
+use egui::{AsIdSalt, Id, Ui};
 
 /// The place held for a block not drawn before (points): about a paragraph and a figure.
 const UNSEEN_HEIGHT: f32 = 300.0;
@@ -25,24 +25,43 @@ pub fn below_the_fold<R>(
     id_salt: impl AsIdSalt,
     add_contents: impl FnOnce(&mut Ui) -> R,
 ) -> Option<R> {
-    let id = ui.make_persistent_id(id_salt);
-    let top = ui.cursor().top();
-    if first_frame && top > ui.clip_rect().bottom() {
-        // The height remembered is the cursor's move, which includes the spacing after the
-        // block; allocating adds that spacing again.
-        let height = ui
-            .data(|d| d.get_temp::<f32>(id))
-            .map_or(UNSEEN_HEIGHT, |h| {
-                (h - ui.spacing().item_spacing.y).max(0.0)
-            });
-        ui.allocate_space(egui::vec2(ui.available_width(), height));
-        ui.ctx().request_repaint();
-        return None;
-    }
+    // The generic part is only this shell: each lesson block is its own instance of it, and
+    // the bookkeeping either side is one function for all of them.
+    let block = Block::begin(ui, first_frame, ui.make_persistent_id(id_salt))?;
     let inner = add_contents(ui);
-    let height = ui.cursor().top() - top;
-    ui.data_mut(|d| d.insert_temp(id, height));
+    block.end(ui);
     Some(inner)
+}
+
+/// A block being drawn: where it started, to remember its height.
+struct Block {
+    id: Id,
+    top: f32,
+}
+
+impl Block {
+    /// `None` when the block is skipped: its place is held and another frame asked for.
+    fn begin(ui: &mut Ui, first_frame: bool, id: Id) -> Option<Self> {
+        let top = ui.cursor().top();
+        if first_frame && top > ui.clip_rect().bottom() {
+            // The height remembered is the cursor's move, which includes the spacing after
+            // the block; allocating adds that spacing again.
+            let height = ui
+                .data(|d| d.get_temp::<f32>(id))
+                .map_or(UNSEEN_HEIGHT, |h| {
+                    (h - ui.spacing().item_spacing.y).max(0.0)
+                });
+            ui.allocate_space(egui::vec2(ui.available_width(), height));
+            ui.ctx().request_repaint();
+            return None;
+        }
+        Some(Self { id, top })
+    }
+
+    fn end(self, ui: &mut Ui) {
+        let height = ui.cursor().top() - self.top;
+        ui.data_mut(|d| d.insert_temp(self.id, height));
+    }
 }
 
 #[cfg(test)]
