@@ -1,8 +1,9 @@
 // Starts rotlab: downloads the module with a progress display and hands the canvas to Rust
 // (crates/rotlab/src/web.rs). Every failure ends in the page's error box, never a blank page;
 // when starting fails, the box says what the browser lacks (WebAssembly, WebGPU, WebGL2).
-// After the first frame, when the browser is idle, it registers the service worker (sw.js:
-// offline copies). The loading screen shows only when loading takes over a second (style.css).
+// After the first frame, when the browser is idle, it links the web app manifest and registers
+// the service worker (sw.js: offline copies). The loading screen shows only when loading takes
+// over a second (style.css).
 // performance.mark()s: rotlab:main, rotlab:instantiated, rotlab:started here; web.rs adds
 // rotlab:painter-ready (eframe has its GPU device), rotlab:app-created and rotlab:first-frame
 // (scripts/web-bench.mjs reads them).
@@ -135,7 +136,10 @@ async function main() {
     throw err;
   }
   performance.mark('rotlab:started');
-  afterFirstFrame(registerWorker);
+  afterFirstFrame(() => {
+    linkManifest();
+    registerWorker();
+  });
 }
 
 /** Runs `then` once the app has drawn its first frame (web.rs's rotlab:first-frame mark) and
@@ -153,6 +157,19 @@ function afterFirstFrame(then) {
     }
   });
   observer.observe({ type: 'mark' });
+}
+
+/** The web app manifest (installing rotlab as an app) is linked once the first frame is drawn,
+ * not in index.html: linked there, Chrome fetched it and its icons while the module loaded and
+ * compiled, and the start was about 100 ms slower on the 2-core test machine (making eframe's
+ * painter took 196-208 ms against 98; docs/benchmarks.md, "Issue 14"). Chrome reads a manifest
+ * link added later the same way. */
+function linkManifest() {
+  if (document.querySelector('link[rel="manifest"]')) return;
+  const link = document.createElement('link');
+  link.rel = 'manifest';
+  link.href = 'manifest.webmanifest';
+  document.head.append(link);
 }
 
 /** The service worker (sw.js) keeps a copy of the app for visits with no network. Registered

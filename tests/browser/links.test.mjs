@@ -228,6 +228,16 @@ for (const backend of BACKENDS) {
       // Installing the worker took the module from the HTTP cache, not from the server again.
       const modules = own.requests.filter((u) => /\.wasm$/.test(u));
       assert.equal(modules.length, 1, `the module was downloaded once, not ${modules.length} times: ${modules}`);
+      // The web app manifest (installing the app) is linked after the first frame, and Chrome
+      // reads it from there: its name, its icons, no errors.
+      await page.waitForSelector('link[rel="manifest"]', { state: 'attached' });
+      const cdp = await browser.context.newCDPSession(page);
+      const manifest = await cdp.send('Page.getAppManifest');
+      assert.match(manifest.url, /\/manifest\.webmanifest$/, `the manifest Chrome found: ${manifest.url}`);
+      assert.deepEqual(manifest.errors, [], 'the manifest parses');
+      const parsed = JSON.parse(manifest.data);
+      assert.equal(parsed.short_name, 'rotlab');
+      assert.ok(parsed.icons.some((i) => i.sizes === '512x512'), `a 512-pixel icon: ${manifest.data}`);
       // Nothing left to answer: the server is gone and the browser is offline.
       await own.close();
       await browser.context.setOffline(true);
