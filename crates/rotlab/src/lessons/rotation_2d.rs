@@ -150,10 +150,9 @@ impl Lesson for Rotation2d {
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
-        let (narrow, first_frame) = (cx.narrow, cx.first_frame);
         section(
             ui,
-            (narrow, first_frame),
+            cx,
             "1. Turn the vector (1, 0)",
             self,
             Self::figure1,
@@ -161,7 +160,7 @@ impl Lesson for Rotation2d {
         );
         section(
             ui,
-            (narrow, first_frame),
+            cx,
             "2. Or turn the axes",
             self,
             Self::figure2,
@@ -169,7 +168,7 @@ impl Lesson for Rotation2d {
         );
         section(
             ui,
-            (narrow, first_frame),
+            cx,
             "3. Turning about another point",
             self,
             Self::pivot_figure,
@@ -177,14 +176,15 @@ impl Lesson for Rotation2d {
         );
         section(
             ui,
-            (narrow, first_frame),
+            cx,
             "4. Each axis its own angle: not a rotation",
             self,
             Self::figure3,
             Self::controls3,
         );
         ui.add_space(8.0);
-        widgets::below_the_fold(ui, first_frame, "composition", |ui| {
+        let narrow = cx.narrow;
+        widgets::below_the_fold(ui, cx.first_frame, "composition", |ui| {
             self.composition(ui, narrow);
         });
         let id = self.info().id;
@@ -193,19 +193,19 @@ impl Lesson for Rotation2d {
     }
 }
 
-/// One numbered section: its heading, then figure and controls. `(narrow, first_frame)` as in
-/// [`LessonContext`].
+/// One numbered section: its heading, then figure and controls, laid out as `cx` says.
 fn section(
     ui: &mut Ui,
-    (narrow, first_frame): (bool, bool),
+    cx: &LessonContext,
     heading: &str,
     me: &mut Rotation2d,
     figure: fn(&mut Rotation2d, &mut Ui, bool),
     controls: fn(&mut Rotation2d, &mut Ui),
 ) {
+    let narrow = cx.narrow;
     ui.add_space(8.0);
-    widgets::below_the_fold(ui, first_frame, heading, |ui| {
-        ui.label(RichText::new(heading).strong().size(17.0));
+    widgets::below_the_fold(ui, cx.first_frame, heading, |ui| {
+        ui.label(widgets::section_title(heading));
         widgets::figure_and_controls(ui, narrow, me, |me, ui| figure(me, ui, narrow), controls);
     });
 }
@@ -481,7 +481,7 @@ impl Rotation2d {
     }
 
     fn composition(&mut self, ui: &mut Ui, narrow: bool) {
-        ui.label(RichText::new("5. Order matters").strong().size(17.0));
+        ui.label(widgets::section_title("5. Order matters"));
         ui.label("Apply T₁ then T₂: the matrix is T₂T₁ (right to left). Swapping the order usually changes the result.");
         ui.horizontal_wrapped(|ui| {
             for (label, slot) in [("T₁", &mut self.t1), ("T₂", &mut self.t2)] {

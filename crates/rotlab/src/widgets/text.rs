@@ -86,11 +86,18 @@ pub fn note(ui: &mut Ui, msg: &str) {
     ui.label(RichText::new(msg).weak());
 }
 
-/// A section heading inside a lesson.
+/// A section heading inside a lesson, with space before and after it.
 pub fn section(ui: &mut Ui, title: &str) {
     ui.add_space(10.0);
-    ui.label(RichText::new(title).strong().size(18.0));
+    ui.label(section_title(title));
     ui.add_space(2.0);
+}
+
+/// A section heading's text: every lesson's sections are titled at one size (each size of
+/// type is its own set of glyphs to draw, and one more on the first screen costs its start).
+#[must_use]
+pub fn section_title(title: &str) -> RichText {
+    RichText::new(title).strong().size(18.0)
 }
 
 /// "The essay says … / In fact …": a correction, with where to read the proof.
