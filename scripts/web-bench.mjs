@@ -46,6 +46,8 @@ const STARTS_ONLY = args.includes('--starts-only');
 // has none), to tell what working offline costs a repeat visit.
 const ROTLAB_LAUNCH = args.includes('--without-service-worker') ? { serviceWorkers: 'block' } : {};
 const EXTRA_FLAGS = (process.env.ROTLAB_CHROMIUM_FLAGS ?? '').split(/\s+/).filter(Boolean);
+// Cold loads of both apps run in the same browser set-up (the walk reads precise memory).
+const COLD_FLAGS = [...EXTRA_FLAGS, '--enable-precise-memory-info'];
 
 const median = (xs) => {
   const s = xs.filter(Number.isFinite).sort((a, b) => a - b);
@@ -111,7 +113,7 @@ async function sizes(dir = DIST) {
 
 /** One cold load: fresh profile, navigation to first frame; then, once, every lesson. */
 async function coldLoad(server, backend, { walk }) {
-  const browser = await launch([...backend.flags, ...EXTRA_FLAGS, '--enable-precise-memory-info'], ROTLAB_LAUNCH);
+  const browser = await launch([...backend.flags, ...COLD_FLAGS], ROTLAB_LAUNCH);
   try {
     const { page, problems } = await openPage(browser.context, server.url);
     await page.goto(`${server.url}?backend=${backend.query}`);
@@ -194,7 +196,7 @@ async function warmLoads(server, backend, n, options = {}) {
 
 /** The empty app's cold load: fresh profile, navigation to the end of its first frame. */
 async function floorLoad(server, backend) {
-  const browser = await launch([...backend.flags, ...EXTRA_FLAGS]);
+  const browser = await launch([...backend.flags, ...COLD_FLAGS]);
   try {
     const { page, problems } = await openPage(browser.context, server.url);
     await page.goto(`${server.url}?backend=${backend.query}`);
@@ -261,9 +263,17 @@ try {
     const runs = [];
     floors[backend.name] = [];
     for (let i = 0; i < RUNS; i++) {
-      // Interleaved: rotlab, then the empty app, run by run.
-      runs.push(await coldLoad(server, backend, { walk: !STARTS_ONLY && i === RUNS - 1 }));
-      floors[backend.name].push(await floorLoad(floorServer, backend));
+      // Interleaved run by run, and which goes first alternates, so neither always starts
+      // while the other's browser is still closing.
+      const ours = () => coldLoad(server, backend, { walk: !STARTS_ONLY && i === RUNS - 1 });
+      const theirs = () => floorLoad(floorServer, backend);
+      if (i % 2) {
+        floors[backend.name].push(await theirs());
+        runs.push(await ours());
+      } else {
+        runs.push(await ours());
+        floors[backend.name].push(await theirs());
+      }
       process.stderr.write(`${backend.name} run ${i + 1}/${RUNS}: first frame ${runs.at(-1).firstFrameMs} ms, empty app ${floors[backend.name].at(-1).firstFrameMs} ms\n`);
     }
     backends[backend.name] = runs;
