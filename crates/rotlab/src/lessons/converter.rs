@@ -23,26 +23,16 @@ use serde::{Deserialize, Serialize};
 use text::{c, frame_name, vec6};
 
 /// Serialized as its [`ConverterInput`] alone (`kind`, `euler_text`, …, `camera`).
-#[derive(Serialize, Deserialize)]
+#[derive(Default, Serialize, Deserialize)]
 #[serde(transparent)]
 pub struct Converter {
     state: ConverterInput,
     /// The last input that converted, so the figure and the results stay while a typo is fixed.
+    /// Worked out by `ui` before anything reads it (not at start, when the page is not shown).
     #[serde(skip)]
     last_good: Option<Conversion>,
     #[serde(skip)]
     copied: Option<&'static str>,
-}
-
-impl Default for Converter {
-    fn default() -> Self {
-        let state = ConverterInput::default();
-        Self {
-            last_good: convert_input(&state).ok(),
-            state,
-            copied: None,
-        }
-    }
 }
 
 fn order_combo(ui: &mut Ui, id: &str, label: &str, order: &mut EulerOrder) {
