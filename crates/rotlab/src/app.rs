@@ -637,7 +637,13 @@ impl RotlabApp {
             match &self.gpu {
                 Some(gpu) => {
                     ui.label(format!("Graphics backend: {}", backend_name(&gpu.backend)));
-                    ui.label(format!("Adapter: {}", gpu.adapter));
+                    // Browsers may keep the adapter's name to themselves (WebGPU gives "").
+                    let adapter = if gpu.adapter.trim().is_empty() {
+                        "not named by the browser"
+                    } else {
+                        &gpu.adapter
+                    };
+                    ui.label(format!("Adapter: {adapter}"));
                 }
                 None => {
                     ui.label("No GPU renderer: 3D figures are not available.");
