@@ -504,6 +504,9 @@ impl RotlabApp {
     }
 
     fn handle_keys(&mut self, ctx: &egui::Context) {
+        if self.show_about {
+            return; // a modal box has the keys: the lesson behind it waits
+        }
         let typing = ctx.memory(|m| m.focused().is_some());
         let (prev, next) = ctx.input(|i| {
             let page_up = i.key_pressed(egui::Key::PageUp);

@@ -67,7 +67,7 @@ fn phone_layout_has_a_menu_instead_of_a_sidebar() {
 }
 
 /// The About box opens from the top bar, fits a 320-point phone, and closes with its Close
-/// button and with Escape (it is modal: the lesson waits behind it).
+/// button and with Escape; it is modal, so the lesson behind it keeps its keys (Page Down).
 #[test]
 fn the_about_box_fits_a_phone_and_closes_with_its_button_or_escape() {
     let mut h = app("rotation-2d", [320.0, 640.0], false);
@@ -78,6 +78,13 @@ fn the_about_box_fits_a_phone_and_closes_with_its_button_or_escape() {
     assert!(is_open(&h), "the About button opens it");
     let problems = labels_past_the_edges(&h, 320.0);
     assert!(problems.is_empty(), "cut off at 320 points: {problems:?}");
+    h.key_press(egui::Key::PageDown);
+    h.run();
+    assert_eq!(
+        h.state().current_lesson().id(),
+        "rotation-2d",
+        "the lesson behind the box keeps its keys"
+    );
     h.get_by_label("Close").click();
     h.run();
     assert!(!is_open(&h), "Close closes it");
