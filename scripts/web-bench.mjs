@@ -265,15 +265,9 @@ try {
     for (let i = 0; i < RUNS; i++) {
       // Interleaved run by run, and which goes first alternates, so neither always starts
       // while the other's browser is still closing.
-      const ours = () => coldLoad(server, backend, { walk: !STARTS_ONLY && i === RUNS - 1 });
-      const theirs = () => floorLoad(floorServer, backend);
-      if (i % 2) {
-        floors[backend.name].push(await theirs());
-        runs.push(await ours());
-      } else {
-        runs.push(await ours());
-        floors[backend.name].push(await theirs());
-      }
+      const rotlabRun = async () => runs.push(await coldLoad(server, backend, { walk: !STARTS_ONLY && i === RUNS - 1 }));
+      const floorRun = async () => floors[backend.name].push(await floorLoad(floorServer, backend));
+      for (const run of i % 2 ? [floorRun, rotlabRun] : [rotlabRun, floorRun]) await run();
       process.stderr.write(`${backend.name} run ${i + 1}/${RUNS}: first frame ${runs.at(-1).firstFrameMs} ms, empty app ${floors[backend.name].at(-1).firstFrameMs} ms\n`);
     }
     backends[backend.name] = runs;

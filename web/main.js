@@ -165,7 +165,6 @@ function afterFirstFrame(then) {
  * painter took 196-208 ms against 98; docs/benchmarks.md, "Issue 14"). Chrome reads a manifest
  * link added later the same way. */
 function linkManifest() {
-  if (document.querySelector('link[rel="manifest"]')) return;
   const link = document.createElement('link');
   link.rel = 'manifest';
   link.href = 'manifest.webmanifest';
