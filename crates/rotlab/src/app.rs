@@ -127,7 +127,7 @@ impl RotlabApp {
         cc: &eframe::CreationContext<'_>,
         mut options: StartOptions,
     ) -> Self {
-        install_fonts(&cc.egui_ctx);
+        crate::fonts::install(&cc.egui_ctx);
         if options.stored.is_none() {
             options.stored = cc.storage.and_then(|s| s.get_string(STORAGE_KEY));
         }
@@ -667,25 +667,6 @@ impl RotlabApp {
             self.show_about = false;
         }
     }
-}
-
-/// egui's default proportional font (Ubuntu Light) lacks arrows and some super- and
-/// subscripts the lessons use (→, ←, ⁻¹, ‖); the built-in monospace font (Hack) has them, so
-/// it is added as a fallback. No extra font file: both ship inside egui.
-///
-/// Glyphs are drawn unhinted: running the fonts' TrueType hinting programs was over half of
-/// the CPU time of a lesson's first frame (each size of each glyph is hinted once, and a lesson
-/// uses many), and unhinted text differs only by a slightly softer stem at one pixel per point
-/// (docs/benchmarks.md, "Issue 14").
-pub fn install_fonts(ctx: &egui::Context) {
-    let mut fonts = egui::FontDefinitions::default();
-    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
-        if !family.iter().any(|f| f == "Hack") {
-            family.push("Hack".to_owned());
-        }
-    }
-    ctx.set_fonts(fonts);
-    ctx.all_styles_mut(|style| style.visuals.text_options.font_hinting = false);
 }
 
 /// A person's name for a wgpu backend.

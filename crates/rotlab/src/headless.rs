@@ -156,7 +156,7 @@ impl Headless {
                 view_formats: &[],
             });
         let ctx = egui::Context::default();
-        crate::app::install_fonts(&ctx);
+        crate::fonts::install(&ctx);
         app.apply_style(&ctx);
         Ok(Self {
             render_state,

@@ -6,6 +6,7 @@
 pub mod app;
 pub mod benchmark;
 pub mod cli;
+pub mod fonts;
 pub mod lesson;
 pub mod lessons;
 pub mod link;

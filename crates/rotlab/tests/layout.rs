@@ -38,7 +38,7 @@ struct EguiOnly {
 impl EguiOnly {
     fn new(id: &str) -> Self {
         let ctx = egui::Context::default();
-        rotlab::app::install_fonts(&ctx);
+        rotlab::fonts::install(&ctx);
         let mut app = RotlabApp::new(
             None,
             rotlab::StartOptions {
