@@ -3,7 +3,7 @@
 //!
 //! rotlab installs them itself rather than through egui's `default_fonts` feature, so that the
 //! Hack it ships is the one `build.rs` writes: egui's file without its TrueType hinting and glyph
-//! names, which nothing here reads (every glyph is drawn unhinted). That is 61 kB less to
+//! names, which nothing here reads (every glyph is drawn unhinted). That is 59 kB less to
 //! download in the browser (docs/benchmarks.md, "Seventh pass"); `tests/fonts.rs` checks that
 //! every outline, advance and character mapping is egui's, and that the rest matches
 //! `egui::FontDefinitions::default()`.
