@@ -94,6 +94,17 @@ async function showProgress(response) {
   bar.style.width = '100%';
 }
 
+/** Touches local storage while the module downloads and compiles, off this thread. A page's
+ * first use of its storage waits for the browser to load it: 8.5 ms (median of 7 cold WebGL2
+ * loads) that eframe paid in the middle of the start, reading what the app remembers. */
+function warmStorage() {
+  try {
+    void localStorage.length;
+  } catch {
+    // No storage (a sandboxed frame, or the user blocked it): eframe copes, and so does rotlab.
+  }
+}
+
 async function fetchWasm(url) {
   performance.mark('rotlab:fetch');
   const response = await fetch(url);
@@ -118,7 +129,9 @@ async function main() {
   const backend = param === 'webgl2' ? 'webgl' : param;
   $('loading-text').textContent = 'Downloading…';
   const glue = await import('./rotlab.js');
-  await glue.default({ module_or_path: fetchWasm(new URL('rotlab_bg.wasm', import.meta.url)) });
+  const instantiated = glue.default({ module_or_path: fetchWasm(new URL('rotlab_bg.wasm', import.meta.url)) });
+  warmStorage();
+  await instantiated;
   performance.mark('rotlab:instantiated');
   // The download is done: the loading screen goes before eframe starts (style.css shows it
   // only after a second). Measured with the empty app's module in this page, 8 cold WebGPU

@@ -195,7 +195,9 @@ struct WebApp {
     inner: RotlabApp,
     /// Set by the `hashchange` listener, taken by the next frame.
     hash_request: Rc<RefCell<Option<String>>>,
-    /// The fragment the app showed last frame, and its lesson.
+    /// The address the page was opened at, until [`WebApp::introduce`] takes it.
+    start_hash: Option<String>,
+    /// The fragment the app showed last frame, and its lesson ("" before the first).
     seen_fragment: String,
     seen_lesson: &'static str,
     /// A fragment waiting to replace the address (replacements are throttled).
@@ -213,14 +215,6 @@ impl WebApp {
         let start_hash = options.link.clone().unwrap_or_default();
         let inner = RotlabApp::from_creation_context(cc, options);
         mark("rotlab:app-created");
-
-        let (backend, adapter) = inner
-            .gpu()
-            .map_or(("none".to_owned(), "none".to_owned()), |g| {
-                (g.backend.clone(), g.adapter.clone())
-            });
-        set_data("backend", &backend);
-        web_sys::console::info_1(&format!("rotlab: backend={backend} adapter={adapter}").into());
 
         let hash_request = Rc::new(RefCell::new(None));
         let on_hashchange = {
@@ -240,22 +234,37 @@ impl WebApp {
             on_hashchange.as_ref().unchecked_ref(),
         )?;
 
-        let fragment = inner.fragment();
-        let mut app = Self {
-            seen_lesson: inner.current_lesson().id(),
+        Ok(Self {
             inner,
             hash_request,
+            start_hash: Some(start_hash),
             pending_replace: None,
             seen_exercise: String::new(),
             last_write_ms: f64::NEG_INFINITY,
             seen_fragment: String::new(),
+            seen_lesson: "",
             frames: 0,
             _on_hashchange: on_hashchange,
-        };
-        // The address names what is shown: a link that named no lesson, a part of it that was
-        // left out, the old JSON form, or what storage brought back, is written in its place.
-        app.shown(fragment, start_hash);
-        Ok(app)
+        })
+    }
+
+    /// The page learns what the app shows, once, on the second frame: the backend in
+    /// `data-backend` and the console, and the address the app's state makes (written in
+    /// place of a link that named no lesson, left a part out, was in the old JSON form, or
+    /// was replaced by what storage brought back). None of it is drawn, so the first frame does
+    /// not wait for it: in a cold browser it was 13 ms of the start (docs/benchmarks.md,
+    /// "Seventh pass"), most of it compiling code on its first call.
+    fn introduce(&mut self, start_hash: String) {
+        let (backend, adapter) = self
+            .inner
+            .gpu()
+            .map_or(("none".to_owned(), "none".to_owned()), |g| {
+                (g.backend.clone(), g.adapter.clone())
+            });
+        set_data("backend", &backend);
+        web_sys::console::info_1(&format!("rotlab: backend={backend} adapter={adapter}").into());
+        let fragment = self.inner.fragment();
+        self.shown(fragment, start_hash);
     }
 
     /// Records `fragment` as shown, and queues it for the address bar unless it is there.
@@ -270,7 +279,7 @@ impl WebApp {
         );
         self.seen_fragment = fragment;
         let lesson = self.inner.current_lesson().id();
-        if lesson != self.seen_lesson || self.frames == 0 {
+        if lesson != self.seen_lesson {
             self.seen_lesson = lesson;
             set_data("lesson", lesson);
             set_data("wasmMemoryBytes", &wasm_memory_bytes().to_string());
@@ -357,6 +366,8 @@ impl eframe::App for WebApp {
         let first = self.frames == 0;
         if first {
             mark("rotlab:first-ui");
+        } else if let Some(start_hash) = self.start_hash.take() {
+            self.introduce(start_hash);
         }
         let request = self.hash_request.borrow_mut().take();
         if let Some(hash) = request {
@@ -366,7 +377,11 @@ impl eframe::App for WebApp {
             }
         }
         self.inner.show(ui);
-        self.sync_page(ui.ctx());
+        if first {
+            ui.ctx().request_repaint(); // the second frame introduces the app to the page
+        } else {
+            self.sync_page(ui.ctx());
+        }
         // A plain property, not a data attribute: no string and no change to the document
         // (an attribute of <html> can invalidate the page's style) on every frame.
         self.frames += 1;

@@ -17,9 +17,15 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(slot) = resources.get_mut::<RendererSlot>() {
-            let (format, samples) = (slot.target_format, slot.sample_count);
-            slot.renderer
-                .get_or_insert_with(|| SceneRenderer::new(device, format, samples))
+            let RendererSlot {
+                target_format,
+                adapter,
+                renderer,
+            } = slot;
+            renderer
+                .get_or_insert_with(|| {
+                    SceneRenderer::new(device, *target_format, best_sample_count(adapter))
+                })
                 .prepare(device, queue, encoder, self);
         }
         Vec::new()
@@ -40,12 +46,14 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     }
 }
 
-/// Where the renderer lives in egui_wgpu's callback resources. Its pipelines are compiled on
-/// the first frame that shows a figure, not at start-up: in a browser without a GPU every
-/// shader compiles on the CPU, and the first lesson may have no 3D figure at all.
+/// Where the renderer lives in egui_wgpu's callback resources. It is made, its sample count
+/// chosen and its pipelines compiled, on the first frame that shows a figure, not at start-up:
+/// in a browser without a GPU every shader compiles on the CPU, the first lesson may have no
+/// 3D figure at all, and even asking WebGL2 which formats take 4× MSAA was 3–4 ms of the
+/// start (docs/benchmarks.md, "Seventh pass").
 struct RendererSlot {
     target_format: wgpu::TextureFormat,
-    sample_count: u32,
+    adapter: wgpu::Adapter,
     renderer: Option<SceneRenderer>,
 }
 
@@ -56,7 +64,7 @@ pub fn install(render_state: &egui_wgpu::RenderState) {
     if renderer.callback_resources.get::<RendererSlot>().is_none() {
         renderer.callback_resources.insert(RendererSlot {
             target_format: render_state.target_format,
-            sample_count: best_sample_count(&render_state.adapter),
+            adapter: render_state.adapter.clone(),
             renderer: None,
         });
     }
