@@ -135,12 +135,15 @@ fn figure_plot(
     Plot2d::new(ui, side, extent, sense, name)
 }
 
+/// The side of a plot beside its controls on a wide screen.
+const WIDE_PLOT_SIDE: f32 = 330.0;
+
 fn plot_side(ui: &Ui, narrow: bool) -> f32 {
     let w = ui.available_width();
     if narrow {
         w.min(360.0)
     } else {
-        w.min(330.0)
+        w.min(WIDE_PLOT_SIDE)
     }
 }
 
@@ -206,7 +209,8 @@ fn section(
     ui.add_space(8.0);
     widgets::below_the_fold(ui, cx.first_frame, heading, |ui| {
         ui.label(widgets::section_title(heading));
-        widgets::figure_and_controls(ui, narrow, me, |me, ui| figure(me, ui, narrow), controls);
+        let figure = |me: &mut Rotation2d, ui: &mut Ui| figure(me, ui, narrow);
+        widgets::fixed_figure_and_controls(ui, narrow, WIDE_PLOT_SIDE, me, figure, controls);
     });
 }
 

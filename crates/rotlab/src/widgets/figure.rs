@@ -170,6 +170,36 @@ pub fn figure_and_controls<T: ?Sized>(
     }
 }
 
+/// Like [`figure_and_controls`], for a figure of a fixed `width` (a square 2D plot): on a wide
+/// screen the figure takes `width` (at most half the row) and the controls all the rest, so no
+/// empty band opens between a small figure and its text.
+pub fn fixed_figure_and_controls<T: ?Sized>(
+    ui: &mut Ui,
+    narrow: bool,
+    width: f32,
+    state: &mut T,
+    figure: impl FnOnce(&mut T, &mut Ui),
+    controls: impl FnOnce(&mut T, &mut Ui),
+) {
+    if narrow {
+        return figure_and_controls(ui, narrow, state, figure, controls);
+    }
+    // Twice the gap egui's `columns` leaves: the text then does not seem to touch the plot.
+    let gap = 2.0 * ui.spacing().item_spacing.x;
+    let width = width.min((ui.available_width() - gap) / 2.0);
+    ui.horizontal_top(|ui| {
+        ui.vertical(|ui| {
+            ui.set_width(width);
+            figure(state, ui);
+        });
+        ui.add_space(gap - ui.spacing().item_spacing.x);
+        ui.vertical(|ui| {
+            ui.set_width(ui.available_width());
+            controls(state, ui);
+        });
+    });
+}
+
 #[cfg(test)]
 mod tests {
     use super::place_label;

@@ -20,7 +20,7 @@ pub use field::{
     coordinate, order_picker, quat_fields, vec3_fields, AngleField, Edit, NumberField,
     MAX_MAGNITUDE, NOT_A_NUMBER,
 };
-pub use figure::{figure_and_controls, set_gpu_available, Figure};
+pub use figure::{figure_and_controls, fixed_figure_and_controls, set_gpu_available, Figure};
 pub use format::{fmt, fmt_dec, fmt_fixed, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec};
 pub use matrix::{matrix, matrix2, matrix3};
 pub use plot2d::{letter_f, letter_f_mapped, Plot2d};
