@@ -158,10 +158,13 @@ export async function openPage(context, baseUrl) {
 
 export const dataset = (page) => page.evaluate(() => ({ ...document.documentElement.dataset }));
 
-/** Waits until rotlab has drawn its first frame; throws with the page's error box otherwise. */
+/** Waits until rotlab is running: it has drawn its first frame and told the page what it
+ * shows (lesson, link and backend, which web.rs writes on the second frame, then
+ * `data-state="running"`); throws with the page's error box otherwise. Returns the `data-*`
+ * attributes then. */
 export async function waitForFirstFrame(page) {
   await page.waitForFunction(
-    () => document.documentElement.dataset.firstFrameMs || document.documentElement.dataset.state === 'error',
+    () => ['running', 'error'].includes(document.documentElement.dataset.state),
     null,
     { timeout: FIRST_FRAME_TIMEOUT_MS, polling: 50 },
   );

@@ -39,7 +39,7 @@ export const FIRST_LESSON = 'rotation-2d';
  * test clicks them and fails naming the lesson when its state did not change in two places:
  * after a layout change, update the points here. The errata page has no settings. */
 export const CONTROLS = {
-  'rotation-2d': { clicks: [[800, 149], [949, 578]] }, // the θ slider's left end; "rotate the vector"
+  'rotation-2d': { clicks: [[625, 133], [773, 563]] }, // the θ slider's left end; "rotate the vector"
   'basis-3d': { clicks: [[990, 214], [860, 238]] }, // "Z axis"; the θ slider
   'euler-angles': { clicks: [[979, 422], [900, 147]] }, // "fixed (world) axes"; the yaw slider
   'gimbal-lock': { clicks: [[832, 298], [1162, 178]] }, // "Middle angle to 90°"; "extrinsic"

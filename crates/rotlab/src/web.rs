@@ -18,7 +18,8 @@
 //!   unthrottled), `data-lesson-state` (the lesson's state as JSON), `data-exercise` (the
 //!   practice exercise last shown: lesson, kind, number and its parameters),
 //!   `data-first-frame-ms` (`performance.now()` at the end of the first frame, i.e.
-//!   milliseconds since navigation), `data-wasm-memory-bytes`
+//!   milliseconds since navigation), `data-state` (`running` from the second frame, once all
+//!   of these are written; `error` when the page shows its error box), `data-wasm-memory-bytes`
 //!   (the module's linear memory, updated when the lesson changes), and one console line
 //!   `rotlab: backend=… adapter=…`; and `window.rotlabFrames`, the frames run so far (for
 //!   scripts/web-bench.mjs's frame times).
@@ -251,8 +252,8 @@ impl WebApp {
     /// The page learns what the app shows, once, on the second frame: the backend in
     /// `data-backend` and the console, and the address the app's state makes (written in
     /// place of a link that named no lesson, left a part out, was in the old JSON form, or
-    /// was replaced by what storage brought back). None of it is drawn, so the first frame does
-    /// not wait for it: in a cold browser it was 13 ms of the start (docs/benchmarks.md,
+    /// was replaced by what storage brought back); then `data-state="running"`. None of it is
+    /// drawn, so the first frame does not wait for it: in a cold browser it was 13 ms of the start (docs/benchmarks.md,
     /// "Seventh pass"), most of it compiling code on its first call.
     fn introduce(&mut self, start_hash: String) {
         let (backend, adapter) = self
@@ -265,6 +266,7 @@ impl WebApp {
         web_sys::console::info_1(&format!("rotlab: backend={backend} adapter={adapter}").into());
         let fragment = self.inner.fragment();
         self.shown(fragment, start_hash);
+        set_data("state", "running");
     }
 
     /// Records `fragment` as shown, and queues it for the address bar unless it is there.
@@ -395,7 +397,6 @@ impl eframe::App for WebApp {
         if first {
             mark("rotlab:first-frame");
             set_data("firstFrameMs", &format!("{:.1}", now_ms()));
-            set_data("state", "running");
         }
     }
 }
