@@ -253,8 +253,8 @@ impl WebApp {
     /// `data-backend` and the console, and the address the app's state makes (written in
     /// place of a link that named no lesson, left a part out, was in the old JSON form, or
     /// was replaced by what storage brought back); then `data-state="running"`. None of it is
-    /// drawn, so the first frame does not wait for it: in a cold browser it was 13 ms of the start (docs/benchmarks.md,
-    /// "Seventh pass"), most of it compiling code on its first call.
+    /// drawn, so the first frame does not wait for it: in a cold browser it was 13 ms of the
+    /// start (docs/benchmarks.md, "Seventh pass"), most of it compiling code on its first call.
     fn introduce(&mut self, start_hash: String) {
         let (backend, adapter) = self
             .inner
