@@ -59,16 +59,14 @@ fn without_hinting(font: &[u8]) -> Result<Vec<u8>, String> {
     let old_glyf = &tables[glyf].1;
     let mut new_glyf = Vec::with_capacity(old_glyf.len());
     let mut new_offsets = Vec::with_capacity(offsets.len());
+    // `loca` in its short form counts in 2-byte words; the long form keeps 4-byte alignment.
+    let align = if long_offsets { 4 } else { 2 };
     for window in offsets.windows(2) {
         new_offsets.push(new_glyf.len());
         let glyph = old_glyf
             .get(window[0]..window[1].max(window[0]))
             .ok_or("a glyph lies outside glyf")?;
-        if !glyph.is_empty() {
-            new_glyf.extend(glyph_without_instructions(glyph)?);
-        }
-        // `loca` in its short form counts in 2-byte words; the long form keeps 4-byte alignment.
-        let align = if long_offsets { 4 } else { 2 };
+        new_glyf.extend(glyph_without_instructions(glyph)?);
         new_glyf.resize(new_glyf.len().next_multiple_of(align), 0);
     }
     new_offsets.push(new_glyf.len());
@@ -100,15 +98,16 @@ fn without_hinting(font: &[u8]) -> Result<Vec<u8>, String> {
     write_font(u32_at(font, 0)?, tables)
 }
 
-/// One glyph's `glyf` record with its instructions left out. A composite glyph (one made of
-/// others; Hack has none) is copied as it is: its instructions, if any, stay valid and unread.
+/// One glyph's `glyf` record with its instructions left out. An empty glyph (a space) and a
+/// composite glyph (one made of others; Hack has none) are copied as they are: a composite's
+/// instructions, if any, stay valid and unread.
 fn glyph_without_instructions(glyph: &[u8]) -> Result<Vec<u8>, String> {
-    let contours = i16::from_be_bytes([glyph[0], *glyph.get(1).ok_or("glyph too short")?]);
-    if contours < 0 {
+    if glyph.is_empty() || (u16_at(glyph, 0)? as i16) < 0 {
         return Ok(glyph.to_vec());
     }
+    let contours = usize::from(u16_at(glyph, 0)?);
     // header (10 bytes), endPtsOfContours, instructionLength, instructions, flags and points
-    let at = 10 + 2 * contours as usize;
+    let at = 10 + 2 * contours;
     let length = usize::from(u16_at(glyph, at)?);
     let rest = glyph
         .get(at + 2 + length..)
