@@ -1,9 +1,9 @@
 // Starts rotlab: downloads the module with a progress display and hands the canvas to Rust
 // (crates/rotlab/src/web.rs). Every failure ends in the page's error box, never a blank page;
 // when starting fails, the box says what the browser lacks (WebAssembly, WebGPU, WebGL2).
-// After the first frame, when the browser is idle, it links the web app manifest and registers
-// the service worker (sw.js: offline copies). The loading screen shows only when loading takes
-// over a second (style.css).
+// After the first frame, when the browser is idle, it names the tab's icon, links the web app
+// manifest and registers the service worker (sw.js: offline copies). The loading screen shows
+// only when loading takes over a second (style.css).
 // performance.mark()s: rotlab:main, rotlab:instantiated, rotlab:started here; web.rs adds
 // rotlab:painter-ready (eframe has its GPU device), rotlab:app-created and rotlab:first-frame
 // (scripts/web-bench.mjs reads them).
@@ -150,6 +150,7 @@ async function main() {
   }
   performance.mark('rotlab:started');
   afterFirstFrame(() => {
+    showIcon();
     linkManifest();
     registerWorker();
   });
@@ -170,6 +171,16 @@ function afterFirstFrame(then) {
     }
   });
   observer.observe({ type: 'mark' });
+}
+
+/** The tab's icon: index.html starts with an empty one. Chrome turns an SVG icon into a document
+ * of its own on this thread; named in index.html, that was 3 ms of CPU and 6-8 ms in all in the
+ * middle of making eframe's painter on the 2-core test machine (docs/benchmarks.md, "Ninth
+ * pass"). A changed icon link is read again, as for the manifest. */
+function showIcon() {
+  const icon = document.querySelector('link[rel="icon"]');
+  icon.type = 'image/svg+xml';
+  icon.href = 'favicon.svg';
 }
 
 /** The web app manifest (installing rotlab as an app) is linked once the first frame is drawn,

@@ -238,6 +238,13 @@ for (const backend of BACKENDS) {
       const parsed = JSON.parse(manifest.data);
       assert.equal(parsed.short_name, 'rotlab');
       assert.ok(parsed.icons.some((i) => i.sizes === '512x512'), `a 512-pixel icon: ${manifest.data}`);
+      // So is the tab's icon (index.html has an empty one, so that Chrome does not load the SVG
+      // in the middle of the start).
+      const icon = await page.evaluate(() => {
+        const link = document.querySelector('link[rel="icon"]');
+        return { href: link.getAttribute('href'), type: link.type };
+      });
+      assert.deepEqual(icon, { href: 'favicon.svg', type: 'image/svg+xml' }, 'the tab names its icon after the first frame');
       // Nothing left to answer: the server is gone and the browser is offline.
       await own.close();
       await browser.context.setOffline(true);
