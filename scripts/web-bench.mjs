@@ -69,6 +69,24 @@ const median = (xs) => {
   const m = s.length >> 1;
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 };
+/** A 95 % interval for median(a) / median(b): each app's runs resampled with replacement on
+ * their own (not as pairs, which is wider), 2,000 times, from a fixed seed (the same times print
+ * the same interval). Here, with 15 runs a side, a cold first frame's interval was 0.11–0.23
+ * wide: a ratio that close to a target is neither met nor missed by one run. */
+function ratioInterval(a, b, draws = 2000) {
+  let state = 0x2545f491; // xorshift32
+  const random = () => {
+    state ^= state << 13;
+    state ^= state >>> 17;
+    state ^= state << 5;
+    return (state >>> 0) / 2 ** 32;
+  };
+  const resample = (xs) => xs.map(() => xs[Math.floor(random() * xs.length)]);
+  const ratios = Array.from({ length: draws }, () => median(resample(a)) / median(resample(b)));
+  ratios.sort((p, q) => p - q);
+  return [ratios[Math.floor(0.025 * draws)], ratios[Math.ceil(0.975 * draws) - 1]];
+}
+const interval = (a, b) => ratioInterval(a, b).map((x) => x.toFixed(2)).join('–');
 const mb = (n) => (n / 1e6).toFixed(2);
 const kb = (n) => (n / 1e3).toFixed(1);
 
@@ -321,24 +339,25 @@ try {
   const total = (rows) => rows.at(-1);
   const [rt, ft] = [total(files), total(floorFiles)];
   console.log('\nAgainst the empty eframe + wgpu app (crates/floor-web), same run, interleaved:\n');
-  console.log('| measure | rotlab | empty app | ratio | difference |\n|---|---:|---:|---:|---:|');
+  console.log('| measure | rotlab | empty app | ratio | 95 % interval | difference |\n|---|---:|---:|---:|---:|---:|');
+  const row = (measure, own, floor, unit = 'ms') => {
+    const [r, f] = [median(own), median(floor)];
+    console.log(`| ${measure}, median ${unit} | ${r.toFixed(0)} | ${f.toFixed(0)} | ${(r / f).toFixed(2)} | ${interval(own, floor)} | ${(r - f).toFixed(0)} ${unit} |`);
+  };
   for (const [name, runs] of Object.entries(backends)) {
-    const [r, f] = [median(runs.map((x) => x.firstFrameMs)), median(floors[name].map((x) => x.firstFrameMs))];
-    console.log(`| ${name} first frame, cold, median ms | ${r.toFixed(0)} | ${f.toFixed(0)} | ${(r / f).toFixed(2)} | ${(r - f).toFixed(0)} ms |`);
+    row(`${name} first frame, cold`, runs.map((x) => x.firstFrameMs), floors[name].map((x) => x.firstFrameMs));
     // The same from the moment main.js runs: without what a fresh chromium does before any of
     // the page's scripts (its processes starting), which moves by hundreds of ms between runs.
-    const fromMain = (xs) => median(xs.map((x) => x.firstFrameMs - x.marks.main));
-    const [ownMs, floorMs] = [fromMain(runs), fromMain(floors[name])];
-    console.log(`| ${name} first frame, cold, median ms after main.js starts | ${ownMs.toFixed(0)} | ${floorMs.toFixed(0)} | ${(ownMs / floorMs).toFixed(2)} | ${(ownMs - floorMs).toFixed(0)} ms |`);
-    const [rw, fw] = [median(warm[name]), median(floorWarm[name])];
-    console.log(`| ${name} first frame, repeat visit, median ms | ${rw.toFixed(0)} | ${fw.toFixed(0)} | ${(rw / fw).toFixed(2)} | ${(rw - fw).toFixed(0)} ms |`);
+    const fromMain = (xs) => xs.map((x) => x.firstFrameMs - x.marks.main);
+    row(`${name} first frame, cold, after main.js starts`, fromMain(runs), fromMain(floors[name]));
+    row(`${name} first frame, repeat visit`, warm[name], floorWarm[name]);
   }
   for (const k of ['gzip', 'brotli']) {
-    console.log(`| download, ${k} MB | ${mb(rt[k])} | ${mb(ft[k])} | ${(rt[k] / ft[k]).toFixed(2)} | ${mb(rt[k] - ft[k])} MB |`);
+    console.log(`| download, ${k} MB | ${mb(rt[k])} | ${mb(ft[k])} | ${(rt[k] / ft[k]).toFixed(2)} | | ${mb(rt[k] - ft[k])} MB |`);
   }
   const moduleOf = (rows) => rows.find((f) => f.name.endsWith('.wasm'));
   const [ours, theirs] = [moduleOf(files).gzip, moduleOf(floorFiles).gzip];
-  console.log(`| the module alone, gzip MB | ${mb(ours)} | ${mb(theirs)} | ${(ours / theirs).toFixed(2)} | ${mb(ours - theirs)} MB |`);
+  console.log(`| the module alone, gzip MB | ${mb(ours)} | ${mb(theirs)} | ${(ours / theirs).toFixed(2)} | | ${mb(ours - theirs)} MB |`);
   if (ROTLAB_LAUNCH.serviceWorkers) console.log('\n(rotlab without its service worker: --without-service-worker)');
   if (EXTRA_FLAGS.length) console.log(`\n(chromium flags added to both apps: ${EXTRA_FLAGS.join(' ')})`);
   if (!STARTS_ONLY) {
