@@ -178,9 +178,11 @@ function afterFirstFrame(then) {
  * middle of making eframe's painter on the 2-core test machine (docs/benchmarks.md, "Ninth
  * pass"). A changed icon link is read again, as for the manifest. */
 function showIcon() {
-  const icon = document.querySelector('link[rel="icon"]');
+  const icon = document.querySelector('link[rel="icon"]') ?? document.createElement('link');
+  icon.rel = 'icon';
   icon.type = 'image/svg+xml';
   icon.href = 'favicon.svg';
+  if (!icon.isConnected) document.head.append(icon);
 }
 
 /** The web app manifest (installing rotlab as an app) is linked once the first frame is drawn,
