@@ -70,9 +70,10 @@ const median = (xs) => {
   return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2;
 };
 /** A 95 % interval for median(a) / median(b): each app's runs resampled with replacement on
- * their own (not as pairs, which is wider), 2,000 times, from a fixed seed (the same times print
- * the same interval). Here, with 15 runs a side, a cold first frame's interval was 0.11–0.23
- * wide: a ratio that close to a target is neither met nor missed by one run. */
+ * their own (the repeat visits are not interleaved run by run, so not as pairs), 2,000 times,
+ * from a fixed seed (the same times print the same interval). In the ninth pass's runs (15 a
+ * side), a cold first frame's interval was 0.11–0.23 wide (docs/benchmarks.md): a ratio that
+ * close to a target is neither met nor missed by one run. */
 function ratioInterval(a, b, draws = 2000) {
   let state = 0x2545f491; // xorshift32
   const random = () => {

@@ -174,9 +174,10 @@ function afterFirstFrame(then) {
 }
 
 /** The tab's icon: index.html starts with an empty one. Chrome turns an SVG icon into a document
- * of its own on this thread; named in index.html, that was 3 ms of CPU and 6-8 ms in all in the
- * middle of making eframe's painter on the 2-core test machine (docs/benchmarks.md, "Ninth
- * pass"). A changed icon link is read again, as for the manifest. */
+ * of its own on this thread; named in index.html, that was 3.3 ms of CPU and 7.7 ms in all in
+ * the middle of making eframe's painter, in a trace on the 2-core test machine
+ * (docs/benchmarks.md, "Ninth pass"). Browsers show the icon a link names when its href
+ * changes. */
 function showIcon() {
   const icon = document.querySelector('link[rel="icon"]') ?? document.createElement('link');
   icon.rel = 'icon';
