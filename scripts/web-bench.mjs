@@ -341,9 +341,9 @@ try {
   const [rt, ft] = [total(files), total(floorFiles)];
   console.log('\nAgainst the empty eframe + wgpu app (crates/floor-web), same run, interleaved:\n');
   console.log('| measure | rotlab | empty app | ratio | 95 % interval | difference |\n|---|---:|---:|---:|---:|---:|');
-  const row = (measure, own, floor, unit = 'ms') => {
+  const row = (measure, own, floor) => {
     const [r, f] = [median(own), median(floor)];
-    console.log(`| ${measure}, median ${unit} | ${r.toFixed(0)} | ${f.toFixed(0)} | ${(r / f).toFixed(2)} | ${interval(own, floor)} | ${(r - f).toFixed(0)} ${unit} |`);
+    console.log(`| ${measure}, median ms | ${r.toFixed(0)} | ${f.toFixed(0)} | ${(r / f).toFixed(2)} | ${interval(own, floor)} | ${(r - f).toFixed(0)} ms |`);
   };
   for (const [name, runs] of Object.entries(backends)) {
     row(`${name} first frame, cold`, runs.map((x) => x.firstFrameMs), floors[name].map((x) => x.firstFrameMs));

@@ -150,8 +150,17 @@ async function main() {
   }
   performance.mark('rotlab:started');
   afterFirstFrame(() => {
-    showIcon();
-    linkManifest();
+    // Both are named here, not in index.html, to keep Chrome's work on them out of the start:
+    // - the tab's icon (index.html has an empty one): Chrome turns an SVG icon into a document
+    //   of its own on this thread, which was 3.3 ms of CPU and 7.7 ms in all in the middle of
+    //   making eframe's painter (a trace on the 2-core test machine; docs/benchmarks.md, "Ninth
+    //   pass");
+    // - the web app manifest (installing rotlab as an app): Chrome fetched it and its icons
+    //   while the module loaded and compiled, and making eframe's painter took 196-208 ms
+    //   against 98 (docs/benchmarks.md, "Issue 14", fifth pass).
+    // Chrome reads both the same way when they are named later.
+    setLink('icon', 'favicon.svg', 'image/svg+xml');
+    setLink('manifest', 'manifest.webmanifest');
     registerWorker();
   });
 }
@@ -173,29 +182,14 @@ function afterFirstFrame(then) {
   observer.observe({ type: 'mark' });
 }
 
-/** The tab's icon: index.html starts with an empty one. Chrome turns an SVG icon into a document
- * of its own on this thread; named in index.html, that was 3.3 ms of CPU and 7.7 ms in all in
- * the middle of making eframe's painter, in a trace on the 2-core test machine
- * (docs/benchmarks.md, "Ninth pass"). Browsers show the icon a link names when its href
- * changes. */
-function showIcon() {
-  const icon = document.querySelector('link[rel="icon"]') ?? document.createElement('link');
-  icon.rel = 'icon';
-  icon.type = 'image/svg+xml';
-  icon.href = 'favicon.svg';
-  if (!icon.isConnected) document.head.append(icon);
-}
-
-/** The web app manifest (installing rotlab as an app) is linked once the first frame is drawn,
- * not in index.html: linked there, Chrome fetched it and its icons while the module loaded and
- * compiled, and the start was about 100 ms slower on the 2-core test machine (making eframe's
- * painter took 196-208 ms against 98; docs/benchmarks.md, "Issue 14"). Chrome reads a manifest
- * link added later the same way. */
-function linkManifest() {
-  const link = document.createElement('link');
-  link.rel = 'manifest';
-  link.href = 'manifest.webmanifest';
-  document.head.append(link);
+/** Points the page's `<link rel="${rel}">` at `href` (of MIME type `type`, if given), adding
+ * the link when the page has none. */
+function setLink(rel, href, type) {
+  const link = document.querySelector(`link[rel="${rel}"]`) ?? document.createElement('link');
+  link.rel = rel;
+  if (type) link.type = type;
+  link.href = href;
+  if (!link.isConnected) document.head.append(link);
 }
 
 /** The service worker (sw.js) keeps a copy of the app for visits with no network. Registered
