@@ -2,9 +2,8 @@
 //! valid view with a notice; what is remembered comes back, a bad part is dropped alone, a
 //! link wins over it, and "Start over" forgets.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotlab::{RotlabApp, StartOptions};
 use serde_json::{json, Value};

@@ -1,8 +1,7 @@
 //! The Euler angles lesson (§2.3): presets and proper orders, checked against glam.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use rotmath::Mat3;
 
 #[test]

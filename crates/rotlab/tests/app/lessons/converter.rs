@@ -1,8 +1,7 @@
 //! The Converter: agrees with `rotlab convert`, refuses bad text, orthonormalizes.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use rotlab::lessons::converter;
 use rotmath::{Mat3, Quat};
 use serde_json::{json, Value};

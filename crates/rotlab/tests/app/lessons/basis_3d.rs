@@ -1,8 +1,7 @@
 //! The 3D basis lesson (§2.2): its fields refuse bad input and keep their state.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 
 #[test]
 fn bad_state_is_rejected_and_the_lesson_keeps_its_state() {

@@ -1,7 +1,5 @@
 //! Shared set-up for the app tests: a kittest harness around the real app on wgpu.
 
-#![allow(dead_code)]
-
 use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions};
 use rotlab::{RotlabApp, StartOptions};

@@ -1,8 +1,7 @@
 //! The 2D rotation lesson (§2.1) driven through its controls.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use egui_kittest::kittest::Queryable;
 
 #[test]

@@ -3,9 +3,8 @@
 //! change fails the test; to accept an intended change, run with UPDATE_SNAPSHOTS=1 and commit
 //! the new PNGs.
 
-mod common;
 
-use common::{app, show_whole_lesson, snapshot_options, DESKTOP, PHONE};
+use crate::common::{app, show_whole_lesson, snapshot_options, DESKTOP, PHONE};
 use rotlab::RotlabApp;
 
 #[test]

@@ -1,8 +1,7 @@
 //! The slerp lesson (§3.7): values, speed, the long way, the essay's formula.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotlab::lessons::slerp;
 use rotmath::{Arc, Quat};

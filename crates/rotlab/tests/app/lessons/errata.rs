@@ -1,8 +1,7 @@
 //! The errata page: every entry of docs/errata.md, each button opening its lesson's state.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use rotlab::lessons::{rotating_vectors, slerp};
 use serde_json::Value;
 

@@ -1,8 +1,7 @@
 //! The cost lesson (§3.5): counted operations, the live benchmark, drift.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 
 use egui_kittest::kittest::Queryable;
 use serde_json::json;

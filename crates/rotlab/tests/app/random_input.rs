@@ -11,20 +11,19 @@
 //!
 //! ```text
 //! ROTLAB_FUZZ_SEED=0x5eed0001 ROTLAB_FUZZ_LESSON=slerp ROTLAB_FUZZ_STEPS=100 \
-//!     cargo test -p rotlab --test random_input every_lesson
+//!     cargo test -p rotlab --test app random_input::every_lesson
 //! ```
 //!
 //! A larger `ROTLAB_FUZZ_STEPS` (or another seed) explores further. The cost lesson's benchmark
 //! reads the clock, so a replay there can drift once a benchmark has run. A failing link prints
 //! its seed and the fragment itself.
 
-mod common;
 
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::Instant;
 
-use common::H;
+use crate::common::H;
 use egui::accesskit::Role;
 use egui::{Event, Key, Modifiers, MouseWheelSource, MouseWheelUnit, Pos2, TouchPhase, Vec2};
 use egui_kittest::kittest::{NodeT, Queryable};
@@ -716,8 +715,8 @@ fn fuzz_lesson(
         let tail = &log[log.len().saturating_sub(25)..];
         format!(
             "lesson {id}, seed {seed:#x}, step {step}: {why}\n  replay: ROTLAB_FUZZ_SEED={seed:#x} \
-             ROTLAB_FUZZ_LESSON={id} ROTLAB_FUZZ_STEPS={steps} cargo test -p rotlab --test \
-             random_input every_lesson\n  last actions:\n    {}",
+             ROTLAB_FUZZ_LESSON={id} ROTLAB_FUZZ_STEPS={steps} cargo test -p rotlab --test app \
+             random_input::every_lesson\n  last actions:\n    {}",
             tail.join("\n    ")
         )
     };
@@ -1356,7 +1355,7 @@ fn what_random_input_found_stays_fixed() {
         .expect("the image of (1, 0)'s x field")
         .set_value_accesskit(-f64::MAX);
     h.run_ok();
-    assert_eq!(common::state(&h)["x_image"][0], json!(-1e12));
+    assert_eq!(crate::common::state(&h)["x_image"][0], json!(-1e12));
     check(&h, &mut scratch).unwrap();
 }
 

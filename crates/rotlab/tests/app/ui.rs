@@ -1,8 +1,7 @@
 //! The app driven as a person would: click through every lesson, use the keyboard.
 
-mod common;
 
-use common::{app, labels_past_the_edges, shows_matrix, state, DESKTOP, PHONE};
+use crate::common::{app, labels_past_the_edges, shows_matrix, state, DESKTOP, PHONE};
 use egui_kittest::kittest::Queryable;
 use rotlab::RotlabApp;
 
@@ -71,7 +70,7 @@ fn phone_layout_has_a_menu_instead_of_a_sidebar() {
 #[test]
 fn the_about_box_fits_a_phone_and_closes_with_its_button_or_escape() {
     let mut h = app("rotation-2d", [320.0, 640.0], false);
-    let is_open = |h: &common::H| h.query_by_label("Start over").is_some();
+    let is_open = |h: &crate::common::H| h.query_by_label("Start over").is_some();
     assert!(!is_open(&h), "closed at start");
     h.get_by_label("About").click();
     h.run();

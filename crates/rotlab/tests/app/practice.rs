@@ -2,9 +2,8 @@
 //! and the generated exercises against a committed list (the same seed gives the same
 //! exercise everywhere; the browser tests check the web build against the same list).
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotlab::practice::{kinds, parse_exact, parse_numbers, Answer};
 

@@ -1,9 +1,8 @@
 //! No text is cut off at the window's edge: every lesson, laid out whole at widths from a small
 //! phone (320 points) to a wide desktop (1920), has every label inside the window.
 
-mod common;
 
-use common::{app, labels_past_the_edges, show_whole_lesson};
+use crate::common::{app, labels_past_the_edges, show_whole_lesson};
 use rotlab::RotlabApp;
 
 const WIDTHS: [f32; 5] = [320.0, 390.0, 760.0, 1280.0, 1920.0];
@@ -77,7 +76,7 @@ fn the_first_frame_lays_out_the_first_screen_and_the_next_frame_the_rest() {
         app.ctx.enable_accesskit();
         let mut labels = || {
             let tree = app
-                .frame(common::DESKTOP)
+                .frame(crate::common::DESKTOP)
                 .platform_output
                 .accesskit_update
                 .expect("accesskit is on");
@@ -115,7 +114,7 @@ fn the_first_frame_lays_out_the_first_screen_and_the_next_frame_the_rest() {
 #[test]
 fn every_frame_of_every_lesson_is_one_pass() {
     let mut problems = Vec::new();
-    for size in [[360.0, 740.0], common::DESKTOP] {
+    for size in [[360.0, 740.0], crate::common::DESKTOP] {
         for id in RotlabApp::lesson_ids() {
             let mut app = EguiOnly::new(id);
             for frame in 1..=3 {

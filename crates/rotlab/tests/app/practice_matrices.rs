@@ -8,7 +8,6 @@
 //! rotmath's tests/glam_agreement.rs): `EulerRot::ABC` with (a, b, c) is R_A(a)·R_B(b)·R_C(c),
 //! rotmath's intrinsic ABC; `EulerRot::ABCEx` is R_C(c)·R_B(b)·R_A(a), rotmath's extrinsic ABC.
 
-mod common;
 
 use std::collections::HashMap;
 
@@ -563,9 +562,9 @@ fn every_kind_fits_a_phone() {
                     "{lesson}?v=1&practice.kind={kind}&practice.number={number}\
                      &practice.hint=true&practice.solution=true"
                 );
-                let mut h = common::app(&link, [width, 800.0], false);
-                common::show_whole_lesson(&mut h);
-                let state = common::state(&h);
+                let mut h = crate::common::app(&link, [width, 800.0], false);
+                crate::common::show_whole_lesson(&mut h);
+                let state = crate::common::state(&h);
                 assert_eq!(state["practice"]["kind"], kind, "{link} opens the kind");
                 let ex = kinds(lesson)[kind].exercise(lesson, kind, number);
                 let first_step = ex.solution[0].clone();
@@ -577,7 +576,7 @@ fn every_kind_fits_a_phone() {
                     h.query_by_label_contains("Hint:").is_some(),
                     "{link}: the hint is shown"
                 );
-                for problem in common::labels_past_the_edges(&h, width) {
+                for problem in crate::common::labels_past_the_edges(&h, width) {
                     problems.push(format!("{link}: {problem}"));
                 }
             }

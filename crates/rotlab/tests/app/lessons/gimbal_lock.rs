@@ -1,8 +1,7 @@
 //! The gimbal lock lesson (§2.4): locking, the essay's one-angle form, escaping with a quaternion.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotmath::{Euler, EulerOrder, Frame, Mat3};
 

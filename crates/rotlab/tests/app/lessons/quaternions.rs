@@ -1,8 +1,7 @@
 //! The quaternion lesson (§3.1–3.3): derivation, table, calculator, checked against rotmath and glam.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotmath::Quat;
 use serde_json::json;

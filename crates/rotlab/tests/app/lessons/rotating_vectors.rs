@@ -1,8 +1,7 @@
 //! The q p q* lesson (§3.4): steps, the half angle, −q, the draggable axis.
 
-mod common;
 
-use common::*;
+use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotmath::{Mat3, Quat, Vec3};
 use serde_json::json;

@@ -1,0 +1,17 @@
+//! Every test that links the app, in one binary: linking egui, wgpu and kittest once instead of
+//! once per file was most of the suite's build time (docs/decisions.md). Each module is one
+//! subject; `cargo test -p rotlab --test app links::` runs one of them.
+
+mod cli;
+mod cli_headless;
+mod common;
+mod fonts;
+mod layout;
+mod lessons;
+mod links;
+mod practice;
+mod practice_matrices;
+mod practice_quaternions;
+mod random_input;
+mod snapshots;
+mod ui;
