@@ -5,8 +5,9 @@
 #
 # On a fresh Debian machine with Rust (rustup) it installs what is missing and says so:
 # Mesa's lavapipe (software Vulkan: the image tests render on it, so no GPU is needed),
-# rustfmt and clippy, and — through scripts/browser-tests.sh — chromium, Node packages,
-# the wasm target and wasm-bindgen-cli. Then: formatting, clippy (warnings are errors),
+# rustfmt and clippy, the wasm target, and — through scripts/browser-tests.sh — chromium, Node
+# packages and wasm-bindgen-cli. Then: formatting, clippy (native and WebAssembly; warnings
+# are errors),
 # every cargo test (math, CLI, shaders, kittest image and UI tests), each benchmark once, and
 # the browser tests.
 set -euo pipefail
@@ -19,7 +20,7 @@ if [ ! -f "$LVP_ICD" ] || ! ldconfig -p | grep -q libvulkan.so.1; then
   apt_install mesa-vulkan-drivers libvulkan1
 fi
 export WGPU_BACKEND=vulkan VK_ICD_FILENAMES="$LVP_ICD" NODEVICE_SELECT=1
-# crates/rotlab/tests/ui.rs (renders_on_the_expected_backend) fails unless the figures really run on Vulkan.
+# crates/rotlab/tests/app/ui.rs (renders_on_the_expected_backend) fails unless the figures really run on Vulkan.
 export ROTLAB_EXPECT_BACKEND=Vulkan
 
 for component in rustfmt clippy; do
@@ -34,6 +35,14 @@ cargo fmt --all -- --check
 
 step "cargo clippy (all targets, warnings are errors)"
 cargo clippy --workspace --all-targets -- -D warnings
+
+# The web build's own code (web.rs, the empty app) only compiles for WebAssembly.
+if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
+  step "adding the Rust target wasm32-unknown-unknown"
+  rustup target add wasm32-unknown-unknown
+fi
+step "cargo clippy for WebAssembly (the web build, warnings are errors)"
+cargo clippy --target wasm32-unknown-unknown -p rotlab -p rotlab-floor-web -- -D warnings
 
 step "cargo test (math, command line, shaders, image tests, UI tests)"
 cargo test --workspace
