@@ -37,7 +37,7 @@ function fail(message, detail = '', title = 'rotlab could not start') {
  * navigation, unless the module is instantiated (main() clears the timer) or the start failed
  * (the error box shows instead): a fast load shows no flash of it, and under a software GPU any
  * page content drawn while the module loads made WebGPU's start about 140 ms slower
- * (docs/benchmarks.md, "Issue 14"). Returns the timer. */
+ * (docs/decisions.md). Returns the timer. */
 function showLoadingLater() {
   return setTimeout(() => {
     if (document.documentElement.dataset.state === 'error') return;
@@ -169,11 +169,10 @@ async function main() {
     // Both are named here, not in index.html, to keep Chrome's work on them out of the start:
     // - the tab's icon (index.html has an empty one): Chrome turns an SVG icon into a document
     //   of its own on this thread, which was 3.3 ms of CPU and 7.7 ms in all in the middle of
-    //   making eframe's painter (a trace on the 2-core test machine; docs/benchmarks.md, "Ninth
-    //   pass");
+    //   making eframe's painter (a trace on the 2-core test machine);
     // - the web app manifest (installing rotlab as an app): Chrome fetched it and its icons
     //   while the module loaded and compiled, and making eframe's painter took 196-208 ms
-    //   against 98 (docs/benchmarks.md, "Issue 14", fifth pass).
+    //   against 98.
     // Chrome reads both the same way when they are named later.
     setLink('icon', 'favicon.svg', 'image/svg+xml');
     setLink('manifest', 'manifest.webmanifest');

@@ -7,8 +7,7 @@
 //   first, so a reload picks up a new build at once; the cached copy when the network is gone.
 // - Hashed files (rotlab-<hash>.js and .wasm, main-<hash>.js, style-<hash>.css): from the cache
 //   first; they never change under their name. Asking the network for main.js and style.css
-//   too, as before they were hashed, made a repeat visit's start about 20 ms later
-//   (docs/benchmarks.md, "Issue 14").
+//   too, as before they were hashed, made a repeat visit's start about 20 ms later.
 
 const BUILD = '__BUILD__';
 const FILES = __FILES__;

@@ -5,9 +5,9 @@
 //! instructions in each glyph and the programs and tables they run with (`fpgm`, `prep`, `cvt `,
 //! ttfautohint's `TTFA`), is dead weight: 40 % of the file. Its glyph names (`post`) go too;
 //! nothing in egui looks a glyph up by name. The file shrinks from 309 to 169 kB, and the
-//! browser's gzip download by 59 kB (docs/benchmarks.md, "Seventh pass"). Outlines, metrics,
+//! browser's gzip download by 59 kB. Outlines, metrics,
 //! character map, kerning and the copyright and licence strings (`name`) are copied unchanged,
-//! which `tests/fonts.rs` checks glyph by glyph.
+//! which `tests/app/fonts.rs` checks glyph by glyph.
 //! Hack's licence (MIT, and Bitstream Vera's for the glyphs it derives from) allows a modified
 //! copy under a name without "Bitstream" or "Vera"; its name stays "Hack".
 

@@ -4,7 +4,7 @@
 //! rotlab installs them itself rather than through egui's `default_fonts` feature, so that the
 //! Hack it ships is the one `build.rs` writes: egui's file without its TrueType hinting and glyph
 //! names, which nothing here reads (every glyph is drawn unhinted). That is 59 kB less to
-//! download in the browser (docs/benchmarks.md, "Seventh pass"); `tests/fonts.rs` checks that
+//! download in the browser (docs/decisions.md, "Fonts"); `tests/app/fonts.rs` checks that
 //! every outline, advance and character mapping is egui's, and that the rest matches
 //! `egui::FontDefinitions::default()`.
 
@@ -56,7 +56,7 @@ pub fn definitions() -> FontDefinitions {
 /// Glyphs are drawn unhinted: running the fonts' TrueType hinting programs was over half of the
 /// CPU time of a lesson's first frame (each size of each glyph is hinted once, and a lesson uses
 /// many), and unhinted text differs only by a slightly softer stem at one pixel per point
-/// (docs/benchmarks.md, "Issue 14"). Hack has no hinting left to run.
+/// Hack has no hinting left to run.
 pub fn install(ctx: &egui::Context) {
     ctx.set_fonts(definitions());
     ctx.all_styles_mut(|style| style.visuals.text_options.font_hinting = false);

@@ -50,7 +50,7 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
 /// chosen and its pipelines compiled, on the first frame that shows a figure, not at start-up:
 /// in a browser without a GPU every shader compiles on the CPU, the first lesson may have no
 /// 3D figure at all, and even asking WebGL2 which formats take 4× MSAA was 3–4 ms of the
-/// start (docs/benchmarks.md, "Seventh pass").
+/// start.
 struct RendererSlot {
     target_format: wgpu::TextureFormat,
     adapter: wgpu::Adapter,

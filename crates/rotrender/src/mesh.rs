@@ -95,7 +95,7 @@ impl MeshData {
 
 /// How finely a round mesh is cut: chosen per instance from its radius on screen, so a joint
 /// sphere a few pixels across is not drawn with the thousand triangles of a globe. On a
-/// software rasterizer the cost of a figure follows its triangle count (docs/benchmarks.md).
+/// software rasterizer the cost of a figure follows its triangle count.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub(crate) enum Detail {
     Low,

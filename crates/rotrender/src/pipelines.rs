@@ -21,7 +21,7 @@ pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth3
 /// The figures' MSAA sample count: 4 on a GPU that can multisample [`COLOR_FORMAT`] and
 /// [`DEPTH_FORMAT`] 4×, 1 on a software rasterizer (lavapipe, SwiftShader, WARP: adapter type
 /// CPU), where 4× made a figure's frame about 1.5–2× slower for smoother edges
-/// (docs/benchmarks.md). `ROTLAB_MSAA=1` or `=4` chooses, e.g. to see or test the other path.
+/// (docs/decisions.md). `ROTLAB_MSAA=1` or `=4` chooses, e.g. to see or test the other path.
 #[must_use]
 pub(crate) fn best_sample_count(adapter: &wgpu::Adapter) -> u32 {
     let info = adapter.get_info();

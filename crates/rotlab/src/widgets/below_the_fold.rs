@@ -1,7 +1,7 @@
 //! Laying out less on a lesson's first frame. egui lays out all of a scroll area, seen or not,
 //! and the first time a text is laid out it is shaped, broken into lines and its new glyphs are
 //! drawn into the atlas: on the web that was most of the app's first frame (rotation-2d is over
-//! three screens tall; docs/benchmarks.md, "Issue 14"). On the frame a lesson first appears, a
+//! three screens tall). On the frame a lesson first appears, a
 //! block that starts below the visible part is skipped, its place held by the height it had when
 //! last drawn (or an estimate), and the next frame, asked for at once, draws it. What is in view
 //! is the same either way; only the scroll bar's length may differ for one frame.

@@ -1,7 +1,7 @@
 //! A table of text laid out in one pass. egui's `Grid` learns its column widths by drawing
 //! itself once unseen, and the first time it is shown it asks egui to run the whole frame again
 //! (`request_discard`): on a lesson's first frame, and on the frame that first draws a block
-//! below the fold, that doubled the work (docs/benchmarks.md, "Issue 14"). A table whose cells
+//! below the fold, that doubled the work. A table whose cells
 //! are all text knows their sizes before it places anything, so it needs no such pass.
 
 use std::sync::Arc;
