@@ -90,7 +90,7 @@ export function useServer() {
 }
 
 /** A fresh chromium profile with `flags`; `serviceWorkers: 'block'` keeps pages from
- * registering service workers (scripts/web-bench.mjs --without-service-worker). */
+ * registering service workers (crates/bench/web-bench.mjs --without-service-worker). */
 export async function launch(flags, { viewport = VIEWPORT, serviceWorkers = 'allow' } = {}) {
   const profile = await mkdtemp(path.join(tmpdir(), 'rotlab-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {

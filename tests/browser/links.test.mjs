@@ -1,4 +1,4 @@
-// Share, remember, work offline (issue 12), in each backend: a link made by using the page
+// Share, remember, work offline, in each backend: a link made by using the page
 // reopens the same view in a fresh browser; lesson changes are history entries and drags are
 // not; a visit comes back where it was left, until "Start over"; with the network gone the app
 // still starts and changes lesson; a new build replaces the cached one on the next reload;

@@ -2,11 +2,12 @@
 //! narrow ones), keyboard navigation, light and dark themes, an about box.
 
 use crate::lesson::{AnyLesson, LessonContext};
-use crate::lessons::{self, LessonGroup};
-use crate::link::{self, LinkState};
+use crate::lessons::{self, LESSONS};
+use crate::link;
 use crate::practice::{self, Progress};
 use egui::{RichText, Ui};
-use serde_json::{json, Map, Value};
+use serde::{de::DeserializeOwned, Deserialize, Deserializer, Serialize};
+use serde_json::{Map, Value};
 use std::cell::OnceCell;
 use std::collections::BTreeMap;
 
@@ -45,12 +46,48 @@ pub struct GpuInfo {
     pub adapter: String,
 }
 
+/// What the app remembers between runs (eframe's storage, as JSON: eframe's own `set_value`
+/// writes RON, which the web build leaves out for its size). A part that no longer reads (a
+/// lesson's state after an update, progress of another form) is dropped alone, not the rest.
+#[derive(Default, Serialize, Deserialize)]
+#[serde(default)]
+struct Stored {
+    /// The form: 1. Anything else is not read.
+    v: u32,
+    /// The lesson shown.
+    #[serde(deserialize_with = "or_default")]
+    lesson: String,
+    /// The state of every lesson that is not at its start, by id.
+    #[serde(deserialize_with = "or_default")]
+    lessons: Map<String, Value>,
+    #[serde(
+        deserialize_with = "or_default",
+        skip_serializing_if = "BTreeMap::is_empty"
+    )]
+    practice: BTreeMap<String, Progress>,
+    /// The theme, when the learner chose one.
+    #[serde(
+        deserialize_with = "or_default",
+        skip_serializing_if = "Option::is_none"
+    )]
+    dark: Option<bool>,
+}
+
+/// A stored part as its type reads it, or its default when it does not.
+fn or_default<'de, D: Deserializer<'de>, T: DeserializeOwned + Default>(
+    d: D,
+) -> Result<T, D::Error> {
+    let value = Value::deserialize(d)?;
+    Ok(serde_json::from_value(value).unwrap_or_default())
+}
+
 pub struct RotlabApp {
-    groups: Vec<LessonGroup>,
+    /// Every lesson, in the order of [`LESSONS`].
+    lessons: Vec<Box<dyn AnyLesson>>,
     /// Each lesson's starting state, in the same order, worked out when first needed (see
     /// [`Self::start`]): links and storage name only what differs from it.
     starts: Vec<OnceCell<Value>>,
-    /// Index of the current lesson, counting through the groups in order.
+    /// Index of the current lesson in [`LESSONS`].
     current: usize,
     dark: bool,
     /// The theme the system prefers (where the learner has not chosen one).
@@ -63,6 +100,8 @@ pub struct RotlabApp {
     copied_at: Option<f64>,
     /// Practice done, per lesson id (remembered with the rest).
     progress: BTreeMap<String, Progress>,
+    /// The exercise the Practice part showed on the last frame (see [`practice::Shown`]).
+    exercise: Option<String>,
     notice: Option<String>,
     gpu: Option<GpuInfo>,
     show_about: bool,
@@ -89,13 +128,10 @@ impl RotlabApp {
                 adapter: info.name,
             }
         });
-        let groups = lessons::groups();
-        let starts = groups
-            .iter()
-            .flat_map(|g| g.lessons.iter().map(|_| OnceCell::new()))
-            .collect();
+        let lessons = lessons::all();
+        let starts = lessons.iter().map(|_| OnceCell::new()).collect();
         let mut app = Self {
-            groups,
+            lessons,
             starts,
             current: 0,
             dark: options.dark,
@@ -105,6 +141,7 @@ impl RotlabApp {
             link_base: options.link_base,
             copied_at: None,
             progress: BTreeMap::new(),
+            exercise: None,
             notice: None,
             gpu,
             show_about: false,
@@ -139,56 +176,30 @@ impl RotlabApp {
     /// Every lesson id, in order.
     #[must_use]
     pub fn lesson_ids() -> Vec<&'static str> {
-        let groups = lessons::groups();
-        groups
-            .iter()
-            .flat_map(|g| g.lessons.iter().map(|l| l.id()))
-            .collect()
-    }
-
-    /// Every lesson, in order, with the heading it is listed under.
-    fn lessons(&self) -> impl Iterator<Item = (&'static str, &dyn AnyLesson)> {
-        self.groups
-            .iter()
-            .flat_map(|g| g.lessons.iter().map(move |l| (g.heading, l.as_ref())))
+        lessons::all().iter().map(|l| l.id()).collect()
     }
 
     /// Lesson `index`'s state at its start. Worked out on first use rather than when the app
     /// is made: serializing all ten was a few milliseconds of the web app's start, where a
-    /// link or the address needs only the lesson shown (docs/benchmarks.md, "Issue 14").
+    /// link or the address needs only the lesson shown.
     fn start(&self, index: usize) -> &Value {
-        self.starts[index].get_or_init(|| {
-            self.lessons()
-                .nth(index)
-                .expect("a lesson index below lesson_count()")
-                .1
-                .start_state()
-        })
-    }
-
-    fn lesson_count(&self) -> usize {
-        self.groups.iter().map(|g| g.lessons.len()).sum()
-    }
-
-    fn lesson_mut(&mut self, index: usize) -> &mut dyn AnyLesson {
-        self.groups
-            .iter_mut()
-            .flat_map(|g| g.lessons.iter_mut())
-            .nth(index)
-            .expect("a lesson index below lesson_count()")
-            .as_mut()
+        self.starts[index].get_or_init(|| self.lessons[index].start_state())
     }
 
     #[must_use]
     pub fn current_lesson(&self) -> &dyn AnyLesson {
-        self.lessons()
-            .nth(self.current)
-            .expect("the current index is below lesson_count()")
-            .1
+        self.lessons[self.current].as_ref()
     }
 
     pub fn current_lesson_mut(&mut self) -> &mut dyn AnyLesson {
-        self.lesson_mut(self.current)
+        self.lessons[self.current].as_mut()
+    }
+
+    /// The exercise the current lesson's Practice part showed on the last frame, as
+    /// `"<lesson> <kind> <number>: <its parameters>"`.
+    #[must_use]
+    pub fn exercise(&self) -> Option<&str> {
+        self.exercise.as_deref()
     }
 
     /// How many points taller the window would have to be for the current lesson to fit without
@@ -216,8 +227,9 @@ impl RotlabApp {
     /// Opens a lesson by id. Unknown ids change nothing and return an error.
     pub fn select(&mut self, id: &str) -> Result<(), String> {
         let index = self
-            .lessons()
-            .position(|(_, l)| l.id() == id)
+            .lessons
+            .iter()
+            .position(|l| l.id() == id)
             .ok_or_else(|| format!("there is no lesson called '{id}'"))?;
         self.current = index;
         Ok(())
@@ -244,29 +256,7 @@ impl RotlabApp {
             return;
         };
         let start = self.start(self.current).clone();
-        let lesson = self.current_lesson_mut();
-        lesson.reset();
-        let problems = match link::decode(state, &start) {
-            Err(e) => vec![e],
-            Ok((LinkState::Json(json), _)) => match lesson.set_state(json) {
-                Ok(()) => Vec::new(),
-                Err(e) => vec![e],
-            },
-            Ok((LinkState::Pairs(pairs), mut problems)) => {
-                // One pair at a time, each kept only if the lesson accepts the state with it:
-                // the nearest valid state to what the link asks for.
-                let mut state = start;
-                for (key, value) in pairs {
-                    let mut next = state.clone();
-                    link::set_path(&mut next, &key, value);
-                    match lesson.set_state(next.clone()) {
-                        Ok(()) => state = next,
-                        Err(e) => problems.push(format!("{key}: {e}")),
-                    }
-                }
-                problems
-            }
-        };
+        let problems = link::apply(self.current_lesson_mut(), state, &start);
         if let Some(first) = problems.first() {
             let more = match problems.len() {
                 1 => String::new(),
@@ -301,56 +291,45 @@ impl RotlabApp {
     #[must_use]
     pub fn stored(&self) -> String {
         let mut lessons = Map::new();
-        for (index, (_, lesson)) in self.lessons().enumerate() {
+        for (index, lesson) in self.lessons.iter().enumerate() {
             let state = lesson.state();
             if &state != self.start(index) {
                 lessons.insert(lesson.id().to_owned(), state);
             }
         }
-        let mut stored = json!({
-            "v": 1,
-            "lesson": self.current_lesson().id(),
-            "lessons": lessons,
-        });
-        if !self.progress.is_empty() {
-            stored["practice"] = serde_json::to_value(&self.progress).unwrap_or(Value::Null);
-        }
-        if self.theme_chosen {
-            stored["dark"] = json!(self.dark);
-        }
-        stored.to_string()
+        let stored = Stored {
+            v: 1,
+            lesson: self.current_lesson().id().to_owned(),
+            lessons,
+            practice: self.progress.clone(),
+            dark: self.theme_chosen.then_some(self.dark),
+        };
+        serde_json::to_string(&stored).unwrap_or_default()
     }
 
     /// Restores what [`RotlabApp::stored`] wrote. Whatever no longer reads (a lesson's state
     /// after an update, a lesson that is gone, storage that is not JSON) is dropped quietly,
     /// for that part alone: the learner sees that lesson at its start.
     pub fn restore(&mut self, stored: &str) {
-        let Ok(Value::Object(stored)) = serde_json::from_str::<Value>(stored) else {
+        let Ok(stored) = serde_json::from_str::<Stored>(stored) else {
             return;
         };
-        if stored.get("v") != Some(&json!(1)) {
+        if stored.v != 1 {
             return;
         }
-        if let Some(Value::Object(states)) = stored.get("lessons") {
-            for index in 0..self.lesson_count() {
-                let lesson = self.lesson_mut(index);
-                if let Some(state) = states.get(lesson.id()) {
-                    if lesson.set_state(state.clone()).is_err() {
-                        lesson.reset();
-                    }
+        for lesson in &mut self.lessons {
+            if let Some(state) = stored.lessons.get(lesson.id()) {
+                if lesson.set_state(state.clone()).is_err() {
+                    lesson.reset();
                 }
             }
         }
-        if let Some(id) = stored.get("lesson").and_then(Value::as_str) {
-            let _ = self.select(id);
-        }
-        if let Some(dark) = stored.get("dark").and_then(Value::as_bool) {
+        let _ = self.select(&stored.lesson);
+        if let Some(dark) = stored.dark {
             self.dark = dark;
             self.theme_chosen = true;
         }
-        if let Some(progress) = stored.get("practice") {
-            self.progress = serde_json::from_value(progress.clone()).unwrap_or_default();
-        }
+        self.progress = stored.practice;
     }
 
     /// Practice done, per lesson id.
@@ -362,8 +341,8 @@ impl RotlabApp {
     /// "Start over": every lesson back at its start, the first lesson, the system's theme, and
     /// nothing remembered (the next save stores exactly that).
     pub fn start_over(&mut self) {
-        for index in 0..self.lesson_count() {
-            self.lesson_mut(index).reset();
+        for lesson in &mut self.lessons {
+            lesson.reset();
         }
         self.current = 0;
         self.dark = self.system_dark;
@@ -373,7 +352,7 @@ impl RotlabApp {
     }
 
     fn step(&mut self, delta: isize) {
-        let n = self.lesson_count() as isize;
+        let n = self.lessons.len() as isize;
         self.current = (self.current as isize + delta).rem_euclid(n) as usize;
     }
 
@@ -439,7 +418,6 @@ impl RotlabApp {
                 narrow: narrow || ui.available_width() < LESSON_NARROW_WIDTH,
                 first_frame: self.drawn == Some((self.current, frame)),
                 open_request: None,
-                attempts: Vec::new(),
             };
             let mut copy_link = false;
             let copied = self
@@ -448,7 +426,7 @@ impl RotlabApp {
             let scrolled = egui::ScrollArea::vertical()
                 .auto_shrink([false, false])
                 .show(ui, |ui| {
-                    let lesson = self.lesson_mut(self.current);
+                    let lesson = self.lessons[self.current].as_mut();
                     ui.horizontal_wrapped(|ui| {
                         ui.heading(lesson.title());
                         let section = lesson.section();
@@ -475,7 +453,13 @@ impl RotlabApp {
                     });
                     ui.add_space(6.0);
                     lesson.ui(ui, &mut cx);
+                    let (id, kinds) = (lesson.id(), lesson.kinds());
+                    let shown = lesson
+                        .practice_mut()
+                        .map(|p| p.show(ui, cx.first_frame, id, kinds))
+                        .unwrap_or_default();
                     ui.add_space(24.0);
+                    shown
                 });
             self.overflow = (scrolled.content_size.y - scrolled.inner_rect.height()).max(0.0);
             if copy_link {
@@ -484,7 +468,11 @@ impl RotlabApp {
                 ui.ctx()
                     .request_repaint_after(std::time::Duration::from_secs_f64(2.1));
             }
-            for attempt in cx.attempts.drain(..) {
+            let shown = scrolled.inner;
+            if shown.exercise.is_some() || self.current_lesson().kinds().is_empty() {
+                self.exercise = shown.exercise;
+            }
+            if let Some(attempt) = shown.attempt {
                 self.progress
                     .entry(attempt.lesson.to_owned())
                     .or_default()
@@ -581,9 +569,9 @@ impl RotlabApp {
     fn lesson_list(&mut self, ui: &mut Ui) {
         let mut heading = "";
         let mut clicked = None;
-        for (i, (group, lesson)) in self.lessons().enumerate() {
-            if group != heading {
-                heading = group;
+        for (i, (entry, lesson)) in LESSONS.iter().zip(&self.lessons).enumerate() {
+            if entry.heading != heading {
+                heading = entry.heading;
                 ui.add_space(6.0);
                 ui.label(RichText::new(heading).weak().small());
             }
@@ -592,8 +580,12 @@ impl RotlabApp {
                 clicked = Some(i);
             }
         }
-        let sections: Vec<(&'static str, &'static str)> =
-            self.lessons().map(|(_, l)| (l.id(), l.section())).collect();
+        let sections: Vec<(&'static str, &'static str)> = self
+            .lessons
+            .iter()
+            .filter(|l| !l.kinds().is_empty())
+            .map(|l| (l.id(), l.section()))
+            .collect();
         if let Some(id) = practice::overview(ui, &sections, &self.progress) {
             let _ = self.select(id);
             ui.close();

@@ -70,6 +70,25 @@ use rotmath::{
 };
 use serde_json::{json, Value};
 
+/// A size in pixels as `--size` takes it, `WIDTHxHEIGHT`, each from 200 to 8192.
+pub fn parse_size(s: &str) -> Result<[u32; 2], String> {
+    let bad = || "must be WIDTHxHEIGHT with each from 200 to 8192, e.g. 1280x800".to_owned();
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
+    let w: u32 = w.trim().parse().map_err(|_| bad())?;
+    let h: u32 = h.trim().parse().map_err(|_| bad())?;
+    if !(200..=8192).contains(&w) || !(200..=8192).contains(&h) {
+        return Err(bad());
+    }
+    Ok([w, h])
+}
+
+/// Lesson ids as clap's possible values: `--help` lists them, and a misspelt one gets
+/// "tip: a similar value exists".
+#[must_use]
+pub fn lesson_names() -> clap::builder::PossibleValuesParser {
+    clap::builder::PossibleValuesParser::new(crate::RotlabApp::lesson_ids())
+}
+
 // ---------------------------------------------------------------------------------------------
 // argument parsing (clap). Flags that take numbers keep them as text: clap only splits the
 // command line, and rotmath's strict parser reads the numbers after, so a bad number is one line

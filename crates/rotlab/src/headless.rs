@@ -1,6 +1,6 @@
-//! Renders the app offscreen, without a window: `rotlab render` (handouts, PNGs) and
-//! `rotlab bench-frames` (the frame-time harness). Uses the same `RotlabApp` and the same
-//! renderer as the window, through egui_wgpu's `Renderer`, so the pixels are the app's.
+//! Renders the app offscreen, without a window: `rotlab render` (handouts, PNGs), and the
+//! frames `rotlab-bench` times (crates/bench). Uses the same `RotlabApp` and the same renderer
+//! as the window, through egui_wgpu's `Renderer`, so the pixels are the app's.
 
 use crate::app::{RotlabApp, StartOptions};
 use egui_wgpu::wgpu;
@@ -24,69 +24,14 @@ impl FrameTimes {
     }
 }
 
-/// A frame with the app's shell and no lesson code: what `bench-frames` measures lessons
-/// against (the floor of egui on this machine, measured in the same run).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Floor {
-    /// The top bar and the 230-point side panel, as the app lays them out, and one short label.
-    Shell,
-    /// The shell around a page of plain paragraphs of this many characters (`bench-frames`
-    /// takes the longest lesson's count).
-    TextPage(usize),
-}
-
-impl Floor {
-    fn show(&self, ui: &mut egui::Ui) {
-        egui::Panel::top("floor-top").show(ui, |ui| {
-            ui.label(egui::RichText::new("rotlab").strong().size(18.0));
-        });
-        egui::Panel::left("floor-side")
-            .resizable(false)
-            .exact_size(230.0)
-            .show(ui, |ui| {
-                ui.label("lessons");
-            });
-        egui::CentralPanel::default().show(ui, |ui| match self {
-            Floor::Shell => {
-                ui.label("A short label.");
-            }
-            Floor::TextPage(chars) => {
-                egui::ScrollArea::vertical()
-                    .auto_shrink([false, false])
-                    .show(ui, |ui| {
-                        let sentence = "A rotation turns every vector about one axis through the                                         origin, keeping lengths and angles. ";
-                        let mut left = *chars;
-                        while left > 0 {
-                            let n = left.min(480);
-                            let paragraph: String = sentence.chars().cycle().take(n).collect();
-                            ui.label(paragraph);
-                            left -= n;
-                        }
-                    });
-            }
-        });
-    }
-}
-
 /// An app rendering into an offscreen texture.
 pub struct Headless {
     render_state: egui_wgpu::RenderState,
     ctx: egui::Context,
     pub app: RotlabApp,
-    /// Draw this instead of the app (`bench-frames`' floors).
-    floor: Option<Floor>,
     size_px: [u32; 2],
     pixels_per_point: f32,
     target: wgpu::Texture,
-    /// Characters of text egui laid out in the last frame (every galley, shown or clipped).
-    text_chars: usize,
-    /// 3D figures (paint callbacks) in the last frame.
-    figures: usize,
-    /// Where the pointer is, for the next frame (`None`: not over the window).
-    pub pointer: Option<egui::Pos2>,
-    /// Drop the 3D figures' paint callbacks before drawing: the same frame with the figures'
-    /// rectangles left empty (`bench-frames --idle-pair`'s "figure off-screen" side).
-    pub drop_figures: bool,
 }
 
 impl Headless {
@@ -162,34 +107,10 @@ impl Headless {
             render_state,
             ctx,
             app,
-            floor: None,
             size_px,
             pixels_per_point,
             target,
-            text_chars: 0,
-            figures: 0,
-            pointer: None,
-            drop_figures: false,
         })
-    }
-
-    /// The same device and target, drawing `floor` instead of the app.
-    pub fn floor(floor: Floor, size_points: [u32; 2]) -> Result<Self, String> {
-        let mut h = Self::new(RotlabApp::lesson_ids()[0], size_points, false, false)?;
-        h.floor = Some(floor);
-        Ok(h)
-    }
-
-    /// Characters of text laid out in the last frame.
-    #[must_use]
-    pub fn text_chars(&self) -> usize {
-        self.text_chars
-    }
-
-    /// 3D figures the last frame showed (counted before [`Self::drop_figures`] removes them).
-    #[must_use]
-    pub fn figures(&self) -> usize {
-        self.figures
     }
 
     /// The adapter in use, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) on Vulkan".
@@ -201,30 +122,29 @@ impl Headless {
 
     /// Runs one frame of the app and draws it.
     pub fn frame(&mut self) -> Result<FrameTimes, String> {
+        self.frame_with(Vec::new(), |ui, app| app.show(ui), |_| {})
+    }
+
+    /// Runs one frame with `events` as its input, built by `build` (the app's own is
+    /// `app.show(ui)`), and draws what it painted after `shapes` has seen it (and maybe
+    /// changed it): what a measurement needs to draw something else or to count what was drawn.
+    pub fn frame_with(
+        &mut self,
+        events: Vec<egui::Event>,
+        mut build: impl FnMut(&mut egui::Ui, &mut RotlabApp),
+        shapes: impl FnOnce(&mut Vec<egui::epaint::ClippedShape>),
+    ) -> Result<FrameTimes, String> {
         let t0 = Instant::now();
         let size =
             egui::vec2(self.size_px[0] as f32, self.size_px[1] as f32) / self.pixels_per_point;
         let input = egui::RawInput {
             screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size)),
-            events: self
-                .pointer
-                .map(egui::Event::PointerMoved)
-                .into_iter()
-                .collect(),
+            events,
             ..Default::default()
         };
-        let (app, floor) = (&mut self.app, &self.floor);
-        let mut output = self.ctx.run_ui(input, |ui| match floor {
-            Some(floor) => floor.show(ui),
-            None => app.show(ui),
-        });
-        self.text_chars = output.shapes.iter().map(|c| text_chars(&c.shape)).sum();
-        let is_figure =
-            |c: &egui::epaint::ClippedShape| matches!(c.shape, egui::Shape::Callback(_));
-        self.figures = output.shapes.iter().filter(|c| is_figure(c)).count();
-        if self.drop_figures {
-            output.shapes.retain(|c| !is_figure(c));
-        }
+        let app = &mut self.app;
+        let mut output = self.ctx.run_ui(input, |ui| build(ui, app));
+        shapes(&mut output.shapes);
         let primitives = self
             .ctx
             .tessellate(std::mem::take(&mut output.shapes), self.pixels_per_point);
@@ -307,51 +227,5 @@ impl Headless {
             px[3] = 255;
         }
         image::RgbaImage::from_raw(w, h, pixels).ok_or_else(|| "bad image size".to_owned())
-    }
-}
-
-fn text_chars(shape: &egui::Shape) -> usize {
-    match shape {
-        egui::Shape::Text(t) => t.galley.text().chars().count(),
-        egui::Shape::Vec(shapes) => shapes.iter().map(text_chars).sum(),
-        _ => 0,
-    }
-}
-
-/// Summary statistics of a series of frame times, in milliseconds.
-#[derive(Clone, Copy, Debug)]
-pub struct Stats {
-    pub median_ms: f64,
-    pub p95_ms: f64,
-}
-
-/// Median and 95th percentile of `samples`.
-#[must_use]
-pub fn stats(samples: &[Duration]) -> Stats {
-    let mut ms: Vec<f64> = samples.iter().map(|d| d.as_secs_f64() * 1e3).collect();
-    ms.sort_by(f64::total_cmp);
-    let pick = |q: f64| {
-        if ms.is_empty() {
-            0.0
-        } else {
-            ms[((ms.len() - 1) as f64 * q).round() as usize]
-        }
-    };
-    Stats {
-        median_ms: pick(0.5),
-        p95_ms: pick(0.95),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn stats_of_known_samples() {
-        let s: Vec<Duration> = (1..=100).map(Duration::from_millis).collect();
-        let st = stats(&s);
-        assert!((st.median_ms - 50.0).abs() <= 1.0, "{st:?}");
-        assert!((st.p95_ms - 95.0).abs() <= 1.0, "{st:?}");
     }
 }

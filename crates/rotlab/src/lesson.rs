@@ -9,6 +9,7 @@
 use serde::{de::DeserializeOwned, Serialize};
 use serde_json::Value;
 
+use crate::practice::{Kind, Practice};
 use crate::widgets::MAX_MAGNITUDE;
 
 /// What the app tells a lesson about the frame it is drawn in, and what the lesson asks back.
@@ -23,8 +24,6 @@ pub struct LessonContext {
     /// A request from the lesson to open another lesson (by id), optionally in a given state:
     /// the errata page uses it to open the state that demonstrates a mistake.
     pub open_request: Option<(String, Option<Value>)>,
-    /// First checks of practice exercises this frame, for the app's progress.
-    pub attempts: Vec<crate::practice::Attempt>,
 }
 
 /// What the lesson list says about a lesson.
@@ -45,6 +44,24 @@ impl LessonInfo {
     }
 }
 
+/// A state of a lesson worth seeing: the tests draw each one and compare it with its reference
+/// image (`crates/rotlab/tests/snapshots/<name>.png`), and send it through a link and back.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Example {
+    /// The reference image's name, `<lesson id>-<what it shows>`.
+    pub name: &'static str,
+    /// What differs from the lesson's start, as its serialized state (missing keys keep
+    /// their start values).
+    pub changes: Value,
+}
+
+impl Example {
+    #[must_use]
+    pub fn new(name: &'static str, changes: Value) -> Self {
+        Self { name, changes }
+    }
+}
+
 /// One chapter of the essay made interactive.
 pub trait Lesson {
     /// Its id, title and essay section.
@@ -58,8 +75,22 @@ pub trait Lesson {
     fn section(&self) -> &'static str {
         self.info().section
     }
-    /// Draws the lesson (text, controls, figures) and handles its input.
+    /// Draws the lesson (text, controls, figures) and handles its input. The app draws the
+    /// Practice part below it.
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext);
+    /// The lesson's exercise kinds, easiest first (none for the tools and notes).
+    fn kinds(&self) -> &'static [Kind] {
+        &[]
+    }
+    /// The lesson's Practice part (its exercise, what is typed, what is revealed), where it
+    /// has [`Lesson::kinds`].
+    fn practice_mut(&mut self) -> Option<&mut Practice> {
+        None
+    }
+    /// States worth seeing besides the start, each different from it (see [`Example`]).
+    fn examples(&self) -> Vec<Example> {
+        Vec::new()
+    }
     /// Checks a state that came from outside (a link, storage, a test): serde checks the
     /// types, this checks what serde cannot (a zero axis, `t` outside [0, 1]).
     fn validate(&self) -> Result<(), String> {

@@ -1,10 +1,10 @@
 //! rotlab: an interactive textbook of 3D rotation, native and in the browser.
 //!
-//! Dependencies run one way: `rotmath` (the math) ← `rotrender` (wgpu figures) ← this crate
-//! (the egui app and its lessons) ← the native `main` and the web entry.
+//! Dependencies run one way: `rotmath` (the math) and `rotrender` (wgpu figures), neither of
+//! which knows the other, ← this crate (the egui app and its lessons) ← the native `main` and
+//! the web entry; `rotlab-bench` (crates/bench) measures it from outside.
 
 pub mod app;
-pub mod benchmark;
 pub mod cli;
 pub mod fonts;
 pub mod lesson;

@@ -5,8 +5,8 @@
 //! ```
 //!
 //! Version 1 of the form, as [`encode`] writes it and [`decode`] reads it:
-//! - `#<lesson id>`, then, when the state differs from the lesson's start, `?v=1` and one
-//!   `key=value` pair for each part of the state that differs (a link names only what changed,
+//! - `#<lesson id>`, then, when the state differs from the lesson's start, `?v=1` first and
+//!   one `key=value` pair for each part of the state that differs (a link names only what changed,
 //!   so it stays short and keeps working when a lesson gains a setting);
 //! - a key is a field of the lesson's state as its serde form names it; fields of fields are
 //!   joined with a dot (`camera.yaw=-0.5`);
@@ -22,6 +22,8 @@
 //! is still read.
 
 use serde_json::{Map, Value};
+
+use crate::lesson::AnyLesson;
 
 /// The version this build writes (`v=1`) and the only one it reads.
 pub const VERSION: &str = "1";
@@ -208,10 +210,11 @@ pub fn decode(state: &str, start: &Value) -> Result<(LinkState, Vec<String>), St
     let mut version = None;
     let mut pairs = Vec::new();
     let mut problems = Vec::new();
-    for pair in state.split('&').filter(|p| !p.is_empty()) {
+    for (n, pair) in state.split('&').filter(|p| !p.is_empty()).enumerate() {
         let (key, raw) = pair.split_once('=').unwrap_or((pair, ""));
         let key = percent_decode(key);
-        if key == "v" {
+        // The version is the first pair: a later `v` is a setting (the q p q* lesson's vector).
+        if n == 0 && key == "v" {
             version = Some(percent_decode(raw));
             continue;
         }
@@ -233,6 +236,30 @@ pub fn decode(state: &str, start: &Value) -> Result<(LinkState, Vec<String>), St
         None => Err(format!(
             "the link's state has no version (v={VERSION} is what this rotlab reads)"
         )),
+    }
+}
+
+/// Opens a link's state part (what follows `?`) in `lesson`: first back at `start`, its start,
+/// then the link's state, pair by pair, each kept only if the lesson accepts the state with it:
+/// the nearest valid state to what the link asks for. Returns what was not followed, one short
+/// reason each.
+pub fn apply(lesson: &mut dyn AnyLesson, state: &str, start: &Value) -> Vec<String> {
+    lesson.reset();
+    match decode(state, start) {
+        Err(e) => vec![e],
+        Ok((LinkState::Json(json), _)) => lesson.set_state(json).err().into_iter().collect(),
+        Ok((LinkState::Pairs(pairs), mut problems)) => {
+            let mut state = start.clone();
+            for (key, value) in pairs {
+                let mut next = state.clone();
+                set_path(&mut next, &key, value);
+                match lesson.set_state(next.clone()) {
+                    Ok(()) => state = next,
+                    Err(e) => problems.push(format!("{key}: {e}")),
+                }
+            }
+            problems
+        }
     }
 }
 
@@ -326,6 +353,21 @@ mod tests {
             "escape": null,
             "text": "1, 1, 1"
         })
+    }
+
+    /// A setting called `v` is not the version: only the first pair is.
+    #[test]
+    fn a_setting_named_v_is_not_the_version() {
+        let start = json!({"v": [1.0, 0.0, 0.0], "angle_deg": 30.0});
+        let now = json!({"v": [1.0, 0.0, 0.3], "angle_deg": 30.0});
+        let link = encode("rotating-vectors", &now, &start);
+        assert_eq!(link, "#rotating-vectors?v=1&v=1,0,0.3");
+        let (state, problems) = decode(split(&link).state.unwrap(), &start).unwrap();
+        assert_eq!(problems, Vec::<String>::new());
+        assert_eq!(
+            state,
+            LinkState::Pairs(vec![("v".to_owned(), json!([1.0, 0.0, 0.3]))])
+        );
     }
 
     #[test]

@@ -254,8 +254,7 @@ impl WebApp {
     /// (written in place of a link that named no lesson, left a part out, was in the old JSON
     /// form, or was replaced by what storage brought back); then `data-state="running"`. None
     /// of it is drawn, so the first frame does not wait for it: in a cold browser it was 13 ms
-    /// of the start (docs/benchmarks.md, "Seventh pass"), most of it compiling code on its
-    /// first call.
+    /// of the start, most of it compiling code on its first call.
     fn introduce(&mut self, fragment: &str, start_hash: String) {
         let (backend, adapter) = self
             .inner
@@ -298,11 +297,9 @@ impl WebApp {
     /// Keeps the address bar and the `data-*` attributes in step with the app, which shows
     /// `fragment` now.
     fn sync_page(&mut self, ctx: &egui::Context, fragment: String) {
-        let exercise: Option<String> =
-            ctx.data(|d| d.get_temp(egui::Id::unique(crate::practice::EXERCISE_SUMMARY)));
-        if let Some(exercise) = exercise.filter(|e| *e != self.seen_exercise) {
-            set_data("exercise", &exercise);
-            self.seen_exercise = exercise;
+        if let Some(exercise) = self.inner.exercise().filter(|e| *e != self.seen_exercise) {
+            set_data("exercise", exercise);
+            self.seen_exercise = exercise.to_owned();
         }
         if fragment != self.seen_fragment {
             if self.inner.current_lesson().id() != self.seen_lesson {

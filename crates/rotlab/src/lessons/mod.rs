@@ -1,5 +1,7 @@
-//! The lessons, in the essay's order, then the tools: one file per lesson, and the list below
-//! is the whole registry. A new lesson is a new file and one line in [`groups`].
+//! The lessons, in the essay's order, then the tools. A lesson is one folder: `mod.rs` is its
+//! state and `ui` (and its examples), `exercises.rs` its practice kinds. [`LESSONS`] is the
+//! whole registry: the app, the command line and every test that goes through all lessons read
+//! it, so a new lesson is its folder and one line there.
 
 use crate::lesson::AnyLesson;
 
@@ -14,33 +16,45 @@ pub mod rotating_vectors;
 pub mod rotation_2d;
 pub mod slerp;
 
-/// Lessons listed under one heading.
-pub struct LessonGroup {
-    /// The heading in the lesson list.
+/// One line of the lesson list.
+pub struct Entry {
+    /// The heading it is listed under.
     pub heading: &'static str,
-    pub lessons: Vec<Box<dyn AnyLesson>>,
+    /// The lesson at its start (its `Default`).
+    pub make: fn() -> Box<dyn AnyLesson>,
 }
 
-/// Builds the groups from headings and lesson types; each lesson starts at its `Default`.
-macro_rules! lesson_groups {
-    ($($heading:literal => [$($lesson:ty),* $(,)?]),* $(,)?) => {
-        vec![$(LessonGroup {
-            heading: $heading,
-            lessons: vec![$(Box::<$lesson>::default() as Box<dyn AnyLesson>),*],
-        }),*]
-    };
-}
-
-/// Every lesson, grouped as the lesson list shows them, in order.
-#[must_use]
-pub fn groups() -> Vec<LessonGroup> {
-    lesson_groups! {
-        "ROTATION MATRICES (§2)" => [
-            rotation_2d::Rotation2d, basis_3d::Basis3d, euler_angles::EulerAngles, gimbal_lock::GimbalLock,
-        ],
-        "QUATERNIONS (§3)" => [
-            quaternions::Quaternions, rotating_vectors::RotatingVectors, cost::Cost, slerp::Slerp,
-        ],
-        "TOOLS" => [converter::Converter, errata::Errata],
+const fn entry<T: AnyLesson + Default + 'static>(heading: &'static str) -> Entry {
+    Entry {
+        heading,
+        make: boxed::<T>,
     }
+}
+
+fn boxed<T: AnyLesson + Default + 'static>() -> Box<dyn AnyLesson> {
+    Box::<T>::default()
+}
+
+const MATRICES: &str = "ROTATION MATRICES (§2)";
+const QUATERNIONS: &str = "QUATERNIONS (§3)";
+const TOOLS: &str = "TOOLS";
+
+/// Every lesson, in the order the lesson list shows them.
+pub const LESSONS: &[Entry] = &[
+    entry::<rotation_2d::Rotation2d>(MATRICES),
+    entry::<basis_3d::Basis3d>(MATRICES),
+    entry::<euler_angles::EulerAngles>(MATRICES),
+    entry::<gimbal_lock::GimbalLock>(MATRICES),
+    entry::<quaternions::Quaternions>(QUATERNIONS),
+    entry::<rotating_vectors::RotatingVectors>(QUATERNIONS),
+    entry::<cost::Cost>(QUATERNIONS),
+    entry::<slerp::Slerp>(QUATERNIONS),
+    entry::<converter::Converter>(TOOLS),
+    entry::<errata::Errata>(TOOLS),
+];
+
+/// Every lesson at its start, in order.
+#[must_use]
+pub fn all() -> Vec<Box<dyn AnyLesson>> {
+    LESSONS.iter().map(|e| (e.make)()).collect()
 }

@@ -637,11 +637,6 @@ fn usage_errors_exit_2_with_claps_message() {
             None,
         ),
         (
-            &["bench-frames", "--frames", "0"],
-            "error: invalid value '0' for '--frames <N>': 0 is not in 1..=100000",
-            None,
-        ),
-        (
             &["--theme", "blue"],
             "error: invalid value 'blue' for '--theme <THEME>'",
             Some("  [possible values: light, dark]".into()),
@@ -723,11 +718,6 @@ fn misspellings_get_a_suggestion() {
             "error: invalid value 'gimbal-lok' for '--lesson <NAME>'",
             "  tip: a similar value exists: 'gimbal-lock'",
         ),
-        (
-            &["bench-frames", "--lesson=slerpp"],
-            "error: invalid value 'slerpp' for '--lesson <NAME>'",
-            "  tip: a similar value exists: 'slerp'",
-        ),
     ];
     for (args, first, tip) in cases {
         let o = rotlab(args);
@@ -755,7 +745,6 @@ fn every_subcommand_has_help_with_its_flags_and_an_example() {
                 "--theme <THEME>",
                 "--version",
                 "render",
-                "bench-frames",
                 "convert",
                 "slerp",
                 "quat",
@@ -773,11 +762,6 @@ fn every_subcommand_has_help_with_its_flags_and_an_example() {
                 "gimbal-lock",
             ],
             "rotlab render --lesson gimbal-lock --out gimbal.png",
-        ),
-        (
-            &["bench-frames"],
-            &["--frames <N>", "--lesson <NAME>", "--size <WxH>"],
-            "rotlab bench-frames --frames 200 --lesson cost --size 390x844",
         ),
         (
             &["convert"],
@@ -965,7 +949,7 @@ fn completions_for_bash_zsh_and_fish() {
         let o = rotlab(&["completions", shell]);
         assert_eq!(o.code, 0, "{shell}: {}", o.stderr);
         assert!(o.stdout.len() > 500, "{shell}: {}", o.stdout);
-        for word in ["rotlab", "convert", "bench-frames", "axis-angle"] {
+        for word in ["rotlab", "convert", "render", "axis-angle"] {
             assert!(o.stdout.contains(word), "{shell}: no {word}");
         }
     }
@@ -1014,12 +998,6 @@ fn runtime_failures_exit_1_usage_errors_exit_2() {
         "{stderr}"
     );
     assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    let o = Command::new(env!("CARGO_BIN_EXE_rotlab"))
-        .args(["bench-frames", "--frames", "1", "--lesson", "cost"])
-        .env("WGPU_BACKEND", none)
-        .output()
-        .unwrap();
-    assert_eq!(o.status.code(), Some(1));
     // the same render with a usage error is 2, before any GPU work
     let o = rotlab(&[
         "render",

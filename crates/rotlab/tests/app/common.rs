@@ -242,3 +242,12 @@ pub fn labels_past_the_edges(h: &H, width: f32) -> Vec<String> {
         })
         .collect()
 }
+
+/// The practice kinds of lesson `id`, from the registry (`Lesson::kinds`).
+pub fn kinds(id: &str) -> &'static [rotlab::practice::Kind] {
+    rotlab::lessons::all()
+        .iter()
+        .find(|l| l.id() == id)
+        .unwrap_or_else(|| panic!("no lesson called {id}"))
+        .kinds()
+}

@@ -1,7 +1,6 @@
 //! No text is cut off at the window's edge: every lesson, laid out whole at widths from a small
 //! phone (320 points) to a wide desktop (1920), has every label inside the window.
 
-
 use crate::common::{app, labels_past_the_edges, show_whole_lesson};
 use rotlab::RotlabApp;
 

@@ -2,7 +2,6 @@
 //! valid view with a notice; what is remembered comes back, a bad part is dropped alone, a
 //! link wins over it, and "Start over" forgets.
 
-
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotlab::{RotlabApp, StartOptions};
@@ -19,41 +18,45 @@ fn opened(link: &str) -> RotlabApp {
     )
 }
 
-/// For every lesson with settings, two or more changed (written by hand: a lesson's
-/// settings as its serde form names them).
+/// Every lesson's examples (`Lesson::examples`), and two that set fields of fields
+/// (`camera.yaw`, `attitude.pitch_deg`): what differs from each lesson's start.
 fn changed_states() -> Vec<(&'static str, Value)> {
-    vec![
-        (
-            "rotation-2d",
-            json!({"theta_deg": -30.0, "coords": [0.5, 1.0], "t2": "MirrorY"}),
-        ),
-        (
-            "basis-3d",
-            json!({"axis": "Z", "theta_deg": 120.0, "camera": {"yaw": 0.3}}),
-        ),
-        (
-            "euler-angles",
-            json!({"order": "XYZ", "frame": "Extrinsic", "attitude": {"pitch_deg": 10.0}}),
-        ),
-        (
-            "gimbal-lock",
-            json!({"order": "XYZ", "angles_deg": [0.0, 90.0, 0.0]}),
-        ),
-        (
-            "quaternions",
-            json!({"q1": [0.0, 1.0, 0.0, 0.0], "step": 5}),
-        ),
-        (
-            "rotating-vectors",
-            json!({"angle_deg": 90.0, "negate": true, "axis": [0.0, 0.0, 1.0]}),
-        ),
-        ("cost", json!({"renormalize": true, "drift_step_deg": 2.5})),
-        ("slerp", json!({"t": 0.25, "arc": "Long"})),
-        (
-            "converter",
-            json!({"kind": "Matrix", "matrix_text": "0 0 1\n0 1 0\n-1 0 0", "out_order": "XYZ"}),
-        ),
-    ]
+    let mut states: Vec<(&'static str, Value)> = rotlab::lessons::all()
+        .iter()
+        .flat_map(|l| l.examples().into_iter().map(|e| (l.id(), e.changes)))
+        .collect();
+    states.push((
+        "basis-3d",
+        json!({"axis": "Z", "theta_deg": 120.0, "camera": {"yaw": 0.3}}),
+    ));
+    states.push((
+        "euler-angles",
+        json!({"order": "XYZ", "frame": "Extrinsic", "attitude": {"pitch_deg": 10.0}}),
+    ));
+    states
+}
+
+/// Every lesson that has settings shows at least one example besides its start, so the image
+/// and link tests see it changed.
+#[test]
+fn every_lesson_with_settings_has_an_example() {
+    for lesson in rotlab::lessons::all() {
+        let start = lesson.start_state();
+        let has_settings = start.as_object().is_some_and(|m| !m.is_empty());
+        assert!(
+            !has_settings || !lesson.examples().is_empty(),
+            "{}: give it an example (Lesson::examples)",
+            lesson.id()
+        );
+        for example in lesson.examples() {
+            assert!(
+                example.name.starts_with(lesson.id()),
+                "{}: its example {} is named after the lesson",
+                lesson.id(),
+                example.name
+            );
+        }
+    }
 }
 
 /// `start` with `changes` laid over it (objects merged key by key).

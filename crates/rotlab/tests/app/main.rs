@@ -13,5 +13,6 @@ mod practice;
 mod practice_matrices;
 mod practice_quaternions;
 mod random_input;
+mod readme;
 mod snapshots;
 mod ui;

@@ -2,10 +2,9 @@
 //! and the generated exercises against a committed list (the same seed gives the same
 //! exercise everywhere; the browser tests check the web build against the same list).
 
-
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
-use rotlab::practice::{kinds, parse_exact, parse_numbers, Answer};
+use rotlab::practice::{parse_exact, parse_numbers, Answer};
 
 /// `key=value` from an exercise's summary.
 fn param<'a>(summary: &'a str, key: &str) -> &'a str {
@@ -111,32 +110,42 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
     }
 }
 
-/// Every lesson's generated exercises for the first numbers, one line each, against
-/// `tests/practice_instances.txt`. A change of any exercise shows here; when it is meant,
-/// rewrite the file with `ROTLAB_WRITE_INSTANCES=1` and say so in the commit.
+/// Every lesson's generated exercises for the first numbers, one line each, against the
+/// committed list in its folder (`src/lessons/<id>/exercises.txt`). A change of any exercise
+/// shows here; when it is meant, rewrite the lists with `ROTLAB_WRITE_INSTANCES=1` and say so
+/// in the commit.
 #[test]
 fn exercises_are_the_committed_ones() {
-    let mut lines = Vec::new();
-    for id in rotlab::RotlabApp::lesson_ids() {
-        for (k, kind) in kinds(id).iter().enumerate() {
+    for lesson in rotlab::lessons::all() {
+        let (id, kinds) = (lesson.id(), lesson.kinds());
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("src/lessons")
+            .join(id.replace('-', "_"))
+            .join("exercises.txt");
+        if !lesson.section().starts_with('§') {
+            assert!(
+                kinds.is_empty() && !path.exists(),
+                "{id}: a tool has no exercises"
+            );
+            continue;
+        }
+        assert!(
+            kinds.len() >= 3,
+            "{id}: an essay lesson has three kinds at least"
+        );
+        let mut lines = Vec::new();
+        for (k, kind) in kinds.iter().enumerate() {
             for n in 0..3 {
                 lines.push(format!("{id} {k} {n}: {}", kind.exercise(id, k, n).summary));
             }
         }
+        let text = lines.join("\n") + "\n";
+        if std::env::var_os("ROTLAB_WRITE_INSTANCES").is_some() {
+            std::fs::write(&path, &text).unwrap();
+        }
+        let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+        assert_eq!(text, committed, "{id}: the generated exercises changed");
     }
-    let text = lines.join("\n") + "\n";
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/practice_instances.txt");
-    if std::env::var_os("ROTLAB_WRITE_INSTANCES").is_some() {
-        std::fs::write(&path, &text).unwrap();
-    }
-    let committed = std::fs::read_to_string(&path).expect("tests/practice_instances.txt");
-    assert_eq!(text, committed, "the generated exercises changed");
-    assert!(
-        lines.len() >= 8 * 3 * 3,
-        "three kinds in each essay lesson: {}",
-        lines.len()
-    );
 }
 
 fn input<'a>(h: &'a H, label: &'a str) -> egui_kittest::Node<'a> {

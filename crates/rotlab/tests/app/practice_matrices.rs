@@ -8,12 +8,12 @@
 //! rotmath's tests/glam_agreement.rs): `EulerRot::ABC` with (a, b, c) is R_A(a)·R_B(b)·R_C(c),
 //! rotmath's intrinsic ABC; `EulerRot::ABCEx` is R_C(c)·R_B(b)·R_A(a), rotmath's extrinsic ABC.
 
-
 use std::collections::HashMap;
 
+use crate::common::kinds;
 use egui_kittest::kittest::Queryable;
 use glam::{DMat3, DQuat, DVec3, EulerRot};
-use rotlab::practice::{kinds, Answer, Exercise, Given};
+use rotlab::practice::{Answer, Exercise, Given};
 
 const NUMBERS: u64 = 20;
 

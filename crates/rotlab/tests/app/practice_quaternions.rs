@@ -5,8 +5,9 @@
 
 use std::collections::HashMap;
 
+use crate::common::kinds;
 use glam::{DQuat, DVec3};
-use rotlab::practice::{kinds, Answer, Exercise, Input, Kind, Verdict};
+use rotlab::practice::{Answer, Exercise, Input, Kind, Verdict};
 
 const NUMBERS: std::ops::Range<u64> = 0..20;
 

@@ -1,4 +1,4 @@
-//! The app survives anything a person can do (issue 10 §5): seeded random input on every
+//! The app survives anything a person can do: seeded random input on every
 //! lesson, through the real app in kittest, and a few hundred mutated deep links (the JSON
 //! form and the short form).
 //!
@@ -17,7 +17,6 @@
 //! A larger `ROTLAB_FUZZ_STEPS` (or another seed) explores further. The cost lesson's benchmark
 //! reads the clock, so a replay there can drift once a benchmark has run. A failing link prints
 //! its seed and the fragment itself.
-
 
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -161,12 +160,7 @@ struct Scratch(Vec<Box<dyn AnyLesson>>);
 
 impl Scratch {
     fn new() -> Self {
-        Self(
-            rotlab::lessons::groups()
-                .into_iter()
-                .flat_map(|g| g.lessons)
-                .collect(),
-        )
+        Self(rotlab::lessons::all())
     }
 
     fn get(&mut self, id: &str) -> &mut dyn AnyLesson {
@@ -988,9 +982,9 @@ fn weird_id(rng: &mut Rng, ids: &[&str]) -> String {
 
 /// The states links are made from: every lesson's start, and the states the errata page opens.
 fn link_bases() -> Vec<(&'static str, Value)> {
-    let mut bases: Vec<(&'static str, Value)> = rotlab::lessons::groups()
+    let mut bases: Vec<(&'static str, Value)> = rotlab::lessons::all()
         .iter()
-        .flat_map(|g| g.lessons.iter().map(|l| (l.id(), l.state())))
+        .map(|l| (l.id(), l.state()))
         .collect();
     for e in rotlab::lessons::errata::errata() {
         for (_, id, state) in e.links {
@@ -1166,9 +1160,9 @@ fn mutated_links_are_applied_or_refused() {
     let start = Instant::now();
     let ids = RotlabApp::lesson_ids();
     let bases = link_bases();
-    let starts: HashMap<&str, Value> = rotlab::lessons::groups()
+    let starts: HashMap<&str, Value> = rotlab::lessons::all()
         .iter()
-        .flat_map(|g| g.lessons.iter().map(|l| (l.id(), l.state())))
+        .map(|l| (l.id(), l.state()))
         .collect();
     let mut scratch = Scratch::new();
     let mut failures = Vec::new();

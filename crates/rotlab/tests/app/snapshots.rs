@@ -3,7 +3,6 @@
 //! change fails the test; to accept an intended change, run with UPDATE_SNAPSHOTS=1 and commit
 //! the new PNGs.
 
-
 use crate::common::{app, show_whole_lesson, snapshot_options, DESKTOP, PHONE};
 use rotlab::RotlabApp;
 
@@ -27,66 +26,24 @@ fn dark_theme() {
     h.snapshot_options("basis-3d-desktop-dark", &snapshot_options());
 }
 
-/// Each lesson at one interesting state, set through its serialized state as a deep link would;
-/// each must look different from the lesson's start, or the state shows nothing new.
+/// Each lesson's examples (`Lesson::examples`), set through its serialized state as a link
+/// would; each must look different from the lesson's start, or the example shows nothing new.
 #[test]
-fn interesting_states() {
-    let cases: [(&str, &str, serde_json::Value); 9] = [
-        (
-            "gimbal-lock",
-            "gimbal-lock-at-90",
-            serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]}),
-        ),
-        (
-            "basis-3d",
-            "basis-3d-about-z",
-            serde_json::json!({"axis": "Z", "theta_deg": 120.0}),
-        ),
-        (
-            "euler-angles",
-            "euler-angles-step-through-fixed-axes",
-            serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "reading": "Extrinsic", "step": 1.5}),
-        ),
-        (
-            "rotation-2d",
-            "rotation-2d-reflection",
-            serde_json::json!({"x_image": [-1.0, 0.0], "y_image": [0.3, 1.0], "pivot": [-1.0, 1.5], "pivot_deg": -120.0, "t1": "MirrorY", "t2": "Rotate90"}),
-        ),
-        (
-            "quaternions",
-            "quaternions-all-steps",
-            serde_json::json!({"step": 16, "show_essay_table": true}),
-        ),
-        (
-            "rotating-vectors",
-            "rotating-vectors-full-angle-mistake",
-            serde_json::json!({"axis": [0.0, 0.0, 1.0], "angle_deg": 90.0, "v": [1.0, 0.0, 0.3], "full_angle": true}),
-        ),
-        (
-            "cost",
-            "cost-drift-renormalized",
-            serde_json::json!({"renormalize": true}),
-        ),
-        (
-            "slerp",
-            "slerp-far-apart-long-arc",
-            serde_json::json!({"from": [170.0, 0.0, 0.0], "to": [-170.0, 0.0, 0.0], "t": 0.5, "arc": "Long"}),
-        ),
-        (
-            "converter",
-            "converter-gimbal-lock",
-            serde_json::json!({"kind": "Euler", "euler_text": "10, 90, 40", "euler_order": "ZYX"}),
-        ),
-    ];
+fn every_example() {
+    let cases: Vec<_> = rotlab::lessons::all()
+        .iter()
+        .flat_map(|l| l.examples().into_iter().map(move |e| (l.id(), e)))
+        .collect();
     let mut results = egui_kittest::SnapshotResults::new();
-    for (lesson, name, state) in cases {
+    for (lesson, example) in cases {
+        let name = example.name;
         let mut start = app(lesson, DESKTOP, false);
         show_whole_lesson(&mut start);
         let start = start.render().expect("renders");
         let mut h = app(lesson, DESKTOP, false);
         h.state_mut()
             .current_lesson_mut()
-            .set_state(state)
+            .set_state(example.changes)
             .expect("a valid lesson state");
         h.run();
         show_whole_lesson(&mut h);
@@ -105,8 +62,9 @@ fn interesting_states() {
 /// input answered 1, 2, 3…, which none of those exercises accepts).
 #[test]
 fn practice_wrong_answer_and_solution() {
+    use crate::common::kinds;
     use egui_kittest::kittest::{NodeT, Queryable};
-    use rotlab::practice::{kinds, read_answers, Input};
+    use rotlab::practice::{read_answers, Input};
     let mut results = egui_kittest::SnapshotResults::new();
     for id in RotlabApp::lesson_ids() {
         let Some((k, kind)) = kinds(id).iter().enumerate().find(|(k, kind)| {

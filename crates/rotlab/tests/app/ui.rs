@@ -1,15 +1,13 @@
 //! The app driven as a person would: click through every lesson, use the keyboard.
 
-
 use crate::common::{app, labels_past_the_edges, shows_matrix, state, DESKTOP, PHONE};
 use egui_kittest::kittest::Queryable;
 use rotlab::RotlabApp;
 
 /// A lesson's title, from the registry.
 fn title_of(id: &str) -> &'static str {
-    rotlab::lessons::groups()
+    rotlab::lessons::all()
         .iter()
-        .flat_map(|g| g.lessons.iter())
         .find(|l| l.id() == id)
         .map(|l| l.title())
         .expect("a lesson with that id")

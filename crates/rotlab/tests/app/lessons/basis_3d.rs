@@ -1,6 +1,5 @@
 //! The 3D basis lesson (§2.2): its fields refuse bad input and keep their state.
 
-
 use crate::common::*;
 
 #[test]

@@ -1,6 +1,5 @@
 //! The Converter: agrees with `rotlab convert`, refuses bad text, orthonormalizes.
 
-
 use crate::common::*;
 use rotlab::lessons::converter;
 use rotmath::{Mat3, Quat};

@@ -1,6 +1,5 @@
 //! The errata page: every entry of docs/errata.md, each button opening its lesson's state.
 
-
 use crate::common::*;
 use rotlab::lessons::{rotating_vectors, slerp};
 use serde_json::Value;
@@ -73,7 +72,7 @@ fn errata_counts_and_lerp_entries_say_what_is_true() {
 fn errata_lists_every_entry_of_docs_errata_md() {
     // One list, numbered once: the page's numbered entries are docs/errata.md's headings, in
     // order, word for word.
-    let doc = include_str!("../../../docs/errata.md");
+    let doc = include_str!("../../../../../docs/errata.md");
     let in_doc: Vec<&str> = doc
         .lines()
         .filter(|l| {

@@ -1,6 +1,5 @@
 //! The Euler angles lesson (§2.3): presets and proper orders, checked against glam.
 
-
 use crate::common::*;
 use rotmath::Mat3;
 

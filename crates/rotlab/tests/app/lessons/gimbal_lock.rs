@@ -1,6 +1,5 @@
 //! The gimbal lock lesson (§2.4): locking, the essay's one-angle form, escaping with a quaternion.
 
-
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotmath::{Euler, EulerOrder, Frame, Mat3};

@@ -1,6 +1,5 @@
 //! The quaternion lesson (§3.1–3.3): derivation, table, calculator, checked against rotmath and glam.
 
-
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotmath::Quat;

@@ -1,6 +1,5 @@
 //! The q p q* lesson (§3.4): steps, the half angle, −q, the draggable axis.
 
-
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotmath::{Mat3, Quat, Vec3};

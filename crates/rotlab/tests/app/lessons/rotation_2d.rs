@@ -1,6 +1,5 @@
 //! The 2D rotation lesson (§2.1) driven through its controls.
 
-
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
 

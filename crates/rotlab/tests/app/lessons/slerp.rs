@@ -1,6 +1,5 @@
 //! The slerp lesson (§3.7): values, speed, the long way, the essay's formula.
 
-
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotlab::lessons::slerp;

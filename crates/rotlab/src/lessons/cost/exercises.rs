@@ -1,0 +1,391 @@
+//! Practice for §3.5, what rotating points costs: count one point's multiplications and
+//! additions, total them for N points by two routes, and find where building the matrix first
+//! starts to pay. The counts are rotmath's `cost_table()`, measured by running the formulas.
+
+use crate::practice::{Answer, Exercise, Given, Input, Kind, Rng, Verdict};
+use rotmath::{cost_table, CostRow, OpCounts};
+use std::sync::OnceLock;
+
+pub const KINDS: &[Kind] = &[
+    Kind {
+        name: "count per point",
+        generate: per_point,
+    },
+    Kind {
+        name: "N points",
+        generate: n_points,
+    },
+    Kind {
+        name: "break-even",
+        generate: break_even,
+    },
+];
+
+/// The rows of `cost_table()` these exercises read, by name.
+const MATRIX_VECTOR: &str = "matrix × vector";
+const LITERAL: &str = "q p q* literal (two Hamilton products)";
+const OPTIMIZED: &str = "optimized quaternion rotation (v + w·t + u×t, t = 2 u×v)";
+const TO_MATRIX: &str = "quaternion → matrix";
+const TO_MATRIX_FACTORED: &str = "quaternion → matrix, factored (2x, 2y, 2z first, as glam does)";
+const HAMILTON: &str = "quat × quat";
+
+/// The counts of the row `name` of `cost_table()` (all zero if there is none). The table is
+/// counted once: the practice part makes its exercise every frame.
+fn counts(name: &str) -> OpCounts {
+    static TABLE: OnceLock<Vec<CostRow>> = OnceLock::new();
+    TABLE
+        .get_or_init(cost_table)
+        .iter()
+        .find(|r| r.name == name)
+        .map_or(OpCounts::ZERO, |r| r.counts)
+}
+
+/// Whole numbers: `g` is `want` (answers are typed, so allow for `3.0000001`).
+fn is(g: f64, want: u64) -> bool {
+    (g - want as f64).abs() < 0.01
+}
+
+fn is_pair(g: &[f64], mul: u64, add: u64) -> bool {
+    g.len() == 2 && is(g[0], mul) && is(g[1], add)
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. Count per point
+
+fn per_point(rng: &mut Rng) -> Exercise {
+    // The matrix most often: it is the case the lesson ends on.
+    let method = rng.pick(&[0usize, 0, 1, 2]);
+    let mv = counts(MATRIX_VECTOR);
+    let lit = counts(LITERAL);
+    let opt = counts(OPTIMIZED);
+    let to_m = counts(TO_MATRIX);
+    let hamilton = counts(HAMILTON);
+    let c = [mv, lit, opt][method];
+    let (question, solution, name) = match method {
+        0 => (
+            "A rotation kept as a unit quaternion q is turned into its matrix M once, for many \
+             points. Rotating one point v is then M v: how many multiplications (×) and \
+             additions (+, subtractions included) does M v take, not counting building M?",
+            vec![
+                "Each of the 3 entries of M v is a row of M dotted with v: 3 × and 2 +.".to_owned(),
+                format!("3 entries: {} × and {} +.", mv.mul, mv.add),
+                format!(
+                    "Building M from q ({} ×, {} +) is paid once, not per point.",
+                    to_m.mul, to_m.add
+                ),
+            ],
+            "matrix",
+        ),
+        1 => (
+            "Rotating one point v with its quaternion literally, r = q p q* (two full Hamilton \
+             products, p = 0 + v): how many multiplications (×) and additions (+, subtractions \
+             included)?",
+            vec![
+                format!(
+                    "One Hamilton product: each of its 4 parts has 4 products and 3 sums: {} ×, \
+                     {} +.",
+                    hamilton.mul, hamilton.add
+                ),
+                format!(
+                    "q p q* is two of them (p's zero real part not exploited): {} ×, {} +.",
+                    lit.mul, lit.add
+                ),
+            ],
+            "literal",
+        ),
+        _ => (
+            "Rotating one point v with the optimized quaternion formula, t = 2 u×v, \
+             v' = v + w t + u×t (q = w + u): how many multiplications (×) and additions (+, \
+             subtractions included)?",
+            vec![
+                "A cross product is 6 × and 3 +.".to_owned(),
+                "t = 2 u×v: 6 × and 3 +, then 3 × for the doubling; w t: 3 ×; u×t: 6 × and 3 +; \
+                 v + w t + u×t: 6 +."
+                    .to_owned(),
+                format!("Together: {} ×, {} +.", opt.mul, opt.add),
+            ],
+            "optimized",
+        ),
+    };
+    Exercise {
+        question: question.to_owned(),
+        given: vec![],
+        inputs: vec![Input::Numbers {
+            label: "× and +",
+            count: 2,
+        }],
+        tolerance: "exact (whole numbers)".to_owned(),
+        hint: match method {
+            0 => "One entry of M v is a row of M dotted with v.",
+            1 => "Count one Hamilton product (four parts of four products each), then double it.",
+            _ => "Count the two cross products, the doubling, w t and the final sum separately.",
+        }
+        .to_owned(),
+        solution,
+        check: Box::new(move |ans: &[Answer]| {
+            let g = ans[0].numbers();
+            if is_pair(g, c.mul, c.add) {
+                return Verdict::right(format!("{} × and {} + per point.", c.mul, c.add));
+            }
+            if is_pair(g, c.add, c.mul) {
+                return Verdict::wrong("The two counts are swapped: × first, then +.");
+            }
+            match method {
+                0 if is_pair(g, mv.mul + to_m.mul, mv.add + to_m.add) => {
+                    return Verdict::wrong(format!(
+                        "That counts building M from q too ({} ×, {} +): it is paid once for all \
+                         the points, so it is not part of rotating one more point.",
+                        to_m.mul, to_m.add
+                    ));
+                }
+                1 if is_pair(g, hamilton.mul, hamilton.add) => {
+                    return Verdict::wrong(
+                        "That is one Hamilton product: q p q* takes two, (q p) then (q p) q*.",
+                    );
+                }
+                2 if is_pair(g, lit.mul, lit.add) => {
+                    return Verdict::wrong(
+                        "That is q p q* done literally, two Hamilton products: the optimized \
+                         formula is cheaper.",
+                    );
+                }
+                2 if is_pair(g, c.mul.saturating_sub(3), c.add) => {
+                    return Verdict::wrong(
+                        "Doubling u×v is 3 more multiplications (one per entry).",
+                    );
+                }
+                _ => {}
+            }
+            let off = |what: &str, got: f64, want: u64| {
+                if is(got, want) {
+                    format!("{what} right")
+                } else if got < want as f64 {
+                    format!("{what} too few")
+                } else {
+                    format!("{what} too many")
+                }
+            };
+            Verdict::wrong(format!(
+                "{}; {}.",
+                off("×", g[0], c.mul),
+                off("+", g[1], c.add)
+            ))
+        }),
+        ghost: None,
+        summary: format!("method={name}"),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. N points
+
+fn n_points(rng: &mut Rng) -> Exercise {
+    let n = rng.pick(&[10u64, 50, 100, 500, 1000]);
+    let mv = counts(MATRIX_VECTOR);
+    let opt = counts(OPTIMIZED);
+    let lit = counts(LITERAL);
+    let to_m = counts(TO_MATRIX);
+    let a = n * opt.mul;
+    let b = to_m.mul + n * mv.mul;
+    Exercise {
+        question: format!(
+            "Rotate N = {n} points by the same rotation, kept as a unit quaternion q. How many \
+             multiplications in all (a) with the optimized quaternion formula for every point, \
+             (b) building q's matrix M once and then M v for every point?"
+        ),
+        given: vec![
+            Given::Math(format!("optimized q: {} × per point", opt.mul)),
+            Given::Math(format!("M v: {} × per point", mv.mul)),
+            Given::Math(format!("q → M: {} ×, once", to_m.mul)),
+        ],
+        inputs: vec![
+            Input::Numbers {
+                label: "(a) quaternion ×",
+                count: 1,
+            },
+            Input::Numbers {
+                label: "(b) matrix ×",
+                count: 1,
+            },
+        ],
+        tolerance: "exact (whole numbers)".to_owned(),
+        hint: "(a) is N times the per-point count; (b) pays for building M once, then N times \
+               the per-point count of M v."
+            .to_owned(),
+        solution: vec![
+            format!("(a) N × {} = {n} × {} = {a}.", opt.mul, opt.mul),
+            format!(
+                "(b) {} + N × {} = {} + {n} × {} = {b}.",
+                to_m.mul, mv.mul, to_m.mul, mv.mul
+            ),
+            format!(
+                "The matrix route saves {} multiplications: per point it is the cheaper one.",
+                a.saturating_sub(b)
+            ),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let (ga, gb) = (ans[0].numbers()[0], ans[1].numbers()[0]);
+            if is(ga, a) && is(gb, b) {
+                return Verdict::right(format!(
+                    "(a) {a} ×, (b) {b} ×: the matrix route saves {}.",
+                    a.saturating_sub(b)
+                ));
+            }
+            let mut why = Vec::new();
+            if is(ga, a) {
+                why.push("(a) is right".to_owned());
+            } else if is(ga, n * lit.mul) {
+                why.push(format!(
+                    "(a) is q p q* done literally ({} × per point); the optimized formula takes {}",
+                    lit.mul, opt.mul
+                ));
+            } else if is(ga, opt.mul) {
+                why.push("(a) is one point: multiply by N".to_owned());
+            } else {
+                why.push(format!("(a) is off by {}", (ga - a as f64).abs()));
+            }
+            if is(gb, b) {
+                why.push("(b) is right".to_owned());
+            } else if is(gb, n * mv.mul) {
+                why.push(format!("(b) leaves out building M once: + {} ×", to_m.mul));
+            } else if is(gb, n * (mv.mul + to_m.mul)) {
+                why.push("(b) builds M for every point: it is built once".to_owned());
+            } else {
+                why.push(format!("(b) is off by {}", (gb - b as f64).abs()));
+            }
+            Verdict::wrong(format!("{}.", why.join("; ")))
+        }),
+        ghost: None,
+        summary: format!("n={n}"),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Break-even
+
+fn break_even(rng: &mut Rng) -> Exercise {
+    let factored = rng.below(2) == 1;
+    let measure = rng.below(3);
+    let mv = counts(MATRIX_VECTOR);
+    let opt = counts(OPTIMIZED);
+    let conv = counts(if factored {
+        TO_MATRIX_FACTORED
+    } else {
+        TO_MATRIX
+    });
+    let of = |c: OpCounts| match measure {
+        0 => c.mul + c.add,
+        1 => c.mul,
+        _ => c.add,
+    };
+    let (q, m, k) = (of(opt), of(mv), of(conv));
+    let (measure_text, measure_name) = match measure {
+        0 => ("multiplications and additions together", "both"),
+        1 => ("multiplications only", "mul"),
+        _ => ("additions only", "add"),
+    };
+    let conv_text = if factored {
+        "in the factored form glam uses, 2x, 2y, 2z first"
+    } else {
+        "the §3.4 unit form"
+    };
+    // Fewer for the matrix route: k + N m < N q, i.e. N (q − m) > k.
+    let gain = q.saturating_sub(m).max(1);
+    let answer = k / gain + 1;
+    let ties = k % gain == 0;
+    let cost_of = |counts: OpCounts| format!("{} ×, {} +", counts.mul, counts.add);
+    Exercise {
+        question: format!(
+            "N points, one rotation kept as a unit quaternion: rotate each with the optimized \
+             quaternion formula, or build the matrix M once ({conv_text}) and rotate each with \
+             M v. Counting {measure_text}, what is the smallest N for which the matrix route \
+             costs fewer?"
+        ),
+        given: vec![
+            Given::Math(format!("optimized q: {} per point", cost_of(opt))),
+            Given::Math(format!("M v: {} per point", cost_of(mv))),
+            Given::Math(format!("q → M: {}, once", cost_of(conv))),
+        ],
+        inputs: vec![Input::Numbers {
+            label: "smallest N",
+            count: 1,
+        }],
+        tolerance: "exact (a whole number)".to_owned(),
+        hint: "Write both totals for N points and ask when the matrix route's is smaller: the \
+               conversion is paid once, the difference per point N times."
+            .to_owned(),
+        solution: vec![
+            format!("Quaternion route: N · {q}. Matrix route: {k} + N · {m}."),
+            format!(
+                "Fewer when {k} + N · {m} < N · {q}, i.e. N · ({q} − {m}) > {k}, N > {k}/{} = \
+                 {}.",
+                q.saturating_sub(m),
+                crate::widgets::fmt(k as f64 / gain as f64)
+            ),
+            format!(
+                "The smallest whole N is {answer}: from {answer} points on, build the matrix \
+                 first{}.",
+                if ties {
+                    format!(" (at N = {} the two cost the same)", answer - 1)
+                } else {
+                    String::new()
+                }
+            ),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let g = ans[0].numbers()[0];
+            let quat_route = |n: u64| n * q;
+            let matrix_route = |n: u64| k + n * m;
+            if is(g, answer) {
+                return Verdict::right(format!(
+                    "N = {answer}: {} against {} for the quaternion route.",
+                    matrix_route(answer),
+                    quat_route(answer)
+                ));
+            }
+            if (g - g.round()).abs() > 0.01 || g < 0.5 {
+                return Verdict::wrong("N is a whole number of points, at least 1.");
+            }
+            if is(g, answer - 1) && answer > 1 {
+                let n = answer - 1;
+                return Verdict::wrong(if ties {
+                    format!(
+                        "At N = {n} the two routes cost the same ({}): fewer needs one more point.",
+                        quat_route(n)
+                    )
+                } else {
+                    format!(
+                        "N must be a whole number above {k}/{} = {}: round up.",
+                        q.saturating_sub(m),
+                        crate::widgets::fmt(k as f64 / gain as f64)
+                    )
+                });
+            }
+            if is(g, 1) {
+                return Verdict::wrong(format!(
+                    "N = 1 would be right if building M were free; it costs {k} once."
+                ));
+            }
+            let n = g.round() as u64;
+            if n < answer {
+                Verdict::wrong(format!(
+                    "At N = {n} the quaternion route is still cheaper ({} against {}).",
+                    quat_route(n),
+                    matrix_route(n)
+                ))
+            } else {
+                Verdict::wrong(format!(
+                    "At N = {n} the matrix route is cheaper ({} against {}), but it already is \
+                     for fewer points.",
+                    matrix_route(n),
+                    quat_route(n)
+                ))
+            }
+        }),
+        ghost: None,
+        summary: format!(
+            "conversion={} measure={measure_name}",
+            if factored { "factored" } else { "essay" }
+        ),
+    }
+}

@@ -1,0 +1,451 @@
+//! Practice for §3.1–3.3, Hamilton's quaternions: fill in a cell of the table of i, j and k,
+//! multiply two quaternions by hand, and take a conjugate, a norm or an inverse.
+
+use crate::practice::{
+    close, exact, exact_list, list, plain, quat_text, small_quat, wrong_entries, Answer, Exercise,
+    Given, Input, Kind, Rng, Verdict, PICK_ONE,
+};
+use rotmath::{basis_product_table, Quat, Vec3};
+
+pub const KINDS: &[Kind] = &[
+    Kind {
+        name: "fill the table",
+        generate: fill_table,
+    },
+    Kind {
+        name: "multiply",
+        generate: multiply,
+    },
+    Kind {
+        name: "conjugate, norm, inverse",
+        generate: conjugate_norm_inverse,
+    },
+];
+
+// ---------------------------------------------------------------------------------------------
+// 1. Fill the table
+
+const UNITS: [&str; 3] = ["i", "j", "k"];
+
+/// The choices for a cell of the table, in this order.
+const CELLS: [&str; 8] = ["1", "−1", "i", "−i", "j", "−j", "k", "−k"];
+
+/// The choice of a cell of [`basis_product_table`].
+fn cell_index((sign, symbol): (i8, char)) -> usize {
+    let base = match symbol {
+        'i' => 2,
+        'j' => 4,
+        'k' => 6,
+        _ => 0,
+    };
+    base + usize::from(sign < 0)
+}
+
+fn fill_table(rng: &mut Rng) -> Exercise {
+    let (r, c) = (rng.below(3), rng.below(3));
+    let table = basis_product_table();
+    let want = cell_index(table[r][c]);
+    let swapped = cell_index(table[c][r]);
+    let (a, b) = (UNITS[r], UNITS[c]);
+    let third = if r == c { "" } else { UNITS[3 - r - c] };
+    // The table with the asked cell (?) hidden, and what would give it away (its mirror off
+    // the diagonal, the other squares on it) shown as "…".
+    let hidden = |row: usize, col: usize| (row, col) == (c, r) || (r == c && row == col);
+    let cell = |s: &str| format!(" {s:<3}");
+    let mut header = "  · |".to_owned();
+    for u in UNITS {
+        header.push_str(&cell(u));
+    }
+    let mut given = vec![Given::Math(header)];
+    for (row, unit) in UNITS.iter().enumerate() {
+        let mut line = format!("  {unit} |");
+        for col in 0..3 {
+            let text = if (row, col) == (r, c) {
+                "?"
+            } else if hidden(row, col) {
+                "…"
+            } else {
+                CELLS[cell_index(table[row][col])]
+            };
+            line.push_str(&cell(text));
+        }
+        given.push(Given::Math(line));
+    }
+    let rule = if r == c {
+        format!(
+            "{a}·{a} = {a}² = −1: each unit squared is −1 (Hamilton's i² = j² = k² = ijk = −1)."
+        )
+    } else if (c + 3 - r) % 3 == 1 {
+        format!(
+            "{a} → {b} is forwards round the cycle i → j → k → i, so {a}·{b} is the third unit, \
+             +{third}."
+        )
+    } else {
+        format!(
+            "{a} → {b} is backwards round the cycle i → j → k → i, so {a}·{b} is minus the third \
+             unit, −{third}."
+        )
+    };
+    let answer = CELLS[want];
+    Exercise {
+        question: format!(
+            "The multiplication table of i, j and k is read row × column: the row's unit is the \
+             left factor. Fill in the cell marked ?: what is {a}·{b}?"
+        ),
+        given,
+        inputs: vec![Input::Choice {
+            label: format_label(a, b),
+            options: CELLS.iter().map(|s| (*s).to_owned()).collect(),
+        }],
+        tolerance: "exactly one is right".to_owned(),
+        hint: "Forwards round the cycle i → j → k → i gives the next unit (ij = k, jk = i, \
+               ki = j); backwards gives minus it (ji = −k); each unit squared is −1."
+            .to_owned(),
+        solution: vec![rule.clone(), format!("So {a}·{b} = {answer}.")],
+        check: Box::new(move |ans: &[Answer]| {
+            let Some(pick) = ans[0].choice() else {
+                return Verdict::wrong(PICK_ONE);
+            };
+            if pick == want {
+                return Verdict::right(format!("{a}·{b} = {answer}. {rule}"));
+            }
+            let picked = CELLS.get(pick).copied().unwrap_or("?");
+            if r != c && pick == swapped {
+                return Verdict::wrong(format!(
+                    "That is {b}·{a}: the table is read row × column and quaternions do not \
+                     commute, so {a}·{b} = −({b}·{a})."
+                ));
+            }
+            if r == c && pick == 0 {
+                return Verdict::wrong(format!(
+                    "{a}·{a} is not 1: each unit squared is −1 (i² = j² = k² = −1)."
+                ));
+            }
+            if r == c {
+                return Verdict::wrong(format!(
+                    "A unit times itself is a real number: {a}·{a} is not {picked}."
+                ));
+            }
+            if pick <= 1 {
+                return Verdict::wrong(format!(
+                    "The product of two different units is never real: {a}·{b} is ± the third \
+                     unit."
+                ));
+            }
+            Verdict::wrong(format!(
+                "{a}·{b} is not {picked}: the product of two different units is ± the third one, \
+                 {third}, not {a} or {b}."
+            ))
+        }),
+        ghost: None,
+        summary: format!("row={a} col={b}"),
+    }
+}
+
+/// "i·j =" for the choice's label (a `&'static str`: one of nine).
+fn format_label(a: &str, b: &str) -> &'static str {
+    const LABELS: [[&str; 3]; 3] = [
+        ["i·i =", "i·j =", "i·k ="],
+        ["j·i =", "j·j =", "j·k ="],
+        ["k·i =", "k·j =", "k·k ="],
+    ];
+    let at = |u: &str| UNITS.iter().position(|x| *x == u).unwrap_or(0);
+    LABELS[at(a)][at(b)]
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. Multiply
+
+fn vec3(v: Vec3<f64>) -> [f64; 3] {
+    v.to_array()
+}
+
+fn multiply(rng: &mut Rng) -> Exercise {
+    // The order must matter: v1 × v2 ≠ 0.
+    let (q1, q2) = loop {
+        let (q1, q2) = (small_quat(rng, 2), small_quat(rng, 2));
+        let (a, b) = (Quat::from_array(q1), Quat::from_array(q2));
+        if a.vector().cross(b.vector()).length_squared() > 0.0 {
+            break (q1, q2);
+        }
+    };
+    let (a, b) = (Quat::from_array(q1), Quat::from_array(q2));
+    let want = a.mul(b).to_array();
+    let reversed = b.mul(a).to_array();
+    let (v1, v2) = (a.vector(), b.vector());
+    let dot = v1.dot(v2);
+    let cross = v1.cross(v2);
+    let no_cross = vec3(v2.scale(a.w) + v1.scale(b.w));
+    let plus_dot = [a.w * b.w + dot, want[1], want[2], want[3]];
+    let no_cross_q = [want[0], no_cross[0], no_cross[1], no_cross[2]];
+    let by_component = [a.w * b.w, a.x * b.x, a.y * b.y, a.z * b.z];
+    let tol = 0.001;
+    Exercise {
+        question: "Multiply these two quaternions: what is q1 q2 (q1 on the left)? Type its \
+                   w, x, y, z."
+            .to_owned(),
+        given: vec![
+            Given::Math(format!("q1 = {}", quat_text(q1))),
+            Given::Math(format!("q2 = {}", quat_text(q2))),
+        ],
+        inputs: vec![Input::Numbers {
+            label: "q1 q2 as w, x, y, z",
+            count: 4,
+        }],
+        tolerance: "exact: whole numbers (within 0.001 per entry)".to_owned(),
+        hint: "Write q = (w, v): (w1, v1)(w2, v2) = (w1 w2 − v1·v2, w1 v2 + w2 v1 + v1×v2). Or \
+               expand term by term with ij = k, ji = −k and i² = −1."
+            .to_owned(),
+        solution: vec![
+            format!(
+                "q1 = (w1, v1) = ({}, ({})), q2 = (w2, v2) = ({}, ({})).",
+                exact(a.w),
+                exact_list(&vec3(v1)),
+                exact(b.w),
+                exact_list(&vec3(v2))
+            ),
+            format!(
+                "Real part: w1 w2 − v1·v2 = {} − ({}) = {}.",
+                exact(a.w * b.w),
+                exact(dot),
+                exact(want[0])
+            ),
+            format!(
+                "Vector part: w1 v2 + w2 v1 = ({}) and v1×v2 = ({}) add to ({}).",
+                exact_list(&no_cross),
+                exact_list(&vec3(cross)),
+                exact_list(&want[1..])
+            ),
+            format!("q1 q2 = {}.", quat_text(want)),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let g = ans[0].numbers();
+            if close(g, &want, tol) {
+                return Verdict::right(format!("q1 q2 = {}.", quat_text(want)));
+            }
+            if close(g, &reversed, tol) {
+                return Verdict::wrong(
+                    "That is q2 q1: the wrong order, which is the same as taking the cross-product \
+                     term v1×v2 with the wrong sign. Quaternions do not commute: q1 q2 − q2 q1 = \
+                     2 v1×v2.",
+                );
+            }
+            if close(g, &no_cross_q, tol) {
+                return Verdict::wrong(
+                    "The cross-product term v1×v2 is missing from the vector part: ij = k, not 0.",
+                );
+            }
+            if close(g, &plus_dot, tol) {
+                return Verdict::wrong(
+                    "The real part is w1 w2 − v1·v2: the dot product counts negatively, because \
+                     i² = j² = k² = −1.",
+                );
+            }
+            if close(g, &by_component, tol) {
+                return Verdict::wrong(
+                    "Multiplying component by component is not the Hamilton product: every part \
+                     of q1 meets every part of q2 (16 products).",
+                );
+            }
+            Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, tol)))
+        }),
+        ghost: None,
+        summary: format!("q1={} q2={}", plain(&q1), plain(&q2)),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Conjugate, norm, inverse
+
+fn conjugate_norm_inverse(rng: &mut Rng) -> Exercise {
+    let ask = rng.below(3);
+    // Two nonzero components at least, so |q|² ≥ 2 and q* ≠ q⁻¹, |q| ≠ |q|².
+    let q = small_quat(rng, 2);
+    let qq = Quat::from_array(q);
+    let n2 = qq.norm_squared();
+    let norm = n2.sqrt();
+    let conj = qq.conjugate().to_array();
+    let inverse = qq.conjugate().scale(1.0 / n2).to_array();
+    let neg = qq.neg().to_array();
+    let tol = 0.001;
+    let given = vec![Given::Math(format!("q = {}", quat_text(q)))];
+    let norm_text = if (norm - norm.round()).abs() < 1e-12 {
+        exact(norm)
+    } else {
+        format!("√{n2}")
+    };
+    let squares = q
+        .iter()
+        .map(|v| {
+            if *v < 0.0 {
+                format!("({})²", exact(*v))
+            } else {
+                format!("{}²", exact(*v))
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" + ");
+    let norm_line = format!("|q|² = q q* = {squares} = {n2}.");
+    let (question, label, count, hint, solution, summary_ask) = match ask {
+        0 => (
+            "What is the conjugate q* of this quaternion? Type its w, x, y, z.",
+            "q* as w, x, y, z",
+            4,
+            "The conjugate of a + bi + cj + dk is a − bi − cj − dk.",
+            vec![
+                "q* keeps the real part and negates the i, j and k parts.".to_owned(),
+                format!("q* = {}.", quat_text(conj)),
+            ],
+            "conjugate",
+        ),
+        1 => (
+            "What is the norm |q| of this quaternion? (A root may be typed as √n or sqrt(n).)",
+            "|q|",
+            1,
+            "|q|² = q q* is the sum of the squares of the four components.",
+            vec![
+                norm_line.clone(),
+                if norm_text.starts_with('√') {
+                    format!("|q| = √{n2}, about {}.", list(&[norm]))
+                } else {
+                    format!("|q| = √{n2} = {norm_text}.")
+                },
+            ],
+            "norm",
+        ),
+        _ => (
+            "What is the inverse q⁻¹ of this quaternion? Type its w, x, y, z (fractions such as \
+             1/7 may be typed as they are).",
+            "q⁻¹ as w, x, y, z",
+            4,
+            "q q* = |q|², a real number; so q⁻¹ = q*/|q|².",
+            vec![
+                format!("q* = {}.", quat_text(conj)),
+                norm_line.clone(),
+                format!(
+                    "q⁻¹ = q*/|q|² = ({})/{n2} = [{}] (check: q q⁻¹ = 1).",
+                    quat_text(conj),
+                    fractions(&conj, n2)
+                ),
+            ],
+            "inverse",
+        ),
+    };
+    Exercise {
+        question: question.to_owned(),
+        given,
+        inputs: vec![Input::Numbers { label, count }],
+        tolerance: "within 0.001 per entry".to_owned(),
+        hint: hint.to_owned(),
+        solution,
+        check: Box::new(move |ans: &[Answer]| {
+            let g = ans[0].numbers();
+            match ask {
+                0 => {
+                    if close(g, &conj, tol) {
+                        return Verdict::right(format!("q* = {}.", quat_text(conj)));
+                    }
+                    if close(g, &neg, tol) {
+                        return Verdict::wrong(
+                            "That is −q: the conjugate keeps the real part and negates only the \
+                             i, j and k parts.",
+                        );
+                    }
+                    if close(g, &q, tol) {
+                        return Verdict::wrong(
+                            "That is q itself: the conjugate negates the i, j and k parts.",
+                        );
+                    }
+                    let only_real = [-q[0], q[1], q[2], q[3]];
+                    if close(g, &only_real, tol) {
+                        return Verdict::wrong(
+                            "The other way round: the conjugate keeps the real part and negates \
+                             the i, j and k parts.",
+                        );
+                    }
+                    Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &conj, tol)))
+                }
+                1 => {
+                    let v = g[0];
+                    if (v - norm).abs() <= tol {
+                        return Verdict::right(format!("|q| = {norm_text} = {}.", list(&[norm])));
+                    }
+                    if (v - n2).abs() <= tol {
+                        return Verdict::wrong(format!(
+                            "That is |q|² = {n2}: |q| is its square root, √{n2}."
+                        ));
+                    }
+                    let sum_abs: f64 = q.iter().map(|x| x.abs()).sum();
+                    let sum: f64 = q.iter().sum();
+                    if (v - sum_abs).abs() <= tol || (v - sum).abs() <= tol {
+                        return Verdict::wrong(
+                            "|q| is the square root of the sum of the squares of the components, \
+                             not their sum.",
+                        );
+                    }
+                    Verdict::wrong(format!(
+                        "{} is {} away from |q|.",
+                        list(&[v]),
+                        list(&[(v - norm).abs()])
+                    ))
+                }
+                _ => {
+                    if close(g, &inverse, tol) {
+                        return Verdict::right(format!("q⁻¹ = q*/{n2}: q q⁻¹ = 1."));
+                    }
+                    if close(g, &conj, tol) {
+                        return Verdict::wrong(format!(
+                            "That is the conjugate q*: you forgot to divide by |q|² = {n2} \
+                             (q⁻¹ = q*/|q|²)."
+                        ));
+                    }
+                    let by_norm = qq.conjugate().scale(1.0 / norm).to_array();
+                    if close(g, &by_norm, tol) {
+                        return Verdict::wrong(format!(
+                            "That is q*/|q|: divide by the square, |q|² = {n2}."
+                        ));
+                    }
+                    let no_conj = qq.scale(1.0 / n2).to_array();
+                    if close(g, &no_conj, tol) {
+                        return Verdict::wrong(
+                            "That is q/|q|²: take the conjugate too (negate the i, j and k parts).",
+                        );
+                    }
+                    Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &inverse, tol)))
+                }
+            }
+        }),
+        ghost: None,
+        summary: format!("ask={summary_ask} q={}", plain(&q)),
+    }
+}
+
+/// Whole numbers over `den`, as typed: `1/7, −2/7, 0, 3/7`.
+fn fractions(values: &[f64], den: f64) -> String {
+    values
+        .iter()
+        .map(|v| {
+            if *v == 0.0 {
+                "0".to_owned()
+            } else {
+                let (num, d) = reduce(*v as i64, den as i64);
+                let sign = if num < 0 { "−" } else { "" };
+                if d == 1 {
+                    format!("{sign}{}", num.abs())
+                } else {
+                    format!("{sign}{}/{d}", num.abs())
+                }
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn reduce(num: i64, den: i64) -> (i64, i64) {
+    let (mut a, mut b) = (num.abs(), den.abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    let g = a.max(1);
+    (num / g, den / g)
+}

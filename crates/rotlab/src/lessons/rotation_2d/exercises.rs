@@ -1,0 +1,366 @@
+//! Practice for §2.1, rotation in two dimensions: read a rotation's angle, drag the basis
+//! vectors' tips until the figure's matrix is a given M, build a matrix from where the basis
+//! vectors go, say what kind of map a matrix is, and rotate a vector by hand.
+
+use crate::practice::{
+    close, list, wrap_deg, wrong_entries, Answer, Exercise, Given, Input, Kind, Rng, Verdict,
+    PICK_ONE,
+};
+use rotmath::{Mat2, Quat, Vec2, Vec3};
+
+pub const KINDS: &[Kind] = &[
+    Kind {
+        name: "read the angle",
+        generate: read_angle,
+    },
+    Kind {
+        name: "drag the basis to M",
+        generate: drag_to_matrix,
+    },
+    Kind {
+        name: "build the matrix",
+        generate: build_matrix,
+    },
+    Kind {
+        name: "rotation, reflection or shear?",
+        generate: classify,
+    },
+    Kind {
+        name: "rotate a vector",
+        generate: rotate_vector,
+    },
+];
+
+/// Angles whose sines and cosines are worked by hand (½, √2/2, √3/2).
+const ANGLES: [i64; 14] = [
+    30, 45, 60, 90, 120, 135, 150, 180, -30, -45, -60, -90, -120, -150,
+];
+
+fn about_z(deg: f64) -> Quat<f64> {
+    Quat::from_unit_axis_angle(Vec3::new(0.0, 0.0, 1.0), deg.to_radians())
+}
+
+fn read_angle(rng: &mut Rng) -> Exercise {
+    let theta = rng.pick(&ANGLES) as f64;
+    let m = Mat2::from_angle(theta.to_radians());
+    Exercise {
+        question: "This matrix turns the plane about the origin. By what angle θ (in degrees, \
+                   anticlockwise positive)?"
+            .to_owned(),
+        given: vec![Given::Matrix2(m)],
+        inputs: vec![Input::Numbers {
+            label: "θ in degrees",
+            count: 1,
+        }],
+        tolerance: "within 0.5°, any whole turn added or taken away".to_owned(),
+        hint: "The first column is where (1, 0) goes: (cos θ, sin θ). Its signs say the quadrant."
+            .to_owned(),
+        solution: vec![
+            format!(
+                "First column (cos θ, sin θ) = ({}, {}).",
+                list(&[m.get(0, 0)]),
+                list(&[m.get(1, 0)])
+            ),
+            format!(
+                "cos θ = {} and sin θ = {} together give θ = atan2(sin θ, cos θ) = {theta}°.",
+                list(&[m.get(0, 0)]),
+                list(&[m.get(1, 0)])
+            ),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let given = a[0].numbers()[0];
+            let off = wrap_deg(given - theta);
+            if off.abs() <= 0.5 {
+                return Verdict::right(format!("R turns by {theta}°."));
+            }
+            if wrap_deg(given + theta).abs() <= 0.5 {
+                return Verdict::wrong(format!(
+                    "{given}° is −θ: the turn back. Read the first column, (cos θ, sin θ): sin θ = {} \
+                     is the second entry of the first column, not of the first row.",
+                    list(&[m.get(1, 0)])
+                ));
+            }
+            let as_radians = given.to_degrees();
+            if wrap_deg(as_radians - theta).abs() <= 0.5 {
+                return Verdict::wrong(format!(
+                    "{given} is θ in radians ({theta}°); the answer is in degrees."
+                ));
+            }
+            Verdict::wrong(format!(
+                "A turn by {given}° is {:.1}° away from this one.",
+                off.abs()
+            ))
+        }),
+        ghost: Some(Box::new(move |a: &[Answer]| {
+            let yours = a
+                .first()
+                .and_then(|x| x.numbers().first())
+                .map(|d| about_z(*d));
+            (about_z(theta), yours)
+        })),
+        summary: format!("theta={theta}"),
+    }
+}
+
+fn drag_to_matrix(rng: &mut Rng) -> Exercise {
+    // A rotation most of the time; sometimes a shear or a mirror, so the columns are not
+    // always a turned pair.
+    let (m, what) = match rng.below(4) {
+        0 => {
+            let k = rng.pick(&[-1.0, -0.5, 0.5, 1.0]);
+            (
+                Mat2::from_rows([[1.0, k], [0.0, 1.0]]),
+                format!("a shear along x by {k}"),
+            )
+        }
+        1 => (
+            Mat2::from_rows([[-1.0, 0.0], [0.0, 1.0]]),
+            "the mirror in the y axis".to_owned(),
+        ),
+        _ => {
+            let theta = rng.pick(&ANGLES) as f64;
+            (Mat2::from_angle(theta.to_radians()), format!("R({theta}°)"))
+        }
+    };
+    let (x, y) = ([m.get(0, 0), m.get(1, 0)], [m.get(0, 1), m.get(1, 1)]);
+    let (rx, ry) = ([m.get(0, 0), m.get(0, 1)], [m.get(1, 0), m.get(1, 1)]);
+    let summary = format!("m={}", list(&[x[0], x[1], y[0], y[1]]).replace(' ', ""));
+    Exercise {
+        question: "Drag the tips of x and y until the figure's matrix M = [x y] is the one below (the letter F shows what it does to the plane)."
+            .to_owned(),
+        given: vec![Given::Matrix2(m)],
+        inputs: vec![Input::Tips {
+            label: "the images of (1, 0) and (0, 1)",
+        }],
+        tolerance: "within 0.05 per entry (the tips snap to 0.05)".to_owned(),
+        hint: "Each column of M is where a basis vector goes: the first column is the tip of x."
+            .to_owned(),
+        solution: vec![
+            format!("The first column ({}) is the image of (1, 0): put the tip of x there.", list(&x)),
+            format!("The second column ({}) is the image of (0, 1): put the tip of y there.", list(&y)),
+            format!("That M is {what}."),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let g = a[0].numbers();
+            let (gx, gy) = (&g[..2], &g[2..]);
+            if close(gx, &x, 0.05) && close(gy, &y, 0.05) {
+                return Verdict::right(format!("M = [x y] is {what}."));
+            }
+            if close(gx, &rx, 0.05) && close(gy, &ry, 0.05) {
+                return Verdict::wrong(
+                    "The tips are at M's rows: x goes to the first column (read down), not the first row.",
+                );
+            }
+            let part = |name: &str, g: &[f64], want: &[f64; 2]| {
+                if close(g, want, 0.05) {
+                    format!("{name} is right")
+                } else {
+                    format!("{name} is off in {}", wrong_entries(g, want, 0.05))
+                }
+            };
+            Verdict::wrong(format!("{}; {}.", part("x", gx, &x), part("y", gy, &y)))
+        }),
+        ghost: None,
+        summary,
+    }
+}
+
+fn build_matrix(rng: &mut Rng) -> Exercise {
+    let theta = rng.pick(&ANGLES) as f64;
+    let m = Mat2::from_angle(theta.to_radians());
+    let (x, y) = ([m.get(0, 0), m.get(1, 0)], [m.get(0, 1), m.get(1, 1)]);
+    Exercise {
+        question: format!(
+            "Build R({theta}°) from where the basis vectors go: type the image of (1, 0) and the \
+             image of (0, 1). (In the lesson's Figure 3 these are the two ringed tips.)"
+        ),
+        given: vec![],
+        inputs: vec![
+            Input::Numbers {
+                label: "image of (1, 0)",
+                count: 2,
+            },
+            Input::Numbers {
+                label: "image of (0, 1)",
+                count: 2,
+            },
+        ],
+        tolerance: "within 0.005 per entry".to_owned(),
+        hint: "(1, 0) lands on the unit circle at angle θ; (0, 1) is 90° further on.".to_owned(),
+        solution: vec![
+            format!("(1, 0) → (cos θ, sin θ) = ({}).", list(&x)),
+            format!(
+                "(0, 1) → (cos(θ + 90°), sin(θ + 90°)) = (−sin θ, cos θ) = ({}).",
+                list(&y)
+            ),
+            "These are the columns of R: M = [x y].".to_owned(),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let (gx, gy) = (a[0].numbers(), a[1].numbers());
+            if close(gx, &x, 0.005) && close(gy, &y, 0.005) {
+                return Verdict::right("These are the columns of R.");
+            }
+            // The rows typed as columns: the transpose, i.e. R(−θ).
+            let (rx, ry) = ([m.get(0, 0), m.get(0, 1)], [m.get(1, 0), m.get(1, 1)]);
+            if close(gx, &rx, 0.005) && close(gy, &ry, 0.005) {
+                return Verdict::wrong(
+                    "Those are the rows of R, which make R^T = R(−θ): the image of (1, 0) is the \
+                     first column.",
+                );
+            }
+            if close(gx, &y, 0.005) && close(gy, &x, 0.005) {
+                return Verdict::wrong("The two images are swapped.");
+            }
+            Verdict::wrong(format!(
+                "Wrong {} of the image of (1, 0); wrong {} of the image of (0, 1).",
+                wrong_entries(gx, &x, 0.005),
+                wrong_entries(gy, &y, 0.005)
+            ))
+        }),
+        ghost: None,
+        summary: format!("theta={theta}"),
+    }
+}
+
+fn classify(rng: &mut Rng) -> Exercise {
+    let which = rng.below(3);
+    let (m, why) = match which {
+        0 => {
+            let theta = rng.pick(&ANGLES) as f64;
+            (
+                Mat2::from_angle(theta.to_radians()),
+                format!("R({theta}°): orthonormal columns and det = +1."),
+            )
+        }
+        1 => {
+            // The mirror in the line at angle φ: [[cos 2φ, sin 2φ], [sin 2φ, −cos 2φ]].
+            let phi = rng.pick(&[0i64, 30, 45, 60, 90, 135]) as f64;
+            let (s, c) = (2.0 * phi).to_radians().sin_cos();
+            (
+                Mat2::from_rows([[c, s], [s, -c]]),
+                format!(
+                    "the mirror in the line at {phi}°: orthonormal columns but det = −1 (it turns \
+                     the letter F over)."
+                ),
+            )
+        }
+        _ => {
+            let k = rng.pick(&[-1.0, -0.5, 0.5, 1.0, 2.0]);
+            let (m, along) = if rng.below(2) == 0 {
+                (Mat2::from_rows([[1.0, k], [0.0, 1.0]]), "x")
+            } else {
+                (Mat2::from_rows([[1.0, 0.0], [k, 1.0]]), "y")
+            };
+            (
+                m,
+                format!(
+                    "a shear along {along} by {k}: det = +1 but the columns are not perpendicular \
+                     unit vectors."
+                ),
+            )
+        }
+    };
+    let options = vec![
+        "a rotation".to_owned(),
+        "a reflection".to_owned(),
+        "a shear".to_owned(),
+    ];
+    let det = m.determinant();
+    let (c0, c1) = (
+        Vec2::new(m.get(0, 0), m.get(1, 0)),
+        Vec2::new(m.get(0, 1), m.get(1, 1)),
+    );
+    let facts = format!(
+        "det M = {}; column lengths {} and {}; column 1 · column 2 = {}.",
+        list(&[det]),
+        list(&[c0.length()]),
+        list(&[c1.length()]),
+        list(&[c0.dot(c1)])
+    );
+    let solution_facts = facts.clone();
+    Exercise {
+        question: "What is this matrix: a rotation, a reflection or a shear?".to_owned(),
+        given: vec![Given::Matrix2(m)],
+        inputs: vec![Input::Choice {
+            label: "it is",
+            options,
+        }],
+        tolerance: "exactly one is right".to_owned(),
+        hint: "A rotation and a reflection both have orthonormal columns (unit length, \
+               perpendicular); the sign of det M tells them apart."
+            .to_owned(),
+        solution: vec![solution_facts, format!("So M is {why}")],
+        check: Box::new(move |a: &[Answer]| {
+            let Some(pick) = a[0].choice() else {
+                return Verdict::wrong(PICK_ONE);
+            };
+            if pick == which {
+                Verdict::right(format!("It is {why}"))
+            } else {
+                Verdict::wrong(format!("Look again: {facts}"))
+            }
+        }),
+        ghost: None,
+        summary: format!(
+            "kind={which} m=[{}]",
+            list(&[m.get(0, 0), m.get(0, 1), m.get(1, 0), m.get(1, 1)])
+        ),
+    }
+}
+
+fn rotate_vector(rng: &mut Rng) -> Exercise {
+    let theta = rng.pick(&[90i64, -90, 180, 60, 30, 45, -45, 120, -60]) as f64;
+    let v = loop {
+        let v = [rng.int(-3, 3) as f64, rng.int(-3, 3) as f64];
+        if v != [0.0, 0.0] {
+            break v;
+        }
+    };
+    let m = Mat2::from_angle(theta.to_radians());
+    let r = m.mul_vec2(Vec2::new(v[0], v[1]));
+    let want = [r.x, r.y];
+    let back = m.transpose().mul_vec2(Vec2::new(v[0], v[1]));
+    Exercise {
+        question: format!(
+            "Turn v = ({}, {}) anticlockwise by {theta}° about the origin. Where does it land?",
+            v[0], v[1]
+        ),
+        given: vec![],
+        inputs: vec![Input::Numbers {
+            label: "R v",
+            count: 2,
+        }],
+        tolerance: "within 0.005 per entry".to_owned(),
+        hint: "R v = (x cos θ − y sin θ, x sin θ + y cos θ).".to_owned(),
+        solution: vec![
+            format!(
+                "cos θ = {}, sin θ = {}.",
+                list(&[m.get(0, 0)]),
+                list(&[m.get(1, 0)])
+            ),
+            format!(
+                "R v = ({0}·{2} − {1}·{3}, {0}·{3} + {1}·{2}) = ({4}).",
+                v[0],
+                v[1],
+                list(&[m.get(0, 0)]),
+                list(&[m.get(1, 0)]),
+                list(&want)
+            ),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let g = a[0].numbers();
+            if close(g, &want, 0.005) {
+                return Verdict::right(format!("R v = ({}).", list(&want)));
+            }
+            if close(g, &[back.x, back.y], 0.005) {
+                return Verdict::wrong(
+                    "That is v turned by −θ (R^T v): the minus sign belongs to the x component, \
+                     x cos θ − y sin θ.",
+                );
+            }
+            Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, 0.005)))
+        }),
+        ghost: None,
+        summary: format!("theta={theta} v={},{}", v[0], v[1]),
+    }
+}

@@ -1,0 +1,109 @@
+//! Helpers the kinds check and explain answers with.
+
+use rotmath::Quat;
+
+use super::{Answer, Ghost, Verdict};
+use crate::widgets;
+
+/// An angle difference brought into (−180°, 180°].
+#[must_use]
+pub fn wrap_deg(d: f64) -> f64 {
+    let r = (d + 180.0).rem_euclid(360.0) - 180.0;
+    if r <= -180.0 {
+        r + 360.0
+    } else {
+        r
+    }
+}
+
+/// The rotation of three Euler angles in degrees.
+#[must_use]
+pub fn euler_quat(order: rotmath::EulerOrder, frame: rotmath::Frame, deg: &[f64]) -> Quat<f64> {
+    let t = [deg[0], deg[1], deg[2]].map(f64::to_radians);
+    rotmath::Euler::new(order, frame, t).to_quat()
+}
+
+/// The angle between two rotations, in degrees.
+#[must_use]
+pub fn off_deg(a: Quat<f64>, b: Quat<f64>) -> f64 {
+    a.angle_to(b).to_degrees()
+}
+
+/// The figure for an Euler-angle answer: the target, and the intrinsic `order` rotation of the
+/// three angles typed (degrees).
+#[must_use]
+pub fn euler_ghost(order: rotmath::EulerOrder, target: Quat<f64>) -> Ghost {
+    Box::new(move |a: &[Answer]| {
+        let yours = a
+            .first()
+            .map(Answer::numbers)
+            .filter(|g| g.len() == 3)
+            .map(|g| euler_quat(order, rotmath::Frame::Intrinsic, g));
+        (target, yours)
+    })
+}
+
+/// The known mistake of typing radians where degrees are asked: `Some` when the angles `g`,
+/// read as radians, give `target` within `tol_deg` (intrinsic `order`).
+#[must_use]
+pub fn radians_typed(
+    order: rotmath::EulerOrder,
+    target: Quat<f64>,
+    g: &[f64],
+    tol_deg: f64,
+) -> Option<Verdict> {
+    let as_deg: Vec<f64> = g.iter().map(|r| r.to_degrees()).collect();
+    (off_deg(
+        target,
+        euler_quat(order, rotmath::Frame::Intrinsic, &as_deg),
+    ) <= tol_deg)
+        .then(|| {
+            Verdict::wrong(format!(
+                "Those are the angles in radians ({}); type degrees.",
+                degrees(&as_deg)
+            ))
+        })
+}
+
+/// Angles as the page writes them: `30°, −45°, 0°`.
+#[must_use]
+pub fn degrees(deg: &[f64]) -> String {
+    deg.iter()
+        .map(|d| format!("{}°", widgets::fmt(*d)))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// `a` and `b` agree to `tol` entry by entry.
+#[must_use]
+pub fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
+}
+
+/// The indices (1-based, for people) of the entries of `a` that differ from `b` by more than
+/// `tol`.
+#[must_use]
+pub fn wrong_entries(a: &[f64], b: &[f64], tol: f64) -> String {
+    let bad: Vec<String> = a
+        .iter()
+        .zip(b)
+        .enumerate()
+        .filter(|(_, (x, y))| (*x - *y).abs() > tol)
+        .map(|(i, _)| (i + 1).to_string())
+        .collect();
+    match bad.len() {
+        0 => "none".to_owned(),
+        1 => format!("entry {}", bad[0]),
+        _ => format!("entries {}", bad.join(", ")),
+    }
+}
+
+/// Numbers as the lessons print them, three decimals, joined with ", ".
+#[must_use]
+pub fn list(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| widgets::fmt_fixed(*v, 3))
+        .collect::<Vec<_>>()
+        .join(", ")
+}

@@ -1,0 +1,308 @@
+//! The Practice part below each essay lesson, and the practice overview under the lesson list.
+
+use std::collections::BTreeMap;
+
+use egui::{Color32, RichText, Ui};
+use rotmath::Quat;
+use rotrender::{colors, OrbitCamera, Scene};
+use serde::{Deserialize, Serialize};
+
+use super::{read_answers, tips, Attempt, Given, Input, Kind, Progress, Verdict};
+use crate::widgets::{self, Figure};
+
+/// What the Practice part did in one frame.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Shown {
+    /// The exercise shown, as `"<lesson> <kind> <number>: <summary>"` (the web page publishes
+    /// it for the browser tests); `None` when the part waited for the next frame.
+    pub exercise: Option<String>,
+    /// The exercise's first check, when this frame made it.
+    pub attempt: Option<Attempt>,
+}
+
+/// A lesson's practice state: which exercise, what the learner typed, what is revealed. Part
+/// of the lesson's state, so a link names the exercise.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Practice {
+    /// Which kind (an index into the lesson's kinds).
+    pub kind: usize,
+    /// Which exercise of that kind: 0 is the first.
+    pub number: u64,
+    /// The text of each input (a choice as its index). Not part of links or storage: a class
+    /// link gives the exercise, not the sender's answers.
+    #[serde(skip)]
+    pub answers: Vec<String>,
+    pub hint: bool,
+    pub solution: bool,
+    pub camera: OrbitCamera,
+    /// The verdict of the last check, for these answers.
+    #[serde(skip)]
+    pub verdict: Option<Verdict>,
+    /// This exercise was checked at least once since it was shown.
+    #[serde(skip)]
+    checked: bool,
+}
+
+impl Practice {
+    /// Shows the lesson's Practice part: the kinds, the exercise, the inputs, Check, Hint and
+    /// Show solution, and the figure where the exercise has one. It ends every lesson, so on a
+    /// lesson's first frame it is usually below the visible part and waits a frame
+    /// ([`widgets::below_the_fold`]).
+    pub fn show(
+        &mut self,
+        ui: &mut Ui,
+        first_frame: bool,
+        lesson: &'static str,
+        kinds: &[Kind],
+    ) -> Shown {
+        let mut shown = Shown::default();
+        if kinds.is_empty() {
+            return shown;
+        }
+        widgets::below_the_fold(ui, first_frame, "practice", |ui| {
+            shown = self.draw(ui, lesson, kinds);
+        });
+        shown
+    }
+
+    fn draw(&mut self, ui: &mut Ui, lesson: &'static str, kinds: &[Kind]) -> Shown {
+        self.kind = self.kind.min(kinds.len() - 1);
+        ui.add_space(16.0);
+        ui.separator();
+        ui.label(RichText::new("Practice").strong().size(20.0));
+        ui.horizontal_wrapped(|ui| {
+            for (i, kind) in kinds.iter().enumerate() {
+                let label = format!("{}. {}", i + 1, kind.name);
+                if ui.selectable_label(self.kind == i, label).clicked() && self.kind != i {
+                    self.kind = i;
+                    self.number = 0;
+                    self.fresh();
+                }
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new(format!("Exercise {}", self.number + 1)).strong());
+            if ui
+                .small_button("Next exercise")
+                .on_hover_text("Another exercise of this kind")
+                .clicked()
+            {
+                self.number = self.number.wrapping_add(1);
+                self.fresh();
+            }
+            ui.label(
+                RichText::new("(Copy link gives this exercise to a whole class.)")
+                    .weak()
+                    .small(),
+            );
+        });
+        let exercise = kinds[self.kind].exercise(lesson, self.kind, self.number);
+        let mut shown = Shown {
+            exercise: Some(format!(
+                "{lesson} {} {}: {}",
+                self.kind, self.number, exercise.summary
+            )),
+            attempt: None,
+        };
+        ui.label(&exercise.question);
+        for (g, given) in exercise.given.iter().enumerate() {
+            match given {
+                Given::Math(text) => {
+                    widgets::math(ui, text);
+                }
+                Given::Matrix2(m) => widgets::matrix2(ui, &format!("practice-given-{g}"), m),
+                Given::Matrix3(m) => widgets::matrix3(ui, &format!("practice-given-{g}"), m),
+            }
+        }
+        // What was typed is resized only when something is typed: showing changes nothing.
+        let typed = |answers: &[String], i: usize| answers.get(i).cloned().unwrap_or_default();
+        let mut edited = false;
+        for (i, input) in exercise.inputs.iter().enumerate() {
+            match input {
+                Input::Numbers { label, count } => {
+                    ui.horizontal_wrapped(|ui| {
+                        let name = ui.label(format!("{label}:")).id;
+                        let hint = match count {
+                            1 => "a number".to_owned(),
+                            n => format!("{n} numbers, e.g. 1, -1/2, √2/2"),
+                        };
+                        let mut text = typed(&self.answers, i);
+                        let r = ui
+                            .add(
+                                egui::TextEdit::singleline(&mut text)
+                                    .hint_text(hint)
+                                    .desired_width(230.0),
+                            )
+                            .labelled_by(name);
+                        if r.changed() {
+                            self.set_answer(exercise.inputs.len(), i, text);
+                            edited = true;
+                        }
+                    });
+                }
+                Input::Tips { label } => {
+                    if let Some(text) = tips::tips(ui, label, &typed(&self.answers, i)) {
+                        self.set_answer(exercise.inputs.len(), i, text);
+                        edited = true;
+                    }
+                }
+                Input::Choice { label, options } => {
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label(format!("{label}:"));
+                        for (k, option) in options.iter().enumerate() {
+                            let on = typed(&self.answers, i) == k.to_string();
+                            if ui.selectable_label(on, option).clicked() {
+                                self.set_answer(exercise.inputs.len(), i, k.to_string());
+                                edited = true;
+                            }
+                        }
+                    });
+                }
+            }
+        }
+        if edited {
+            self.verdict = None;
+        }
+        ui.label(RichText::new(format!("Counted right: {}.", exercise.tolerance)).weak());
+        ui.horizontal_wrapped(|ui| {
+            if ui.button("Check").clicked() {
+                let verdict = match read_answers(&exercise.inputs, &self.answers) {
+                    Ok(answers) => (exercise.check)(&answers),
+                    Err(why) => Verdict::wrong(format!("Cannot read the answer: {why}.")),
+                };
+                let readable = read_answers(&exercise.inputs, &self.answers).is_ok();
+                if readable && !self.checked {
+                    self.checked = true;
+                    shown.attempt = Some(Attempt {
+                        lesson,
+                        kind: self.kind,
+                        number: self.number,
+                        right: verdict.correct,
+                    });
+                }
+                self.verdict = Some(verdict);
+            }
+            ui.toggle_value(&mut self.hint, "Hint");
+            ui.toggle_value(&mut self.solution, "Show solution");
+        });
+        if let Some(v) = &self.verdict {
+            let (mark, color) = if v.correct {
+                ("Right.", color32_ok(ui))
+            } else {
+                ("Not yet.", ui.visuals().error_fg_color)
+            };
+            ui.label(RichText::new(format!("{mark} {}", v.message)).color(color));
+        }
+        if self.hint {
+            widgets::note(ui, &format!("Hint: {}", exercise.hint));
+        }
+        if self.solution {
+            ui.label(RichText::new("Solution").strong());
+            for step in &exercise.solution {
+                ui.label(step);
+            }
+        }
+        if let Some(ghost) = &exercise.ghost {
+            let answers = read_answers(&exercise.inputs, &self.answers).ok();
+            let (target, yours) = ghost(answers.as_deref().unwrap_or(&[]));
+            let yours = if answers.is_some() { yours } else { None };
+            ghost_figure(ui, target, yours, &mut self.camera);
+        }
+        shown
+    }
+
+    /// Sets answer `i` of `count`.
+    fn set_answer(&mut self, count: usize, i: usize, text: String) {
+        self.answers.resize(count.max(i + 1), String::new());
+        self.answers[i] = text;
+    }
+
+    /// A new exercise: nothing typed, nothing revealed.
+    fn fresh(&mut self) {
+        self.answers.clear();
+        self.hint = false;
+        self.solution = false;
+        self.verdict = None;
+        self.checked = false;
+    }
+}
+
+fn color32_ok(ui: &Ui) -> Color32 {
+    if ui.visuals().dark_mode {
+        Color32::from_rgb(120, 210, 130)
+    } else {
+        Color32::from_rgb(20, 130, 40)
+    }
+}
+
+/// The target orientation (solid axes x, y, z) and the learner's (faint axes, beside it).
+fn ghost_figure(
+    ui: &mut Ui,
+    target: Quat<f64>,
+    yours: Option<Quat<f64>>,
+    camera: &mut OrbitCamera,
+) {
+    let dark = ui.visuals().dark_mode;
+    let mut scene = Scene::themed(dark);
+    let left = glam::Vec3::new(-1.1, 0.0, 0.0);
+    let right = glam::Vec3::new(1.1, 0.0, 0.0);
+    let to_glam = |q: Quat<f64>| glam::Mat3::from(q.to_mat3().cast::<f32>());
+    scene.axis_triad(left, to_glam(target), 1.0, colors::AXES, ["x", "y", "z"]);
+    scene.label(
+        left + glam::Vec3::new(0.0, 0.0, -1.15),
+        "target",
+        colors::VECTOR,
+    );
+    match yours {
+        Some(q) => {
+            scene.axis_triad(right, to_glam(q), 1.0, colors::AXES_FAINT, ["x", "y", "z"]);
+            let off = q.angle_to(target).to_degrees();
+            scene.label(
+                right + glam::Vec3::new(0.0, 0.0, -1.15),
+                format!("yours ({}° off)", widgets::fmt_fixed(off, 1)),
+                colors::VECTOR_RESULT,
+            );
+        }
+        None => scene.label(
+            right + glam::Vec3::new(0.0, 0.0, -1.15),
+            "yours: none yet",
+            colors::VECTOR_RESULT,
+        ),
+    }
+    Figure::new(
+        scene,
+        "The target orientation (left) and the one your answer gives (right)",
+    )
+    .max_height(280.0)
+    .show(ui, camera);
+}
+
+/// The practice overview under the lesson list: for each lesson with exercises (`lessons`: its
+/// id and essay section), the exercises tried and solved first time. Returns the lesson
+/// clicked, if any.
+pub fn overview(
+    ui: &mut Ui,
+    lessons: &[(&'static str, &'static str)],
+    progress: &BTreeMap<String, Progress>,
+) -> Option<&'static str> {
+    let mut clicked = None;
+    ui.add_space(6.0);
+    ui.label(RichText::new("PRACTICE").weak().small());
+    for (id, section) in lessons {
+        let p = progress.get(*id).cloned().unwrap_or_default();
+        let text = format!(
+            "{section}  {} tried, {} first time",
+            p.attempted(),
+            p.first_time()
+        );
+        if ui
+            .add(egui::Label::new(RichText::new(text).small()).sense(egui::Sense::click()))
+            .on_hover_text("Open this lesson's practice")
+            .clicked()
+        {
+            clicked = Some(*id);
+        }
+    }
+    clicked
+}
