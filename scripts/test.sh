@@ -42,7 +42,7 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
 fi
 step "cargo clippy for WebAssembly (the web build, warnings are errors)"
-cargo clippy --target wasm32-unknown-unknown -p rotlab -p rotlab-floor-web -- -D warnings
+cargo clippy --target wasm32-unknown-unknown -p rotlab -p rotlab-floor-web --lib -- -D warnings
 
 step "cargo test (math, command line, shaders, image tests, UI tests)"
 cargo test --workspace
