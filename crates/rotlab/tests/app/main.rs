@@ -3,7 +3,6 @@
 //! subject; `cargo test -p rotlab --test app links::` runs one of them.
 
 mod cli;
-mod cli_headless;
 mod common;
 mod fonts;
 mod layout;

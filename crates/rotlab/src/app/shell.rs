@@ -1,0 +1,350 @@
+//! The shell around the lessons: the top bar, the lesson list (a side panel on wide screens, a
+//! menu on narrow ones), keys, themes and the About box.
+
+use egui::{RichText, Ui};
+
+use super::{RotlabApp, LESSON_NARROW_WIDTH, NARROW_WIDTH};
+use crate::lesson::LessonContext;
+use crate::lessons::LESSONS;
+use crate::practice;
+
+impl RotlabApp {
+    fn step(&mut self, delta: isize) {
+        let n = self.lessons.len() as isize;
+        self.current = (self.current as isize + delta).rem_euclid(n) as usize;
+    }
+
+    /// Sets the theme (light or dark, as the app's state says) and rotlab's type sizes on `ctx`.
+    /// [`Self::show`] does it when they change; a host calls it before the first frame too,
+    /// because egui draws a pass's glyphs with the text options of the style it had when the
+    /// pass began: a first frame that applied the light theme itself would draw its text with
+    /// the dark theme's glyph coverage.
+    pub fn apply_style(&mut self, ctx: &egui::Context) {
+        ctx.set_theme(if self.dark {
+            egui::Theme::Dark
+        } else {
+            egui::Theme::Light
+        });
+        ctx.all_styles_mut(|s| {
+            s.text_styles
+                .insert(egui::TextStyle::Body, egui::FontId::proportional(15.0));
+            s.text_styles
+                .insert(egui::TextStyle::Button, egui::FontId::proportional(15.0));
+            s.text_styles
+                .insert(egui::TextStyle::Monospace, egui::FontId::monospace(14.0));
+            s.text_styles
+                .insert(egui::TextStyle::Heading, egui::FontId::proportional(24.0));
+        });
+        self.theme_applied = Some(self.dark);
+    }
+
+    /// The whole frame.
+    pub fn show(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        if self.theme_applied != Some(self.dark) {
+            self.apply_style(&ctx);
+            // A Ui copies the style when it is made, so without this the frame that applies
+            // the style would still be drawn, and its text laid out, in the style before.
+            ui.set_style(ctx.global_style());
+        }
+        crate::widgets::set_gpu_available(&ctx, self.gpu.is_some());
+        self.handle_keys(&ctx);
+
+        let narrow = ui.available_width() < NARROW_WIDTH;
+        egui::Panel::top("rotlab-top").show(ui, |ui| self.top_bar(ui, narrow));
+        if !narrow {
+            egui::Panel::left("rotlab-lessons")
+                .resizable(false)
+                .exact_size(230.0)
+                .show(ui, |ui| self.lesson_list(ui));
+        }
+        egui::CentralPanel::default().show(ui, |ui| {
+            if let Some(notice) = self.notice.clone() {
+                ui.horizontal_wrapped(|ui| {
+                    ui.label(RichText::new(notice).color(ui.visuals().warn_fg_color));
+                    if ui.button("Dismiss").clicked() {
+                        self.notice = None;
+                    }
+                });
+                ui.separator();
+            }
+            let frame = ui.ctx().cumulative_frame_nr();
+            if self.drawn.is_none_or(|(lesson, _)| lesson != self.current) {
+                self.drawn = Some((self.current, frame));
+            }
+            let mut cx = LessonContext {
+                narrow: narrow || ui.available_width() < LESSON_NARROW_WIDTH,
+                first_frame: self.drawn == Some((self.current, frame)),
+                open_request: None,
+            };
+            let mut copy_link = false;
+            let copied = self
+                .copied_at
+                .is_some_and(|t| ui.input(|i| i.time) - t < 2.0);
+            let scrolled = egui::ScrollArea::vertical()
+                .auto_shrink([false, false])
+                .show(ui, |ui| {
+                    let lesson = self.lessons[self.current].as_mut();
+                    ui.horizontal_wrapped(|ui| {
+                        ui.heading(lesson.title());
+                        let section = lesson.section();
+                        let where_ = if section.starts_with('§') {
+                            format!("essay {section}")
+                        } else {
+                            section.to_owned()
+                        };
+                        ui.label(RichText::new(where_).weak());
+                        if ui
+                            .small_button("Reset")
+                            .on_hover_text("Back to the essay's starting figure")
+                            .clicked()
+                        {
+                            lesson.reset();
+                        }
+                        copy_link = ui
+                            .small_button("Copy link")
+                            .on_hover_text("Copy a link to this lesson as it is now")
+                            .clicked();
+                        if copied {
+                            ui.label(RichText::new("Link copied").weak());
+                        }
+                    });
+                    ui.add_space(6.0);
+                    lesson.ui(ui, &mut cx);
+                    let (id, kinds) = (lesson.id(), lesson.kinds());
+                    let shown = lesson
+                        .practice_mut()
+                        .map(|p| p.show(ui, cx.first_frame, id, kinds))
+                        .unwrap_or_default();
+                    ui.add_space(24.0);
+                    shown
+                });
+            self.overflow = (scrolled.content_size.y - scrolled.inner_rect.height()).max(0.0);
+            if copy_link {
+                ui.ctx().copy_text(self.share_link());
+                self.copied_at = Some(ui.input(|i| i.time));
+                ui.ctx()
+                    .request_repaint_after(std::time::Duration::from_secs_f64(2.1));
+            }
+            let shown = scrolled.inner;
+            if shown.exercise.is_some() || self.current_lesson().kinds().is_empty() {
+                self.exercise = shown.exercise;
+            }
+            if let Some(attempt) = shown.attempt {
+                self.progress
+                    .entry(attempt.lesson.to_owned())
+                    .or_default()
+                    .tried
+                    .entry(format!("{}-{}", attempt.kind, attempt.number))
+                    .or_insert(attempt.right);
+            }
+            if let Some((id, state)) = cx.open_request.take() {
+                if self.select(&id).is_ok() {
+                    if let Some(state) = state {
+                        let _ = self.current_lesson_mut().set_state(state);
+                    }
+                }
+            }
+        });
+        self.about_dialog(&ctx);
+    }
+
+    fn handle_keys(&mut self, ctx: &egui::Context) {
+        if self.show_about {
+            return; // a modal box has the keys: the lesson behind it waits
+        }
+        let typing = ctx.memory(|m| m.focused().is_some());
+        let (prev, next) = ctx.input(|i| {
+            let page_up = i.key_pressed(egui::Key::PageUp);
+            let page_down = i.key_pressed(egui::Key::PageDown);
+            let left = !typing && i.key_pressed(egui::Key::ArrowLeft);
+            let right = !typing && i.key_pressed(egui::Key::ArrowRight);
+            (page_up || left, page_down || right)
+        });
+        if prev {
+            self.step(-1);
+        }
+        if next {
+            self.step(1);
+        }
+    }
+
+    fn top_bar(&mut self, ui: &mut Ui, narrow: bool) {
+        ui.horizontal(|ui| {
+            ui.label(RichText::new("rotlab").strong().size(18.0));
+            if !narrow {
+                ui.label(RichText::new("3D rotation, from the essay to the screen").weak());
+            }
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                if ui.button("About").clicked() {
+                    self.show_about = !self.show_about;
+                }
+                let theme = if self.dark {
+                    "Light theme"
+                } else {
+                    "Dark theme"
+                };
+                if ui.button(theme).clicked() {
+                    self.dark = !self.dark;
+                    self.theme_chosen = true;
+                }
+                if !narrow {
+                    self.prev_next(ui);
+                }
+            });
+        });
+        if narrow {
+            // Phones: the lesson list is a menu on its own row, with previous / next beside it.
+            ui.horizontal(|ui| {
+                // The lesson's title is the page heading just below; the menu only says what it is.
+                let section = self.current_lesson().section();
+                ui.menu_button(format!("Lessons ({section})"), |ui| self.lesson_list(ui));
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    self.prev_next(ui)
+                });
+            });
+        }
+    }
+
+    /// Buttons for the next and previous lesson (laid out right to left).
+    fn prev_next(&mut self, ui: &mut Ui) {
+        if ui
+            .button("Next ›")
+            .on_hover_text("Next lesson (→ or Page Down)")
+            .clicked()
+        {
+            self.step(1);
+        }
+        if ui
+            .button("‹ Prev")
+            .on_hover_text("Previous lesson (← or Page Up)")
+            .clicked()
+        {
+            self.step(-1);
+        }
+    }
+
+    fn lesson_list(&mut self, ui: &mut Ui) {
+        let mut heading = "";
+        let mut clicked = None;
+        for (i, (entry, lesson)) in LESSONS.iter().zip(&self.lessons).enumerate() {
+            if entry.heading != heading {
+                heading = entry.heading;
+                ui.add_space(6.0);
+                ui.label(RichText::new(heading).weak().small());
+            }
+            let label = format!("{}  {}", lesson.section(), lesson.title());
+            if ui.selectable_label(self.current == i, label).clicked() {
+                clicked = Some(i);
+            }
+        }
+        let sections: Vec<(&'static str, &'static str)> = self
+            .lessons
+            .iter()
+            .filter(|l| !l.kinds().is_empty())
+            .map(|l| (l.id(), l.section()))
+            .collect();
+        if let Some(id) = practice::overview(ui, &sections, &self.progress) {
+            let _ = self.select(id);
+            ui.close();
+        }
+        if let Some(i) = clicked {
+            self.current = i;
+            ui.close();
+        }
+    }
+
+    /// The About box: a modal dialog closed by its button, a click outside it or Escape. It
+    /// hangs from a fixed point below the top bar, so its buttons do not move with its height.
+    fn about_dialog(&mut self, ctx: &egui::Context) {
+        if !self.show_about {
+            return;
+        }
+        let width = (ctx.content_rect().width() - 40.0).clamp(200.0, 440.0);
+        let id = egui::Id::unique("about rotlab");
+        let area = egui::Modal::default_area(id).anchor(egui::Align2::CENTER_TOP, [0.0, 48.0]);
+        let dialog = egui::Modal::new(id).area(area).show(ctx, |ui| {
+            ui.set_width(width);
+            let mut close = false;
+            ui.horizontal(|ui| {
+                ui.heading("About rotlab");
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    close = ui.button("Close").clicked();
+                });
+            });
+            ui.label(format!("rotlab {}", env!("CARGO_PKG_VERSION")));
+            ui.label("An interactive reading of \"Applications of Quaternions in 3D Rotation\".");
+            // First, so its place does not depend on the adapter's name or the link's length.
+            ui.separator();
+            ui.label(
+                "rotlab remembers the lesson you were on, every lesson's settings, your practice and the theme.",
+            );
+            if ui
+                .button("Start over")
+                .on_hover_text("Every lesson back to its start, and nothing remembered")
+                .clicked()
+            {
+                self.start_over();
+            }
+            ui.separator();
+            match &self.gpu {
+                Some(gpu) => {
+                    ui.label(format!("Graphics backend: {}", backend_name(&gpu.backend)));
+                    ui.label(format!("Adapter: {}", adapter_name(&gpu.adapter)));
+                }
+                None => {
+                    ui.label("No GPU renderer: 3D figures are not available.");
+                }
+            }
+            ui.separator();
+            ui.label("Keys: ← → or Page Up / Page Down change lesson; Escape closes this box.");
+            ui.label("Figures: drag to turn, wheel or pinch to zoom, double-click to reset.");
+            ui.separator();
+            let link = self.share_link();
+            if self.link_base.is_some() {
+                ui.label("A link to this view (the lesson and its settings):");
+            } else {
+                ui.label("This view, for rotlab --open or after a rotlab web address:");
+            }
+            ui.add(
+                egui::Label::new(RichText::new(link).monospace().size(12.0))
+                    .wrap_mode(egui::TextWrapMode::Wrap)
+                    .selectable(true),
+            );
+            close
+        });
+        if dialog.inner || dialog.should_close() {
+            self.show_about = false;
+        }
+    }
+}
+
+/// A person's name for a wgpu backend.
+#[must_use]
+pub fn backend_name(debug_name: &str) -> &str {
+    match debug_name {
+        "BrowserWebGpu" => "WebGPU",
+        "Gl" => "WebGL2 / OpenGL",
+        "Vulkan" => "Vulkan",
+        "Metal" => "Metal",
+        "Dx12" => "Direct3D 12",
+        other => other,
+    }
+}
+
+/// The adapter's name as the About box shows it: browsers may keep it to themselves (WebGPU in
+/// chromium gives ""), and an empty "Adapter:" would read as a fault.
+///
+/// ```
+/// use rotlab::app::adapter_name;
+/// assert_eq!(adapter_name("llvmpipe (LLVM 19.1.7, 256 bits)"), "llvmpipe (LLVM 19.1.7, 256 bits)");
+/// assert_eq!(adapter_name(" "), "not named by the browser");
+/// ```
+#[must_use]
+pub fn adapter_name(name: &str) -> &str {
+    if name.trim().is_empty() {
+        "not named by the browser"
+    } else {
+        name
+    }
+}
