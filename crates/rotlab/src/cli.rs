@@ -322,18 +322,41 @@ fn fmt6(x: f64) -> String {
 // ---------------------------------------------------------------------------------------------
 // convert
 
+/// The one rotation `convert` is given, as typed after its flag.
+#[derive(Clone, Copy)]
+enum ConvertInput<'a> {
+    Euler(&'a str),
+    Quat(&'a str),
+    AxisAngle(&'a str),
+    Matrix(&'a str),
+}
+
+impl ConvertInput<'_> {
+    fn flag(self) -> &'static str {
+        match self {
+            Self::Euler(_) => "--euler",
+            Self::Quat(_) => "--quat",
+            Self::AxisAngle(_) => "--axis-angle",
+            Self::Matrix(_) => "--matrix",
+        }
+    }
+}
+
+impl ConvertArgs {
+    /// The input flag given (clap's group "input" allows exactly one).
+    fn input(&self) -> Option<ConvertInput<'_>> {
+        (self.euler.as_deref().map(ConvertInput::Euler))
+            .or_else(|| self.quat.as_deref().map(ConvertInput::Quat))
+            .or_else(|| self.axis_angle.as_deref().map(ConvertInput::AxisAngle))
+            .or_else(|| self.matrix.as_deref().map(ConvertInput::Matrix))
+    }
+}
+
 fn convert(a: &ConvertArgs) -> Result<String, String> {
     let (radians, extrinsic) = (a.radians, a.extrinsic);
-    // clap's group "input" guarantees exactly one
-    let (input, value) = [
-        ("--euler", &a.euler),
-        ("--quat", &a.quat),
-        ("--axis-angle", &a.axis_angle),
-        ("--matrix", &a.matrix),
-    ]
-    .into_iter()
-    .find_map(|(flag, v)| v.as_deref().map(|v| (flag, v)))
-    .ok_or("no input: give one of --euler, --quat, --axis-angle or --matrix")?;
+    let input = a
+        .input()
+        .ok_or("no input: give one of --euler, --quat, --axis-angle or --matrix")?;
     let to_order = a
         .to_order
         .as_deref()
@@ -351,7 +374,7 @@ fn convert(a: &ConvertArgs) -> Result<String, String> {
         AngleUnit::Degrees
     };
     let (rotation, kind) = match input {
-        "--euler" => {
+        ConvertInput::Euler(value) => {
             let Some((order_s, angles_s)) = value.split_once(':') else {
                 return Err(format!(
                     "--euler expects ORDER:A,B,C (e.g. ZYX:30,45,60), got '{}'",
@@ -371,8 +394,8 @@ fn convert(a: &ConvertArgs) -> Result<String, String> {
                 "euler",
             )
         }
-        "--quat" => (RotationInput::Quat(parse_quat(value, "--quat")?), "quat"),
-        "--axis-angle" => {
+        ConvertInput::Quat(value) => (RotationInput::Quat(parse_quat(value, "--quat")?), "quat"),
+        ConvertInput::AxisAngle(value) => {
             let Some((axis_s, angle_s)) = value.split_once(':') else {
                 return Err(format!(
                     "--axis-angle expects X,Y,Z:ANGLE (e.g. 0,0,1:90), got '{}'",
@@ -384,7 +407,7 @@ fn convert(a: &ConvertArgs) -> Result<String, String> {
             let axis = Vec3::new(a[0], a[1], a[2]);
             (RotationInput::AxisAngle { axis, angle, unit }, "axis_angle")
         }
-        _ => {
+        ConvertInput::Matrix(value) => {
             let v = parse_list(
                 value,
                 9,
@@ -402,7 +425,7 @@ fn convert(a: &ConvertArgs) -> Result<String, String> {
         (None, RotationInput::Euler { order, .. }) => EulerTarget::PreferTyped(order, frame),
         (None, _) => EulerTarget::Extract(EulerOrder::ZYX, frame),
     };
-    let c = rotmath::convert(&rotation, target).map_err(|e| format!("{input}: {e}"))?;
+    let c = rotmath::convert(&rotation, target).map_err(|e| format!("{}: {e}", input.flag()))?;
     let (q, m, euler, g) = (c.quat, c.matrix, c.euler, c.gimbal);
     let (angles_deg, angles_rad) = (c.euler_deg, c.euler.angles);
     let (axis, ang) = (c.axis, c.angle);
@@ -529,24 +552,18 @@ fn slerp_cmd(a: &SlerpArgs) -> Result<String, String> {
 // quat
 
 fn quat_cmd(a: &QuatArgs) -> Result<String, String> {
-    let (op, operands) = match &a.op {
-        QuatOp::Mul { p, q } => ("mul", vec![p, q]),
-        QuatOp::Conj { p } => ("conj", vec![p]),
-        QuatOp::Inv { p } => ("inv", vec![p]),
-        QuatOp::Norm { p } => ("norm", vec![p]),
-    };
-    let names = ["P", "Q"];
-    let qs: Vec<Quat<f64>> = operands
-        .iter()
-        .zip(names)
-        .map(|(s, n)| parse_quat(s, n))
-        .collect::<Result<_, _>>()?;
-    let result: Value = match op {
-        "mul" => quat_value(qs[0].mul(qs[1]))?,
-        "conj" => quat_value(qs[0].conjugate())?,
-        "inv" => quat_value(qs[0].inverse().map_err(|e| format!("inv: {e}"))?)?,
-        _ => {
-            let n = qs[0].norm();
+    let result: Value = match &a.op {
+        QuatOp::Mul { p, q } => {
+            let (p, q) = (parse_quat(p, "P")?, parse_quat(q, "Q")?);
+            quat_value(p.mul_quat(q))?
+        }
+        QuatOp::Conj { p } => quat_value(parse_quat(p, "P")?.conjugate())?,
+        QuatOp::Inv { p } => {
+            let inverse = parse_quat(p, "P")?.inverse();
+            quat_value(inverse.map_err(|e| format!("inv: {e}"))?)?
+        }
+        QuatOp::Norm { p } => {
+            let n = parse_quat(p, "P")?.norm();
             if !n.is_finite() {
                 return Err("the norm overflows (too large for a 64-bit float)".into());
             }
