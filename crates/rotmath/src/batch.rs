@@ -293,11 +293,11 @@ pub fn rotate_aos_quat_literal(q: &Quat<f32>, pts: &mut [[f32; 3]]) {
     }
 }
 
-/// Rotates `[x, y, z]` points in place with the optimized quaternion form ([`Quat::rotate`]).
+/// Rotates `[x, y, z]` points in place with the optimized quaternion form ([`Quat::mul_vec3`]).
 /// `q` should be a unit quaternion.
 pub fn rotate_aos_quat_optimized(q: &Quat<f32>, pts: &mut [[f32; 3]]) {
     let q = *q;
     for p in pts {
-        *p = q.rotate(Vec3::from_array(*p)).to_array();
+        *p = q.mul_vec3(Vec3::from_array(*p)).to_array();
     }
 }

@@ -275,7 +275,7 @@ pub fn cost_table() -> Vec<CostRow> {
     push(
         "optimized quaternion rotation (v + w·t + u×t, t = 2 u×v)",
         4,
-        count_ops(|| q.rotate(v)).1,
+        count_ops(|| q.mul_vec3(v)).1,
     );
     push("quaternion → matrix", 4, count_ops(|| q.to_mat3()).1);
     push(
@@ -298,7 +298,7 @@ pub fn cost_table() -> Vec<CostRow> {
         4,
         count_ops(|| Quat::from_axis_angle(axis, c(0.9))).1,
     );
-    push("quat × quat", 4, count_ops(|| q.mul(q2)).1);
+    push("quat × quat", 4, count_ops(|| q.mul_quat(q2)).1);
     push("mat × mat", 9, count_ops(|| m.mul_mat3(&m2)).1);
     push(
         "slerp",

@@ -42,7 +42,7 @@ impl Drift {
             let (mut ms, mut qs) = (Vec::new(), Vec::new());
             for k in 1..=steps {
                 m = dm.mul_mat3(&m);
-                q = dq.mul(q);
+                q = dq.mul_quat(q);
                 if renorm {
                     m = m.orthonormalize().unwrap_or(m);
                     q = q.normalize().unwrap_or(q);

@@ -431,7 +431,7 @@ impl<S: Scalar> Euler<S> {
         let (order, t) = self.intrinsic_form();
         let [a0, a1, a2] = order.axes();
         let q = |ax: Axis, angle: S| Quat::from_unit_axis_angle(ax.unit(), angle);
-        q(a0, t[0]).mul(q(a1, t[1])).mul(q(a2, t[2]))
+        q(a0, t[0]).mul_quat(q(a1, t[1])).mul_quat(q(a2, t[2]))
     }
 
     /// Euler angles of a rotation matrix, for any of the 12 orders and both frames.

@@ -17,7 +17,7 @@ use crate::vec::{componentwise_ops, Vec3};
 /// ```
 /// # use rotmath::{Quat, Vec3};
 /// let q = Quat::from_axis_angle(Vec3::new(0.0, 0.0, 1.0), 90f64.to_radians()).unwrap();
-/// let r = q.rotate(Vec3::new(1.0, 0.0, 0.0));
+/// let r = q.mul_vec3(Vec3::new(1.0, 0.0, 0.0));
 /// assert!((r.x).abs() < 1e-15 && (r.y - 1.0).abs() < 1e-15);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -64,7 +64,7 @@ pub fn basis_product_table() -> [[(i8, char); 3]; 3] {
     let mut t = [[(0i8, '?'); 3]; 3];
     for (r, row) in t.iter_mut().enumerate() {
         for (c, cell) in row.iter_mut().enumerate() {
-            let p = e[r].mul(e[c]);
+            let p = e[r].mul_quat(e[c]);
             let comps = [(p.w, '1'), (p.x, 'i'), (p.y, 'j'), (p.z, 'k')];
             for (v, sym) in comps {
                 if v != 0.0 {
@@ -136,13 +136,12 @@ impl<S: Scalar> Quat<S> {
     ///
     /// ```
     /// # use rotmath::Quat;
-    /// assert_eq!(Quat::<f64>::I.mul(Quat::J), Quat::K);   // ij = k
-    /// assert_eq!(Quat::<f64>::J.mul(Quat::I), -Quat::K);  // ji = −k
+    /// assert_eq!(Quat::<f64>::I.mul_quat(Quat::J), Quat::K);   // ij = k
+    /// assert_eq!(Quat::<f64>::J.mul_quat(Quat::I), -Quat::K);  // ji = −k
     /// ```
-    #[allow(clippy::should_implement_trait)]
     #[must_use]
     #[inline]
-    pub fn mul(self, rhs: Self) -> Self {
+    pub fn mul_quat(self, rhs: Self) -> Self {
         let (a1, b1, c1, d1) = (self.w, self.x, self.y, self.z);
         let (a2, b2, c2, d2) = (rhs.w, rhs.x, rhs.y, rhs.z);
         // Written column by column — a₁·(a₂, b₂, c₂, d₂) + b₁·(−b₂, a₂, −d₂, c₂) + … — so the
@@ -161,14 +160,6 @@ impl<S: Scalar> Quat<S> {
     #[inline]
     pub fn conjugate(self) -> Self {
         Self::new(self.w, -self.x, -self.y, -self.z)
-    }
-
-    /// `−q` (the same rotation as `q`).
-    #[allow(clippy::should_implement_trait)]
-    #[must_use]
-    #[inline]
-    pub fn neg(self) -> Self {
-        Self::new(-self.w, -self.x, -self.y, -self.z)
     }
 
     /// `q q* = a² + b² + c² + d²` (essay §3.3.3).
@@ -246,7 +237,7 @@ impl<S: Scalar> Quat<S> {
     /// ```
     /// # use rotmath::Quat;
     /// let q = Quat::new(1.0_f64, 2.0, 3.0, 4.0);
-    /// let p = q.mul(q.inverse().unwrap());
+    /// let p = q.mul_quat(q.inverse().unwrap());
     /// assert!((p.w - 1.0).abs() < 1e-14 && p.x.abs() < 1e-14);
     /// assert!(Quat::<f64>::ZERO.inverse().is_err());
     /// ```
@@ -329,8 +320,8 @@ impl<S: Scalar> Quat<S> {
     #[must_use]
     pub fn rotate_literal(self, v: Vec3<S>) -> LiteralRotation<S> {
         let p = Self::pure(v);
-        let qp = self.mul(p);
-        let qpq_conj = qp.mul(self.conjugate());
+        let qp = self.mul_quat(p);
+        let qpq_conj = qp.mul_quat(self.conjugate());
         LiteralRotation {
             p,
             qp,
@@ -343,7 +334,7 @@ impl<S: Scalar> Quat<S> {
     /// `t = 2 u×v`, `v' = v + w t + u×t` (= v + 2w(u×v) + 2u×(u×v); 18 mul, 12 add).
     #[must_use]
     #[inline]
-    pub fn rotate(self, v: Vec3<S>) -> Vec3<S> {
+    pub fn mul_vec3(self, v: Vec3<S>) -> Vec3<S> {
         let u = self.vector();
         let t = u.cross(v) * S::from_f64(2.0);
         v + t * self.w + u.cross(t)
@@ -505,7 +496,7 @@ impl<S: Scalar> Quat<S> {
             self.z < S::ZERO
         };
         if flip {
-            self.neg()
+            -self
         } else {
             self
         }
@@ -516,7 +507,7 @@ impl<S: Scalar> Quat<S> {
     /// distance 0.
     #[must_use]
     pub fn angle_to(self, other: Self) -> S {
-        let r = self.conjugate().mul(other);
+        let r = self.conjugate().mul_quat(other);
         let v = r.vector();
         let vl = Quat::new(S::ZERO, v.x, v.y, v.z).norm();
         S::from_f64(2.0) * vl.atan2(r.w.abs())
@@ -546,19 +537,19 @@ enum NormSquared<S> {
 
 impl<S: Scalar> Mul for Quat<S> {
     type Output = Self;
-    /// The Hamilton product (see [`Quat::mul`]).
+    /// The Hamilton product (see [`Quat::mul_quat`]).
     #[inline]
     fn mul(self, rhs: Self) -> Self {
-        Quat::mul(self, rhs)
+        self.mul_quat(rhs)
     }
 }
 
 impl<S: Scalar> Mul<Vec3<S>> for Quat<S> {
     type Output = Vec3<S>;
-    /// Rotates the vector ([`Quat::rotate`]).
+    /// Rotates the vector ([`Quat::mul_vec3`]).
     #[inline]
     fn mul(self, v: Vec3<S>) -> Vec3<S> {
-        self.rotate(v)
+        self.mul_vec3(v)
     }
 }
 

@@ -11,7 +11,7 @@ use std::ops::RangeInclusive;
 use egui::{RichText, Ui};
 use rotmath::EulerOrder;
 
-use super::colour::axis_color;
+use super::color::axis_color;
 
 /// What a field did this frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -4,7 +4,7 @@
 use egui::{Align2, FontId, Response, Sense, Ui, Vec2};
 use rotrender::{OrbitCamera, Scene, SceneCallback};
 
-use super::colour::color32;
+use super::color::color32;
 
 /// Whether a wgpu renderer was installed; without it figures show an explanation instead.
 pub fn set_gpu_available(ctx: &egui::Context, available: bool) {
@@ -198,6 +198,12 @@ pub fn fixed_figure_and_controls<T: ?Sized>(
             controls(state, ui);
         });
     });
+}
+
+/// A point of a figure as the renderer takes it: rotmath's `f64` vector in glam's `f32`.
+#[must_use]
+pub fn scene_point(v: rotmath::Vec3<f64>) -> glam::Vec3 {
+    glam::Vec3::from(v.to_array().map(|c| c as f32))
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use egui::{Color32, RichText, Ui};
 
-use super::colour::axis_colors;
+use super::color::axis_colors;
 use super::format::fmt_fixed;
 use super::table::TextTable;
 

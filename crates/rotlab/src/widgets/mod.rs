@@ -4,7 +4,7 @@
 
 mod below_the_fold;
 mod chart;
-mod colour;
+mod color;
 mod field;
 mod figure;
 mod format;
@@ -15,12 +15,14 @@ mod text;
 
 pub use below_the_fold::below_the_fold;
 pub use chart::{bar_chart, line_chart, Bar, ChartAxes, Series};
-pub use colour::{axis_color, axis_colors, color32, palette, rgba};
+pub use color::{axis_color, axis_colors, color32, palette, rgba};
 pub use field::{
     coordinate, order_picker, quat_fields, vec3_fields, AngleField, Edit, NumberField,
     MAX_MAGNITUDE, NOT_A_NUMBER,
 };
-pub use figure::{figure_and_controls, fixed_figure_and_controls, set_gpu_available, Figure};
+pub use figure::{
+    figure_and_controls, fixed_figure_and_controls, scene_point, set_gpu_available, Figure,
+};
 pub use format::{fmt, fmt_dec, fmt_fixed, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec};
 pub use matrix::{matrix, matrix2, matrix3};
 pub use plot2d::{letter_f, letter_f_mapped, Plot2d};

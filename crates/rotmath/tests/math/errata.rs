@@ -299,7 +299,7 @@ fn essay_erratum_3_5_operation_counts_are_not_the_same() {
 fn essay_erratum_3_7_essay_slerp_goes_the_long_way_and_fails_for_equal_inputs() {
     let z = Vec3::<f64>::new(0.0, 0.0, 1.0);
     let a = Quat::from_axis_angle(z, 0.0).unwrap();
-    let b = Quat::from_axis_angle(z, 0.5).unwrap().neg(); // the same rotation as +0.5 rad, a·b < 0
+    let b = -Quat::from_axis_angle(z, 0.5).unwrap(); // the same rotation as +0.5 rad, a·b < 0
     assert!(a.dot(b) < 0.0);
     assert!(
         (angular_distance(a, b) - 0.5).abs() < 1e-15,

@@ -253,7 +253,7 @@ fn vector_rotation_matches_glam() {
         let g = DQuat::from(q);
         for v in vs {
             let want = Vec3::from(g * v);
-            let r1 = q.rotate(v.into());
+            let r1 = q.mul_vec3(v.into());
             let r2 = q.rotate_literal(v.into()).result;
             let r3 = q.to_mat3().mul_vec3(v.into());
             for r in [r1, r2, r3] {

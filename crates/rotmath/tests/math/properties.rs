@@ -53,12 +53,12 @@ proptest! {
         let m = q.to_mat3();
         prop_assert!((m.determinant() - 1.0).abs() < 1e-12);
         prop_assert!(m.check_rotation().is_ok());
-        for r in [q.rotate(a), q.rotate_literal(a).result, m.mul_vec3(a)] {
+        for r in [q.mul_vec3(a), q.rotate_literal(a).result, m.mul_vec3(a)] {
             prop_assert!((r.length() - a.length()).abs() < 1e-12);
         }
         // cross products are preserved: R(a × b) = Ra × Rb
-        let lhs = q.rotate(a.cross(b));
-        let rhs = q.rotate(a).cross(q.rotate(b));
+        let lhs = q.mul_vec3(a.cross(b));
+        let rhs = q.mul_vec3(a).cross(q.mul_vec3(b));
         prop_assert!((lhs - rhs).length() < 1e-10);
     }
 
@@ -134,7 +134,7 @@ proptest! {
         let rhs = q1.to_mat3() * q2.to_mat3();
         prop_assert!(lhs.max_abs_diff(&rhs) < 1e-14);
         // q1 q2 applies q2 first
-        prop_assert!(((q1 * q2).rotate(v) - q1.rotate(q2.rotate(v))).length() < 1e-12);
+        prop_assert!(((q1 * q2).mul_vec3(v) - q1.mul_vec3(q2.mul_vec3(v))).length() < 1e-12);
     }
 
     #[test]
@@ -164,10 +164,10 @@ proptest! {
         let qc = Quat::new(c(q.w), c(q.x), c(q.y), c(q.z));
         let vc = Vec3::new(c(v.x), c(v.y), c(v.z));
         let ec = Euler::new(e.order, e.frame, e.angles.map(c));
-        let (out, _) = count_ops(|| (qc.rotate(vc), qc.to_mat3(), ec.to_mat3(), ec.to_quat(),
+        let (out, _) = count_ops(|| (qc.mul_vec3(vc), qc.to_mat3(), ec.to_mat3(), ec.to_quat(),
             Quat::from_mat3_unchecked(&qc.to_mat3()), slerp(qc, ec.to_quat(), c(t), Arc::Shortest)));
         let (r, m, em, eq, back, s) = out;
-        prop_assert_eq!(r.to_array().map(|x| x.0), q.rotate(v).to_array());
+        prop_assert_eq!(r.to_array().map(|x| x.0), q.mul_vec3(v).to_array());
         prop_assert_eq!(m.to_rows().map(|row| row.map(|x| x.0)), q.to_mat3().to_rows());
         prop_assert_eq!(em.to_rows().map(|row| row.map(|x| x.0)), e.to_mat3().to_rows());
         prop_assert_eq!(eq.to_array().map(|x| x.0), e.to_quat().to_array());

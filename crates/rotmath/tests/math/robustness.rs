@@ -30,7 +30,7 @@ proptest! {
         let m = Mat3::from_rows([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]);
         let order = EulerOrder::ALL[i];
         let _ = (q.normalize(), q.inverse(), q.norm(), q.to_mat3(), q.to_mat3_general());
-        let _ = (q.to_axis_angle(), q.canonical(), q.angle_to(p), q * p, q.rotate(a));
+        let _ = (q.to_axis_angle(), q.canonical(), q.angle_to(p), q * p, q.mul_vec3(a));
         let _ = (q.rotate_literal(a), q.is_same_rotation(p, t));
         let _ = (Quat::from_axis_angle(a, t), rotmath::essay::quat_from_axis_full_angle(a, t));
         let _ = (Quat::from_mat3(&m), Quat::from_mat3_unchecked(&m));

@@ -12,7 +12,7 @@ use web_time::Instant;
 
 /// One way of rotating many points.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Method {
+pub enum BatchMethod {
     SoaMatrix,
     AosMatrix,
     QuatLiteral,
@@ -21,37 +21,37 @@ pub enum Method {
     GlamQuat,
 }
 
-impl Method {
-    pub const ALL: [Method; 6] = [
-        Method::SoaMatrix,
-        Method::AosMatrix,
-        Method::QuatLiteral,
-        Method::QuatOptimized,
-        Method::GlamMat3,
-        Method::GlamQuat,
+impl BatchMethod {
+    pub const ALL: [BatchMethod; 6] = [
+        BatchMethod::SoaMatrix,
+        BatchMethod::AosMatrix,
+        BatchMethod::QuatLiteral,
+        BatchMethod::QuatOptimized,
+        BatchMethod::GlamMat3,
+        BatchMethod::GlamQuat,
     ];
 
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
-            Method::SoaMatrix => "matrix, SoA (rotmath batch)",
-            Method::AosMatrix => "matrix, AoS (rotmath)",
-            Method::QuatLiteral => "q p q* literal (rotmath)",
-            Method::QuatOptimized => "quaternion, optimized (rotmath)",
-            Method::GlamMat3 => "glam Mat3 × Vec3 (anchor)",
-            Method::GlamQuat => "glam Quat × Vec3 (anchor)",
+            BatchMethod::SoaMatrix => "matrix, SoA (rotmath batch)",
+            BatchMethod::AosMatrix => "matrix, AoS (rotmath)",
+            BatchMethod::QuatLiteral => "q p q* literal (rotmath)",
+            BatchMethod::QuatOptimized => "quaternion, optimized (rotmath)",
+            BatchMethod::GlamMat3 => "glam Mat3 × Vec3 (anchor)",
+            BatchMethod::GlamQuat => "glam Quat × Vec3 (anchor)",
         }
     }
 
     fn soa(self) -> bool {
-        self == Method::SoaMatrix
+        self == BatchMethod::SoaMatrix
     }
 }
 
 /// A measured method.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BenchResult {
-    pub method: Method,
+    pub method: BatchMethod,
     /// Nanoseconds per point.
     pub ns_per_point: f64,
     /// Points rotated while timing.
@@ -123,7 +123,7 @@ impl BenchRun {
     /// Whether every method has been measured.
     #[must_use]
     pub fn done(&self) -> bool {
-        self.method >= Method::ALL.len()
+        self.method >= BatchMethod::ALL.len()
     }
 
     /// Results so far.
@@ -138,7 +138,7 @@ impl BenchRun {
         if self.done() {
             return 1.0;
         }
-        let method = Method::ALL[self.method];
+        let method = BatchMethod::ALL[self.method];
         let filled = if method.soa() {
             self.soa_filled
         } else {
@@ -151,20 +151,20 @@ impl BenchRun {
             let by_time = self.elapsed.as_secs_f64() / MIN_TIME.as_secs_f64();
             0.1 + 0.9 * by_points.min(by_time).min(1.0)
         };
-        ((self.method as f64 + current.min(1.0)) / Method::ALL.len() as f64) as f32
+        ((self.method as f64 + current.min(1.0)) / BatchMethod::ALL.len() as f64) as f32
     }
 
     /// The method being measured now.
     #[must_use]
-    pub fn current(&self) -> Option<Method> {
-        Method::ALL.get(self.method).copied()
+    pub fn current(&self) -> Option<BatchMethod> {
+        BatchMethod::ALL.get(self.method).copied()
     }
 
     /// Does about `budget` of work (filling buffers or timing the current method).
     pub fn step(&mut self, budget: Duration) {
         let start = Instant::now();
         while !self.done() && start.elapsed() < budget {
-            let method = Method::ALL[self.method];
+            let method = BatchMethod::ALL[self.method];
             if method.soa() && self.soa_filled < self.n {
                 self.fill_soa(start, budget);
                 continue;
@@ -235,7 +235,7 @@ impl BenchRun {
     }
 
     /// Rotates one block of points (in place) and returns how many.
-    fn run_block(&mut self, method: Method) -> usize {
+    fn run_block(&mut self, method: BatchMethod) -> usize {
         let done;
         if method.soa() {
             let last = self.soa.len().saturating_sub(1);
@@ -250,22 +250,22 @@ impl BenchRun {
             let b = (a + BLOCK).min(self.n);
             let pts = &mut self.aos[a..b];
             match method {
-                Method::AosMatrix => rotate_aos_matrix(&self.m, pts),
-                Method::QuatLiteral => rotate_aos_quat_literal(&self.q, pts),
-                Method::QuatOptimized => rotate_aos_quat_optimized(&self.q, pts),
-                Method::GlamMat3 => {
+                BatchMethod::AosMatrix => rotate_aos_matrix(&self.m, pts),
+                BatchMethod::QuatLiteral => rotate_aos_quat_literal(&self.q, pts),
+                BatchMethod::QuatOptimized => rotate_aos_quat_optimized(&self.q, pts),
+                BatchMethod::GlamMat3 => {
                     let m = self.gm;
                     for p in pts.iter_mut() {
                         *p = (m * glam::Vec3::from_array(*p)).to_array();
                     }
                 }
-                Method::GlamQuat => {
+                BatchMethod::GlamQuat => {
                     let q = self.gq;
                     for p in pts.iter_mut() {
                         *p = (q * glam::Vec3::from_array(*p)).to_array();
                     }
                 }
-                Method::SoaMatrix => {}
+                BatchMethod::SoaMatrix => {}
             }
             done = b - a;
         }

@@ -5,7 +5,7 @@
 use crate::lesson::{Example, Lesson, LessonContext, LessonInfo};
 use crate::practice::{Kind, Practice};
 use crate::widgets::{self as w, fmt, fmt_sci, Edit};
-use benchmark::{BenchResult, BenchRun, Method};
+use benchmark::{BatchMethod, BenchResult, BenchRun};
 use egui::{Color32, RichText, Ui};
 use rotmath::Drift;
 use rotmath::{cost_table, CostRow, OpCounts};
@@ -71,11 +71,11 @@ enum Bench {
 }
 
 /// Matrices orange, quaternions purple, glam grey.
-fn method_color(m: Method) -> Color32 {
+fn method_color(m: BatchMethod) -> Color32 {
     match m {
-        Method::SoaMatrix | Method::AosMatrix => w::palette::ORANGE,
-        Method::QuatLiteral | Method::QuatOptimized => w::palette::PURPLE,
-        Method::GlamMat3 | Method::GlamQuat => w::palette::GRAY,
+        BatchMethod::SoaMatrix | BatchMethod::AosMatrix => w::palette::ORANGE,
+        BatchMethod::QuatLiteral | BatchMethod::QuatOptimized => w::palette::PURPLE,
+        BatchMethod::GlamMat3 | BatchMethod::GlamQuat => w::palette::GRAY,
     }
 }
 
@@ -304,7 +304,7 @@ impl Cost {
         if let Bench::Running(run) = &mut self.bench {
             run.step(BENCH_SLICE);
             let p = run.progress();
-            let what = run.current().map_or("finishing", Method::name);
+            let what = run.current().map_or("finishing", BatchMethod::name);
             ui.add(
                 egui::ProgressBar::new(p)
                     .show_percentage()

@@ -58,7 +58,7 @@ pub fn errata() -> Vec<Erratum> {
     use super::{basis_3d, quaternions, rotating_vectors, slerp};
     let mut slerp_euler = slerp::Slerp::far_apart();
     slerp_euler.show = [true, false, false, true];
-    slerp_euler.follow = slerp::Method::EulerLerp;
+    slerp_euler.follow = slerp::Interpolation::EulerLerp;
     vec![
         Erratum {
             number: 1,

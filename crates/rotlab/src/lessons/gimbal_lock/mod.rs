@@ -376,7 +376,7 @@ impl GimbalLock {
         let Ok(turn) = rotmath::Quat::from_axis_angle(axis, ESCAPE_TURN_DEG.to_radians()) else {
             return;
         };
-        let q = turn.mul(self.euler().to_quat());
+        let q = turn.mul_quat(self.euler().to_quat());
         let back = Euler::from_quat(q, self.order, self.frame);
         self.angles_deg = back.angles_deg();
         self.escape = None;

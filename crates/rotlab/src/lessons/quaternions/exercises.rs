@@ -170,8 +170,8 @@ fn multiply(rng: &mut Rng) -> Exercise {
         }
     };
     let (a, b) = (Quat::from_array(q1), Quat::from_array(q2));
-    let want = a.mul(b).to_array();
-    let reversed = b.mul(a).to_array();
+    let want = a.mul_quat(b).to_array();
+    let reversed = b.mul_quat(a).to_array();
     let (v1, v2) = (a.vector(), b.vector());
     let dot = v1.dot(v2);
     let cross = v1.cross(v2);
@@ -266,7 +266,7 @@ fn conjugate_norm_inverse(rng: &mut Rng) -> Exercise {
     let norm = n2.sqrt();
     let conj = qq.conjugate().to_array();
     let inverse = qq.conjugate().scale(1.0 / n2).to_array();
-    let neg = qq.neg().to_array();
+    let neg = (-qq).to_array();
     let tol = 0.001;
     let given = vec![Given::Math(format!("q = {}", quat_text(q)))];
     let norm_text = if (norm - norm.round()).abs() < 1e-12 {

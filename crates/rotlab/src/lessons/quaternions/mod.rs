@@ -131,7 +131,7 @@ impl Quaternions {
                     ui.label(RichText::new(format!("({})", line.rule)).weak());
                 });
                 if let Some((a, b)) = line.check {
-                    let p = unit(a).mul(unit(b));
+                    let p = unit(a).mul_quat(unit(b));
                     ui.label(
                         RichText::new(format!(
                             "checked with rotmath's Hamilton product: {}·{} = {}",
@@ -376,8 +376,8 @@ impl Quaternions {
         });
         ui.add(w::TextTable::new(collected.collect()).spacing([10.0, 4.0]));
 
-        let p12 = q1.mul(q2);
-        let p21 = q2.mul(q1);
+        let p12 = q1.mul_quat(q2);
+        let p21 = q2.mul_quat(q1);
         let differ = p12 != p21;
         ui.add_space(6.0);
         let show_products = |ui: &mut Ui| {
@@ -439,7 +439,7 @@ impl Quaternions {
             row(
                 ui,
                 format!("{name}{name}* ="),
-                fmt_quat(qq.mul(qq.conjugate())),
+                fmt_quat(qq.mul_quat(qq.conjugate())),
                 false,
             );
             row(
@@ -487,7 +487,7 @@ impl Quaternions {
                 row(
                     ui,
                     format!("{name}{name}⁻¹ ="),
-                    fmt_quat(g.q.mul(g.inverse)),
+                    fmt_quat(g.q.mul_quat(g.inverse)),
                     stale,
                 );
             }

@@ -94,7 +94,7 @@ pub(super) fn unit_text(p: Quat<f64>) -> String {
 
 /// The product of two basic units as (sign, index of the unit) — from the Hamilton product.
 pub(super) fn unit_product(r: usize, c: usize) -> (f64, usize) {
-    let p = unit(r).mul(unit(c));
+    let p = unit(r).mul_quat(unit(c));
     let a = p.to_array();
     let s = (0..4).find(|&i| a[i] != 0.0).unwrap_or(0);
     (a[s].signum(), s)

@@ -242,10 +242,10 @@ fn predict(rng: &mut Rng) -> Exercise {
     };
     let q = quat_of(u, theta);
     let vv = Vec3::from_array(v);
-    let want = q.rotate(vv).to_array();
-    let back = q.conjugate().rotate(vv).to_array();
-    let double = quat_of(u, 2.0 * theta).rotate(vv).to_array();
-    let half = quat_of(u, theta / 2.0).rotate(vv).to_array();
+    let want = q.mul_vec3(vv).to_array();
+    let back = q.conjugate().mul_vec3(vv).to_array();
+    let double = quat_of(u, 2.0 * theta).mul_vec3(vv).to_array();
+    let half = quat_of(u, theta / 2.0).mul_vec3(vv).to_array();
     let literal = q.rotate_literal(vv);
     let qp_only = literal.qp.vector().to_array();
     let tol = 0.005;

@@ -109,10 +109,6 @@ fn axis_unit(a: [f64; 3]) -> Option<Vec3<f64>> {
     v.normalize().ok()
 }
 
-fn g(v: Vec3<f64>) -> glam::Vec3 {
-    glam::Vec3::new(v.x as f32, v.y as f32, v.z as f32)
-}
-
 /// glam's matrix of the same quaternion, as an independent check.
 #[must_use]
 pub fn glam_matrix(q: Quat<f64>) -> Mat3<f64> {
@@ -142,10 +138,15 @@ impl RotatingVectors {
         } else {
             [0.25, 0.25, 0.28, 1.0]
         };
-        scene.arrow(g(n * -1.25), g(n * 1.35), 0.012, axis_color);
-        scene.label(g(n * 1.48), "axis", axis_color);
+        scene.arrow(
+            w::scene_point(n * -1.25),
+            w::scene_point(n * 1.35),
+            0.012,
+            axis_color,
+        );
+        scene.label(w::scene_point(n * 1.48), "axis", axis_color);
         // The handle: drag it to turn the axis.
-        scene.sphere(g(n), 0.055, w::rgba(w::palette::TEAL));
+        scene.sphere(w::scene_point(n), 0.055, w::rgba(w::palette::TEAL));
 
         // The circle the tip of v travels on: centre (n·v)n.
         let centre = n * n.dot(v);
@@ -154,18 +155,20 @@ impl RotatingVectors {
             (0..=steps)
                 .map(|i| {
                     let a = angle * i as f64 / steps as f64;
-                    g(Quat::from_axis_angle(n, a)
-                        .unwrap_or(Quat::IDENTITY)
-                        .rotate(v))
+                    w::scene_point(
+                        Quat::from_axis_angle(n, a)
+                            .unwrap_or(Quat::IDENTITY)
+                            .mul_vec3(v),
+                    )
                 })
                 .collect()
         };
         let faded = |c: [f32; 4]| [c[0], c[1], c[2], 0.9];
         scene.polyline(&path(theta), 0.012, faded(colors::VECTOR_RESULT));
-        scene.line(g(centre), g(v), axis_color);
-        scene.line(g(centre), g(r), axis_color);
-        scene.arrow(glam::Vec3::ZERO, g(v), 0.028, colors::VECTOR);
-        scene.label(g(v * 1.12), "p", colors::VECTOR);
+        scene.line(w::scene_point(centre), w::scene_point(v), axis_color);
+        scene.line(w::scene_point(centre), w::scene_point(r), axis_color);
+        scene.arrow(glam::Vec3::ZERO, w::scene_point(v), 0.028, colors::VECTOR);
+        scene.label(w::scene_point(v * 1.12), "p", colors::VECTOR);
         let final_step = s.step + 1 >= STEPS;
         let result_color = if final_step {
             colors::VECTOR_RESULT
@@ -177,15 +180,15 @@ impl RotatingVectors {
                 0.35,
             ]
         };
-        scene.arrow(glam::Vec3::ZERO, g(r), 0.028, result_color);
-        scene.label(g(r * 1.12), "r", colors::VECTOR_RESULT);
+        scene.arrow(glam::Vec3::ZERO, w::scene_point(r), 0.028, result_color);
+        scene.label(w::scene_point(r * 1.12), "r", colors::VECTOR_RESULT);
         if s.full_angle {
             let wrong = s.q().rotate_literal(v).result;
             let pink = w::rgba(w::palette::PINK);
             scene.polyline(&path(2.0 * theta), 0.008, [pink[0], pink[1], pink[2], 0.8]);
-            scene.line(g(centre), g(wrong), axis_color);
-            scene.arrow(glam::Vec3::ZERO, g(wrong), 0.028, pink);
-            scene.label(g(wrong * 1.14), "r with θ, not θ/2", pink);
+            scene.line(w::scene_point(centre), w::scene_point(wrong), axis_color);
+            scene.arrow(glam::Vec3::ZERO, w::scene_point(wrong), 0.028, pink);
+            scene.label(w::scene_point(wrong * 1.14), "r with θ, not θ/2", pink);
         }
         scene
     }
@@ -195,7 +198,7 @@ impl RotatingVectors {
         let rect = resp.rect;
         if resp.drag_started() {
             let n = axis_unit(self.axis).unwrap_or(Vec3::Z);
-            let handle = before.project(g(n), rect.width(), rect.height());
+            let handle = before.project(w::scene_point(n), rect.width(), rect.height());
             let press = resp.ctx.input(|i| i.pointer.press_origin());
             self.dragging_axis = match (handle, press) {
                 (Some([hx, hy]), Some(p)) => (p - rect.min - egui::vec2(hx, hy)).length() < 16.0,

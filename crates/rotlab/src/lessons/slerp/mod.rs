@@ -18,7 +18,7 @@ pub mod exercises;
 
 /// The four interpolations.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Method {
+pub enum Interpolation {
     #[default]
     Slerp,
     Nlerp,
@@ -26,36 +26,39 @@ pub enum Method {
     EulerLerp,
 }
 
-impl Method {
-    pub const ALL: [Method; 4] = [
-        Method::Slerp,
-        Method::Nlerp,
-        Method::Lerp,
-        Method::EulerLerp,
+impl Interpolation {
+    pub const ALL: [Interpolation; 4] = [
+        Interpolation::Slerp,
+        Interpolation::Nlerp,
+        Interpolation::Lerp,
+        Interpolation::EulerLerp,
     ];
 
     #[must_use]
     pub fn name(self) -> &'static str {
         match self {
-            Method::Slerp => "slerp",
-            Method::Nlerp => "nlerp",
-            Method::Lerp => "lerp (raw)",
-            Method::EulerLerp => "Euler lerp",
+            Interpolation::Slerp => "slerp",
+            Interpolation::Nlerp => "nlerp",
+            Interpolation::Lerp => "lerp (raw)",
+            Interpolation::EulerLerp => "Euler lerp",
         }
     }
 
     #[must_use]
     pub fn color(self) -> Color32 {
         match self {
-            Method::Slerp => w::palette::ORANGE,
-            Method::Nlerp => w::palette::PURPLE,
-            Method::Lerp => w::palette::TEAL,
-            Method::EulerLerp => w::palette::PINK,
+            Interpolation::Slerp => w::palette::ORANGE,
+            Interpolation::Nlerp => w::palette::PURPLE,
+            Interpolation::Lerp => w::palette::TEAL,
+            Interpolation::EulerLerp => w::palette::PINK,
         }
     }
 
     fn index(self) -> usize {
-        Method::ALL.iter().position(|m| *m == self).unwrap_or(0)
+        Interpolation::ALL
+            .iter()
+            .position(|m| *m == self)
+            .unwrap_or(0)
     }
 }
 
@@ -72,7 +75,7 @@ pub struct Slerp {
     /// Which arc slerp follows.
     pub arc: Arc,
     /// Which interpolation the aircraft follows.
-    pub follow: Method,
+    pub follow: Interpolation,
     /// Which paths are drawn (slerp, nlerp, lerp, Euler lerp).
     pub show: [bool; 4],
     pub camera: OrbitCamera,
@@ -90,7 +93,7 @@ impl Default for Slerp {
             to: [150.0, 40.0, 70.0],
             t: 0.5,
             arc: Arc::Shortest,
-            follow: Method::Slerp,
+            follow: Interpolation::Slerp,
             show: [true; 4],
             camera: OrbitCamera::with_distance(3.8),
             practice: Practice::default(),
@@ -127,7 +130,7 @@ impl Slerp {
     #[must_use]
     pub fn lerp_smooth() -> Self {
         Self {
-            follow: Method::Lerp,
+            follow: Interpolation::Lerp,
             t: 0.25,
             ..Self::default()
         }
@@ -156,13 +159,13 @@ pub fn quat(deg: [f64; 3]) -> Quat<f64> {
 
 /// Each method's quaternion at `t` (lerp un-normalized, as computed).
 #[must_use]
-pub fn interpolate(s: &Slerp, method: Method, t: f64) -> Quat<f64> {
+pub fn interpolate(s: &Slerp, method: Interpolation, t: f64) -> Quat<f64> {
     let (a, b) = (quat(s.from), quat(s.to));
     match method {
-        Method::Slerp => slerp(a, b, t, s.arc),
-        Method::Nlerp => nlerp(a, b, t),
-        Method::Lerp => lerp(a, b, t),
-        Method::EulerLerp => euler_lerp(&euler(s.from), &euler(s.to), t).to_quat(),
+        Interpolation::Slerp => slerp(a, b, t, s.arc),
+        Interpolation::Nlerp => nlerp(a, b, t),
+        Interpolation::Lerp => lerp(a, b, t),
+        Interpolation::EulerLerp => euler_lerp(&euler(s.from), &euler(s.to), t).to_quat(),
     }
 }
 
@@ -173,16 +176,12 @@ fn display(q: Quat<f64>) -> Quat<f64> {
 }
 
 fn nose(q: Quat<f64>) -> Vec3<f64> {
-    display(q).rotate(Vec3::Y)
-}
-
-fn g(v: Vec3<f64>) -> glam::Vec3 {
-    glam::Vec3::new(v.x as f32, v.y as f32, v.z as f32)
+    display(q).mul_vec3(Vec3::Y)
 }
 
 /// Angular speed (degrees of rotation per unit t) against t, from finite differences.
 #[must_use]
-pub fn angular_speed(s: &Slerp, method: Method, samples: usize) -> Vec<[f64; 2]> {
+pub fn angular_speed(s: &Slerp, method: Interpolation, samples: usize) -> Vec<[f64; 2]> {
     rotmath::angular_speed(|t| interpolate(s, method, t), samples)
         .into_iter()
         .map(|[t, v]| [t, v.to_degrees()])
@@ -205,30 +204,30 @@ impl Slerp {
         scene.aircraft(glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w).as_quat(), 0.9);
         scene.unit_sphere();
         let samples = 96;
-        for m in Method::ALL {
+        for m in Interpolation::ALL {
             if !s.show[m.index()] {
                 continue;
             }
             let c = w::rgba(m.color());
             let radius = match m {
-                Method::Slerp => 0.024,
-                Method::Nlerp => 0.018,
-                Method::Lerp => 0.012,
-                Method::EulerLerp => 0.016,
+                Interpolation::Slerp => 0.024,
+                Interpolation::Nlerp => 0.018,
+                Interpolation::Lerp => 0.012,
+                Interpolation::EulerLerp => 0.016,
             };
             let pts: Vec<glam::Vec3> = (0..=samples)
-                .map(|i| g(nose(interpolate(s, m, i as f64 / samples as f64))))
+                .map(|i| w::scene_point(nose(interpolate(s, m, i as f64 / samples as f64))))
                 .collect();
             scene.polyline(&pts, radius, c);
-            scene.sphere(g(nose(interpolate(s, m, s.t))), 0.05, c);
+            scene.sphere(w::scene_point(nose(interpolate(s, m, s.t))), 0.05, c);
         }
         let text = if dark {
             [0.9, 0.9, 0.92, 1.0]
         } else {
             [0.15, 0.15, 0.18, 1.0]
         };
-        scene.label(g(nose(quat(s.from)) * 1.14), "A", text);
-        scene.label(g(nose(quat(s.to)) * 1.14), "B", text);
+        scene.label(w::scene_point(nose(quat(s.from)) * 1.14), "A", text);
+        scene.label(w::scene_point(nose(quat(s.to)) * 1.14), "B", text);
         scene
     }
 
@@ -263,7 +262,7 @@ impl Slerp {
         .max_height(440.0)
         .show(ui, &mut self.camera);
         ui.horizontal_wrapped(|ui| {
-            for m in Method::ALL {
+            for m in Interpolation::ALL {
                 ui.label(
                     RichText::new(format!("— {}", m.name()))
                         .color(m.color())
@@ -350,13 +349,13 @@ impl Slerp {
         });
         ui.horizontal_wrapped(|ui| {
             ui.label("The aircraft follows");
-            for m in Method::ALL {
+            for m in Interpolation::ALL {
                 ui.radio_value(&mut self.follow, m, m.name());
             }
         });
         ui.horizontal_wrapped(|ui| {
             ui.label("Paths:");
-            for m in Method::ALL {
+            for m in Interpolation::ALL {
                 let i = m.index();
                 ui.checkbox(&mut self.show[i], RichText::new(m.name()).color(m.color()))
                     .on_hover_text(format!("Show the {} path", m.name()));
@@ -371,10 +370,10 @@ impl Slerp {
         w::math(ui, &format!("q_a = {}", fmt_quat(a)));
         w::math(ui, &format!("q_b = {}", fmt_quat(b)));
         let mut rows: Vec<(String, String)> = Vec::new();
-        for m in Method::ALL {
+        for m in Interpolation::ALL {
             let q = interpolate(&s, m, s.t);
             let norm = q.norm();
-            let extra = if m == Method::Lerp {
+            let extra = if m == Interpolation::Lerp {
                 format!("   |q| = {}", w::fmt_dec(norm, 4))
             } else {
                 String::new()
@@ -389,7 +388,7 @@ impl Slerp {
             ));
         }
         w::kv_rows(ui, narrow, &rows);
-        let lerp_norm = interpolate(&s, Method::Lerp, s.t).norm();
+        let lerp_norm = interpolate(&s, Interpolation::Lerp, s.t).norm();
         if (lerp_norm - 1.0).abs() < 1e-9 {
             ui.label(
                 "At this t the raw lerp is a unit quaternion (an end point, or equal ends); in between it is shorter \
@@ -427,7 +426,7 @@ impl Slerp {
         };
         ui.label(RichText::new(same_path).weak());
         ui.add_space(4.0);
-        let series_data: Vec<(Method, Vec<[f64; 2]>)> = Method::ALL
+        let series_data: Vec<(Interpolation, Vec<[f64; 2]>)> = Interpolation::ALL
             .iter()
             .map(|m| (*m, angular_speed(&s, *m, 200)))
             .collect();
@@ -439,8 +438,8 @@ impl Slerp {
                 color: m.color(),
                 points: pts,
                 width: match m {
-                    Method::Slerp => 3.0,
-                    Method::Nlerp => 5.0,
+                    Interpolation::Slerp => 3.0,
+                    Interpolation::Nlerp => 5.0,
                     _ => 2.0,
                 },
             })

@@ -62,12 +62,12 @@ fn cost_benchmark_runs_only_when_asked_and_measures_every_method() {
         assert!(steps < 3000, "the benchmark did not finish");
     }
     assert!(steps > 3, "the work was spread over frames ({steps})");
-    for m in rotlab::lessons::cost::benchmark::Method::ALL {
+    for m in rotlab::lessons::cost::benchmark::BatchMethod::ALL {
         assert_shows(&h, &format!("{}: ", m.name()));
     }
     assert_eq!(
         h.query_all_by_label_contains("ns per point (").count(),
-        rotlab::lessons::cost::benchmark::Method::ALL.len()
+        rotlab::lessons::cost::benchmark::BatchMethod::ALL.len()
     );
     h.run(); // settles: no repaint requested once finished
 
@@ -89,7 +89,10 @@ fn cost_bench_run_state_machine_finishes_with_positive_times() {
     assert!(run.done());
     assert_eq!(run.progress(), 1.0);
     let r = run.results();
-    assert_eq!(r.len(), rotlab::lessons::cost::benchmark::Method::ALL.len());
+    assert_eq!(
+        r.len(),
+        rotlab::lessons::cost::benchmark::BatchMethod::ALL.len()
+    );
     for res in r {
         assert!(
             res.ns_per_point.is_finite() && res.ns_per_point > 0.0,

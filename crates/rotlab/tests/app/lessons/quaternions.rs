@@ -21,7 +21,7 @@ fn quaternions_derivation_steps_forward_and_back() {
     }
     assert_eq!(state(&h)["step"], json!(4));
     assert_shows(&h, "divide both sides by −1");
-    let ij = Quat::<f64>::I.mul(Quat::J);
+    let ij = Quat::<f64>::I.mul_quat(Quat::J);
     assert_eq!(ij, Quat::K);
     assert_shows(&h, "checked with rotmath's Hamilton product: i·j = k");
     click(&mut h, "Previous step");

@@ -89,7 +89,7 @@ fn rotating_vectors_full_angle_turns_twice_and_minus_q_is_the_same() {
     let wrong = rotmath::essay::quat_from_axis_full_angle(n, 120f64.to_radians()).unwrap();
     let twice = Quat::from_axis_angle(n, 240f64.to_radians()).unwrap();
     let v = Vec3::new(0.8, 0.0, 0.6);
-    assert!((wrong.rotate_literal(v).result - twice.rotate(v)).length() < 1e-12);
+    assert!((wrong.rotate_literal(v).result - twice.mul_vec3(v)).length() < 1e-12);
     assert_shows(&h, "v turned by 240° (= 2θ mod 360°)");
     // The r printed is the pink arrow; the figure draws pink only in this mode.
     assert_shows(

@@ -45,7 +45,7 @@ fn slerp_values_are_rotmaths_and_slerp_speed_is_constant() {
     assert_shows(&h, &quat_text(wxyz(lerp)));
     assert_shows(&h, &format!("|q| = {}", trimmed(lerp.length(), 4)));
     let st: slerp::Slerp = serde_json::from_value(s).unwrap();
-    let speed = slerp::angular_speed(&st, slerp::Method::Slerp, 200);
+    let speed = slerp::angular_speed(&st, slerp::Interpolation::Slerp, 200);
     let (lo, hi) = speed
         .iter()
         .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
@@ -53,7 +53,7 @@ fn slerp_values_are_rotmaths_and_slerp_speed_is_constant() {
     // Constant, and equal to the whole turn from A to B per unit t (the angle glam measures).
     let total = glam(a).angle_between(glam(b)).to_degrees();
     assert!((lo - total).abs() < 1e-6, "{lo} vs {total}");
-    let lerp_speed = slerp::angular_speed(&st, slerp::Method::Lerp, 200);
+    let lerp_speed = slerp::angular_speed(&st, slerp::Interpolation::Lerp, 200);
     let (llo, lhi) = lerp_speed
         .iter()
         .fold((f64::MAX, f64::MIN), |(l, h), p| (l.min(p[1]), h.max(p[1])));
