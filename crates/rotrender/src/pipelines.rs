@@ -8,6 +8,8 @@ use egui_wgpu::wgpu;
 use std::collections::HashMap;
 use wgpu::util::DeviceExt;
 
+// The WGSL stays in the workspace's shaders/ (the project's layout keeps every shader there,
+// docs/decisions.md); this crate is its only user, so nothing is published (publish = false).
 const SCENE_WGSL: &str = include_str!("../../../shaders/scene.wgsl");
 const BLIT_WGSL: &str = include_str!("../../../shaders/blit.wgsl");
 
