@@ -2,7 +2,7 @@
 //!
 //! Rotating N points by each method (rotmath vs glam, and a plain copy of the same bytes as the
 //! memory-bandwidth limit), and the single operations of the cost lesson. Results are written up
-//! in docs/benchmarks.md.
+//! in docs/benchmarks.md (and how they were found in docs/benchmarks-history.md).
 
 use std::hint::black_box;
 use std::time::Duration;
