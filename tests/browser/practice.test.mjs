@@ -1,19 +1,28 @@
 // Practice on the web: the exercise a link names is the one the native build generates, for
-// every lesson's kinds (crates/rotlab/tests/practice_instances.txt is the committed list that
-// the cargo tests check natively), in each backend.
+// every lesson's kinds (each lesson's exercises.txt, in crates/rotlab/src/lessons/<id>/, is the
+// committed list that the cargo tests check natively), in each backend.
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
+import { readdir, readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { BACKENDS, REPO, assertNoProblems, dataset, openPage, settle, useBrowser, useServer, waitUntilRunning } from './helpers.mjs';
 
 const server = useServer();
 
-/** "lesson kind number: summary" lines. */
+/** "lesson kind number: summary" lines, from every lesson folder that has exercises. */
 async function instances() {
-  const text = await readFile(path.join(REPO, 'crates', 'rotlab', 'tests', 'practice_instances.txt'), 'utf8');
-  return text.split('\n').filter(Boolean);
+  const lessons = path.join(REPO, 'crates', 'rotlab', 'src', 'lessons');
+  const lines = [];
+  for (const entry of await readdir(lessons, { withFileTypes: true })) {
+    if (!entry.isDirectory()) continue;
+    const text = await readFile(path.join(lessons, entry.name, 'exercises.txt'), 'utf8').catch((e) => {
+      if (e.code === 'ENOENT') return ''; // a tool: no exercises
+      throw e;
+    });
+    lines.push(...text.split('\n').filter(Boolean));
+  }
+  return lines;
 }
 
 for (const backend of BACKENDS) {
