@@ -449,7 +449,7 @@ mod tests {
         assert_eq!(percent_decode("100%"), "100%");
         assert_eq!(percent_decode("%zz"), "%zz");
         assert_eq!(percent_decode("%4"), "%4");
-        // Found by tests/random_input.rs: a character after '%' that is not one byte panicked,
+        // Found by tests/app/random_input: a character after '%' that is not one byte panicked,
         // and a sign was read as part of the number.
         assert_eq!(percent_decode("%€1"), "%€1");
         assert_eq!(percent_decode("%+1"), "%+1");

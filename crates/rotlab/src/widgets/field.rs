@@ -63,7 +63,7 @@ pub const NOT_A_NUMBER: &str =
 /// The largest magnitude a field takes (when it has no range of its own): far beyond any
 /// figure, and small enough that what the lessons compute from a few typed numbers (a
 /// determinant, |q|², a Hamilton product) stays finite. 1e308 typed into a coordinate gave
-/// det M = −∞ before (found by tests/random_input.rs).
+/// det M = −∞ before (found by tests/app/random_input).
 pub const MAX_MAGNITUDE: f64 = 1e12;
 
 /// Puts `old` back when `value` is not finite; otherwise clamps it into `range`, or to

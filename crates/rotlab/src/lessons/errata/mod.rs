@@ -289,7 +289,7 @@ impl Lesson for Errata {
         ui.label(
             "Mistakes found in the essay while turning it into code. Each one says what the essay says, what is true, \
              and opens the lesson that shows it. The proofs and the tests that check them are in docs/errata.md \
-             (crates/rotmath/tests/errata.rs).",
+             (crates/rotmath/tests/math/errata.rs).",
         );
         for (i, e) in cards().iter().enumerate() {
             ui.add_space(8.0);
