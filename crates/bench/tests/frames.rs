@@ -5,14 +5,19 @@ use std::process::Command;
 
 /// Runs `rotlab-bench` with `args`: its exit status, stdout and stderr.
 fn rotlab_bench(args: &[&str]) -> (i32, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_rotlab-bench"))
-        .args(args)
-        .output()
-        .expect("rotlab-bench runs");
+    rotlab_bench_with(args, &[])
+}
+
+/// The same with `env` set.
+fn rotlab_bench_with(args: &[&str], env: &[(&str, &str)]) -> (i32, String, String) {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_rotlab-bench"));
+    let o = command.args(args).envs(env.iter().copied()).output();
+    let o = o.expect("rotlab-bench runs");
+    let text = |bytes: &[u8]| String::from_utf8_lossy(bytes).into_owned();
     (
         o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
+        text(&o.stdout),
+        text(&o.stderr),
     )
 }
 
@@ -130,6 +135,14 @@ fn frames_prints_a_table_that_parses() {
     }
 }
 
+/// Status 2, nothing on stdout, and `first` as the first line of stderr.
+fn usage_error(args: &[&str], first: &str) {
+    let (code, stdout, stderr) = rotlab_bench(args);
+    assert_eq!(code, 2, "{args:?}: {stderr}");
+    assert!(stdout.is_empty(), "{args:?}: {stdout}");
+    assert_eq!(stderr.lines().next(), Some(first), "{args:?}: {stderr}");
+}
+
 /// Its flags, its help, and its errors, as rotlab's own command line has them.
 #[test]
 fn frames_help_and_usage_errors() {
@@ -145,26 +158,18 @@ fn frames_help_and_usage_errors() {
         assert!(stdout.contains(flag), "no {flag} in {stdout}");
     }
     assert!(stdout.contains("rotlab-bench frames --frames 200 --lesson cost --size 390x844"));
-    let cases: &[(&[&str], &str)] = &[
-        (
-            &["frames", "--frames", "0"],
-            "error: invalid value '0' for '--frames <N>': 0 is not in 1..=100000",
-        ),
-        (
-            &["frames", "--lesson=slerpp"],
-            "error: invalid value 'slerpp' for '--lesson <NAME>'",
-        ),
-        (
-            &["frames", "--size", "10x10"],
-            "error: invalid value '10x10' for '--size <WxH>': must be WIDTHxHEIGHT with each from 200 to 8192, e.g. 1280x800",
-        ),
-    ];
-    for (args, first) in cases {
-        let (code, stdout, stderr) = rotlab_bench(args);
-        assert_eq!(code, 2, "{args:?}: {stderr}");
-        assert!(stdout.is_empty(), "{args:?}: {stdout}");
-        assert_eq!(stderr.lines().next(), Some(*first), "{args:?}: {stderr}");
-    }
+    usage_error(
+        &["frames", "--frames", "0"],
+        "error: invalid value '0' for '--frames <N>': 0 is not in 1..=100000",
+    );
+    usage_error(
+        &["frames", "--lesson=slerpp"],
+        "error: invalid value 'slerpp' for '--lesson <NAME>'",
+    );
+    usage_error(
+        &["frames", "--size", "10x10"],
+        "error: invalid value '10x10' for '--size <WxH>': must be WIDTHxHEIGHT with each from 200 to 8192, e.g. 1280x800",
+    );
     let (_, _, stderr) = rotlab_bench(&["frames", "--lesson=slerpp"]);
     assert!(
         stderr.contains("  tip: a similar value exists: 'slerp'"),
@@ -180,15 +185,9 @@ fn no_adapter_is_a_runtime_failure() {
     } else {
         "metal"
     };
-    let o = Command::new(env!("CARGO_BIN_EXE_rotlab-bench"))
-        .args(["frames", "--frames", "1", "--lesson", "cost"])
-        .env("WGPU_BACKEND", none)
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(1), "{stderr}");
-    assert!(
-        stderr.starts_with("error: could not start a GPU device for offscreen rendering: "),
-        "{stderr}"
-    );
+    let args = ["frames", "--frames", "1", "--lesson", "cost"];
+    let (code, _, stderr) = rotlab_bench_with(&args, &[("WGPU_BACKEND", none)]);
+    assert_eq!(code, 1, "{stderr}");
+    let want = "error: could not start a GPU device for offscreen rendering: ";
+    assert!(stderr.starts_with(want), "{stderr}");
 }
