@@ -60,3 +60,21 @@ need_npm_packages() {
     (cd "$ROOT/scripts" && npm ci --no-audit --no-fund --loglevel=error)
   fi
 }
+
+# Runs a command (a cargo build) and fails when it printed a warning: cargo and rustc replay a
+# cached crate's warnings, so a warning cannot pass unseen because its crate was built before.
+deny_warnings() {
+  local log status=0
+  log="$(mktemp -t rotlab-build.XXXXXX)"
+  "$@" 2>&1 | tee "$log" || status=$?
+  if [ "$status" -ne 0 ]; then
+    rm -f "$log"
+    die "$* failed (status $status)"
+  fi
+  if grep -qE '^warning' "$log"; then
+    grep -E '^warning' "$log" | sort | uniq -c >&2
+    rm -f "$log"
+    die "$* printed the warnings above; the suite treats warnings as errors"
+  fi
+  rm -f "$log"
+}

@@ -6,10 +6,9 @@
 # On a fresh Debian machine with Rust (rustup) it installs what is missing and says so:
 # Mesa's lavapipe (software Vulkan: the image tests render on it, so no GPU is needed),
 # rustfmt and clippy, the wasm target, and — through scripts/browser-tests.sh — chromium, Node
-# packages and wasm-bindgen-cli. Then: formatting, clippy (native and WebAssembly; warnings
-# are errors),
-# every cargo test (math, CLI, shaders, kittest image and UI tests), each benchmark once, and
-# the browser tests.
+# packages and wasm-bindgen-cli. Then: formatting; every cargo test (math, CLI, shaders,
+# kittest image and UI tests, each benchmark once), built with clippy's lints (warnings are
+# errors); the web build, linted the same way; and the browser tests.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh" # say, step, die, apt_install; cd "$ROOT"
 
@@ -33,25 +32,46 @@ done
 step "cargo fmt --check"
 cargo fmt --all -- --check
 
-step "cargo clippy (all targets, warnings are errors)"
-cargo clippy --workspace --all-targets -- -D warnings
+# clippy-driver compiles the workspace's own crates for the tests and the web build: the same
+# code as rustc's plus clippy's lints, so each crate is compiled once, not checked again by
+# `cargo clippy` (a clean clippy pass re-checked every dependency: 4.5 and 2 minutes here).
+# Dependencies get --cap-lints allow from cargo, so only the project's own code is linted.
+export RUSTC_WORKSPACE_WRAPPER
+RUSTC_WORKSPACE_WRAPPER="$(command -v clippy-driver)" || die "clippy-driver is missing (rustup component add clippy)"
+# A clean build gains nothing from incremental compilation's records, and pays for writing them.
+[ -n "${CI:-}" ] && export CARGO_INCREMENTAL=0
 
-# The web build's own code (web.rs, the empty app) only compiles for WebAssembly.
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   step "adding the Rust target wasm32-unknown-unknown"
   rustup target add wasm32-unknown-unknown
 fi
-step "cargo clippy for WebAssembly (the web build, warnings are errors)"
-cargo clippy --target wasm32-unknown-unknown -p rotlab -p rotlab-floor-web --lib -- -D warnings
+# The web build's Rust (web.rs only compiles for WebAssembly: linted as it is built) compiles
+# beside the native one, in a target folder of its own so that neither waits for the other's
+# lock: on 2 cores each fills the other's idle stretches (links, LTO's single thread). It is
+# the cargo command of `scripts/web.sh build`, which then finds the module built.
+export WEB_TARGET_DIR="$ROOT/target/web"
+web_log="$(mktemp -t rotlab-web-build.XXXXXX)"
+step "the web build's Rust, with clippy's lints, in the background (its log follows the native tests)"
+CARGO_TARGET_DIR="$WEB_TARGET_DIR" deny_warnings \
+  cargo build -p rotlab --lib --target wasm32-unknown-unknown --profile wasm-release >"$web_log" 2>&1 &
+web_build=$!
 
-step "cargo test (math, command line, shaders, image tests, UI tests)"
-cargo test --workspace
+step "cargo test: build every target with clippy's lints (warnings are errors)"
+deny_warnings cargo test --workspace --all-targets --no-run
 
-# criterion runs each benchmark once, unmeasured, when started without --bench (as cargo test
-# does): ~6 s here on top of the build above. (`cargo bench -- --test` does the same in the
-# bench profile, release with fat LTO: ~2 min to compile on 2 cores.)
-step "benchmarks, each run once (cargo test -p rotmath --bench rotate)"
-cargo test -p rotmath --bench rotate
+# Every target: math, command line, shaders, image and UI tests, and each criterion benchmark
+# run once, unmeasured (criterion does that when started without --bench, as cargo test does).
+step "cargo test (math, command line, shaders, image tests, UI tests, benchmarks once)"
+cargo test --workspace --all-targets
+step "cargo test --doc (the examples in the documentation)"
+cargo test --workspace --doc
+
+step "the web build's Rust (from the background)"
+web_status=0
+wait "$web_build" || web_status=$?
+tail -n 5 "$web_log" >&2
+[ "$web_status" -eq 0 ] || { cat "$web_log" >&2; die "the web build failed (its log is above)"; }
+rm -f "$web_log"
 
 step "browser tests (headless chromium, WebGL2 and WebGPU)"
-bash scripts/browser-tests.sh
+CARGO_TARGET_DIR="$WEB_TARGET_DIR" bash scripts/browser-tests.sh

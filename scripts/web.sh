@@ -55,7 +55,8 @@ need_wasm_bindgen() {
   have="$(wasm-bindgen --version 2>/dev/null | awk '{ print $2 }' || true)"
   if [ "$have" != "$want" ]; then
     say "installing wasm-bindgen-cli $want${have:+ (found $have)}: cargo install wasm-bindgen-cli --version $want (a few minutes, once)"
-    cargo install wasm-bindgen-cli --version "$want"
+    # Not linted: a workspace wrapper (test.sh's clippy-driver) would lint wasm-bindgen's own code.
+    env -u RUSTC_WORKSPACE_WRAPPER cargo install wasm-bindgen-cli --version "$want"
     hash -r
   fi
   WASM_BINDGEN="$(command -v wasm-bindgen || echo "${CARGO_HOME:-$HOME/.cargo}/bin/wasm-bindgen")"
