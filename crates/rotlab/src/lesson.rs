@@ -26,7 +26,7 @@ pub struct LessonContext {
     pub open_request: Option<(String, Option<Value>)>,
 }
 
-/// What the lesson list says about a lesson.
+/// What the lesson list says about a lesson, and the states of it worth seeing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LessonInfo {
     /// Stable id, used in URLs (`#gimbal-lock`) and on the command line (`--lesson gimbal-lock`).
@@ -35,29 +35,42 @@ pub struct LessonInfo {
     pub title: &'static str,
     /// The essay section it covers, e.g. "§2.4", or "tool" / "notes".
     pub section: &'static str,
+    /// States worth seeing besides the start, each different from it (see [`Example`]).
+    pub examples: &'static [Example],
 }
 
 impl LessonInfo {
     #[must_use]
     pub const fn new(id: &'static str, title: &'static str, section: &'static str) -> Self {
-        Self { id, title, section }
+        Self {
+            id,
+            title,
+            section,
+            examples: &[],
+        }
+    }
+
+    /// The same, with `examples`.
+    #[must_use]
+    pub const fn examples(self, examples: &'static [Example]) -> Self {
+        Self { examples, ..self }
     }
 }
 
 /// A state of a lesson worth seeing: the tests draw each one and compare it with its reference
 /// image (`crates/rotlab/tests/snapshots/<name>.png`), and send it through a link and back.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Example {
     /// The reference image's name, `<lesson id>-<what it shows>`.
     pub name: &'static str,
-    /// What differs from the lesson's start, as its serialized state (missing keys keep
-    /// their start values).
-    pub changes: Value,
+    /// What differs from the lesson's start, as the JSON of its serialized state (missing keys
+    /// take their start values).
+    pub changes: &'static str,
 }
 
 impl Example {
     #[must_use]
-    pub fn new(name: &'static str, changes: Value) -> Self {
+    pub const fn new(name: &'static str, changes: &'static str) -> Self {
         Self { name, changes }
     }
 }
@@ -78,18 +91,10 @@ pub trait Lesson {
     /// Draws the lesson (text, controls, figures) and handles its input. The app draws the
     /// Practice part below it.
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext);
-    /// The lesson's exercise kinds, easiest first (none for the tools and notes).
-    fn kinds(&self) -> &'static [Kind] {
-        &[]
-    }
-    /// The lesson's Practice part (its exercise, what is typed, what is revealed), where it
-    /// has [`Lesson::kinds`].
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
+    /// The lesson's Practice part (its exercise, what is typed, what is revealed) and its
+    /// exercise kinds, easiest first; none for the tools and notes.
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
         None
-    }
-    /// States worth seeing besides the start, each different from it (see [`Example`]).
-    fn examples(&self) -> Vec<Example> {
-        Vec::new()
     }
     /// Checks a state that came from outside (a link, storage, a test): serde checks the
     /// types, this checks what serde cannot (a zero axis, `t` outside [0, 1]).
@@ -110,6 +115,8 @@ pub trait AnyLesson: Lesson {
     fn reset(&mut self);
     /// The state [`AnyLesson::reset`] returns to, as JSON.
     fn start_state(&self) -> Value;
+    /// The lesson's exercise kinds ([`Lesson::practice`]), easiest first.
+    fn kinds(&self) -> &'static [Kind];
 }
 
 impl<T: Lesson + Default + Serialize + DeserializeOwned> AnyLesson for T {
@@ -137,12 +144,16 @@ impl<T: Lesson + Default + Serialize + DeserializeOwned> AnyLesson for T {
     fn start_state(&self) -> Value {
         T::default().state()
     }
+
+    fn kinds(&self) -> &'static [Kind] {
+        T::default().practice().map_or(&[], |(_, kinds)| kinds)
+    }
 }
 
 /// Every number in a state from outside is within ±[`MAX_MAGNITUDE`], the bound of the number
 /// fields: a link cannot hold what no field can be set to (a coordinate of 1e308 showed
 /// det M = −∞), nor a number that turns into ∞ as an `f32` (a camera distance of 1e39), which
-/// serializes as `null` and no longer reads back. Both found by tests/random_input.rs.
+/// serializes as `null` and no longer reads back. Both found by tests/app/random_input.
 fn within_field_bounds(v: &Value) -> Result<(), String> {
     match v {
         Value::Number(n) => match n.as_f64() {

@@ -64,6 +64,7 @@ struct Stored {
     /// The state of every lesson that is not at its start, by id.
     #[serde(deserialize_with = "or_default")]
     lessons: Map<String, Value>,
+    /// Practice done, by lesson id.
     #[serde(
         deserialize_with = "or_default",
         skip_serializing_if = "BTreeMap::is_empty"
@@ -86,12 +87,12 @@ fn or_default<'de, D: Deserializer<'de>, T: DeserializeOwned + Default>(
 }
 
 pub struct RotlabApp {
-    /// Every lesson, in the order of [`LESSONS`].
+    /// Every lesson, in the order of [`lessons::LESSONS`].
     lessons: Vec<Box<dyn AnyLesson>>,
     /// Each lesson's starting state, in the same order, worked out when first needed (see
     /// [`Self::start`]): links and storage name only what differs from it.
     starts: Vec<OnceCell<Value>>,
-    /// Index of the current lesson in [`LESSONS`].
+    /// Index of the current lesson in [`lessons::LESSONS`].
     current: usize,
     dark: bool,
     /// The theme the system prefers (where the learner has not chosen one).
@@ -104,6 +105,8 @@ pub struct RotlabApp {
     copied_at: Option<f64>,
     /// Practice done, per lesson id (remembered with the rest).
     progress: BTreeMap<String, Progress>,
+    /// The id and essay section of each lesson with exercises, for the practice overview.
+    practised: Vec<(&'static str, &'static str)>,
     /// The exercise the Practice part showed on the last frame (see [`crate::practice::Shown`]).
     exercise: Option<String>,
     notice: Option<String>,
@@ -113,9 +116,10 @@ pub struct RotlabApp {
     /// (points; 0 when it fits), measured on the last frame.
     overflow: f32,
     /// The lesson being drawn, and the frame it was first drawn in (`None` before the first
-    /// frame), to tell a lesson's first frame on screen: see [`LessonContext::first_frame`].
+    /// frame), to tell a lesson's first frame on screen: see
+    /// [`crate::lesson::LessonContext::first_frame`].
     /// By frame, not by call: egui may run a frame's ui twice (a widget that sizes itself in
-    /// a discarded pass; rotlab has none now, tests/layout.rs checks).
+    /// a discarded pass; rotlab has none now, tests/app/layout.rs checks).
     drawn: Option<(usize, u64)>,
 }
 
@@ -134,6 +138,11 @@ impl RotlabApp {
         });
         let lessons = lessons::all();
         let starts = lessons.iter().map(|_| OnceCell::new()).collect();
+        let practised = lessons
+            .iter()
+            .filter(|l| !l.kinds().is_empty())
+            .map(|l| (l.id(), l.section()))
+            .collect();
         let mut app = Self {
             lessons,
             starts,
@@ -145,6 +154,7 @@ impl RotlabApp {
             link_base: options.link_base,
             copied_at: None,
             progress: BTreeMap::new(),
+            practised,
             exercise: None,
             notice: None,
             gpu,

@@ -111,11 +111,10 @@ impl RotlabApp {
                     });
                     ui.add_space(6.0);
                     lesson.ui(ui, &mut cx);
-                    let (id, kinds) = (lesson.id(), lesson.kinds());
+                    let id = lesson.id();
                     let shown = lesson
-                        .practice_mut()
-                        .map(|p| p.show(ui, cx.first_frame, id, kinds))
-                        .unwrap_or_default();
+                        .practice()
+                        .map(|(part, kinds)| part.show(ui, cx.first_frame, id, kinds));
                     ui.add_space(24.0);
                     shown
                 });
@@ -126,8 +125,11 @@ impl RotlabApp {
                 ui.ctx()
                     .request_repaint_after(std::time::Duration::from_secs_f64(2.1));
             }
-            let shown = scrolled.inner;
-            if shown.exercise.is_some() || self.current_lesson().kinds().is_empty() {
+            // A lesson without practice shows no exercise; one whose part waited a frame
+            // still shows the last.
+            let has_practice = scrolled.inner.is_some();
+            let shown = scrolled.inner.unwrap_or_default();
+            if shown.exercise.is_some() || !has_practice {
                 self.exercise = shown.exercise;
             }
             if let Some(attempt) = shown.attempt {
@@ -238,13 +240,7 @@ impl RotlabApp {
                 clicked = Some(i);
             }
         }
-        let sections: Vec<(&'static str, &'static str)> = self
-            .lessons
-            .iter()
-            .filter(|l| !l.kinds().is_empty())
-            .map(|l| (l.id(), l.section()))
-            .collect();
-        if let Some(id) = practice::overview(ui, &sections, &self.progress) {
+        if let Some(id) = practice::overview(ui, &self.practised, &self.progress) {
             let _ = self.select(id);
             ui.close();
         }

@@ -1,7 +1,7 @@
 //! Practice: exercises with feedback at the end of each essay lesson, generated from a seed and
 //! checked by rotmath.
 //!
-//! A lesson lists its exercise kinds, easiest first (`Lesson::kinds`, in the lesson's own
+//! A lesson lists its exercise kinds, easiest first (`Lesson::practice`, in the lesson's own
 //! `exercises.rs`). An exercise is `(kind.generate)(&mut Rng::for_exercise(lesson, kind, number))`: the same lesson,
 //! kind and number give the same exercise on the web, natively and in tests, because the
 //! generator only makes integer choices (angles from a small set, signs, indices) and everything

@@ -243,7 +243,7 @@ pub fn labels_past_the_edges(h: &H, width: f32) -> Vec<String> {
         .collect()
 }
 
-/// The practice kinds of lesson `id`, from the registry (`Lesson::kinds`).
+/// The practice kinds of lesson `id`, from the registry (`Lesson::practice`).
 pub fn kinds(id: &str) -> &'static [rotlab::practice::Kind] {
     rotlab::lessons::all()
         .iter()

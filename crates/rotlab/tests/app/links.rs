@@ -18,12 +18,17 @@ fn opened(link: &str) -> RotlabApp {
     )
 }
 
-/// Every lesson's examples (`Lesson::examples`), and two that set fields of fields
+/// Every lesson's examples (`LessonInfo::examples`), and two that set fields of fields
 /// (`camera.yaw`, `attitude.pitch_deg`): what differs from each lesson's start.
 fn changed_states() -> Vec<(&'static str, Value)> {
     let mut states: Vec<(&'static str, Value)> = rotlab::lessons::all()
         .iter()
-        .flat_map(|l| l.examples().into_iter().map(|e| (l.id(), e.changes)))
+        .flat_map(|l| {
+            l.info()
+                .examples
+                .iter()
+                .map(|e| (l.id(), serde_json::from_str(e.changes).expect("JSON")))
+        })
         .collect();
     states.push((
         "basis-3d",
@@ -44,11 +49,11 @@ fn every_lesson_with_settings_has_an_example() {
         let start = lesson.start_state();
         let has_settings = start.as_object().is_some_and(|m| !m.is_empty());
         assert!(
-            !has_settings || !lesson.examples().is_empty(),
-            "{}: give it an example (Lesson::examples)",
+            !has_settings || !lesson.info().examples.is_empty(),
+            "{}: give it an example (LessonInfo::examples)",
             lesson.id()
         );
-        for example in lesson.examples() {
+        for example in lesson.info().examples {
             assert!(
                 example.name.starts_with(lesson.id()),
                 "{}: its example {} is named after the lesson",

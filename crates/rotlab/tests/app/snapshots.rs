@@ -26,13 +26,13 @@ fn dark_theme() {
     h.snapshot_options("basis-3d-desktop-dark", &snapshot_options());
 }
 
-/// Each lesson's examples (`Lesson::examples`), set through its serialized state as a link
+/// Each lesson's examples (`LessonInfo::examples`), set through its serialized state as a link
 /// would; each must look different from the lesson's start, or the example shows nothing new.
 #[test]
 fn every_example() {
     let cases: Vec<_> = rotlab::lessons::all()
         .iter()
-        .flat_map(|l| l.examples().into_iter().map(move |e| (l.id(), e)))
+        .flat_map(|l| l.info().examples.iter().map(move |e| (l.id(), *e)))
         .collect();
     let mut results = egui_kittest::SnapshotResults::new();
     for (lesson, example) in cases {
@@ -43,7 +43,7 @@ fn every_example() {
         let mut h = app(lesson, DESKTOP, false);
         h.state_mut()
             .current_lesson_mut()
-            .set_state(example.changes)
+            .set_state(serde_json::from_str(example.changes).expect("an example is JSON"))
             .expect("a valid lesson state");
         h.run();
         show_whole_lesson(&mut h);

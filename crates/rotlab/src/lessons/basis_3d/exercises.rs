@@ -2,9 +2,7 @@
 //! the images of the basis vectors. Fill in a missing column, send a vector through a matrix,
 //! and read the axis and the angle back from a matrix.
 
-use crate::practice::{
-    close, list, wrong_entries, Answer, Exercise, Given, Input, Kind, Rng, Verdict, PICK_ONE,
-};
+use crate::practice::*;
 use crate::widgets::fmt;
 use rotmath::{Axis, Mat3, Quat, Vec3};
 

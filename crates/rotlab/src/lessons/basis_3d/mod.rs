@@ -21,7 +21,7 @@ pub struct Basis3d {
     /// The point carried along, v = (x, y, z).
     pub point: [f64; 3],
     pub camera: OrbitCamera,
-    pub practice: Practice,
+    pub practice: crate::practice::Practice,
 }
 
 impl Default for Basis3d {
@@ -125,6 +125,12 @@ const SYMBOLIC: [[[&str; 3]; 3]; 3] = [
     ],
 ];
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "basis-3d-about-z",
+    r#"{"axis": "Z", "theta_deg": 120.0}"#,
+)];
+
 impl Lesson for Basis3d {
     fn info(&self) -> LessonInfo {
         LessonInfo::new(
@@ -132,21 +138,7 @@ impl Lesson for Basis3d {
             "Basis vectors in three dimensions",
             "§2.2, §2.3.2",
         )
-    }
-
-    fn kinds(&self) -> &'static [Kind] {
-        exercises::KINDS
-    }
-
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
-        Some(&mut self.practice)
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "basis-3d-about-z",
-            serde_json::json!({"axis": "Z", "theta_deg": 120.0}),
-        )]
+        .examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext) {
@@ -158,6 +150,10 @@ impl Lesson for Basis3d {
         widgets::conventions(ui);
         ui.add_space(6.0);
         widgets::figure_and_controls(ui, cx.narrow, self, Self::figure, Self::controls);
+    }
+
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
+        Some((&mut self.practice, exercises::KINDS))
     }
 }
 

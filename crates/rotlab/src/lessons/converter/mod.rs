@@ -431,16 +431,15 @@ impl Converter {
     }
 }
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "converter-gimbal-lock",
+    r#"{"kind": "Euler", "euler_text": "10, 90, 40", "euler_order": "ZYX"}"#,
+)];
+
 impl Lesson for Converter {
     fn info(&self) -> LessonInfo {
-        LessonInfo::new("converter", "Converter", "tool")
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "converter-gimbal-lock",
-            serde_json::json!({"kind": "Euler", "euler_text": "10, 90, 40", "euler_order": "ZYX"}),
-        )]
+        LessonInfo::new("converter", "Converter", "tool").examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {

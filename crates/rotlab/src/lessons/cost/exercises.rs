@@ -2,7 +2,7 @@
 //! additions, total them for N points by two routes, and find where building the matrix first
 //! starts to pay. The counts are rotmath's `cost_table()`, measured by running the formulas.
 
-use crate::practice::{Answer, Exercise, Given, Input, Kind, Rng, Verdict};
+use crate::practice::*;
 use rotmath::{cost_table, CostRow, OpCounts};
 use std::sync::OnceLock;
 

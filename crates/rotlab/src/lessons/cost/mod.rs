@@ -28,7 +28,7 @@ pub struct Cost {
     pub drift_step_deg: f64,
     /// Drift: also show the runs renormalized after every step.
     pub renormalize: bool,
-    pub practice: Practice,
+    pub practice: crate::practice::Practice,
     #[serde(skip)]
     bench: Bench,
     #[serde(skip)]
@@ -498,6 +498,12 @@ impl Cost {
     }
 }
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "cost-drift-renormalized",
+    r#"{"renormalize": true}"#,
+)];
+
 impl Lesson for Cost {
     fn validate(&self) -> Result<(), String> {
         for (v, what) in [
@@ -521,22 +527,7 @@ impl Lesson for Cost {
         Ok(())
     }
     fn info(&self) -> LessonInfo {
-        LessonInfo::new("cost", "Cost: counted, then measured", "§3.5")
-    }
-
-    fn kinds(&self) -> &'static [Kind] {
-        exercises::KINDS
-    }
-
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
-        Some(&mut self.practice)
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "cost-drift-renormalized",
-            serde_json::json!({"renormalize": true}),
-        )]
+        LessonInfo::new("cost", "Cost: counted, then measured", "§3.5").examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
@@ -551,5 +542,9 @@ impl Lesson for Cost {
             self.benchmark(ui, narrow);
         });
         w::below_the_fold(ui, first_frame, "drift", |ui| self.drift_section(ui));
+    }
+
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
+        Some((&mut self.practice, exercises::KINDS))
     }
 }

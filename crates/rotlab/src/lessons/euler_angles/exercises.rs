@@ -2,10 +2,7 @@
 //! lesson's intrinsic ZYX, essay axes: z up, y the nose, x the right wing), read the angles of
 //! a matrix in a given order, and tell two orders of the same three turns apart.
 
-use crate::practice::{
-    degrees, euler_ghost, euler_quat, list, off_deg, radians_typed, wrap_deg, Answer, Exercise,
-    Given, Input, Kind, Rng, Verdict,
-};
+use crate::practice::*;
 use crate::widgets::fmt;
 use rotmath::{Euler, EulerOrder, Frame, Mat3};
 

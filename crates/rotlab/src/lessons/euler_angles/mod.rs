@@ -65,7 +65,7 @@ pub struct EulerAngles {
     pub preset: Option<usize>,
     pub camera: OrbitCamera,
     pub other_camera: OrbitCamera,
-    pub practice: Practice,
+    pub practice: crate::practice::Practice,
 }
 
 /// Seen from in front of the right wing, so the nose and the wings both read clearly.
@@ -190,24 +190,15 @@ impl EulerAngles {
     }
 }
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "euler-angles-step-through-fixed-axes",
+    r#"{"order": "ZYX", "frame": "Intrinsic", "reading": "Extrinsic", "step": 1.5}"#,
+)];
+
 impl Lesson for EulerAngles {
     fn info(&self) -> LessonInfo {
-        LessonInfo::new("euler-angles", "Euler angles", "§2.3")
-    }
-
-    fn kinds(&self) -> &'static [Kind] {
-        exercises::KINDS
-    }
-
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
-        Some(&mut self.practice)
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "euler-angles-step-through-fixed-axes",
-            serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "reading": "Extrinsic", "step": 1.5}),
-        )]
+        LessonInfo::new("euler-angles", "Euler angles", "§2.3").examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext) {
@@ -243,6 +234,10 @@ impl Lesson for EulerAngles {
                  here are named by what they do.",
             );
         });
+    }
+
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
+        Some((&mut self.practice, exercises::KINDS))
     }
 }
 

@@ -2,10 +2,7 @@
 //! couple at a lock (and whether by their sum or their difference), and leave a lock for a
 //! target orientation. Every check asks rotmath's [`analyze_gimbal`] or compares rotations.
 
-use crate::practice::{
-    degrees, euler_ghost, euler_quat, list, off_deg, radians_typed, wrap_deg, Answer, Exercise,
-    Given, Input, Kind, Rng, Verdict, PICK_ONE,
-};
+use crate::practice::*;
 use crate::widgets::fmt;
 use rotmath::{analyze_gimbal, Euler, EulerOrder, Frame, GimbalAnalysis};
 

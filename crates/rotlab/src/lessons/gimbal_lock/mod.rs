@@ -23,7 +23,7 @@ pub struct GimbalLock {
     /// The last "try to escape" result, shown until the angles change.
     pub escape: Option<Escape>,
     pub camera: OrbitCamera,
-    pub practice: Practice,
+    pub practice: crate::practice::Practice,
 }
 
 impl Default for GimbalLock {
@@ -140,24 +140,15 @@ impl GimbalLock {
     }
 }
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "gimbal-lock-at-90",
+    r#"{"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]}"#,
+)];
+
 impl Lesson for GimbalLock {
     fn info(&self) -> LessonInfo {
-        LessonInfo::new("gimbal-lock", "Gimbal lock", "§2.4")
-    }
-
-    fn kinds(&self) -> &'static [Kind] {
-        exercises::KINDS
-    }
-
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
-        Some(&mut self.practice)
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "gimbal-lock-at-90",
-            serde_json::json!({"order": "ZYX", "frame": "Intrinsic", "angles_deg": [30.0, 90.0, 20.0]}),
-        )]
+        LessonInfo::new("gimbal-lock", "Gimbal lock", "§2.4").examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, cx: &mut LessonContext) {
@@ -190,6 +181,10 @@ impl Lesson for GimbalLock {
         });
         ui.add_space(10.0);
         widgets::below_the_fold(ui, cx.first_frame, "apollo", apollo_note);
+    }
+
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
+        Some((&mut self.practice, exercises::KINDS))
     }
 }
 

@@ -1,10 +1,7 @@
 //! Practice for §3.1–3.3, Hamilton's quaternions: fill in a cell of the table of i, j and k,
 //! multiply two quaternions by hand, and take a conjugate, a norm or an inverse.
 
-use crate::practice::{
-    close, exact, exact_list, list, plain, quat_text, small_quat, wrong_entries, Answer, Exercise,
-    Given, Input, Kind, Rng, Verdict, PICK_ONE,
-};
+use crate::practice::*;
 use rotmath::{basis_product_table, Quat, Vec3};
 
 pub const KINDS: &[Kind] = &[

@@ -28,7 +28,7 @@ pub struct Quaternions {
     pub q2: [f64; 4],
     /// Show the essay's Table 1 beside the computed one.
     pub show_essay_table: bool,
-    pub practice: Practice,
+    pub practice: crate::practice::Practice,
     #[serde(skip)]
     field_error: [Option<String>; 2],
     #[serde(skip)]
@@ -414,7 +414,7 @@ impl Quaternions {
         ));
         // Equal up to rounding, which grows with the products, not with their difference:
         // q₁ = 1e8 + 0.1i + 0.2j + 0.3k, q₂ = 1e8 + 0.3i + 0.2j + 0.1k broke a bound of
-        // 1e-9·(1 + |2 v₁ × v₂|) (found by tests/random_input.rs).
+        // 1e-9·(1 + |2 v₁ × v₂|) (found by tests/app/random_input).
         debug_assert!((d.vector() - cross).length() <= 1e-9 * (1.0 + q1.norm() * q2.norm()));
     }
 
@@ -509,6 +509,12 @@ fn fmt_dec4(v: f64) -> String {
     w::fmt_dec(v, 4)
 }
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "quaternions-all-steps",
+    r#"{"step": 16, "show_essay_table": true}"#,
+)];
+
 impl Lesson for Quaternions {
     fn validate(&self) -> Result<(), String> {
         if self.q1.iter().chain(&self.q2).any(|v| !v.is_finite()) {
@@ -520,22 +526,7 @@ impl Lesson for Quaternions {
         Ok(())
     }
     fn info(&self) -> LessonInfo {
-        LessonInfo::new("quaternions", "Hamilton's quaternions", "§3.1–3.3")
-    }
-
-    fn kinds(&self) -> &'static [Kind] {
-        exercises::KINDS
-    }
-
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
-        Some(&mut self.practice)
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "quaternions-all-steps",
-            serde_json::json!({"step": 16, "show_essay_table": true}),
-        )]
+        LessonInfo::new("quaternions", "Hamilton's quaternions", "§3.1–3.3").examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
@@ -559,5 +550,9 @@ impl Lesson for Quaternions {
         w::below_the_fold(ui, first_frame, "properties", |ui| {
             self.properties(ui, narrow);
         });
+    }
+
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
+        Some((&mut self.practice, exercises::KINDS))
     }
 }

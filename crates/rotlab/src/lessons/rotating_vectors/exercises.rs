@@ -1,10 +1,7 @@
 //! Practice for §3.4, rotating a vector with q p q*: build the quaternion of a turn, predict
 //! where q p q* sends a vector, and read the axis and angle back out of a quaternion.
 
-use crate::practice::{
-    close, list, wrong_entries, Answer, Exercise, Given, Input, Kind, Rng, Verdict,
-};
-use crate::practice::{exact, exact_list, plain, quat_text};
+use crate::practice::*;
 use rotmath::{Quat, Vec3};
 
 pub const KINDS: &[Kind] = &[

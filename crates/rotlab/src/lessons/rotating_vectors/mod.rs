@@ -33,7 +33,7 @@ pub struct RotatingVectors {
     /// Use −q instead of q.
     pub negate: bool,
     pub camera: OrbitCamera,
-    pub practice: Practice,
+    pub practice: crate::practice::Practice,
     #[serde(skip)]
     axis_error: Option<String>,
     #[serde(skip)]
@@ -527,6 +527,12 @@ impl RotatingVectors {
     }
 }
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "rotating-vectors-full-angle-mistake",
+    r#"{"axis": [0.0, 0.0, 1.0], "angle_deg": 90.0, "v": [1.0, 0.0, 0.3], "full_angle": true}"#,
+)];
+
 impl Lesson for RotatingVectors {
     fn validate(&self) -> Result<(), String> {
         if self.axis.iter().chain(&self.v).any(|c| !c.is_finite()) || !self.angle_deg.is_finite() {
@@ -542,21 +548,7 @@ impl Lesson for RotatingVectors {
     }
     fn info(&self) -> LessonInfo {
         LessonInfo::new("rotating-vectors", "Rotating a vector with q p q*", "§3.4")
-    }
-
-    fn kinds(&self) -> &'static [Kind] {
-        exercises::KINDS
-    }
-
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
-        Some(&mut self.practice)
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "rotating-vectors-full-angle-mistake",
-            serde_json::json!({"axis": [0.0, 0.0, 1.0], "angle_deg": 90.0, "v": [1.0, 0.0, 0.3], "full_angle": true}),
-        )]
+            .examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
@@ -571,5 +563,9 @@ impl Lesson for RotatingVectors {
         let (narrow, first_frame) = (cx.narrow, cx.first_frame);
         w::below_the_fold(ui, first_frame, "steps", |ui| self.steps(ui));
         w::below_the_fold(ui, first_frame, "matrix", |ui| self.matrix(ui, narrow));
+    }
+
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
+        Some((&mut self.practice, exercises::KINDS))
     }
 }

@@ -2,10 +2,7 @@
 //! vectors' tips until the figure's matrix is a given M, build a matrix from where the basis
 //! vectors go, say what kind of map a matrix is, and rotate a vector by hand.
 
-use crate::practice::{
-    close, list, wrap_deg, wrong_entries, Answer, Exercise, Given, Input, Kind, Rng, Verdict,
-    PICK_ONE,
-};
+use crate::practice::*;
 use rotmath::{Mat2, Quat, Vec2, Vec3};
 
 pub const KINDS: &[Kind] = &[

@@ -69,7 +69,7 @@ pub struct Rotation2d {
     /// Composition.
     pub t1: Simple,
     pub t2: Simple,
-    pub practice: Practice,
+    pub practice: crate::practice::Practice,
 }
 
 /// The essay's Figure 3: the x axis turned by this many degrees…
@@ -149,24 +149,15 @@ fn plot_side(ui: &Ui, narrow: bool) -> f32 {
     }
 }
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "rotation-2d-reflection",
+    r#"{"x_image": [-1.0, 0.0], "y_image": [0.3, 1.0], "pivot": [-1.0, 1.5], "pivot_deg": -120.0, "t1": "MirrorY", "t2": "Rotate90"}"#,
+)];
+
 impl Lesson for Rotation2d {
     fn info(&self) -> LessonInfo {
-        LessonInfo::new("rotation-2d", "Rotation in two dimensions", "§2.1")
-    }
-
-    fn kinds(&self) -> &'static [Kind] {
-        exercises::KINDS
-    }
-
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
-        Some(&mut self.practice)
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "rotation-2d-reflection",
-            serde_json::json!({"x_image": [-1.0, 0.0], "y_image": [0.3, 1.0], "pivot": [-1.0, 1.5], "pivot_deg": -120.0, "t1": "MirrorY", "t2": "Rotate90"}),
-        )]
+        LessonInfo::new("rotation-2d", "Rotation in two dimensions", "§2.1").examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
@@ -207,6 +198,10 @@ impl Lesson for Rotation2d {
         widgets::below_the_fold(ui, cx.first_frame, "composition", |ui| {
             self.composition(ui, narrow);
         });
+    }
+
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
+        Some((&mut self.practice, exercises::KINDS))
     }
 }
 

@@ -2,10 +2,7 @@
 //! which property, and whether slerp must negate q_b to take the short way.
 
 use crate::lessons::rotating_vectors::exercises as rotating_vectors;
-use crate::practice::{exact, exact_list, plain, quat_text, small_quat};
-use crate::practice::{
-    list, wrap_deg, Answer, Exercise, Given, Input, Kind, Rng, Verdict, PICK_ONE,
-};
+use crate::practice::*;
 use rotmath::{slerp, Arc, Quat, Vec3};
 
 pub const KINDS: &[Kind] = &[

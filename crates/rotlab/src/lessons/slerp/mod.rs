@@ -79,7 +79,7 @@ pub struct Slerp {
     /// Which paths are drawn (slerp, nlerp, lerp, Euler lerp).
     pub show: [bool; 4],
     pub camera: OrbitCamera,
-    pub practice: Practice,
+    pub practice: crate::practice::Practice,
     #[serde(skip)]
     playing: bool,
     #[serde(skip)]
@@ -491,6 +491,12 @@ impl Slerp {
     }
 }
 
+/// What the image and link tests show besides the start (see [`Example`]).
+const EXAMPLES: &[Example] = &[Example::new(
+    "slerp-far-apart-long-arc",
+    r#"{"from": [170.0, 0.0, 0.0], "to": [-170.0, 0.0, 0.0], "t": 0.5, "arc": "Long"}"#,
+)];
+
 impl Lesson for Slerp {
     fn validate(&self) -> Result<(), String> {
         if self.from.iter().chain(&self.to).any(|v| !v.is_finite()) || !self.t.is_finite() {
@@ -502,22 +508,7 @@ impl Lesson for Slerp {
         Ok(())
     }
     fn info(&self) -> LessonInfo {
-        LessonInfo::new("slerp", "Spherical linear interpolation", "§3.7")
-    }
-
-    fn kinds(&self) -> &'static [Kind] {
-        exercises::KINDS
-    }
-
-    fn practice_mut(&mut self) -> Option<&mut Practice> {
-        Some(&mut self.practice)
-    }
-
-    fn examples(&self) -> Vec<Example> {
-        vec![Example::new(
-            "slerp-far-apart-long-arc",
-            serde_json::json!({"from": [170.0, 0.0, 0.0], "to": [-170.0, 0.0, 0.0], "t": 0.5, "arc": "Long"}),
-        )]
+        LessonInfo::new("slerp", "Spherical linear interpolation", "§3.7").examples(EXAMPLES)
     }
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
@@ -548,5 +539,9 @@ impl Lesson for Slerp {
         w::below_the_fold(ui, first_frame, "essay-formula", |ui| {
             self.essay_formula(ui, narrow);
         });
+    }
+
+    fn practice(&mut self) -> Option<(&mut Practice, &'static [Kind])> {
+        Some((&mut self.practice, exercises::KINDS))
     }
 }
