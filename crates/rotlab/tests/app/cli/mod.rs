@@ -8,6 +8,7 @@ use std::process::Command;
 use glam::{DMat3, DQuat};
 use serde_json::Value;
 
+mod help;
 mod math;
 mod render;
 mod usage;
