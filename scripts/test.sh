@@ -47,8 +47,9 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
 fi
 # The web build's Rust (web.rs only compiles for WebAssembly: linted as it is built) compiles
 # beside the native one, in a target folder of its own so that neither waits for the other's
-# lock: on 2 cores each fills the other's idle stretches (links, LTO's single thread). It is
-# the cargo command of `scripts/web.sh build`, which then finds the module built.
+# lock. Measured, that gained nothing on 2 cores (both builds 15:05 together, against 13:57
+# one after the other without the lints: docs/benchmarks.md). It is the cargo command of
+# `scripts/web.sh build`, which then finds the module built.
 export WEB_TARGET_DIR="$ROOT/target/web"
 web_log="$(mktemp -t rotlab-web-build.XXXXXX)"
 step "the web build's Rust, with clippy's lints, in the background (its log follows the native tests)"

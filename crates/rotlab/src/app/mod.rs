@@ -136,12 +136,15 @@ impl RotlabApp {
                 adapter: info.name,
             }
         });
-        let lessons = lessons::all();
+        let mut lessons = lessons::all();
         let starts = lessons.iter().map(|_| OnceCell::new()).collect();
+        // From the lessons just made: AnyLesson::kinds would make each one again.
         let practised = lessons
-            .iter()
-            .filter(|l| !l.kinds().is_empty())
-            .map(|l| (l.id(), l.section()))
+            .iter_mut()
+            .filter_map(|l| {
+                let (id, section) = (l.id(), l.section());
+                l.practice().map(|_| (id, section))
+            })
             .collect();
         let mut app = Self {
             lessons,
