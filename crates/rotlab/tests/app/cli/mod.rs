@@ -1,7 +1,8 @@
 //! CLI tests: run the real `rotlab` binary and check its answers against glam (an independent
 //! implementation); that bad input exits 2 with a one-line `error: ` message and a usage error
-//! with clap's message; `--help`, `--version`, `--flag=value`, suggestions, completions; and
-//! status 1 for a runtime failure. Rendering for real is in `render.rs`.
+//! with clap's message; `--help`, `--version`, `--flag=value`, suggestions, completions;
+//! status 1 for a runtime failure; and the JSON contract (`json.rs`). Rendering for real is in
+//! `render.rs`.
 
 use std::process::Command;
 
@@ -9,6 +10,7 @@ use glam::{DMat3, DQuat};
 use serde_json::Value;
 
 mod help;
+mod json;
 mod math;
 mod render;
 mod usage;

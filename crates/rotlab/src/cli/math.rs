@@ -1,67 +1,13 @@
-//! The math subcommands of the `rotlab` command line (`convert`, `slerp`, `quat`), parsed with
-//! clap (derive) as part of `rotlab`'s parser in `main.rs`; native only (clap stays out of the
-//! WebAssembly build).
+//! The math subcommands, `convert`, `slerp` and `quat`: the essay's formulas on the command line.
 //!
-//! ```text
-//! rotlab convert (--euler ORDER:A,B,C | --quat W,X,Y,Z | --axis-angle X,Y,Z:ANGLE
-//!                 | --matrix M00,M01,M02,M10,M11,M12,M20,M21,M22)
-//!                [--to-order ORDER] [--extrinsic] [--radians] [--json]
-//! rotlab slerp --from W,X,Y,Z --to W,X,Y,Z --t T [--long] [--json]
-//! rotlab quat (mul P Q | conj P | inv P | norm P) [--json]
-//! ```
+//! Flags that take numbers keep them as text: clap only splits the command line, and rotmath's
+//! strict parser reads the numbers after, so a bad number is one line `error: ...` naming the
+//! flag, as the Converter page says it. Every value may start with a minus sign
+//! (`allow_hyphen_values`): a flag's value is always the next argument. What `--json` prints is
+//! stated once, in `json.md` (the module's documentation below), and tests/app/cli/json.rs runs
+//! every example in it.
 //!
-//! * A flag's value is the next argument, taken verbatim even when it starts with a minus sign
-//!   (`--quat -0.5,0.5,0.5,0.5`, `--t -0`), or written `--flag=value`. Numbers may be written in
-//!   any form Rust's `f64` parser accepts (`-0.5`, `1e-17`, `90`, `+1`); NaN, infinities and
-//!   overflow (`1e999`) are rejected by rotmath's strict parser, after clap, with one line
-//!   `error: ...` that names the flag. A usage error (unknown or missing flag, an input given
-//!   twice) is clap's message, whose first line is `error: ...`. Both exit with status 2.
-//! * Angles are degrees unless `--radians`. Quaternions are `W,X,Y,Z`; matrices are 9 numbers,
-//!   row by row. All math is `f64` (rotmath).
-//! * Euler convention (rotmath's): the i-th angle turns about the i-th letter's axis; intrinsic
-//!   `ZYX:A,B,C` = Rz(A)·Ry(B)·Rx(C); `--extrinsic` `ZYX:A,B,C` = Rx(C)·Ry(B)·Rz(A).
-//!
-//! ## `convert --json` output
-//!
-//! One JSON object:
-//!
-//! * `"input"`: `"euler"`, `"quat"`, `"axis_angle"` or `"matrix"`.
-//! * `"quat"`: `[w, x, y, z]`, unit, canonical sign (w ≥ 0; if w = 0 the first nonzero of x, y, z
-//!   is positive).
-//! * `"matrix"`: three rows of three numbers (the matrix of that quaternion).
-//! * `"axis_angle"`: `{"axis": [x, y, z], "angle_deg": a, "angle_rad": r}`, angle in [0°, 180°];
-//!   the identity has axis `[1, 0, 0]` and angle 0.
-//! * `"euler"`: `{"order": "ZYX", "intrinsic": true, "angles_deg": [..], "angles_rad": [..]}`.
-//!   For `--euler` input without `--to-order` these are the input angles, unchanged. Otherwise
-//!   they are extracted for `--to-order` (default `ZYX`) in the input's frame (Euler input) or
-//!   intrinsic unless `--extrinsic` (other inputs): middle angle in [−90°, 90°] (Tait–Bryan) or
-//!   [0°, 180°] (proper Euler); at gimbal lock the third angle is 0 and the coupled turn is all in
-//!   the first.
-//! * `"gimbal_lock"` (for that Euler triple): `{"locked": bool, "coupled": [0, 2] or [],
-//!   "coupled_axes": ["Z", "X"] or [], "coupling": "sum" | "difference" | null, "margin_deg": m,
-//!   "min_singular_value": s}`. `coupled` lists the **indices** (0-based, into `angles_deg`) of the
-//!   two angles whose axes line up when locked — always the first and third — and `coupling` says
-//!   whether only their sum or only their difference still matters. `margin_deg` is how far the
-//!   middle angle is from the nearest lock value (±90° Tait–Bryan, 0°/180° proper Euler).
-//!
-//! `--radians` changes only how input angles are read: the `*_deg` keys are always degrees and
-//! the `*_rad` keys always radians.
-//!
-//! ## `slerp`
-//!
-//! Inputs are normalized (zero is an error). Output `{"quat": [w, x, y, z], "t": t, "arc":
-//! "shortest" | "long"}`: the point at `t` on the arc that starts at the normalized `--from`
-//! (not sign-canonicalized, so a path stays continuous). `--long` takes the long way round. Any
-//! finite `t` is accepted: outside [0, 1] it extrapolates along the same great circle.
-//!
-//! ## `quat`
-//!
-//! The raw algebra, no normalization or sign change: `{"result": [w, x, y, z]}` (mul, conj, inv)
-//! or `{"result": n}` (norm). `mul P Q` is the Hamilton product P·Q; `inv` is q*/|q|² (zero is an
-//! error).
-
-// Native only: clap stays out of the WebAssembly build (a target-specific dependency).
-#![cfg(not(target_arch = "wasm32"))]
+#![doc = include_str!("json.md")]
 
 use clap::{ArgGroup, Args, Subcommand};
 use rotmath::{
@@ -69,31 +15,6 @@ use rotmath::{
     ListSyntax, Mat3, Quat, RotationInput, Vec3,
 };
 use serde_json::{json, Value};
-
-/// A size in pixels as `--size` takes it, `WIDTHxHEIGHT`, each from 200 to 8192.
-pub fn parse_size(s: &str) -> Result<[u32; 2], String> {
-    let bad = || "must be WIDTHxHEIGHT with each from 200 to 8192, e.g. 1280x800".to_owned();
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
-    let w: u32 = w.trim().parse().map_err(|_| bad())?;
-    let h: u32 = h.trim().parse().map_err(|_| bad())?;
-    if !(200..=8192).contains(&w) || !(200..=8192).contains(&h) {
-        return Err(bad());
-    }
-    Ok([w, h])
-}
-
-/// Lesson ids as clap's possible values: `--help` lists them, and a misspelt one gets
-/// "tip: a similar value exists".
-#[must_use]
-pub fn lesson_names() -> clap::builder::PossibleValuesParser {
-    clap::builder::PossibleValuesParser::new(crate::RotlabApp::lesson_ids())
-}
-
-// ---------------------------------------------------------------------------------------------
-// argument parsing (clap). Flags that take numbers keep them as text: clap only splits the
-// command line, and rotmath's strict parser reads the numbers after, so a bad number is one line
-// `error: ...` naming the flag, as the Converter page says it. Every value may start with a
-// minus sign (`allow_hyphen_values`): a flag's value is always the next argument.
 
 const CONVERT_EXAMPLES: &str = "\
 Examples:
@@ -117,7 +38,7 @@ Examples:
   rotlab quat inv -1,2,-3,4 --json
   rotlab quat norm 3,4,0,0";
 
-/// The math subcommands; `rotlab`'s own parser (main.rs) flattens them into its subcommands.
+/// The math subcommands; the `rotlab` parser (cli/mod.rs) flattens them into its subcommands.
 #[derive(Debug, Subcommand)]
 pub enum MathCommand {
     /// Convert one rotation into every representation, with the gimbal-lock analysis
