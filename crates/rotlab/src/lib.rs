@@ -4,6 +4,7 @@
 //! which knows the other, ← this crate (the egui app and its lessons) ← the native `main` and
 //! the web entry; `rotlab-bench` (crates/bench) measures it from outside.
 
+pub mod address_bar;
 pub mod app;
 pub mod cli;
 pub mod fonts;
