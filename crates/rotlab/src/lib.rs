@@ -11,6 +11,7 @@ pub mod fonts;
 pub mod lesson;
 pub mod lessons;
 pub mod link;
+pub mod parallel_dom;
 pub mod practice;
 pub mod widgets;
 

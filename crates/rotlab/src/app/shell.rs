@@ -7,6 +7,7 @@ use super::{RotlabApp, LESSON_NARROW_WIDTH, NARROW_WIDTH};
 use crate::lesson::LessonContext;
 use crate::lessons::LESSONS;
 use crate::practice;
+use crate::widgets;
 
 impl RotlabApp {
     fn step(&mut self, delta: isize) {
@@ -86,7 +87,7 @@ impl RotlabApp {
                 .show(ui, |ui| {
                     let lesson = self.lessons[self.current].as_mut();
                     ui.horizontal_wrapped(|ui| {
-                        ui.heading(lesson.title());
+                        widgets::heading(ui, RichText::new(lesson.title()).heading(), 1);
                         let section = lesson.section();
                         let where_ = if section.starts_with('§') {
                             format!("essay {section}")
@@ -263,7 +264,7 @@ impl RotlabApp {
             ui.set_width(width);
             let mut close = false;
             ui.horizontal(|ui| {
-                ui.heading("About rotlab");
+                widgets::heading(ui, RichText::new("About rotlab").heading(), 1);
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                     close = ui.button("Close").clicked();
                 });

@@ -70,7 +70,7 @@ impl Practice {
         self.kind = self.kind.min(kinds.len() - 1);
         ui.add_space(16.0);
         ui.separator();
-        ui.label(RichText::new("Practice").strong().size(20.0));
+        crate::widgets::heading(ui, RichText::new("Practice").strong().size(20.0), 2);
         ui.horizontal_wrapped(|ui| {
             for (i, kind) in kinds.iter().enumerate() {
                 let label = format!("{}. {}", i + 1, kind.name);

@@ -86,11 +86,23 @@ pub fn note(ui: &mut Ui, msg: &str) {
     ui.label(RichText::new(msg).weak());
 }
 
-/// A section heading inside a lesson, with space before and after it.
+/// A section heading inside a lesson (level 2, under the lesson's title), with space before and
+/// after it.
 pub fn section(ui: &mut Ui, title: &str) {
     ui.add_space(10.0);
-    ui.label(section_title(title));
+    heading(ui, section_title(title), 2);
     ui.add_space(2.0);
+}
+
+/// Text that is a heading: drawn as a label, and a heading of `level` (1 for a page's title) in
+/// the accessibility tree, so a screen reader can list the headings and jump between them.
+pub fn heading(ui: &mut Ui, text: impl Into<egui::WidgetText>, level: usize) -> Response {
+    let response = ui.label(text);
+    ui.ctx().accesskit_node_builder(response.id, |node| {
+        node.set_role(egui::accesskit::Role::Heading);
+        node.set_level(level);
+    });
+    response
 }
 
 /// A section heading's text: every lesson's sections are titled at one size (each size of

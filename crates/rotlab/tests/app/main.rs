@@ -8,6 +8,7 @@ mod fonts;
 mod layout;
 mod lessons;
 mod links;
+mod parallel_dom;
 mod practice;
 mod practice_matrices;
 mod practice_quaternions;

@@ -217,7 +217,7 @@ fn section(
     let narrow = cx.narrow;
     ui.add_space(8.0);
     widgets::below_the_fold(ui, cx.first_frame, heading, |ui| {
-        ui.label(widgets::section_title(heading));
+        widgets::heading(ui, widgets::section_title(heading), 2);
         let figure = |me: &mut Rotation2d, ui: &mut Ui| figure(me, ui, narrow);
         widgets::fixed_figure_and_controls(ui, narrow, WIDE_PLOT_SIDE, me, figure, controls);
     });
@@ -494,7 +494,7 @@ impl Rotation2d {
     }
 
     fn composition(&mut self, ui: &mut Ui, narrow: bool) {
-        ui.label(widgets::section_title("5. Order matters"));
+        widgets::heading(ui, widgets::section_title("5. Order matters"), 2);
         ui.label("Apply T₁ then T₂: the matrix is T₂T₁ (right to left). Swapping the order usually changes the result.");
         ui.horizontal_wrapped(|ui| {
             for (label, slot) in [("T₁", &mut self.t1), ("T₂", &mut self.t2)] {
