@@ -11,6 +11,9 @@
 
 const $ = (id) => document.getElementById(id);
 
+/** The module's JavaScript glue (wasm-bindgen's), once imported. */
+let glue = null;
+
 /** The smallest module that needs WebAssembly SIMD (rotlab is built with simd128, see
  * .cargo/config.toml): one function returning a v128, `i32.const 0; i8x16.splat`. Bytes: the
  * header; a type section (one type, () -> v128); a function section (one function of type 0);
@@ -143,7 +146,7 @@ async function main() {
   const param = new URLSearchParams(location.search).get('backend')?.toLowerCase();
   const backend = param === 'webgl2' ? 'webgl' : param;
   $('loading-text').textContent = 'Downloading…';
-  const glue = await import('./rotlab.js');
+  glue = await import('./rotlab.js');
   const instantiated = glue.default({ module_or_path: fetchWasm(new URL('rotlab_bg.wasm', import.meta.url)) });
   warmStorage();
   await instantiated;
@@ -219,7 +222,13 @@ function registerWorker() {
 }
 
 window.addEventListener('error', (event) => {
-  fail('rotlab stopped because of an error.', String(event.error ?? event.message), 'rotlab stopped');
+  // A panic in Rust traps, and the trap arrives here; eframe's panic handler kept its message.
+  const panic = glue?.panic_message?.();
+  if (panic) {
+    fail('rotlab stopped because of a bug. Reloading the page starts it again; if it happens again, please report the text below.', panic, 'rotlab stopped');
+  } else {
+    fail('rotlab stopped because of an error.', String(event.error ?? event.message), 'rotlab stopped');
+  }
 });
 window.addEventListener('unhandledrejection', (event) => {
   fail('rotlab stopped because of an error.', String(event.reason), 'rotlab stopped');

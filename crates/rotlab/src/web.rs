@@ -4,19 +4,22 @@
 //! What this adds around [`RotlabApp`]:
 //! - the backend: WebGPU when the browser has a working adapter, WebGL2 otherwise (eframe's
 //!   default); `?backend=webgl` or `?backend=webgpu` forces one;
-//! - links (see [`crate::link`]): `location.hash` opens a lesson and its state at start and on
-//!   `hashchange` (Back, Forward, an edited address); the address follows what the learner
-//!   does: a change of lesson is a new history entry (`history.pushState`, so Back returns to
-//!   the lesson before), a change inside a lesson replaces the entry (`replaceState`, at most
-//!   every 250 ms, so a slider drag does not flood Back);
+//! - links (see [`crate::link`]): `location.hash` opens a lesson and its state at start and
+//!   when the learner changes it (Back, Forward, an edited address: eframe's `hashchange`
+//!   listener asks for the frame that reads it); the address follows what the learner does, as
+//!   [`crate::address_bar`] decides: a change of lesson is a new history entry, a change
+//!   inside a lesson replaces the entry, at most every 250 ms;
 //! - memory: eframe's storage (the browser's local storage) keeps the last lesson, every
 //!   lesson's settings and a chosen theme (see `RotlabApp::stored`); a link wins over it;
 //! - the theme follows `prefers-color-scheme` at start;
-//! - a panic shows its message in the page (`#error`), never a frozen or blank canvas;
+//! - a panic: eframe's panic handler records it and stops the app, and the trap reaches
+//!   main.js's `error` listener, which shows [`panic_message`] in the page's error box, never a
+//!   frozen or blank canvas;
 //! - for tests and measurements, on `<html>`: `data-backend` (`BrowserWebGpu` or `Gl`),
-//!   `data-lesson` (the current lesson id), `data-link` (the fragment for what is shown,
-//!   unthrottled), `data-lesson-state` (the lesson's state as JSON), `data-exercise` (the
-//!   practice exercise last shown: lesson, kind, number and its parameters),
+//!   `data-lessons` (every lesson's id, in the app's order), `data-lesson` (the current lesson
+//!   id), `data-link` (the fragment for what is shown, unthrottled), `data-lesson-state` (the
+//!   lesson's state as JSON), `data-exercise` (the practice exercise last shown: lesson, kind,
+//!   number and its parameters),
 //!   `data-first-frame-ms` (`performance.now()` at the end of the first frame, i.e.
 //!   milliseconds since navigation), `data-state` (`running` from the second frame, once all
 //!   of these are written; `error` when the page shows its error box), `data-wasm-memory-bytes`
@@ -25,24 +28,35 @@
 //!   scripts/web-bench.mjs's frame times).
 
 use std::cell::RefCell;
-use std::rc::Rc;
 
 use egui_wgpu::wgpu;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
+use crate::address_bar::{AddressBar, AddressWrite};
+use crate::parallel_dom::web::{listen, ActionQueue, Listener, MirrorPlugin};
 use crate::{RotlabApp, StartOptions};
 
-/// At most one `history.replaceState` per this many milliseconds (browsers throttle
-/// navigation calls and warn when a page makes too many).
-const HASH_WRITE_INTERVAL_MS: f64 = 250.0;
+thread_local! {
+    /// The runner, for [`panic_message`] (eframe's handler keeps the panic's summary in it).
+    static RUNNER: RefCell<Option<eframe::WebRunner>> = const { RefCell::new(None) };
+}
+
+/// The message and call stack of the panic that stopped the app, or `undefined` if none:
+/// main.js's `error` listener asks, to say in the page what stopped it.
+#[wasm_bindgen]
+#[must_use]
+pub fn panic_message() -> Option<String> {
+    let summary = RUNNER.with(|r| r.borrow().as_ref()?.panic_summary())?;
+    Some(format!("{}\n\n{}", summary.message(), summary.callstack()))
+}
 
 /// Starts the app in `canvas`. Rejects with a readable message when no graphics backend can be
 /// started (the page then shows its error box).
 #[wasm_bindgen]
 pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
-    let runner = eframe::WebRunner::new(); // installs eframe's panic handler first…
-    install_panic_hook(); // …and ours on top, which hands on to it.
+    let runner = eframe::WebRunner::new(); // installs eframe's panic handler
+    RUNNER.with(|r| *r.borrow_mut() = Some(runner.clone()));
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
 
     let window = web_sys::window().ok_or("no window")?;
@@ -156,106 +170,49 @@ fn now_ms() -> f64 {
         .map_or(0.0, |p| p.now())
 }
 
-/// Shows `message` and `detail` in the page's error box (titled "rotlab stopped": only a panic
-/// uses it). The loading screen is gone by then: main.js hides it before any Rust runs.
-fn show_error(message: &str, detail: &str) {
-    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
-        return;
-    };
-    if let Some(el) = document.get_element_by_id("error-title") {
-        el.set_text_content(Some("rotlab stopped"));
-    }
-    if let Some(el) = document.get_element_by_id("error-message") {
-        el.set_text_content(Some(message));
-    }
-    if let Some(el) = document.get_element_by_id("error-detail") {
-        el.set_text_content(Some(detail));
-    }
-    if let Some(el) = document.get_element_by_id("error") {
-        let _ = el.remove_attribute("hidden");
-    }
-    set_data("state", "error");
-}
-
-/// A panic stops the app: say so in the page (eframe's own handler, which this hands on to,
-/// logs it with `console.error` and stops the event handlers).
-fn install_panic_hook() {
-    let previous = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        show_error(
-            "rotlab stopped because of a bug. Reloading the page starts it again; \
-             if it happens again, please report the text below.",
-            &info.to_string(),
-        );
-        previous(info);
-    }));
-}
-
 /// [`RotlabApp`] plus the page around it: the address bar and the `data-*` attributes.
 struct WebApp {
     inner: RotlabApp,
-    /// Set by the `hashchange` listener, taken by the next frame.
-    hash_request: Rc<RefCell<Option<String>>>,
+    address: AddressBar,
     /// The address the page was opened at, until [`WebApp::introduce`] takes it.
-    start_hash: Option<String>,
-    /// The fragment the app showed last frame, and its lesson ("" before the first).
-    seen_fragment: String,
+    introduced: bool,
+    /// The lesson and the practice exercise last put in `data-*`.
     seen_lesson: &'static str,
-    /// A fragment waiting to replace the address (replacements are throttled).
-    pending_replace: Option<String>,
-    /// The practice exercise last put in `data-exercise`.
     seen_exercise: String,
-    last_write_ms: f64,
     /// Frames run so far (`window.rotlabFrames`); 0 during the first.
     frames: u64,
-    _on_hashchange: Closure<dyn FnMut()>,
+    /// What the learner did in the parallel DOM, for the next frame's input.
+    actions: ActionQueue,
+    _listeners: Vec<Listener>,
 }
 
 impl WebApp {
     fn new(cc: &eframe::CreationContext<'_>, options: StartOptions) -> Result<Self, JsValue> {
-        let start_hash = options.link.clone().unwrap_or_default();
+        let address = AddressBar::new(options.link.as_deref().unwrap_or_default());
         let inner = RotlabApp::from_creation_context(cc, options);
+        // The parallel DOM: egui's accessibility tree, every frame, into the page.
+        cc.egui_ctx.enable_accesskit();
+        cc.egui_ctx.add_plugin(MirrorPlugin::default());
+        let actions = ActionQueue::default();
+        let listeners = listen(&cc.egui_ctx, &actions)?;
         mark("rotlab:app-created");
-
-        let hash_request = Rc::new(RefCell::new(None));
-        let on_hashchange = {
-            let hash_request = Rc::clone(&hash_request);
-            let ctx = cc.egui_ctx.clone();
-            Closure::<dyn FnMut()>::new(move || {
-                let hash = web_sys::window()
-                    .and_then(|w| w.location().hash().ok())
-                    .unwrap_or_default();
-                *hash_request.borrow_mut() = Some(hash);
-                ctx.request_repaint();
-            })
-        };
-        let window = web_sys::window().ok_or("no window")?;
-        window.add_event_listener_with_callback(
-            "hashchange",
-            on_hashchange.as_ref().unchecked_ref(),
-        )?;
-
         Ok(Self {
             inner,
-            hash_request,
-            start_hash: Some(start_hash),
-            pending_replace: None,
-            seen_exercise: String::new(),
-            last_write_ms: f64::NEG_INFINITY,
-            seen_fragment: String::new(),
+            address,
+            introduced: false,
             seen_lesson: "",
+            seen_exercise: String::new(),
             frames: 0,
-            _on_hashchange: on_hashchange,
+            actions,
+            _listeners: listeners,
         })
     }
 
     /// The page learns what the app shows, once, on the second frame: the backend in
-    /// `data-backend` and the console, and `fragment`, the address the app's state makes
-    /// (written in place of a link that named no lesson, left a part out, was in the old JSON
-    /// form, or was replaced by what storage brought back); then `data-state="running"`. None
-    /// of it is drawn, so the first frame does not wait for it: in a cold browser it was 13 ms
-    /// of the start, most of it compiling code on its first call.
-    fn introduce(&mut self, fragment: &str, start_hash: String) {
+    /// `data-backend` and the console; then `data-state="running"`. None of it is drawn, so
+    /// the first frame does not wait for it: in a cold browser it was 13 ms of the start, most
+    /// of it compiling code on its first call.
+    fn introduce(&mut self) {
         let (backend, adapter) = self
             .inner
             .gpu()
@@ -263,69 +220,55 @@ impl WebApp {
                 (g.backend.clone(), g.adapter.clone())
             });
         set_data("backend", &backend);
+        set_data("lessons", &RotlabApp::lesson_ids().join(" "));
         web_sys::console::info_1(&format!("rotlab: backend={backend} adapter={adapter}").into());
-        self.shown(fragment.to_owned(), start_hash);
-        set_data("state", "running");
+        self.introduced = true;
     }
 
-    /// Records `fragment` as shown, and queues it for the address bar unless it is there.
-    fn shown(&mut self, fragment: String, address: String) {
-        if fragment != address {
-            self.pending_replace = Some(fragment.clone());
+    /// Opens what the address bar names when the learner put it there (Back, Forward, an
+    /// edited address); the page's own writes do not count.
+    fn follow_address(&mut self) {
+        if let Some(hash) = self.address.navigation(&current_hash()) {
+            self.inner.open_fragment(&hash);
+            let fragment = self.inner.fragment();
+            self.address
+                .followed(&fragment, self.inner.current_lesson().id());
+            self.describe(&fragment);
         }
-        set_data("link", &fragment);
+    }
+
+    /// Keeps the address bar and the `data-*` attributes in step with the app, which shows
+    /// `fragment` now (the state as a link, made once a frame).
+    fn sync_page(&mut self, ctx: &egui::Context, fragment: &str) {
+        if let Some(exercise) = self.inner.exercise().filter(|e| *e != self.seen_exercise) {
+            set_data("exercise", exercise);
+            self.seen_exercise = exercise.to_owned();
+        }
+        if fragment != self.address.fragment() {
+            self.describe(fragment);
+        }
+        let lesson = self.inner.current_lesson().id();
+        let steps = self.address.shown(fragment, lesson, now_ms());
+        for write in steps.writes {
+            write_address(&write);
+        }
+        if let Some(wait) = steps.again_in_ms {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait / 1000.0));
+        }
+    }
+
+    /// `data-link`, `data-lesson-state`, and on a new lesson `data-lesson` and the memory.
+    fn describe(&mut self, fragment: &str) {
+        set_data("link", fragment);
         set_data(
             "lessonState",
             &self.inner.current_lesson().state().to_string(),
         );
-        self.seen_fragment = fragment;
         let lesson = self.inner.current_lesson().id();
         if lesson != self.seen_lesson {
             self.seen_lesson = lesson;
             set_data("lesson", lesson);
             set_data("wasmMemoryBytes", &wasm_memory_bytes().to_string());
-        }
-    }
-
-    /// Opens what the address bar now names (Back, Forward, or an edited address).
-    fn follow_hash(&mut self, hash: String) {
-        self.inner.open_fragment(&hash);
-        let fragment = self.inner.fragment();
-        self.shown(fragment, hash);
-    }
-
-    /// Keeps the address bar and the `data-*` attributes in step with the app, which shows
-    /// `fragment` now.
-    fn sync_page(&mut self, ctx: &egui::Context, fragment: String) {
-        if let Some(exercise) = self.inner.exercise().filter(|e| *e != self.seen_exercise) {
-            set_data("exercise", exercise);
-            self.seen_exercise = exercise.to_owned();
-        }
-        if fragment != self.seen_fragment {
-            if self.inner.current_lesson().id() != self.seen_lesson {
-                // A new lesson: the entry being left keeps its latest state, then a new entry.
-                if let Some(left) = self.pending_replace.take() {
-                    write_address(&left, false);
-                }
-                write_address(&fragment, true);
-                self.last_write_ms = now_ms();
-                self.shown(fragment.clone(), fragment);
-            } else {
-                let address = current_hash();
-                self.shown(fragment, address);
-            }
-        }
-        if let Some(target) = &self.pending_replace {
-            let wait = self.last_write_ms + HASH_WRITE_INTERVAL_MS - now_ms();
-            if wait <= 0.0 {
-                if current_hash() != *target {
-                    write_address(target, false);
-                }
-                self.last_write_ms = now_ms();
-                self.pending_replace = None;
-            } else {
-                ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait / 1000.0));
-            }
         }
     }
 }
@@ -336,15 +279,17 @@ fn current_hash() -> String {
         .unwrap_or_default()
 }
 
-/// Puts `fragment` in the address bar: a new history entry (`push`) or in place of this one.
-fn write_address(fragment: &str, push: bool) {
+fn write_address(write: &AddressWrite) {
     let Some(history) = web_sys::window().and_then(|w| w.history().ok()) else {
         return;
     };
-    let _ = if push {
-        history.push_state_with_url(&JsValue::NULL, "", Some(fragment))
-    } else {
-        history.replace_state_with_url(&JsValue::NULL, "", Some(fragment))
+    let _ = match write {
+        AddressWrite::Push(fragment) => {
+            history.push_state_with_url(&JsValue::NULL, "", Some(fragment))
+        }
+        AddressWrite::Replace(fragment) => {
+            history.replace_state_with_url(&JsValue::NULL, "", Some(fragment))
+        }
     };
 }
 
@@ -361,29 +306,31 @@ impl eframe::App for WebApp {
         eframe::App::auto_save_interval(&self.inner)
     }
 
+    fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        let actions = self.actions.borrow_mut().drain(..).collect::<Vec<_>>();
+        (raw_input.events).extend(actions.into_iter().map(egui::Event::AccessKitActionRequest));
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let first = self.frames == 0;
         if first {
             mark("rotlab:first-ui");
         }
-        let request = self.hash_request.borrow_mut().take();
-        if let Some(hash) = request {
-            // Our own writes do not fire hashchange; this is Back, Forward or a typed address.
-            if hash != self.seen_fragment {
-                self.follow_hash(hash);
-            }
+        if self.introduced {
+            self.follow_address();
         }
         self.inner.show(ui);
         if first {
             ui.ctx().request_repaint(); // the second frame introduces the app to the page
         } else {
-            // The state as a link, made once a frame: introducing the app, then keeping the
-            // page in step, compare it with what the page was last told.
-            let fragment = self.inner.fragment();
-            if let Some(start_hash) = self.start_hash.take() {
-                self.introduce(&fragment, start_hash);
+            if !self.introduced {
+                self.introduce();
             }
-            self.sync_page(ui.ctx(), fragment);
+            let fragment = self.inner.fragment();
+            self.sync_page(ui.ctx(), &fragment);
+            if self.frames == 1 {
+                set_data("state", "running"); // every data-* above is written
+            }
         }
         // A plain property, not a data attribute: no string and no change to the document
         // (an attribute of <html> can invalidate the page's style) on every frame.

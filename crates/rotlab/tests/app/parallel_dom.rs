@@ -30,10 +30,13 @@ fn context() -> egui::Context {
     ctx
 }
 
+/// One element of the model: its tag, attributes, text and children.
+type PageElement = (String, BTreeMap<String, String>, String, Vec<NodeId>);
+
 /// A model of the page: what applying the ops leaves, element by element.
 #[derive(Debug, Default, PartialEq)]
 struct Page {
-    elements: HashMap<NodeId, (String, BTreeMap<String, String>, String, Vec<NodeId>)>,
+    elements: HashMap<NodeId, PageElement>,
     top: Vec<NodeId>,
 }
 
@@ -78,7 +81,7 @@ impl Page {
         }
     }
 
-    fn el(&mut self, node: NodeId) -> &mut (String, BTreeMap<String, String>, String, Vec<NodeId>) {
+    fn el(&mut self, node: NodeId) -> &mut PageElement {
         self.elements
             .get_mut(&node)
             .unwrap_or_else(|| panic!("an op on {node:?}, which the page does not hold"))
