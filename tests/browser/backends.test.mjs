@@ -4,7 +4,7 @@
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { LESSONS, FIRST_LESSON, MIN_SHADED_PIXELS } from './lessons.mjs';
+import { FIGURES, MIN_SHADED_PIXELS, lessonIds } from './lessons.mjs';
 import {
   BACKENDS,
   assertNoProblems,
@@ -37,16 +37,16 @@ for (const backend of BACKENDS) {
       assert.equal(await page.locator('#loading').isHidden(), true, 'the loading screen is gone');
 
       // Walk the lessons in the app's order with the keyboard until it wraps round.
+      const ids = await lessonIds(page);
       await page.focus('#rotlab-canvas');
       const seen = [];
       let id = data.lesson;
-      assert.equal(id, FIRST_LESSON, 'with no fragment the first lesson opens');
+      assert.equal(id, ids[0], 'with no fragment the first lesson opens');
       while (!seen.includes(id)) {
         seen.push(id);
-        assert.ok(id in LESSONS, `lesson '${id}' is not in tests/browser/lessons.mjs: add it`);
         const img = await screenshot(page, `${backend.name}/${String(seen.length).padStart(2, '0')}-${id}`);
         assertNonBlank(img, `${backend.name} ${id}`);
-        const colours = LESSONS[id].figure;
+        const colours = FIGURES[id] ?? [];
         if (colours.length > 0) {
           const found = countColours(img, colours);
           for (const colour of colours) {
@@ -62,9 +62,8 @@ for (const backend of BACKENDS) {
         id = (await dataset(page)).lesson;
         await waitForLesson(page, id);
       }
-      assert.equal(id, FIRST_LESSON, 'Page Down after the last lesson wraps to the first');
-      const missing = Object.keys(LESSONS).filter((l) => !seen.includes(l));
-      assert.deepEqual(missing, [], `lessons in tests/browser/lessons.mjs that the app does not list: remove them`);
+      assert.equal(id, ids[0], 'Page Down after the last lesson wraps to the first');
+      assert.deepEqual(seen, ids, 'Page Down visits every lesson the page lists, in its order');
       assertNoProblems(problems, `${backend.name} lesson walk`);
       await page.close();
     });

@@ -341,3 +341,22 @@ export function assertNoProblems(problems, what) {
     throw new Error(`${what}: the page reported problems:\n  ${problems.join('\n  ')}`);
   }
 }
+
+/** The parallel DOM (crates/rotlab/src/parallel_dom/): the page's controls as a screen reader
+ * and the keyboard reach them. `control(page, 'radio', 'the long arc')` is the element with
+ * that role and accessible name. */
+export const control = (page, role, name) => page.locator('#a11y').getByRole(role, { name, exact: true });
+
+/** Activates a control as assistive technology does: a click on the element itself (not a
+ * pointer at a place on the canvas), then the frames that follow. */
+export async function activate(page, locator) {
+  await locator.evaluate((el) => el.click());
+  await settle(page, 2);
+}
+
+/** Presses `key` `times` times with the keyboard focus on a control (a slider's arrow keys). */
+export async function press(page, locator, key, times = 1) {
+  await locator.focus();
+  for (let i = 0; i < times; i++) await page.keyboard.press(key);
+  await settle(page, 2);
+}

@@ -3,7 +3,7 @@
 
 import { before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { DRAG_LESSON, FIRST_LESSON, LESSONS, MIN_SHADED_PIXELS } from './lessons.mjs';
+import { DRAG_LESSON, FIGURES, MIN_SHADED_PIXELS, lessonIds } from './lessons.mjs';
 import {
   BACKENDS,
   assertNoProblems,
@@ -23,8 +23,8 @@ import {
   withBrowser,
 } from './helpers.mjs';
 
-const ids = Object.keys(LESSONS);
-const after_ = (id, step) => ids[(ids.indexOf(id) + step + ids.length) % ids.length];
+/** The lesson `step` places after `id` in the app's order `ids`, wrapping round. */
+const after_ = (ids, id, step) => ids[(ids.indexOf(id) + step + ids.length) % ids.length];
 
 /** Waits for the address bar's fragment (written at most every 250 ms). */
 async function waitForHash(page, hash) {
@@ -55,12 +55,13 @@ for (const backend of BACKENDS) {
     });
 
     test('Page Down, Page Up and the arrow keys change lesson, and the address follows', async () => {
+      const ids = await lessonIds(page);
       await page.focus('#rotlab-canvas');
       const historyLength = await page.evaluate(() => history.length);
       let id = 'gimbal-lock';
       for (const [key, step] of [['PageDown', 1], ['PageDown', 1], ['PageUp', -1], ['ArrowRight', 1], ['ArrowLeft', -1]]) {
         await page.keyboard.press(key);
-        id = after_(id, step);
+        id = after_(ids, id, step);
         await waitForLesson(page, id);
         await waitForHash(page, `#${id}`);
       }
@@ -76,13 +77,14 @@ for (const backend of BACKENDS) {
       await page.evaluate(() => {
         location.hash = '#no-such-lesson';
       });
-      await waitForLesson(page, FIRST_LESSON);
-      await waitForHash(page, `#${FIRST_LESSON}`);
+      const [first] = await lessonIds(page);
+      await waitForLesson(page, first);
+      await waitForHash(page, `#${first}`);
       assertNonBlank(await screenshot(page, `${backend.name}/bad-fragment`), 'after a bad fragment');
     });
 
     test(`dragging in the ${DRAG_LESSON} 3D view turns it`, async () => {
-      const colours = LESSONS[DRAG_LESSON].figure;
+      const colours = FIGURES[DRAG_LESSON] ?? [];
       assert.ok(colours.length > 0, `${DRAG_LESSON} has a 3D figure in lessons.mjs`);
       await page.evaluate((id) => {
         location.hash = `#${id}`;

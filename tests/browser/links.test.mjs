@@ -10,18 +10,21 @@ import { cp, mkdtemp, readdir, readFile, rename, rm, writeFile } from 'node:fs/p
 import { execFileSync } from 'node:child_process';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { ABOUT_BUTTON, CONTROLS, FIRST_LESSON, LESSONS, START_OVER_BUTTON } from './lessons.mjs';
+import { lessonIds } from './lessons.mjs';
 import {
   BACKENDS,
   DIST,
   REPO,
   VIEWPORT,
+  activate,
   assertNoProblems,
   assertNonBlank,
   dataset,
   differingFraction,
   launch,
+  control,
   openPage,
+  press,
   screenshot,
   settle,
   startServer,
@@ -45,36 +48,62 @@ async function waitForAddress(page) {
   return page.evaluate(() => location.href);
 }
 
-/** A point where the pointer hovers over nothing (the lesson list's empty foot). */
+/** A point where the pointer hovers over nothing (the lesson list's empty foot); a click there
+ * also takes egui's keyboard focus off the control last used, so that no focus ring differs
+ * between two screenshots. */
 const PARK = [10, 780];
 
-async function click(page, [x, y]) {
-  await page.mouse.click(x, y);
+/** The lesson's own controls that change a setting, in reading order, as the parallel DOM has
+ * them: in the panel that holds the lesson's title (its h1), so never the lesson list or the
+ * top bar. Radio buttons not chosen, checkboxes, toggles and sliders. */
+const lessonControls = (page) =>
+  page.evaluate(() => {
+    const region = document.querySelector('#a11y h1')?.closest('[role=group]');
+    const found = region?.querySelectorAll('input[type=radio]:not(:checked), input[type=checkbox], button[aria-pressed="false"], input[type=range]') ?? [];
+    return [...found].map((el) => ({ id: el.id, slider: el.type === 'range', name: el.getAttribute('aria-label') ?? el.textContent }));
+  });
+
+/** Uses the lesson's controls one after another, through the parallel DOM, until two of its
+ * settings differ from `start`; returns the names of the controls used. */
+async function changeTwoSettings(page, id, start) {
+  const used = [];
+  for (let n = 0; n < 12; n++) {
+    const next = (await lessonControls(page)).find((c) => !used.some((u) => u.id === c.id));
+    if (!next) break;
+    used.push(next);
+    const el = page.locator(`[id="${next.id}"]`);
+    if (next.slider) await press(page, el, 'ArrowRight', 3);
+    else await activate(page, el);
+    assert.equal((await dataset(page)).lesson, id, `${id}: using '${next.name}' kept the lesson`);
+    if (changedKeys(start, await lessonState(page)).length >= 2) break;
+  }
+  await page.mouse.click(...PARK);
   await settle(page, 3);
-  await page.mouse.move(...PARK);
-  await settle(page, 3);
+  return used.map((u) => u.name);
 }
 
 for (const backend of BACKENDS) {
   describe(`${backend.name}: links, history, memory, offline`, () => {
     const browser = useBrowser(backend.flags);
 
-    test('every lesson: two controls changed through the page, and the link opens the same view in a fresh browser', async () => {
+    test('every lesson: controls used through the parallel DOM, and the link opens the same view in a fresh browser', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
       const fresh = await launch(backend.flags);
       try {
-        for (const id of Object.keys(LESSONS)) {
-          const { clicks, viewport = VIEWPORT } = CONTROLS[id];
-          await page.setViewportSize(viewport);
+        await page.goto(`${server.url}?backend=${backend.query}`);
+        await waitUntilRunning(page);
+        for (const id of await lessonIds(page)) {
+          const viewport = VIEWPORT;
           await page.goto(`${server.url}?backend=${backend.query}#${id}`);
           await waitUntilRunning(page);
           await page.mouse.move(...PARK);
           const start = await lessonState(page);
-          for (const at of clicks) await click(page, at);
+          const used = await changeTwoSettings(page, id, start);
+          console.log(`${backend.name} ${id}: used ${JSON.stringify(used)}`);
           const state = await lessonState(page);
           const changed = changedKeys(start, state);
           if (id !== 'errata') {
-            assert.ok(changed.length >= 2, `${id}: clicking ${JSON.stringify(clicks)} changed ${JSON.stringify(changed)}; want two settings (update CONTROLS in lessons.mjs if the layout moved)`);
+            assert.ok(changed.length >= 2, `${id}: using ${JSON.stringify(used)} changed ${JSON.stringify(changed)}; want two settings`);
           }
           const link = await waitForAddress(page);
           assert.ok(id === 'errata' ? link.endsWith(`#errata`) : link.includes(`#${id}?v=1&`), `${id}: the address names the state: ${link}`);
@@ -103,7 +132,7 @@ for (const backend of BACKENDS) {
       }
     });
 
-    test('a change of lesson is a history entry; a slider drag is not; Back and Forward restore both', async () => {
+    test('a change of lesson is a history entry; moving a slider is not; Back and Forward restore both', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
       await page.goto(`${server.url}?backend=${backend.query}#basis-3d`);
       await waitUntilRunning(page);
@@ -113,23 +142,20 @@ for (const backend of BACKENDS) {
       await waitForLesson(page, 'euler-angles');
       await waitForAddress(page);
       assert.equal(await page.evaluate(() => history.length), length + 1, 'a new lesson, a new entry');
-      // Drag the yaw slider in many small moves: many states, one entry.
-      await page.mouse.move(880, 147);
-      await page.mouse.down();
-      for (let x = 880; x <= 960; x += 10) await page.mouse.move(x, 147);
-      await page.mouse.up();
-      await page.mouse.move(...PARK);
+      // Move the yaw slider in many small steps with the keyboard: many states, one entry.
+      await press(page, page.locator('#a11y').getByRole('slider', { name: /^Yaw .* slider$/ }), 'ArrowRight', 8);
+      await page.mouse.click(...PARK);
       await settle(page, 3);
       const dragged = await lessonState(page);
       const link = await waitForAddress(page);
-      assert.match(link, /#euler-angles\?v=1&attitude\.yaw_deg=/);
-      assert.equal(await page.evaluate(() => history.length), length + 1, 'the drag added no entry');
+      assert.match(link, /#euler-angles\?v=1&(.*&)?attitude\.yaw_deg=/);
+      assert.equal(await page.evaluate(() => history.length), length + 1, 'moving the slider added no entry');
       await page.goBack();
       await waitForLesson(page, 'basis-3d');
       await page.goForward();
       await waitForLesson(page, 'euler-angles');
       await settle(page, 3);
-      assert.deepEqual(await lessonState(page), dragged, 'Forward brings back the dragged state');
+      assert.deepEqual(await lessonState(page), dragged, 'Forward brings back the moved slider');
       assertNoProblems(problems, `${backend.name} history`);
       await page.close();
     });
@@ -138,7 +164,7 @@ for (const backend of BACKENDS) {
       const { page, problems } = await openPage(browser.context, server.url);
       await page.goto(`${server.url}?backend=${backend.query}#slerp`);
       await waitUntilRunning(page);
-      await click(page, CONTROLS.slerp.clicks[0]); // the long arc
+      await activate(page, control(page, 'radio', 'the long arc'));
       assert.equal((await lessonState(page)).arc, 'Long');
       await page.focus('#rotlab-canvas');
       await page.keyboard.press('PageDown');
@@ -152,12 +178,13 @@ for (const backend of BACKENDS) {
       await waitForLesson(page, 'slerp');
       assert.equal((await lessonState(page)).arc, 'Long', "slerp's setting is remembered");
       // Start over, in the About box.
-      await click(page, ABOUT_BUTTON);
-      await click(page, START_OVER_BUTTON);
-      await waitForLesson(page, FIRST_LESSON);
+      const [first] = await lessonIds(page);
+      await activate(page, control(page, 'button', 'About'));
+      await activate(page, control(page, 'button', 'Start over'));
+      await waitForLesson(page, first);
       await page.goto(`${server.url}?backend=${backend.query}`);
       await waitUntilRunning(page);
-      assert.equal((await dataset(page)).lesson, FIRST_LESSON, 'after Start over: the first lesson');
+      assert.equal((await dataset(page)).lesson, first, 'after Start over: the first lesson');
       await page.evaluate(() => {
         location.hash = '#slerp';
       });
@@ -169,6 +196,9 @@ for (const backend of BACKENDS) {
 
     test('mutated links never stop the app or leave the page blank', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
+      // Small: the page is read, and screenshots only checked for a drawn canvas, and a
+      // software-rendered frame costs by the pixel.
+      await page.setViewportSize({ width: 640, height: 480 });
       await page.goto(`${server.url}?backend=${backend.query}#gimbal-lock`);
       await waitUntilRunning(page);
       let seed = backend.name === 'WebGL2' ? 0x5eed0001 : 0x5eed0002;
@@ -185,8 +215,11 @@ for (const backend of BACKENDS) {
         '#quaternions?v=1&q1=0,1,0,0&step=5',
         '#basis-3d?{"axis":"Z","theta_deg":120}',
       ];
+      const ids = await lessonIds(page);
       const junk = ['%', '%zz', '&', '=', '?', '#', ',', 'NaN', '1e999', '-', '💥', '{', ']', 'v=2', '..', ' ', '%00'];
-      const links = 60;
+      // The link reader is the same Rust in both backends (and fuzzed natively in
+      // tests/app/random_input/): the second backend checks fewer links, for its drawing.
+      const links = backend === BACKENDS[0] ? 40 : 15;
       for (let n = 0; n < links; n++) {
         let link = pick(bases);
         for (let k = 0; k < 1 + Math.floor(random() * 3); k++) {
@@ -200,8 +233,8 @@ for (const backend of BACKENDS) {
         await settle(page, 2);
         const data = await dataset(page);
         assert.notEqual(data.state, 'error', `link ${n} stopped the app: ${link}`);
-        assert.ok(data.lesson in LESSONS, `link ${n} (${link}) left no lesson: ${data.lesson}`);
-        if (n % 15 === 14) assertNonBlank(await screenshot(page, `${backend.name}/mutated-link-${n}`), `after link ${n}: ${link}`);
+        assert.ok(ids.includes(data.lesson), `link ${n} (${link}) left no lesson: ${data.lesson}`);
+        if (n % 15 === 14 || n === links - 1) assertNonBlank(await screenshot(page, `${backend.name}/mutated-link-${n}`), `after link ${n}: ${link}`);
       }
       assertNoProblems(problems, `${backend.name} mutated links`);
       await page.close();

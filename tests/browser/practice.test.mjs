@@ -1,6 +1,7 @@
 // Practice on the web: the exercise a link names is the one the native build generates, for
 // every lesson's kinds (each lesson's exercises.txt, in crates/rotlab/src/lessons/<id>/, is the
-// committed list that the cargo tests check natively), in each backend.
+// committed list that the cargo tests check natively). Exercises are made by the same
+// WebAssembly whatever draws them, so one backend is enough: the first, WebGL2.
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -25,7 +26,7 @@ async function instances() {
   return lines;
 }
 
-for (const backend of BACKENDS) {
+for (const backend of BACKENDS.slice(0, 1)) {
   describe(`${backend.name}: practice`, () => {
     const browser = useBrowser(backend.flags);
 
@@ -33,6 +34,8 @@ for (const backend of BACKENDS) {
       const lines = await instances();
       assert.ok(lines.length >= 72, `the committed list has every lesson's kinds: ${lines.length} lines`);
       const { page, problems } = await openPage(browser.context, server.url);
+      // Small: only data-exercise is read, and a software-rendered frame costs by the pixel.
+      await page.setViewportSize({ width: 480, height: 480 });
       await page.goto(`${server.url}?backend=${backend.query}`);
       await waitUntilRunning(page);
       // Every kind, two numbers each (number 0 is the start; 2 needs the link).
