@@ -14,10 +14,15 @@
 // them gets the compressed bytes. Every response carries a strict Content-Security-Policy and the
 // other security headers below. Files named by their content hash (rotlab-<16 hex>.js|.wasm,
 // see scripts/stamp.mjs) are sent as immutable; everything else as no-cache.
+//
+// Faults it survives: a client that goes away mid-download (the file is closed at once), one
+// that stops reading (its connection is closed after SEND_TIMEOUT_MS without progress), and a
+// file that changes while it is sent (exactly the length measured on the open file is sent; a
+// file cut short ends the connection, never a short 200). A request line is logged to at most
+// LOG_TARGET_CHARS characters.
 
 import { createServer } from 'node:http';
-import { createReadStream } from 'node:fs';
-import { realpath, stat } from 'node:fs/promises';
+import { open, realpath, stat } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -76,6 +81,19 @@ const MIME = {
   '.webmanifest': 'application/manifest+json; charset=utf-8',
 };
 
+/** A connection that takes no data for this long while a response is sent is closed (nginx's
+ * send_timeout is 60 s). */
+export const SEND_TIMEOUT_MS = 60_000;
+
+/** The most of a request target that a log line quotes. */
+const LOG_TARGET_CHARS = 200;
+
+/** `target` as a log line quotes it: at most LOG_TARGET_CHARS characters. */
+function quoted(target) {
+  const t = String(target);
+  return t.length > LOG_TARGET_CHARS ? `${t.slice(0, LOG_TARGET_CHARS)}… (${t.length} characters)` : t;
+}
+
 /** A file named by its content (scripts/stamp.mjs): it never changes under that name. */
 const CONTENT_HASHED = /-[0-9a-f]{16}\.(js|wasm|css)$/;
 
@@ -118,14 +136,11 @@ function send(res, status, text, extra = {}) {
 class BadTarget extends Error {}
 
 /** The path a request target names, decoded and normalised ('/a/index.html'), with no '..'
- * left; throws BadTarget for a target that does not parse or decode. */
+ * left; throws BadTarget for a target that is not a path or does not decode. The target is read
+ * as a path, never as a URL: `//host/file` is the path /host/file, not a file on a host. */
 function targetPath(target) {
-  let pathname;
-  try {
-    pathname = new URL(target, 'http://localhost').pathname;
-  } catch {
-    throw new BadTarget('the target is not a valid URL');
-  }
+  if (!target.startsWith('/')) throw new BadTarget('the target is not a path');
+  const pathname = target.split(/[?#]/, 1)[0];
   let decoded;
   try {
     decoded = decodeURIComponent(pathname);
@@ -178,15 +193,45 @@ async function pickEncoding(realRoot, file, acceptEncoding) {
   return null;
 }
 
-export function createRotlabServer({ root, quiet = true }) {
+/** Sends `size` bytes of the open file `handle` (its length when opened): more if the file
+ * grew is never sent, and if it was cut short the connection is ended, not the response. The
+ * file is closed when the response ends or the client goes away. */
+function sendFile(res, handle, size, sendTimeoutMs) {
+  if (size === 0) {
+    handle.close().catch(() => {});
+    res.end();
+    return;
+  }
+  const stream = handle.createReadStream({ start: 0, end: size - 1, autoClose: true });
+  let sent = 0;
+  // Progress is a chunk read (the stream reads only as the client takes what was sent); none
+  // for sendTimeoutMs, and the client is cut off.
+  let progressed = Date.now();
+  const watchdog = setInterval(() => {
+    if (Date.now() - progressed > sendTimeoutMs) res.destroy();
+  }, Math.max(50, sendTimeoutMs / 4));
+  stream.on('data', (chunk) => {
+    sent += chunk.length;
+    progressed = Date.now();
+  });
+  stream.on('error', () => res.destroy());
+  stream.on('end', () => (sent === size ? res.end() : res.destroy()));
+  res.on('close', () => {
+    clearInterval(watchdog);
+    stream.destroy();
+  });
+  stream.pipe(res, { end: false });
+}
+
+export function createRotlabServer({ root, quiet = true, sendTimeoutMs = SEND_TIMEOUT_MS }) {
   root = path.resolve(root);
-  return createServer(async (req, res) => {
+  const server = createServer(async (req, res) => {
     const started = process.hrtime.bigint();
     let refused = null; // why a malformed request was answered 400: always logged, in one line
     res.on('finish', () => {
       if (quiet && !refused) return;
       const ms = Number(process.hrtime.bigint() - started) / 1e6;
-      const line = `${req.method} ${req.url} ${res.statusCode} ${ms.toFixed(1)} ms`;
+      const line = `${req.method} ${quoted(req.url)} ${res.statusCode} ${ms.toFixed(1)} ms`;
       if (refused) console.error(`rotlab server: ${line}: ${refused}`);
       else console.log(line);
     });
@@ -213,9 +258,18 @@ export function createRotlabServer({ root, quiet = true }) {
         send(res, 404, 'not found');
         return;
       }
-      const { info } = found;
-      const type = MIME[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
+      // The file itself and then its variant are opened, and their lengths measured on the
+      // open files: what is sent is what was measured, whatever happens to the names after.
       const variant = await pickEncoding(realRoot, file, String(req.headers['accept-encoding'] ?? ''));
+      const handle = await open(variant ? variant.file : found.file, 'r');
+      let info;
+      try {
+        info = await handle.stat();
+      } catch (err) {
+        await handle.close().catch(() => {});
+        throw err;
+      }
+      const type = MIME[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
       const etag = `"${info.size.toString(16)}-${Math.floor(info.mtimeMs).toString(16)}${variant ? `-${variant.encoding}` : ''}"`;
       const headers = {
         ...SECURITY_HEADERS,
@@ -227,29 +281,35 @@ export function createRotlabServer({ root, quiet = true }) {
         ETag: etag,
         'Last-Modified': info.mtime.toUTCString(),
         Vary: 'Accept-Encoding',
-        'Content-Length': String(variant ? variant.size : info.size),
+        'Content-Length': String(info.size),
       };
       if (variant) headers['Content-Encoding'] = variant.encoding;
-      if (req.headers['if-none-match'] === etag) {
-        delete headers['Content-Length'];
-        res.writeHead(304, headers);
+      if (req.headers['if-none-match'] === etag || req.method === 'HEAD') {
+        await handle.close();
+        if (req.method === 'HEAD') {
+          res.writeHead(200, headers);
+        } else {
+          delete headers['Content-Length'];
+          res.writeHead(304, headers);
+        }
         res.end();
         return;
       }
       res.writeHead(200, headers);
-      if (req.method === 'HEAD') {
-        res.end();
-        return;
-      }
-      createReadStream(variant ? variant.file : found.file)
-        .on('error', () => res.destroy())
-        .pipe(res);
+      sendFile(res, handle, info.size, sendTimeoutMs);
     } catch (err) {
       if (!res.headersSent) send(res, 500, 'internal error');
       else res.destroy();
-      console.error(`rotlab server: ${req.method} ${req.url}: ${err?.stack ?? err}`);
+      console.error(`rotlab server: ${req.method} ${quoted(req.url)}: ${err?.stack ?? err}`);
     }
   });
+  return server;
+}
+
+/** Whether `address` (as bound) is every interface: 0.0.0.0, ::, or 0.0.0.0 written as IPv6. */
+export function isEveryInterface(address) {
+  const plain = address.toLowerCase().replace(/^::ffff:/, '');
+  return plain === '0.0.0.0' || plain === '::' || plain === '0:0:0:0:0:0:0:0';
 }
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
@@ -277,7 +337,7 @@ if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.me
     const { address, family, port } = server.address();
     const host = family === 'IPv6' || family === 6 ? `[${address}]` : address;
     console.log(`rotlab: serving ${opts.root} at http://${host}:${port}/`);
-    if (address === '0.0.0.0' || address === '::') {
+    if (isEveryInterface(address)) {
       console.log(`rotlab: that is every network interface: other machines can reach it; on this one open http://127.0.0.1:${port}/`);
     }
   });

@@ -5,7 +5,8 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdir, mkdtemp, readdir, readFile, rm, symlink, writeFile } from 'node:fs/promises';
-import { request } from 'node:http';
+import { Agent, request } from 'node:http';
+import { appendFile, truncate } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { DIST, REPO, SERVER, startServer, useServer } from './helpers.mjs';
@@ -258,7 +259,7 @@ test('a malformed request target is answered 400 and logged in one line, even wi
   const root = await makeTree('malformed', { 'index.html': '<!DOCTYPE html>\n' });
   const s = runServer(['--root', root, '--port', '0', '--quiet']);
   const base = await s.url();
-  const targets = ['//[', '/%zz'];
+  const targets = ['/%zz', '/a%00b'];
   let stderr;
   try {
     for (const p of targets) {
@@ -308,4 +309,165 @@ test('the address printed is the one bound', async () => {
   } finally {
     await s.stop();
   }
+});
+
+/** Open file descriptors of this process (the in-process servers run in it). */
+const openFds = async () => (await readdir('/proc/self/fd')).length;
+
+/** Starts a GET of `pathname` and hands the response to `onResponse` with the request, without
+ * reading the body; resolves with whatever `onResponse` resolves with. */
+function startGet(base, pathname, onResponse, agent) {
+  const url = new URL(base);
+  return new Promise((resolve, reject) => {
+    const req = request({ host: url.hostname, port: url.port, path: pathname, agent }, (res) => {
+      Promise.resolve(onResponse(res, req)).then(resolve, reject);
+    });
+    req.on('error', (err) => (err.code === 'ECONNRESET' ? resolve('reset') : reject(err)));
+    req.end();
+  });
+}
+
+const MB = 1024 * 1024;
+
+test('downloads cut short close their files, and the server goes on serving', async () => {
+  const root = await makeTree('aborted', { 'index.html': '<!DOCTYPE html>\n' });
+  await writeFile(path.join(root, 'big.bin'), Buffer.alloc(8 * MB, 7));
+  const own = await startServer({ root });
+  try {
+    await get('/', { base: own.url }); // the first request opens what the server keeps open
+    const before = await openFds();
+    for (let i = 0; i < 100; i++) {
+      await startGet(own.url, '/big.bin', (res, req) =>
+        new Promise((resolve) => {
+          let got = 0;
+          res.on('data', (chunk) => {
+            got += chunk.length;
+            if (got >= MB) {
+              req.destroy();
+              resolve();
+            }
+          });
+          res.on('error', resolve);
+        }),
+      );
+    }
+    // The server learns of each close a moment later.
+    let after = await openFds();
+    for (let i = 0; i < 50 && after > before + 2; i++) {
+      await new Promise((r) => setTimeout(r, 100));
+      after = await openFds();
+    }
+    assert.ok(after <= before + 2, `open files before ${before}, after 100 cut downloads ${after}`);
+    const res = await get('/big.bin', { base: own.url });
+    assert.equal(res.status, 200);
+    assert.equal(res.bytes, 8 * MB, 'and a whole download still comes whole');
+  } finally {
+    await own.close();
+  }
+});
+
+test('a file that grows or shrinks while it is sent is never sent past its length or short', async () => {
+  const root = await makeTree('changing', { 'index.html': '<!DOCTYPE html>\n' });
+  const file = path.join(root, 'grows.bin');
+  const own = await startServer({ root });
+  const agent = new Agent({ keepAlive: true, maxSockets: 1 });
+  try {
+    // Grows: exactly Content-Length bytes come, and the next request on the same connection is
+    // answered as itself (extra bytes would be read as its response).
+    await writeFile(file, Buffer.alloc(8 * MB, 1));
+    const grown = await startGet(own.url, '/grows.bin', async (res) => {
+      res.pause();
+      await appendFile(file, Buffer.alloc(2 * MB, 2));
+      const chunks = [];
+      for await (const chunk of res) chunks.push(chunk);
+      return { length: Number(res.headers['content-length']), body: Buffer.concat(chunks) };
+    }, agent);
+    assert.equal(grown.length, 8 * MB);
+    assert.equal(grown.body.length, 8 * MB, 'no byte past Content-Length');
+    assert.ok(grown.body.every((b) => b === 1), 'only the bytes the file had when it was opened');
+    const next = await startGet(own.url, '/index.html', async (res) => {
+      const chunks = [];
+      for await (const chunk of res) chunks.push(chunk);
+      return { status: res.statusCode, body: Buffer.concat(chunks).toString() };
+    }, agent);
+    assert.deepEqual(next, { status: 200, body: '<!DOCTYPE html>\n' }, 'the next response on the connection');
+
+    // Shrinks: the response does not end as if whole.
+    await writeFile(file, Buffer.alloc(8 * MB, 3));
+    const shrunk = await startGet(own.url, '/grows.bin', async (res) => {
+      res.pause();
+      await truncate(file, 1000);
+      let got = 0;
+      const ended = await new Promise((resolve) => {
+        res.on('data', (chunk) => (got += chunk.length));
+        res.on('end', () => resolve(res.complete));
+        res.on('error', () => resolve(false));
+        res.on('aborted', () => resolve(false));
+        res.resume();
+      });
+      return { complete: ended, got, length: Number(res.headers['content-length']) };
+    });
+    assert.equal(shrunk.length, 8 * MB);
+    assert.ok(shrunk === 'reset' || (!shrunk.complete && shrunk.got < shrunk.length), `a file cut short is not a complete 200: ${JSON.stringify(shrunk)}`);
+  } finally {
+    agent.destroy();
+    await own.close();
+  }
+});
+
+test('a client that stops reading is cut off after the send timeout', async () => {
+  const root = await makeTree('stalled', { 'index.html': '<!DOCTYPE html>\n' });
+  await writeFile(path.join(root, 'big.bin'), Buffer.alloc(32 * MB, 5));
+  const { createRotlabServer } = await import(SERVER);
+  const server = createRotlabServer({ root, sendTimeoutMs: 500 });
+  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+  // The server's side of the connection: a client that reads nothing never sees it close.
+  const closed = new Promise((resolve) => server.on('connection', (socket) => socket.on('close', resolve)));
+  const url = new URL(`http://127.0.0.1:${server.address().port}/big.bin`);
+  const req = request({ host: url.hostname, port: url.port, path: url.pathname }, (res) => res.pause());
+  req.on('error', () => {});
+  req.end();
+  try {
+    const started = Date.now();
+    const gaveUp = new Promise((resolve) => setTimeout(() => resolve('still open'), 10_000));
+    const outcome = await Promise.race([closed.then(() => Date.now() - started), gaveUp]);
+    assert.notEqual(outcome, 'still open', 'the server closed the connection of a client that reads nothing');
+    assert.ok(outcome >= 400, `not before the timeout: ${outcome} ms`);
+  } finally {
+    req.destroy();
+    server.closeAllConnections();
+    await new Promise((resolve) => server.close(resolve));
+  }
+});
+
+test('a target is a path: a leading // names no host', async () => {
+  const root = await makeTree('slashes', { 'index.html': '<!DOCTYPE html>\n', 'sub/file.txt': 'sub\n' });
+  const own = await startServer({ root });
+  try {
+    const sub = await get('//sub/file.txt', { base: own.url });
+    assert.equal(sub.status, 200, '//sub/file.txt is /sub/file.txt');
+    assert.equal(sub.body, 'sub\n');
+    assert.equal((await get('//evil.example/index.html', { base: own.url })).status, 404, 'not /index.html of another host');
+  } finally {
+    await own.close();
+  }
+});
+
+test('every interface written as IPv6 gets the warning; a long bad target is logged short', async () => {
+  const root = await makeTree('warned', { 'index.html': '<!DOCTYPE html>\n' });
+  const s = runServer(['--root', root, '--port', '0', '--quiet', '--host', '::ffff:0.0.0.0']);
+  let out;
+  try {
+    const url = await s.url();
+    const port = new URL(url).port;
+    const long = `/${'%zz'.repeat(5000)}`;
+    assert.equal((await get(long, { base: `http://127.0.0.1:${port}/` })).status, 400);
+  } finally {
+    out = await s.stop();
+  }
+  assert.match(out.stdout, /every network interface/, `the warning for ::ffff:0.0.0.0:\n${out.stdout}`);
+  const lines = out.stderr.split('\n').filter(Boolean);
+  assert.equal(lines.length, 1, out.stderr.slice(0, 500));
+  assert.ok(lines[0].length < 400, `one short line, not ${lines[0].length} characters`);
+  assert.match(lines[0], /\(15001 characters\)/, 'it says how long the target was');
 });
