@@ -5,10 +5,11 @@
 //
 //   node scripts/compress.mjs [DIR]        (default dist/, what scripts/web.sh builds)
 
-import { readdir, readFile, writeFile, rm } from 'node:fs/promises';
+import { readdir, readFile, rm } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { constants, gzipSync, brotliCompressSync } from 'node:zlib';
+import { writeAtomically } from './files.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const dir = path.resolve(process.argv[2] ?? path.join(here, '..', 'dist'));
@@ -27,10 +28,9 @@ async function files(folder) {
 
 const kb = (n) => `${(n / 1024).toFixed(1)} KiB`;
 const names = await files(dir);
-for (const name of names.filter((n) => n.endsWith('.gz') || n.endsWith('.br'))) {
-  await rm(path.join(dir, name)); // stale variants of an earlier build
-}
-for (const name of names.filter((n) => !n.endsWith('.gz') && !n.endsWith('.br'))) {
+const plain = names.filter((n) => !n.endsWith('.gz') && !n.endsWith('.br'));
+const written = new Set();
+for (const name of plain) {
   if (!COMPRESSIBLE.has(path.extname(name))) continue;
   const file = path.join(dir, name);
   const raw = await readFile(file);
@@ -43,7 +43,13 @@ for (const name of names.filter((n) => !n.endsWith('.gz') && !n.endsWith('.br'))
       [constants.BROTLI_PARAM_MODE]: name.endsWith('.wasm') ? constants.BROTLI_MODE_GENERIC : constants.BROTLI_MODE_TEXT,
     },
   });
-  await writeFile(`${file}.gz`, gz);
-  await writeFile(`${file}.br`, br);
+  // Each replaces the earlier build's copy in one rename: a server never sees a part of one.
+  await writeAtomically(`${file}.gz`, gz);
+  await writeAtomically(`${file}.br`, br);
+  written.add(`${name}.gz`).add(`${name}.br`);
   console.log(`  ${name}: ${kb(raw.length)} raw, ${kb(gz.length)} gzip, ${kb(br.length)} brotli`);
+}
+// Variants of files that are gone or too small now, from an earlier build.
+for (const name of names.filter((n) => (n.endsWith('.gz') || n.endsWith('.br')) && !written.has(n))) {
+  await rm(path.join(dir, name));
 }

@@ -16,9 +16,10 @@
 // stamps the freshly copied page (an older hashed copy of main.js or style.css is deleted).
 
 import { createHash } from 'node:crypto';
-import { readdir, readFile, rename, rm, writeFile } from 'node:fs/promises';
+import { readdir, readFile, rename, rm } from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { writeAtomically } from './files.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const dir = path.resolve(process.argv[2] ?? path.join(here, '..', 'dist'));
@@ -56,7 +57,7 @@ async function rewrite(file, replacements) {
     if (!text.includes(from)) fail(`${file} does not name ${from}`);
     text = text.split(from).join(to);
   }
-  await writeFile(path.join(dir, file), text);
+  await writeAtomically(path.join(dir, file), text);
 }
 
 const js = await hashed('rotlab.js', 'rotlab', '.js');

@@ -87,6 +87,26 @@ copy_page() {
   done
 }
 
+# A build is made in a folder beside dist/ and then renamed into its place, so that a server
+# running on dist/ meanwhile (scripts/serve.mjs) serves the old build or the new one, never a
+# half-written file or a page that names files not yet there. The two renames leave dist/
+# missing for an instant (Linux's atomic exchange of two folders has no portable command).
+staging() {
+  local folder="$1.staging"
+  rm -rf "$folder"
+  mkdir -p "$folder"
+  echo "$folder"
+}
+
+swap_in() {
+  local staged="$1" live="$2"
+  rm -rf "$live.old"
+  if [ -e "$live" ]; then mv "$live" "$live.old"; fi
+  mv "$staged" "$live"
+  rm -rf "$live.old"
+  echo "$live"
+}
+
 stamp() {
   say "naming the module by its content and writing the service worker's list (scripts/stamp.mjs)"
   node scripts/stamp.mjs "$DIST"
@@ -109,8 +129,8 @@ build() {
   [ -f "$wasm" ] || die "cargo did not produce $wasm"
 
   say "generating the JavaScript glue (wasm-bindgen --target web)"
-  rm -rf "$DIST"
-  mkdir -p "$DIST"
+  local live="$DIST"
+  DIST="$(staging "$live")"
   "$WASM_BINDGEN" --target web --no-typescript --remove-name-section --remove-producers-section \
     --out-dir "$DIST" --out-name rotlab "$wasm"
 
@@ -126,6 +146,7 @@ build() {
   copy_page
   stamp
   compress
+  DIST="$(swap_in "$DIST" "$live")"
   say "built $DIST"
 }
 
@@ -135,10 +156,13 @@ page() {
     || die "no build in $DIST to copy the page into: run bash scripts/web.sh build first"
   need_node "$NODE_MIN"
   say "replacing the page in $DIST with web/ (the module stays)"
-  find "$DIST" -mindepth 1 -maxdepth 1 ! -regex '.*/rotlab-[0-9a-f]*\.\(js\|wasm\)' -exec rm -rf {} +
+  local live="$DIST"
+  DIST="$(staging "$live")"
+  cp -p "$live"/rotlab-*.js "$live"/rotlab-*.wasm "$DIST/"
   copy_page
   stamp
   compress
+  DIST="$(swap_in "$DIST" "$live")"
   say "updated $DIST"
 }
 
