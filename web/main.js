@@ -213,12 +213,56 @@ function setLink(rel, href, type) {
 /** The service worker (sw.js) keeps a copy of the app for visits with no network. Registered
  * after the first frame, when the browser is idle: installing it reads every file into its
  * cache (measured: registering it before the first frame slowed that frame by about 80 ms), and
- * without it the app still works online, so a failure is only a warning. */
+ * without it the app still works online, so a failure is only a warning. An install that fails
+ * (a file of the new build missing, the network gone midway) leaves the build before in
+ * charge, and the page says so in one line (#update); so it does when a new build has taken
+ * over and a reload would show it. */
 function registerWorker() {
   if (!('serviceWorker' in navigator)) return;
-  navigator.serviceWorker.register('sw.js').catch((err) => {
-    console.warn(`rotlab: no offline copy (the service worker did not register: ${err?.message ?? err})`);
+  const hadController = !!navigator.serviceWorker.controller;
+  navigator.serviceWorker
+    .register('sw.js')
+    .then((registration) => {
+      const watch = (worker) => {
+        if (!worker) return;
+        let installed = false;
+        worker.addEventListener('statechange', () => {
+          if (worker.state !== 'redundant') installed ||= worker.state !== 'installing';
+          else if (!installed) installFailed();
+        });
+      };
+      watch(registration.installing);
+      registration.addEventListener('updatefound', () => watch(registration.installing));
+    })
+    .catch((err) => {
+      console.warn(`rotlab: no offline copy (the service worker did not register: ${err?.message ?? err})`);
+    });
+  navigator.serviceWorker.addEventListener('controllerchange', () => {
+    if (hadController) say('A new version of rotlab is ready: reload the page to use it.');
   });
+}
+
+/** Said when a new build's install failed: seen by the page as its worker turning redundant,
+ * or told by the worker (it may fail before this page is watching). */
+function installFailed() {
+  say(
+    navigator.serviceWorker.controller
+      ? 'rotlab could not download its update (a file was missing or the network dropped). This copy keeps working, offline too; reloading tries again.'
+      : 'rotlab could not keep a copy for use offline (a file was missing or the network dropped). It works online; reloading tries again.',
+  );
+}
+
+if ('serviceWorker' in navigator) {
+  navigator.serviceWorker.addEventListener('message', (event) => {
+    if (event.data?.rotlab === 'install-failed') installFailed();
+  });
+}
+
+/** One line at the foot of the page (#update), for news about the offline copy. */
+function say(text) {
+  const line = $('update');
+  line.textContent = text;
+  line.hidden = false;
 }
 
 window.addEventListener('error', (event) => {

@@ -1,13 +1,22 @@
 // rotlab's service worker: after the first visit the app opens and every lesson works with no
 // network. scripts/stamp.mjs writes this file into the build with BUILD (a hash of every file
-// it lists) and FILES filled in; every file the page loads carries its content hash in its name,
-// so a new build is a new cache, installed in one step, and the old one is deleted.
+// it lists) and FILES filled in; every file the page loads but the page itself carries its
+// content hash in its name.
 //
-// - The page itself (index.html; the manifest and icons, read after the first frame): network
-//   first, so a reload picks up a new build at once; the cached copy when the network is gone.
-// - Hashed files (rotlab-<hash>.js and .wasm, main-<hash>.js, style-<hash>.css): from the cache
-//   first; they never change under their name. Asking the network for main.js and style.css
-//   too, as before they were hashed, made a repeat visit's start about 20 ms later.
+// A build changes only whole, as Workbox's precache does (README, "Offline"):
+// - install: every file of the build into its own cache; the files without a hash in their
+//   name (index.html, the manifest, icons) fetched past the HTTP cache, which could hold another
+//   build's; a hashed name is one content, so its copy may come from the HTTP cache (the page
+//   has just downloaded the module: not twice), as Workbox does for URLs with their revision in
+//   them. If one fails, the install fails, its cache is deleted, and the build before stays in
+//   charge (the page says the update failed);
+// - activate: only then does the new build take over, and older builds' caches go;
+// - navigations (any query or fragment) are answered with the active build's own index.html,
+//   never one fetched for a newer build; hashed files from its cache; nothing fetched at run
+//   time is put in the cache, so it holds exactly the build's files, however many URLs are
+//   visited.
+// A new build is installed in the background while the old one runs; the reload after it has
+// taken over is wholly the new one.
 
 const BUILD = '__BUILD__';
 const FILES = __FILES__;
@@ -16,12 +25,19 @@ const HASHED = /-[0-9a-f]{16}\.(js|wasm|css)$/;
 
 self.addEventListener('install', (event) => {
   event.waitUntil(
-    caches
-      .open(CACHE)
-      // A hashed file never changes under its name, so the copy the page has just downloaded
-      // (HTTP cache, immutable) is taken; the rest is revalidated, so it matches this build.
-      .then((cache) => cache.addAll(FILES.map((f) => new Request(f, { cache: HASHED.test(f) ? 'default' : 'no-cache' }))))
-      .then(() => self.skipWaiting()),
+    (async () => {
+      const cache = await caches.open(CACHE);
+      try {
+        await cache.addAll(FILES.map((f) => new Request(f, { cache: HASHED.test(f) ? 'default' : 'reload' })));
+      } catch (err) {
+        await caches.delete(CACHE); // no half of a build left behind
+        // The pages open now say so (main.js); the build before goes on serving them.
+        const pages = await self.clients.matchAll({ type: 'window', includeUncontrolled: true });
+        for (const page of pages) page.postMessage({ rotlab: 'install-failed', reason: String(err?.message ?? err) });
+        throw err;
+      }
+      await self.skipWaiting();
+    })(),
   );
 });
 
@@ -34,32 +50,18 @@ self.addEventListener('activate', (event) => {
   );
 });
 
-/** The cached copy of `request`; for a page navigation (any fragment or query), index.html. */
-async function cached(request) {
+/** This build's copy of `request`: for a page navigation (any query or fragment), its
+ * index.html; for a file of the build, that file. */
+async function fromBuild(request) {
   const cache = await caches.open(CACHE);
-  const hit = await cache.match(request, { ignoreSearch: request.mode === 'navigate' });
-  if (hit) return hit;
   if (request.mode === 'navigate') return cache.match('./');
-  return undefined;
+  return cache.match(request, { ignoreSearch: false });
 }
 
-async function networkFirst(request) {
-  try {
-    const response = await fetch(request);
-    if (response.ok && request.method === 'GET') {
-      const cache = await caches.open(CACHE);
-      await cache.put(request, response.clone()).catch(() => {});
-    }
-    return response;
-  } catch (err) {
-    const hit = await cached(request);
-    if (hit) return hit;
-    throw err;
-  }
-}
-
-async function cacheFirst(request) {
-  const hit = await cached(request);
+async function respond(request) {
+  const hit = await fromBuild(request);
+  // Anything else (or a build whose cache the browser evicted) goes to the network, and stays
+  // out of the cache.
   return hit ?? fetch(request);
 }
 
@@ -67,5 +69,5 @@ self.addEventListener('fetch', (event) => {
   const request = event.request;
   const url = new URL(request.url);
   if (request.method !== 'GET' || url.origin !== self.location.origin) return;
-  event.respondWith(HASHED.test(url.pathname) ? cacheFirst(request) : networkFirst(request));
+  event.respondWith(respond(request));
 });

@@ -86,7 +86,9 @@ for (const backend of BACKENDS) {
   describe(`${backend.name}: links, history, memory, offline`, () => {
     const browser = useBrowser(backend.flags);
 
-    test('every lesson: controls used through the parallel DOM, and the link opens the same view in a fresh browser', async () => {
+    // A link gives a state, which is the same whatever draws it; each backend's drawing of every
+    // lesson is checked in backends.test.mjs. So this walk runs once, in the first backend.
+    test('every lesson: controls used through the parallel DOM, and the link opens the same view in a fresh browser', { skip: backend !== BACKENDS[0] && 'the first backend covers it' }, async () => {
       const { page, problems } = await openPage(browser.context, server.url);
       const fresh = await launch(backend.flags);
       try {
@@ -320,31 +322,94 @@ async function anotherBuild() {
   return { dir, js: after.find((n) => /^rotlab-[0-9a-f]{16}\.js$/.test(n)), old: js };
 }
 
-test('a new build replaces the cached one on the next reload', async () => {
+/** The paths of the build's own files this page has loaded (performance entries), less the
+ * worker and the query. */
+const loadedFiles = (page) =>
+  page.evaluate(() => [...new Set(performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname.slice(1)))].filter((p) => p && p !== 'sw.js'));
+
+/** The content-hashed files among them (the module, its glue, main.js, style.css): which build
+ * the page is. */
+const loadedBuild = async (page) => (await loadedFiles(page)).filter((f) => /-[0-9a-f]{16}\.(js|wasm|css)$/.test(f)).sort();
+
+/** Serves a copy of build A from a server of its own, opens it, and waits until its worker has
+ * taken the page; then `fn` runs with the served folder, the page and the rest. */
+async function withInstalledBuild(backend, fn) {
   const served = await mkdtemp(path.join(tmpdir(), 'rotlab-served-'));
-  const b = await anotherBuild();
   const own = await startServer({ root: served });
+  const b = await anotherBuild();
   try {
     await cp(DIST, served, { recursive: true });
-    await withBrowser(BACKENDS[0].flags, async (context) => {
+    await withBrowser(backend.flags, async (context) => {
       const { page, problems } = await openPage(context, own.url);
-      await page.goto(`${own.url}?backend=webgl`);
+      await page.goto(`${own.url}?backend=${backend.query}`);
       await waitUntilRunning(page);
-      const [oldCache] = await waitForWorker(page);
-      // The server now has build B only.
-      for (const name of await readdir(served)) await rm(path.join(served, name), { recursive: true });
-      await cp(b.dir, served, { recursive: true });
-      await page.reload();
-      await waitUntilRunning(page);
-      const glue = await page.evaluate(() => performance.getEntriesByType('resource').map((e) => new URL(e.name).pathname));
-      assert.ok(glue.includes(`/${b.js}`), `the reload loaded build B's ${b.js}: ${glue.join(', ')}`);
-      assert.ok(!glue.includes(`/${b.old}`), `and not the old ${b.old}`);
-      await page.waitForFunction((old) => caches.keys().then((k) => k.length === 1 && k[0] !== old), oldCache, { timeout: 30_000, polling: 200 });
-      assertNoProblems(problems, 'new build');
+      const [cacheA] = await waitForWorker(page);
+      await fn({ served, own, b, page, problems, context, cacheA });
     });
   } finally {
     await own.close();
     await rm(served, { recursive: true, force: true });
     await rm(b.dir, { recursive: true, force: true });
   }
-});
+}
+
+/** Replaces what `served` holds by build B's files, less those `without` names. */
+async function deploy(served, b, without = () => false) {
+  for (const name of await readdir(served)) await rm(path.join(served, name), { recursive: true });
+  await cp(b.dir, served, { recursive: true, filter: (src) => !without(path.basename(src)) });
+}
+
+for (const backend of BACKENDS) {
+  test(`${backend.name}: a new build with a file missing: the old one goes on, offline too, and the page says so`, () =>
+    withInstalledBuild(backend, async ({ served, b, page, problems, context, cacheA }) => {
+      const buildA = await loadedBuild(page);
+      // B's glue is new (its module is A's, by content: the name is the same, and the browser
+      // may take it from its HTTP cache); without it, B cannot be installed.
+      await deploy(served, b, (name) => name === b.js || name.startsWith(`${b.js}.`));
+      await page.reload();
+      await waitUntilRunning(page);
+      assert.deepEqual(await loadedBuild(page), buildA, 'the reload is build A, whole');
+      await page.locator('#update').waitFor({ state: 'visible', timeout: 30_000 });
+      assert.match(await page.locator('#update').innerText(), /could not download its update/);
+      assert.deepEqual(await page.evaluate(() => caches.keys()), [cacheA], "the failed build left no cache");
+      await context.setOffline(true);
+      await page.reload();
+      const data = await waitUntilRunning(page);
+      assert.equal(data.backend, backend.expect, 'offline, build A starts');
+      assertNoProblems(problems, `${backend.name} failed update`);
+    }));
+}
+
+test('a complete new build takes over whole: the page is A, then, once B is in, wholly B', () =>
+  withInstalledBuild(BACKENDS[0], async ({ served, b, page, problems, cacheA }) => {
+    const buildA = await loadedBuild(page);
+    await deploy(served, b);
+    const filesB = (await readdir(served)).filter((n) => !/\.(gz|br)$/.test(n));
+    // The reload while B installs is still A, every file of it.
+    await page.reload();
+    await waitUntilRunning(page);
+    assert.deepEqual(await loadedBuild(page), buildA, 'while B installs, the page is wholly A');
+    await page.waitForFunction((old) => caches.keys().then((k) => k.length === 1 && k[0] !== old), cacheA, { timeout: 30_000, polling: 200 });
+    await page.locator('#update').waitFor({ state: 'visible', timeout: 10_000 });
+    assert.match(await page.locator('#update').innerText(), /new version of rotlab is ready/);
+    await page.reload();
+    await waitUntilRunning(page);
+    const loaded = await loadedFiles(page);
+    assert.ok(loaded.includes(b.js), `the reload loaded build B's ${b.js}: ${loaded.join(', ')}`);
+    const foreign = loaded.filter((f) => !filesB.includes(f));
+    assert.deepEqual(foreign, [], 'every file the page loaded is build B\'s');
+    assertNoProblems(problems, 'new build');
+  }));
+
+test('forty visits with a new query leave the cache as it was', () =>
+  withInstalledBuild(BACKENDS[0], async ({ own, page, cacheA }) => {
+    const size = () => page.evaluate((name) => caches.open(name).then((c) => c.keys()).then((k) => k.length), cacheA);
+    const before = await size();
+    for (let n = 0; n < 40; n++) await page.evaluate((u) => fetch(u).then((r) => r.text()), `${own.url}?ref=${n}`);
+    for (let n = 40; n < 43; n++) {
+      await page.goto(`${own.url}?ref=${n}`);
+      await waitUntilRunning(page);
+    }
+    assert.equal(await size(), before, 'the same entries: only the build\'s files');
+    assert.deepEqual(await page.evaluate(() => caches.keys()), [cacheA]);
+  }));
