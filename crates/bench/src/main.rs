@@ -62,6 +62,24 @@ struct FramesArgs {
     idle_pair: bool,
 }
 
+/// Prints one line of a table. A reader that stops reading (`rotlab-bench frames | head`)
+/// ends the program quietly, not with a panic.
+macro_rules! out {
+    ($($arg:tt)*) => { print_line(&format!($($arg)*)) };
+}
+
+fn print_line(line: &str) {
+    use std::io::Write as _;
+    let mut stdout = std::io::stdout().lock();
+    if let Err(e) = writeln!(stdout, "{line}").and_then(|()| stdout.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: could not write the table: {e}");
+        std::process::exit(1);
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -220,14 +238,14 @@ fn frames(a: &FramesArgs) -> Result<(), String> {
     }
     let text_page = rows[1].1.median_ms;
     let [text_page_first, _] = rows[1].3;
-    println!("| page | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) | × text page | first frame ms | its egui ms | first frame × text page's | link + exercise ms (median) |");
-    println!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    out!("| page | median ms | p95 ms | egui ms (median) | prepare ms (median) | GPU wait ms (median) | × text page | first frame ms | its egui ms | first frame × text page's | link + exercise ms (median) |");
+    out!("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     // Lessons first, in the app's order, then the two floors (which have no link).
     for (name, s, [egui, prepare, gpu], [first, first_egui], extras) in
         rows[2..].iter().chain(&rows[..2])
     {
         let extras = extras.map_or("–".to_owned(), |ms| format!("{ms:.3}"));
-        println!(
+        out!(
             "| {name} | {:.2} | {:.2} | {egui:.2} | {prepare:.2} | {gpu:.2} | {:.2} | {first:.1} | {first_egui:.1} | {:.2} | {extras} |",
             s.median_ms,
             s.p95_ms,
@@ -235,7 +253,7 @@ fn frames(a: &FramesArgs) -> Result<(), String> {
             first / text_page_first,
         );
     }
-    println!(
+    out!(
         "\n{frames} frames per page at {}x{} on {adapter}; the text page has {longest} characters, as many as the longest lesson{}",
         size[0],
         size[1],
@@ -254,8 +272,8 @@ fn idle_pair(a: &FramesArgs) -> Result<(), String> {
     let (frames, size) = (a.frames as usize, a.size);
     // Two entries of the side panel's lesson list (points, at any window of 760+ points wide).
     let hovers = [egui::pos2(100.0, 140.0), egui::pos2(100.0, 163.0)];
-    println!("| lesson | figures | idle figure: median ms | figure removed: median ms | ratio |");
-    println!("|---|---:|---:|---:|---:|");
+    out!("| lesson | figures | idle figure: median ms | figure removed: median ms | ratio |");
+    out!("|---|---:|---:|---:|---:|");
     let mut adapter = String::new();
     for lesson in lessons(a) {
         let start = |drop_figures| -> Result<Page, String> {
@@ -282,12 +300,12 @@ fn idle_pair(a: &FramesArgs) -> Result<(), String> {
             }
         }
         let [removed, idle] = times.map(|t| stats(&t).median_ms);
-        println!(
+        out!(
             "| {lesson} | {figures} | {idle:.2} | {removed:.2} | {:.2} |",
             idle / removed
         );
     }
-    println!(
+    out!(
         "\n{frames} frames per side at {}x{} on {adapter}; the pointer moves between two lesson-list entries every frame",
         size[0], size[1]
     );

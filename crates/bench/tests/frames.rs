@@ -191,3 +191,18 @@ fn no_adapter_is_a_runtime_failure() {
     let want = "error: could not start a GPU device for offscreen rendering: ";
     assert!(stderr.starts_with(want), "{stderr}");
 }
+
+#[test]
+fn a_reader_that_went_away_is_not_a_crash() {
+    // `rotlab-bench frames | head -1`: the table's later lines meet a closed pipe.
+    let (reader, writer) = std::io::pipe().expect("a pipe");
+    drop(reader);
+    let o = Command::new(env!("CARGO_BIN_EXE_rotlab-bench"))
+        .args(["frames", "--frames=1", "--lesson=errata", "--size=400x300"])
+        .stdout(writer)
+        .output()
+        .expect("rotlab-bench runs");
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}

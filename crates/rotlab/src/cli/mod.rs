@@ -34,6 +34,7 @@ pub mod math;
 mod native;
 
 pub use math::MathCommand;
+pub use native::StateFile;
 
 /// A size in pixels as `--size` takes it, `WIDTHxHEIGHT`, each from 200 to 8192.
 pub fn parse_size(s: &str) -> Result<[u32; 2], String> {
@@ -161,6 +162,37 @@ fn parse_png_path(s: &str) -> Result<PathBuf, String> {
     }
 }
 
+/// Writes `bytes` to stdout. A reader that stops reading (`rotlab quat norm 3,4,0,0 | true`) is
+/// not a failure: the rest is not wanted.
+fn write_stdout(bytes: &[u8]) -> Result<(), Failure> {
+    let mut stdout = std::io::stdout().lock();
+    match stdout.write_all(bytes).and_then(|()| stdout.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(Failure::Runtime(format!("could not write to stdout: {e}")))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Writes `bytes` to `path` whole or not at all: into a temporary file in the same folder,
+/// flushed and synced to disk, then renamed over `path`. On any error the file at `path` is as
+/// it was, and the temporary file is gone.
+pub fn write_atomically(path: &std::path::Path, bytes: &[u8]) -> std::io::Result<()> {
+    let name = path.file_name().unwrap_or_default().to_string_lossy();
+    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let written = (|| {
+        let mut file = std::fs::File::create_new(&temporary)?;
+        file.write_all(bytes)?;
+        file.flush()?;
+        file.sync_all()?;
+        std::fs::rename(&temporary, path)
+    })();
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temporary);
+    }
+    written
+}
+
 /// Why a command failed, and so its exit status.
 enum Failure {
     /// Bad input found after parsing (the math): status 2.
@@ -178,12 +210,15 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         None => native::open_window(&cli.window).map_err(Failure::Runtime),
         Some(Command::Render(a)) => native::render(&a),
-        Some(Command::Math(m)) => m.run().map(|out| println!("{out}")).map_err(Failure::Input),
+        Some(Command::Math(m)) => m
+            .run()
+            .map_err(Failure::Input)
+            .and_then(|out| write_stdout(format!("{out}\n").as_bytes())),
         Some(Command::Completions { shell }) => {
-            let mut out = std::io::stdout().lock();
-            clap_complete::generate(shell, &mut Cli::command(), "rotlab", &mut out);
-            out.flush()
-                .map_err(|e| Failure::Runtime(format!("could not write the script: {e}")))
+            // Made whole first: clap_complete panics on a failed write.
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "rotlab", &mut script);
+            write_stdout(&script)
         }
     };
     match result {

@@ -183,3 +183,63 @@ fn figures_take_the_msaa_path_of_their_adapter() {
         "4× blends edges: {c4} colours against {c1} without MSAA"
     );
 }
+
+#[test]
+fn a_write_that_fails_part_way_leaves_the_old_png_and_exits_1() {
+    let out = temp_png("kept");
+    let dir = out.parent().unwrap().to_owned();
+    let good = render("errata", &["--size", "320x240"], "kept-first");
+    good.save(&out).expect("a good PNG to keep");
+    let before = std::fs::read(&out).unwrap();
+    // A file-size limit of 8 KiB, with SIGXFSZ ignored so that the write fails with EFBIG, as it
+    // would on a full disk: the new, larger PNG cannot be written.
+    let status = Command::new("bash")
+        .args(["-c", "ulimit -f 8; trap '' XFSZ; exec \"$0\" \"$@\""])
+        .arg(env!("CARGO_BIN_EXE_rotlab"))
+        .args(["render", "--lesson", "slerp", "--size", "800x600", "--out"])
+        .arg(&out)
+        .env("MESA_SHADER_CACHE_DISABLE", "true")
+        .output()
+        .expect("run rotlab under a file-size limit");
+    let stderr = String::from_utf8_lossy(&status.stderr);
+    assert_eq!(status.status.code(), Some(1), "{stderr}");
+    assert!(stderr.starts_with("error: could not write"), "{stderr}");
+    assert_eq!(
+        std::fs::read(&out).unwrap(),
+        before,
+        "the old PNG is as it was"
+    );
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "no temporary file left: {left:?}");
+}
+
+#[test]
+fn what_the_window_remembers_is_saved_whole_or_not_at_all() {
+    use rotlab::cli::StateFile;
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("state-file");
+    let _ = std::fs::remove_dir_all(&dir);
+    let file = StateFile::at(dir.join("state.json"));
+    assert_eq!(file.load(), None, "nothing saved yet");
+    file.save(r#"{"v":1,"lesson":"slerp"}"#).expect("saved");
+    file.save(r#"{"v":1,"lesson":"cost"}"#)
+        .expect("saved again");
+    assert_eq!(file.load().as_deref(), Some(r#"{"v":1,"lesson":"cost"}"#));
+    // A save that cannot be put in place (a folder stands at the path) fails, and leaves what
+    // was there and no temporary file.
+    let blocked = dir.join("blocked");
+    std::fs::create_dir_all(blocked.join("inside")).unwrap();
+    assert!(StateFile::at(blocked.clone()).save("{}").is_err());
+    assert!(blocked.join("inside").is_dir(), "the folder is as it was");
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    let mut sorted = names.clone();
+    sorted.sort();
+    assert_eq!(sorted, ["blocked", "state.json"], "no temporary file left");
+}

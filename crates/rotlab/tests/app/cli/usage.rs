@@ -491,7 +491,7 @@ fn render_open_refuses_a_link_it_cannot_follow() {
     assert_eq!(o.code, 2, "{}", o.stderr);
     assert!(
         o.stderr
-            .starts_with("error: --open #slerp?v=1&t=7: Part of the link was not followed: t: "),
+            .starts_with("error: --open #slerp?v=1&t=7: Part of the link was not followed: “t”: "),
         "{}",
         o.stderr
     );
@@ -512,4 +512,37 @@ fn render_open_refuses_a_link_it_cannot_follow() {
         o.stderr
     );
     assert!(!std::path::Path::new("x.png").exists(), "nothing written");
+}
+
+/// Runs `rotlab args` with stdout a pipe whose reader is already gone (`rotlab … | head`
+/// after head has exited): the status and stderr.
+fn rotlab_into_closed_pipe(args: &[&str]) -> (Option<i32>, String) {
+    let (reader, writer) = std::io::pipe().expect("a pipe");
+    drop(reader);
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_rotlab"))
+        .args(args)
+        .stdout(writer)
+        .output()
+        .expect("run rotlab");
+    (
+        o.status.code(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn a_reader_that_went_away_is_not_a_crash() {
+    for args in [
+        &["quat", "norm", "3,4,0,0"][..],
+        &["convert", "--euler", "ZYX:30,45,60", "--json"],
+        &["completions", "bash"],
+    ] {
+        let (code, stderr) = rotlab_into_closed_pipe(args);
+        assert_eq!(code, Some(0), "rotlab {}: {stderr}", args.join(" "));
+        assert!(
+            !stderr.contains("panicked"),
+            "rotlab {}: {stderr}",
+            args.join(" ")
+        );
+    }
 }
