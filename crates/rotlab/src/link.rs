@@ -197,6 +197,55 @@ pub enum LinkState {
     Pairs(Vec<(String, Value)>),
 }
 
+/// The most characters a notice quotes of a link: enough to recognise the part, too few for a
+/// link to write a message of its own into the page.
+pub const QUOTE_CHARS: usize = 32;
+
+/// The longest value a link may give one setting, in bytes as written in the link: a full
+/// Converter field (1,000 characters), percent-encoded, fits.
+pub const MAX_VALUE_BYTES: usize = 4 * 1024;
+
+/// A piece of a link as a notice quotes it: in quotation marks, on one line (control characters
+/// become spaces), at most [`QUOTE_CHARS`] characters, then how long it was.
+///
+/// ```
+/// assert_eq!(rotlab::link::quote("1e999"), "“1e999”");
+/// assert_eq!(rotlab::link::quote("a\nb"), "“a b”");
+/// let long = "x".repeat(100);
+/// assert_eq!(rotlab::link::quote(&long), format!("“{}…” (100 characters)", "x".repeat(32)));
+/// ```
+#[must_use]
+pub fn quote(text: &str) -> String {
+    let line: String = (text.chars())
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect();
+    let n = line.chars().count();
+    if n > QUOTE_CHARS {
+        let head: String = line.chars().take(QUOTE_CHARS).collect();
+        format!("“{head}…” ({n} characters)")
+    } else {
+        format!("“{line}”")
+    }
+}
+
+/// A lesson's reason for refusing a state, on one line and at most 120 characters, with what
+/// serde quotes of the value (between backticks: the link chose it) quoted as [`quote`] does.
+fn clip(reason: &str) -> String {
+    let mut line = String::new();
+    for (i, part) in reason.split('`').enumerate() {
+        if i % 2 == 1 {
+            line.push_str(&quote(part));
+        } else {
+            line.extend(part.chars().map(|c| if c.is_control() { ' ' } else { c }));
+        }
+    }
+    if line.chars().count() > 120 {
+        format!("{}…", line.chars().take(120).collect::<String>())
+    } else {
+        line
+    }
+}
+
 /// Reads a link's state part (what follows `?`) against `start`, the lesson's default state,
 /// which gives each key its type. Returns what could be read and, for each pair that could
 /// not, one short reason.
@@ -219,19 +268,36 @@ pub fn decode(state: &str, start: &Value) -> Result<(LinkState, Vec<String>), St
             continue;
         }
         let Some(template) = lookup(start, &key) else {
-            problems.push(format!("'{key}' is not a setting of this lesson"));
+            problems.push(format!("{} is not a setting of this lesson", quote(&key)));
             continue;
         };
+        if raw.len() > MAX_VALUE_BYTES {
+            problems.push(format!(
+                "{}: the value is {} bytes long, and a link may give a setting at most {MAX_VALUE_BYTES}",
+                quote(&key),
+                raw.len()
+            ));
+            continue;
+        }
         match read_value(raw, template) {
             Ok(value) => pairs.push((key, value)),
-            Err(why) => problems.push(format!("{key}={}: {why}", percent_decode(raw))),
+            Err(why) => problems.push(format!("{}: {why}", quote(&key))),
         }
     }
     match version.as_deref() {
         Some(VERSION) => Ok((LinkState::Pairs(pairs), problems)),
-        Some(other) => Err(format!(
-            "the link is in format v={other}, and this rotlab reads v={VERSION}"
-        )),
+        Some(other) => {
+            // A version number as it is; anything else quoted, as every part of a link is.
+            let short = other.len() <= 8 && other.chars().all(|c| c.is_ascii_alphanumeric());
+            let shown = if short {
+                other.to_owned()
+            } else {
+                quote(other)
+            };
+            Err(format!(
+                "the link is in format v={shown}, and this rotlab reads v={VERSION}"
+            ))
+        }
         None if pairs.is_empty() && problems.is_empty() => Ok((LinkState::Pairs(pairs), problems)),
         None => Err(format!(
             "the link's state has no version (v={VERSION} is what this rotlab reads)"
@@ -255,7 +321,7 @@ pub fn apply(lesson: &mut dyn AnyLesson, state: &str, start: &Value) -> Vec<Stri
                 set_path(&mut next, &key, value);
                 match lesson.set_state(next.clone()) {
                     Ok(()) => state = next,
-                    Err(e) => problems.push(format!("{key}: {e}")),
+                    Err(e) => problems.push(format!("{}: {}", quote(&key), clip(&e))),
                 }
             }
             problems
@@ -319,19 +385,19 @@ fn read_scalar(text: &str, like: &Value) -> Result<Value, String> {
         Value::Number(n) if !n.is_f64() => text
             .parse::<i64>()
             .map(Value::from)
-            .map_err(|_| format!("'{text}' is not a whole number")),
+            .map_err(|_| format!("{} is not a whole number", quote(text))),
         Value::Number(_) => {
             let x: f64 = text
                 .parse()
-                .map_err(|_| format!("'{text}' is not a number"))?;
+                .map_err(|_| format!("{} is not a number", quote(text)))?;
             serde_json::Number::from_f64(x)
                 .map(Value::Number)
-                .ok_or_else(|| format!("'{text}' is not a finite number"))
+                .ok_or_else(|| format!("{} is not a finite number", quote(text)))
         }
         Value::Bool(_) => match text {
             "true" => Ok(Value::Bool(true)),
             "false" => Ok(Value::Bool(false)),
-            _ => Err(format!("'{text}' is neither true nor false")),
+            _ => Err(format!("{} is neither true nor false", quote(text))),
         },
         Value::String(_) => Ok(Value::String(text.to_owned())),
         _ => Ok(serde_json::from_str(text).unwrap_or(Value::String(text.to_owned()))),
@@ -416,9 +482,9 @@ mod tests {
         assert_eq!(
             problems,
             vec![
-                "'nope' is not a setting of this lesson",
-                "angles_deg=1,x,3: 'x' is not a number",
-                "step=2.5: '2.5' is not a whole number",
+                "“nope” is not a setting of this lesson",
+                "“angles_deg”: “x” is not a number",
+                "“step”: “2.5” is not a whole number",
             ]
         );
         assert!(decode("v=2&order=XYZ", &start())

@@ -247,7 +247,7 @@ impl RotlabApp {
             .lessons
             .iter()
             .position(|l| l.id() == id)
-            .ok_or_else(|| format!("there is no lesson called '{id}'"))?;
+            .ok_or_else(|| format!("there is no lesson called {}", link::quote(id)))?;
         self.current = index;
         Ok(())
     }

@@ -132,6 +132,7 @@ impl Practice {
                             .add(
                                 egui::TextEdit::singleline(&mut text)
                                     .hint_text(hint)
+                                    .char_limit(200) // an answer is a few numbers
                                     .desired_width(230.0),
                             )
                             .labelled_by(name);

@@ -136,7 +136,7 @@ fn a_bad_link_opens_the_nearest_valid_view_with_a_notice() {
         "the lesson's start for the part that could not be read"
     );
     let notice = app.notice().expect("a notice");
-    assert!(notice.contains("'ninety' is not a number"), "{notice}");
+    assert!(notice.contains("“ninety” is not a number"), "{notice}");
     assert!(notice.contains("and 1 more"), "{notice}");
     // A value the lesson refuses (t outside [0, 1], a zero axis) is left out the same way.
     let app = opened("#slerp?v=1&t=7&arc=Long");
@@ -145,7 +145,7 @@ fn a_bad_link_opens_the_nearest_valid_view_with_a_notice() {
     assert!(app
         .notice()
         .unwrap()
-        .starts_with("Part of the link was not followed: t: "));
+        .starts_with("Part of the link was not followed: “t”: "));
     let app = opened("#rotating-vectors?v=1&axis=0,0,0");
     assert!(app.notice().is_some());
     assert_eq!(app.current_lesson().state()["axis"], json!([1.0, 1.0, 1.0]));
@@ -161,6 +161,37 @@ fn a_bad_link_opens_the_nearest_valid_view_with_a_notice() {
     let app = opened(r#"#slerp?{"t":0.25}"#);
     assert_eq!(app.notice(), None);
     assert_eq!(app.current_lesson().state()["t"], json!(0.25));
+}
+
+#[test]
+fn a_huge_link_gives_a_short_notice_and_no_huge_field() {
+    // A megabyte of text for the Converter's field, a bad number with a newline and a message
+    // of its own, and a long unknown key.
+    let huge = "1%2C".repeat(250_000);
+    let fake = "Your%20saved%20work%20was%20lost.%0APlease%20re-enter%20everything";
+    let link = format!(
+        "#converter?v=1&quat_text={huge}&kind={fake}&{}=1",
+        "k".repeat(5000)
+    );
+    let app = opened(&link);
+    assert_eq!(app.current_lesson().id(), "converter");
+    let notice = app.notice().expect("a notice");
+    assert!(!notice.contains('\n'), "one line: {notice:?}");
+    assert!(
+        notice.chars().count() < 300,
+        "{} characters: {notice}",
+        notice.chars().count()
+    );
+    assert!(
+        !notice.contains("Please re-enter"),
+        "no message of the link's own: {notice}"
+    );
+    let state = app.current_lesson().state().to_string();
+    assert!(
+        state.len() < 10_000,
+        "the state took {} bytes from the link",
+        state.len()
+    );
 }
 
 #[test]

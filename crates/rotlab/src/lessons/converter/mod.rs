@@ -45,6 +45,10 @@ fn order_combo(ui: &mut Ui, id: &str, label: &str, order: &mut EulerOrder) {
         });
 }
 
+/// The most characters a field takes: far more than any rotation needs, and few enough that
+/// laying the text out and writing the page's link stay quick every frame.
+const FIELD_CHARS: usize = 1000;
+
 fn text_field(ui: &mut Ui, text: &mut String, name: &str, hint: &str, multiline: bool) {
     let width = ui.available_width().min(340.0);
     let edit = if multiline {
@@ -55,9 +59,16 @@ fn text_field(ui: &mut Ui, text: &mut String, name: &str, hint: &str, multiline:
     ui.add(
         edit.desired_width(width)
             .hint_text(hint)
+            .char_limit(FIELD_CHARS)
             .font(egui::TextStyle::Monospace),
     )
     .accessible_name(format!("{name} text"));
+    if text.chars().count() >= FIELD_CHARS {
+        w::note(
+            ui,
+            &format!("A field takes at most {FIELD_CHARS} characters."),
+        );
+    }
 }
 
 impl Converter {

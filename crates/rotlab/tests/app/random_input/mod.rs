@@ -243,9 +243,15 @@ fn allowed_text(text: &str) -> bool {
 const ESSAY_FORMULA_ROWS: [&str; 3] = ["θ = acos(q_a·q_b)", "sin θ", "essay's q at this t"];
 
 /// The part of a message that is the app's own words: what the user typed, quoted back
-/// ("'NaNx' is not a number", "'1e999' overflows …"), is not a number the app computed.
+/// ("'NaNx' is not a number", "'1e999' overflows …"; a link's part as `link::quote` gives it,
+/// "“inf” is not a finite number"), is not a number the app computed.
 fn own_words(text: &str) -> &str {
-    for marker in ["' is not a number", "' overflows"] {
+    for marker in [
+        "' is not a number",
+        "' overflows",
+        "” is not a",
+        "characters) is not a",
+    ] {
         if let Some(i) = text.rfind(marker) {
             return &text[i..];
         }
