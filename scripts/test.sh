@@ -45,24 +45,14 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   step "adding the Rust target wasm32-unknown-unknown"
   rustup target add wasm32-unknown-unknown
 fi
-# The web build first, then the browser tests in the background while the native tests build
-# and run. The browser tests spend most of their time waiting on frames and page loads (95 s of
-# CPU in 7 minutes), so beside the native build they cost little of its time (docs/benchmarks.md).
-# The module is linted as it is built (web.rs only compiles for WebAssembly), in a target
-# folder of its own; `scripts/web.sh build`, run by browser-tests.sh, then finds it built.
+# The web build's Rust (web.rs only compiles for WebAssembly: linted as it is built), in a
+# target folder of its own; `scripts/web.sh build`, run by browser-tests.sh, then finds it
+# built. One build after the other: both are bound by the 2 cores, so running the browser
+# tests beside the native build gained nothing (docs/benchmarks.md).
 export WEB_TARGET_DIR="$ROOT/target/web"
-# The browser tests run the wasm-test profile: wasm-release without its fat LTO (Cargo.toml).
-export WASM_PROFILE=wasm-test
-step "the web build's Rust, with clippy's lints (profile $WASM_PROFILE)"
+step "the web build's Rust, with clippy's lints"
 CARGO_TARGET_DIR="$WEB_TARGET_DIR" deny_warnings \
-  cargo build -p rotlab --lib --target wasm32-unknown-unknown --profile "$WASM_PROFILE"
-
-browser_log="$(mktemp -t rotlab-browser-tests.XXXXXX)"
-step "browser tests (headless chromium, WebGL2 and WebGPU), in the background; their log follows the cargo tests"
-CARGO_TARGET_DIR="$WEB_TARGET_DIR" bash scripts/browser-tests.sh >"$browser_log" 2>&1 &
-browser_tests=$!
-# Whatever fails below, the background tests stop with the suite.
-trap 'kill "$browser_tests" 2>/dev/null || true' EXIT
+  cargo build -p rotlab --lib --target wasm32-unknown-unknown --profile wasm-release
 
 step "cargo test: build every target with clippy's lints (warnings are errors)"
 deny_warnings cargo test --workspace --all-targets --no-run
@@ -74,10 +64,5 @@ cargo test --workspace --all-targets
 step "cargo test --doc (the examples in the documentation)"
 cargo test --workspace --doc
 
-step "browser tests (from the background)"
-browser_status=0
-wait "$browser_tests" || browser_status=$?
-trap - EXIT
-cat "$browser_log"
-rm -f "$browser_log"
-[ "$browser_status" -eq 0 ] || die "the browser tests failed (their log is above)"
+step "browser tests (headless chromium, WebGL2 and WebGPU)"
+CARGO_TARGET_DIR="$WEB_TARGET_DIR" bash scripts/browser-tests.sh
