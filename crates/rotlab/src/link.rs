@@ -216,9 +216,7 @@ pub const MAX_VALUE_BYTES: usize = 4 * 1024;
 /// ```
 #[must_use]
 pub fn quote(text: &str) -> String {
-    let line: String = (text.chars())
-        .map(|c| if c.is_control() { ' ' } else { c })
-        .collect();
+    let line = one_line(text);
     let n = line.chars().count();
     if n > QUOTE_CHARS {
         let head: String = line.chars().take(QUOTE_CHARS).collect();
@@ -226,6 +224,13 @@ pub fn quote(text: &str) -> String {
     } else {
         format!("“{line}”")
     }
+}
+
+/// `text` with every control character (a newline, a tab) as a space.
+fn one_line(text: &str) -> String {
+    text.chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect()
 }
 
 /// A lesson's reason for refusing a state, on one line and at most 120 characters, with what
@@ -236,7 +241,7 @@ fn clip(reason: &str) -> String {
         if i % 2 == 1 {
             line.push_str(&quote(part));
         } else {
-            line.extend(part.chars().map(|c| if c.is_control() { ' ' } else { c }));
+            line.push_str(&one_line(part));
         }
     }
     if line.chars().count() > 120 {

@@ -19,18 +19,18 @@ pub mod web;
 
 /// The element one AccessKit node becomes.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Element {
+struct Element {
     /// The HTML tag: `button`, `input`, `textarea`, `a`, `h1`…`h6`, `p` or `div`.
-    pub tag: &'static str,
+    tag: &'static str,
     /// Its attributes. For an `input`, `value` and `checked` are also set as properties (the
     /// browser's own state, once the learner has used the control).
-    pub attributes: BTreeMap<&'static str, String>,
+    attributes: BTreeMap<&'static str, String>,
     /// Its text, for elements whose name is their text (buttons, headings, text).
-    pub text: Option<String>,
+    text: Option<String>,
     /// Its place, in CSS pixels from its parent element's corner: `[x, y, width, height]`.
-    pub bounds: Option<[f32; 4]>,
+    bounds: Option<[f32; 4]>,
     /// The nodes inside it, in reading order.
-    pub children: Vec<NodeId>,
+    children: Vec<NodeId>,
 }
 
 /// One change to the page. Elements are named by their node (`id="a11y-N"`).
@@ -82,18 +82,6 @@ pub struct ParallelDom {
 }
 
 impl ParallelDom {
-    /// The elements the page holds now, by node.
-    #[must_use]
-    pub fn elements(&self) -> &HashMap<NodeId, Element> {
-        &self.elements
-    }
-
-    /// The root node (egui's root), once a tree has been given.
-    #[must_use]
-    pub fn root(&self) -> Option<NodeId> {
-        self.root
-    }
-
     /// Takes a frame's tree and returns what to change in the page: new elements first, then
     /// changed attributes, text and places, then the new order of children, then removals.
     pub fn update(&mut self, update: &TreeUpdate) -> Vec<DomOp> {
