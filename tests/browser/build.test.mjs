@@ -6,7 +6,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { cp, mkdtemp, readdir, readFile, rm, stat } from 'node:fs/promises';
+import { cp, mkdtemp, readdir, readFile, rm, stat, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { gunzipSync } from 'node:zlib';
@@ -18,6 +18,11 @@ test('stamp.mjs and compress.mjs replace the files they write, never rewrite the
   const dir = await mkdtemp(path.join(tmpdir(), 'rotlab-build-'));
   try {
     await cp(DIST, dir, { recursive: true });
+    // The module's first 64 KiB stand in for it: brotli at quality 11 takes half a minute over
+    // the whole 6 MB, and what is checked is how files are written, not what they hold.
+    for (const name of (await readdir(dir)).filter((n) => /^rotlab-[0-9a-f]{16}\.wasm$/.test(n))) {
+      await writeFile(path.join(dir, name), (await readFile(path.join(dir, name))).subarray(0, 64 * 1024));
+    }
     // The page again, as `scripts/web.sh page` copies it: stamp.mjs rewrites index.html.
     for (const page of ['index.html', 'main.js', 'style.css', 'sw.js']) await cp(path.join(REPO, 'web', page), path.join(dir, page));
     const before = { index: await inode(path.join(dir, 'index.html')) };

@@ -15,6 +15,7 @@ import {
   BACKENDS,
   DIST,
   REPO,
+  SHORT_HEIGHT,
   VIEWPORT,
   activate,
   assertNoProblems,
@@ -48,10 +49,12 @@ async function waitForAddress(page) {
   return page.evaluate(() => location.href);
 }
 
-/** A point where the pointer hovers over nothing (the lesson list's empty foot); a click there
- * also takes egui's keyboard focus off the control last used, so that no focus ring differs
- * between two screenshots. */
-const PARK = [10, 780];
+/** The window of the tests that press keys and open links by the dozen: the wide layout, and
+ * short (SHORT_HEIGHT says why). SHORT_PARK: a point where the pointer hovers over nothing, the
+ * top bar's empty middle; a click there also takes egui's keyboard focus off the control last
+ * used, so that no focus ring differs between two screenshots. */
+const SHORT = { width: VIEWPORT.width, height: SHORT_HEIGHT };
+const SHORT_PARK = [700, 12];
 
 /** The lesson's own controls that change a setting, in reading order, as the parallel DOM has
  * them: in the panel that holds the lesson's title (its h1), so never the lesson list or the
@@ -77,7 +80,7 @@ async function changeTwoSettings(page, id, start) {
     assert.equal((await dataset(page)).lesson, id, `${id}: using '${next.name}' kept the lesson`);
     if (changedKeys(start, await lessonState(page)).length >= 2) break;
   }
-  await page.mouse.click(...PARK);
+  await page.mouse.click(...SHORT_PARK);
   await settle(page, 3);
   return used.map((u) => u.name);
 }
@@ -92,13 +95,13 @@ for (const backend of BACKENDS) {
       const { page, problems } = await openPage(browser.context, server.url);
       const fresh = await launch(backend.flags);
       try {
+        await page.setViewportSize(SHORT);
         await page.goto(`${server.url}?backend=${backend.query}`);
         await waitUntilRunning(page);
         for (const id of await lessonIds(page)) {
-          const viewport = VIEWPORT;
           await page.goto(`${server.url}?backend=${backend.query}#${id}`);
           await waitUntilRunning(page);
-          await page.mouse.move(...PARK);
+          await page.mouse.move(...SHORT_PARK);
           const start = await lessonState(page);
           const used = await changeTwoSettings(page, id, start);
           console.log(`${backend.name} ${id}: used ${JSON.stringify(used)}`);
@@ -112,15 +115,15 @@ for (const backend of BACKENDS) {
           const here = await screenshot(page, `${backend.name}/link-${id}-made`);
 
           const other = await openPage(fresh.context, server.url);
-          await other.page.setViewportSize(viewport);
+          await other.page.setViewportSize(SHORT);
           await other.page.goto(link);
           await waitUntilRunning(other.page);
-          await other.page.mouse.move(...PARK);
+          await other.page.mouse.move(...SHORT_PARK);
           await settle(other.page, 3);
           assert.equal((await dataset(other.page)).lesson, id);
           assert.deepEqual(await lessonState(other.page), state, `${id}: the link gives the same state`);
           const there = await screenshot(other.page, `${backend.name}/link-${id}-opened`);
-          const lessonArea = { x: 231, y: 30, width: viewport.width - 231, height: viewport.height - 30 };
+          const lessonArea = { x: 231, y: 30, width: SHORT.width - 231, height: SHORT.height - 30 };
           const differ = differingFraction(here, there, lessonArea);
           assert.ok(differ < 0.002, `${id}: ${(100 * differ).toFixed(2)}% of the lesson's pixels differ; see ${here.file} and ${there.file}`);
           assertNoProblems(other.problems, `${backend.name} ${id} opened from its link`);
@@ -136,6 +139,7 @@ for (const backend of BACKENDS) {
 
     test('a change of lesson is a history entry; moving a slider is not; Back and Forward restore both', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
+      await page.setViewportSize(SHORT);
       await page.goto(`${server.url}?backend=${backend.query}#basis-3d`);
       await waitUntilRunning(page);
       const length = await page.evaluate(() => history.length);
@@ -146,7 +150,7 @@ for (const backend of BACKENDS) {
       assert.equal(await page.evaluate(() => history.length), length + 1, 'a new lesson, a new entry');
       // Move the yaw slider in many small steps with the keyboard: many states, one entry.
       await press(page, page.locator('#a11y').getByRole('slider', { name: /^Yaw .* slider$/ }), 'ArrowRight', 8);
-      await page.mouse.click(...PARK);
+      await page.mouse.click(...SHORT_PARK);
       await settle(page, 3);
       const dragged = await lessonState(page);
       const link = await waitForAddress(page);
@@ -164,6 +168,7 @@ for (const backend of BACKENDS) {
 
     test('a visit comes back to the last lesson and its settings; Start over forgets them', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
+      await page.setViewportSize(SHORT);
       await page.goto(`${server.url}?backend=${backend.query}#slerp`);
       await waitUntilRunning(page);
       await activate(page, control(page, 'radio', 'the long arc'));
@@ -198,9 +203,8 @@ for (const backend of BACKENDS) {
 
     test('mutated links never stop the app or leave the page blank', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
-      // Small: the page is read, and screenshots only checked for a drawn canvas, and a
-      // software-rendered frame costs by the pixel.
-      await page.setViewportSize({ width: 640, height: 480 });
+      // Small: the page is read, and screenshots only checked for a drawn canvas (SHORT_HEIGHT).
+      await page.setViewportSize({ width: 640, height: SHORT_HEIGHT });
       await page.goto(`${server.url}?backend=${backend.query}#gimbal-lock`);
       await waitUntilRunning(page);
       let seed = backend.name === 'WebGL2' ? 0x5eed0001 : 0x5eed0002;

@@ -7,7 +7,7 @@ import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readdir, readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { BACKENDS, REPO, assertNoProblems, dataset, openPage, settle, useBrowser, useServer, waitUntilRunning } from './helpers.mjs';
+import { BACKENDS, REPO, SHORT_HEIGHT, assertNoProblems, dataset, openPage, settle, useBrowser, useServer, waitUntilRunning } from './helpers.mjs';
 
 const server = useServer();
 
@@ -34,8 +34,8 @@ for (const backend of BACKENDS.slice(0, 1)) {
       const lines = await instances();
       assert.ok(lines.length >= 72, `the committed list has every lesson's kinds: ${lines.length} lines`);
       const { page, problems } = await openPage(browser.context, server.url);
-      // Small: only data-exercise is read, and a software-rendered frame costs by the pixel.
-      await page.setViewportSize({ width: 480, height: 480 });
+      // Small: only data-exercise is read (SHORT_HEIGHT).
+      await page.setViewportSize({ width: 480, height: SHORT_HEIGHT });
       await page.goto(`${server.url}?backend=${backend.query}`);
       await waitUntilRunning(page);
       // Every kind, two numbers each (number 0 is the start; 2 needs the link).
