@@ -113,6 +113,28 @@ for (const backend of BACKENDS) {
       assert.equal((await dataset(page)).lesson, DRAG_LESSON, 'a drag does not change lesson');
     });
 
+    test(`the keyboard turns the ${DRAG_LESSON} 3D view, through its element in the parallel DOM`, async () => {
+      await page.evaluate((id) => {
+        location.hash = `#${id}`;
+      }, DRAG_LESSON);
+      await waitForLesson(page, DRAG_LESSON);
+      // The figure's element, found by its role as a screen reader announces it (an
+      // application region described as a figure), then focused as Tab would.
+      const figure = page.locator('#a11y [aria-roledescription="figure"]').first();
+      await figure.focus();
+      await settle(page, 2);
+      const yaw = async () => JSON.parse((await dataset(page)).lessonState).camera.yaw * (180 / Math.PI);
+      const start = await yaw();
+      await page.keyboard.press('ArrowLeft');
+      await settle(page, 2);
+      // ← as a drag to the left: the yaw snaps to a multiple of 15° and goes one step up.
+      const turned = await yaw();
+      const off = (((turned - (Math.round(start / 15) * 15 + 15)) % 360) + 360) % 360;
+      assert.ok(Math.min(off, 360 - off) < 1e-3, `yaw ${start}° → ${turned}°`);
+      assert.equal((await dataset(page)).lesson, DRAG_LESSON, 'the arrow turned the view, not the page');
+      assert.match(await figure.getAttribute('aria-description'), /^R[xyz]\(/, 'the figure says what it shows');
+    });
+
     test('a phone-sized window (390×844) gets the narrow layout', async () => {
       const wide = await screenshot(page, `${backend.name}/layout-wide`);
       await page.setViewportSize({ width: 390, height: 844 });

@@ -34,7 +34,7 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use crate::address_bar::{AddressBar, AddressWrite};
-use crate::parallel_dom::web::{listen, ActionQueue, Listener, MirrorPlugin};
+use crate::parallel_dom::web::{listen, InputQueue, Listener, MirrorPlugin};
 use crate::{RotlabApp, StartOptions};
 
 thread_local! {
@@ -182,7 +182,7 @@ struct WebApp {
     /// Frames run so far (`window.rotlabFrames`); 0 during the first.
     frames: u64,
     /// What the learner did in the parallel DOM, for the next frame's input.
-    actions: ActionQueue,
+    input: InputQueue,
     _listeners: Vec<Listener>,
 }
 
@@ -193,8 +193,8 @@ impl WebApp {
         // The parallel DOM: egui's accessibility tree, every frame, into the page.
         cc.egui_ctx.enable_accesskit();
         cc.egui_ctx.add_plugin(MirrorPlugin::default());
-        let actions = ActionQueue::default();
-        let listeners = listen(&cc.egui_ctx, &actions)?;
+        let input = InputQueue::default();
+        let listeners = listen(&cc.egui_ctx, &input)?;
         mark("rotlab:app-created");
         Ok(Self {
             inner,
@@ -203,7 +203,7 @@ impl WebApp {
             seen_lesson: "",
             seen_exercise: String::new(),
             frames: 0,
-            actions,
+            input,
             _listeners: listeners,
         })
     }
@@ -307,8 +307,7 @@ impl eframe::App for WebApp {
     }
 
     fn raw_input_hook(&mut self, _ctx: &egui::Context, raw_input: &mut egui::RawInput) {
-        let actions = self.actions.borrow_mut().drain(..).collect::<Vec<_>>();
-        (raw_input.events).extend(actions.into_iter().map(egui::Event::AccessKitActionRequest));
+        (raw_input.events).append(&mut self.input.borrow_mut());
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {

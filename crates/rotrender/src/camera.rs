@@ -65,6 +65,36 @@ impl OrbitCamera {
         proj * view
     }
 
+    /// Turns the camera by whole steps of `step_deg` degrees, as the arrow keys do: `yaw_steps`
+    /// as a drag to the left (+) or right (−) would, `pitch_steps` raising (+) or lowering (−)
+    /// the eye. An angle that moves first snaps to a multiple of the step, so steps land on
+    /// round values (15°, 30°, …) whatever a drag left; the elevation stays short of the poles.
+    ///
+    /// ```
+    /// # use rotrender::OrbitCamera;
+    /// let mut camera = OrbitCamera { yaw: 31f32.to_radians(), ..OrbitCamera::default() };
+    /// camera.step(1, 0, 15.0);
+    /// assert!((camera.yaw.to_degrees() - 45.0).abs() < 1e-4);
+    /// ```
+    pub fn step(&mut self, yaw_steps: i32, pitch_steps: i32, step_deg: f32) {
+        if !(step_deg.is_finite() && step_deg > 0.0) {
+            return;
+        }
+        let snap = |rad: f32, steps: i32| {
+            ((rad.to_degrees() / step_deg).round() + steps as f32) * step_deg
+        };
+        if yaw_steps != 0 {
+            self.yaw = snap(self.yaw, yaw_steps)
+                .to_radians()
+                .rem_euclid(std::f32::consts::TAU);
+        }
+        if pitch_steps != 0 {
+            self.pitch = snap(self.pitch, pitch_steps)
+                .to_radians()
+                .clamp(-MAX_PITCH, MAX_PITCH);
+        }
+    }
+
     /// Turns the camera by a drag of `dx`, `dy` (in points): 0.01 rad per point.
     pub fn orbit(&mut self, dx: f32, dy: f32) {
         if !(dx.is_finite() && dy.is_finite()) {
@@ -129,6 +159,38 @@ impl OrbitCamera {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn steps_land_on_multiples_of_the_step_and_stop_short_of_the_pole() {
+        let deg = |rad: f32| rad.to_degrees();
+        let mut camera = OrbitCamera::default(); // yaw −62°, pitch 24°
+        camera.step(-1, 1, 15.0);
+        // −62° snaps to −60°, one step right: −75°, that is 285°; 24° snaps to 30°, up: 45°.
+        assert!(
+            (deg(camera.yaw) - 285.0).abs() < 1e-3,
+            "{}",
+            deg(camera.yaw)
+        );
+        assert!(
+            (deg(camera.pitch) - 45.0).abs() < 1e-3,
+            "{}",
+            deg(camera.pitch)
+        );
+        camera.step(0, 10, 15.0);
+        assert_eq!(camera.pitch, MAX_PITCH);
+        camera.step(0, -20, 15.0);
+        assert_eq!(camera.pitch, -MAX_PITCH);
+        let pitch = camera.pitch;
+        camera.step(1, 0, 15.0);
+        assert_eq!(
+            camera.pitch, pitch,
+            "a turn left or right leaves the elevation"
+        );
+        let before = camera;
+        camera.step(1, 1, f32::NAN);
+        camera.step(1, 1, 0.0);
+        assert_eq!(camera, before, "a step that is no number changes nothing");
+    }
 
     #[test]
     fn the_centre_of_the_view_picks_the_front_of_the_sphere() {

@@ -360,6 +360,21 @@ fn element(node: &Node, name: Option<String>) -> Element {
             text = join(&name, &value);
             "p"
         }
+        // A figure that takes the keyboard (its arrow keys turn the view) is an application
+        // region, so that a screen reader in browse mode hands it those keys; it is still
+        // announced as a figure. One that does not is a plain figure.
+        Role::Figure => {
+            if node.supports_action(accesskit::Action::Focus) {
+                a.insert("role", "application".to_owned());
+                a.insert("aria-roledescription", "figure".to_owned());
+            } else {
+                a.insert("role", "figure".to_owned());
+            }
+            if let Some(n) = join(&name, &value) {
+                a.insert("aria-label", n);
+            }
+            "div"
+        }
         Role::Image => {
             a.insert("role", "img".to_owned());
             a.insert("aria-label", join(&name, &value).unwrap_or_default());
@@ -385,6 +400,11 @@ fn element(node: &Node, name: Option<String>) -> Element {
     }
     if let Some(d) = node.description() {
         a.insert("aria-description", d.to_owned());
+    }
+    match node.live() {
+        Some(accesskit::Live::Polite) => _ = a.insert("aria-live", "polite".to_owned()),
+        Some(accesskit::Live::Assertive) => _ = a.insert("aria-live", "assertive".to_owned()),
+        Some(accesskit::Live::Off) | None => {}
     }
     if node.supports_action(accesskit::Action::Focus) && !is_native_focusable(tag) {
         a.insert("tabindex", "0".to_owned());

@@ -1,7 +1,9 @@
 //! The parallel DOM in the page: applies [`ParallelDom`]'s ops inside `<div id="a11y">` (over
 //! the canvas, invisible but present: style.css), and hands what the browser does there (a
 //! click, Enter or Space on a button, an arrow key on a slider, text typed, focus) back to
-//! egui as AccessKit action requests, the way a native screen reader's actions arrive.
+//! egui as AccessKit action requests, the way a native screen reader's actions arrive. Keys
+//! pressed on a figure (an application region: its arrow keys turn the view) go to egui as
+//! key events, since no element of the page acts on them.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -41,14 +43,15 @@ impl egui::plugin::Plugin for MirrorPlugin {
     }
 }
 
-/// Action requests from the page, waiting for the next frame's input.
-pub type ActionQueue = Rc<RefCell<Vec<ActionRequest>>>;
+/// What the page did, as egui input waiting for the next frame: action requests, and keys
+/// pressed on a figure.
+pub type InputQueue = Rc<RefCell<Vec<egui::Event>>>;
 
 /// An event listener the page calls; it must live as long as the page.
 pub type Listener = Closure<dyn FnMut(web_sys::Event)>;
 
 /// Listens on the container for the browser's actions and queues them for egui.
-pub fn listen(ctx: &egui::Context, queue: &ActionQueue) -> Result<Vec<Listener>, JsValue> {
+pub fn listen(ctx: &egui::Context, queue: &InputQueue) -> Result<Vec<Listener>, JsValue> {
     let container = web_sys::window()
         .and_then(|w| w.document())
         .and_then(|d| d.get_element_by_id(CONTAINER))
@@ -58,7 +61,21 @@ pub fn listen(ctx: &egui::Context, queue: &ActionQueue) -> Result<Vec<Listener>,
         let (ctx, queue) = (ctx.clone(), Rc::clone(queue));
         let closure = Listener::new(move |e: web_sys::Event| {
             if let Some(request) = request_for(event, &e) {
-                queue.borrow_mut().push(request);
+                queue
+                    .borrow_mut()
+                    .push(egui::Event::AccessKitActionRequest(request));
+                ctx.request_repaint();
+            }
+        });
+        container.add_event_listener_with_callback(event, closure.as_ref().unchecked_ref())?;
+        closures.push(closure);
+    }
+    for event in ["keydown", "keyup"] {
+        let (ctx, queue) = (ctx.clone(), Rc::clone(queue));
+        let closure = Listener::new(move |e: web_sys::Event| {
+            if let Some(key) = figure_key(&e, event == "keydown") {
+                e.prevent_default();
+                queue.borrow_mut().push(key);
                 ctx.request_repaint();
             }
         });
@@ -66,6 +83,32 @@ pub fn listen(ctx: &egui::Context, queue: &ActionQueue) -> Result<Vec<Listener>,
         closures.push(closure);
     }
     Ok(closures)
+}
+
+/// A key pressed or released on a figure's element, as egui's key event; `None` for any other
+/// element (a button, a slider and a text field act on their keys themselves) and for keys
+/// egui does not know.
+fn figure_key(e: &web_sys::Event, pressed: bool) -> Option<egui::Event> {
+    let e = e.dyn_ref::<web_sys::KeyboardEvent>()?;
+    let target: web_sys::Element = e.target()?.dyn_into().ok()?;
+    if target.get_attribute("role").as_deref() != Some("application") {
+        return None;
+    }
+    // Tab moves the page's focus, and the focus then comes to egui as an action.
+    let key = egui::Key::from_name(&e.key()).filter(|k| *k != egui::Key::Tab)?;
+    Some(egui::Event::Key {
+        key,
+        physical_key: None,
+        pressed,
+        repeat: e.repeat(),
+        modifiers: egui::Modifiers {
+            alt: e.alt_key(),
+            ctrl: e.ctrl_key(),
+            shift: e.shift_key(),
+            mac_cmd: e.meta_key(),
+            command: e.ctrl_key() || e.meta_key(),
+        },
+    })
 }
 
 /// The request a browser event on a mirrored element stands for.

@@ -1,7 +1,7 @@
 //! The 3D figure as a widget, and the one layout every figure lesson uses: figure beside its
 //! controls on a wide screen, stacked on a phone.
 
-use egui::{Align2, FontId, Response, Sense, Ui, Vec2};
+use egui::{Align2, FontId, Rect, Response, Sense, Ui, Vec2};
 use rotrender::{OrbitCamera, Scene, SceneCallback};
 
 use super::color::color32;
@@ -19,24 +19,39 @@ fn gpu_available(ctx: &egui::Context) -> bool {
 /// height. The user orbits the [`OrbitCamera`] by dragging, zooms with the wheel or a pinch and
 /// double-clicks to reset it; the axis labels are painted by egui on top, so they stay crisp.
 ///
+/// The figure is a control too: Tab reaches it, the arrow keys turn the view by 15° (5° with
+/// Shift), + and − zoom, Home resets. What it shows, in words ([`Figure::describe`]), is its
+/// accessible description, and is announced politely once it has settled (never while a drag
+/// or a held key changes it).
+///
 /// ```ignore
-/// Figure::new(scene, "3D view of the rotated basis vectors").max_height(460.0).show(ui, &mut self.camera);
+/// Figure::new(scene, "3D view of the rotated basis vectors")
+///     .describe(format!("Rz({θ}°): x_r points to …"))
+///     .show(ui, &mut self.camera);
 /// ```
 #[must_use = "call .show(ui, camera)"]
 pub struct Figure<'a> {
     scene: Scene,
-    description: &'a str,
+    name: &'a str,
+    description: String,
     max_height: f32,
 }
 
 impl<'a> Figure<'a> {
-    /// `description` is the figure's accessible name.
-    pub fn new(scene: Scene, description: &'a str) -> Self {
+    /// `name` is the figure's accessible name: what it is, not what it shows now.
+    pub fn new(scene: Scene, name: &'a str) -> Self {
         Self {
             scene,
-            description,
+            name,
+            description: String::new(),
             max_height: 460.0,
         }
+    }
+
+    /// What the figure shows now, in words, made from the same numbers the page shows.
+    pub fn describe(mut self, description: impl Into<String>) -> Self {
+        self.description = description.into();
+        self
     }
 
     /// The tallest the figure may be (points); it is 4:3 below that.
@@ -48,8 +63,98 @@ impl<'a> Figure<'a> {
     pub fn show(self, ui: &mut Ui, camera: &mut OrbitCamera) -> Response {
         let w = ui.available_width().max(120.0);
         let size = Vec2::new(w, (w * 0.75).min(self.max_height).max(160.0));
-        show_figure(ui, camera, self.scene, size, self.description)
+        show_figure(ui, camera, self.scene, size, self.name, &self.description)
     }
+}
+
+/// How long a description must stay the same before it is announced.
+const SETTLE: std::time::Duration = std::time::Duration::from_millis(700);
+
+/// Keys that turn, zoom and reset the view of a figure that has the keyboard focus.
+fn keyboard(ui: &Ui, response: &Response, camera: &mut OrbitCamera) {
+    // egui's focus, not `response.has_focus()`, which also asks that the canvas have the
+    // page's focus: in the browser the figure's element in the parallel DOM has it, and hands
+    // its keys to egui (parallel_dom/web.rs).
+    if !ui.memory(|m| m.has_focus(response.id)) {
+        return;
+    }
+    // Arrow keys stay with the figure instead of moving the focus (as a slider's do).
+    let filter = egui::EventFilter {
+        horizontal_arrows: true,
+        vertical_arrows: true,
+        ..Default::default()
+    };
+    ui.memory_mut(|m| m.set_focus_lock_filter(response.id, filter));
+    use egui::{Key, Modifiers};
+    ui.input_mut(|i| {
+        for (modifiers, step) in [(Modifiers::SHIFT, 5.0), (Modifiers::NONE, 15.0)] {
+            let mut count = |key| i.count_and_consume_key(modifiers, key) as i32;
+            let (left, right) = (count(Key::ArrowLeft), count(Key::ArrowRight));
+            let (up, down) = (count(Key::ArrowUp), count(Key::ArrowDown));
+            if left + right + up + down > 0 {
+                camera.step(left - right, up - down, step);
+            }
+        }
+        let zoom_in = i.count_and_consume_key(Modifiers::NONE, Key::Plus)
+            + i.count_and_consume_key(Modifiers::NONE, Key::Equals);
+        let zoom_out = i.count_and_consume_key(Modifiers::NONE, Key::Minus);
+        let (zoom_in, zoom_out) = (zoom_in as i32, zoom_out as i32);
+        if zoom_in != zoom_out {
+            camera.zoom(1.25f32.powi(zoom_in - zoom_out));
+        }
+        if i.consume_key(Modifiers::NONE, Key::Home) {
+            reset(camera);
+        }
+    });
+}
+
+/// The default view, around the same target.
+fn reset(camera: &mut OrbitCamera) {
+    *camera = OrbitCamera {
+        target: camera.target,
+        ..OrbitCamera::default()
+    };
+}
+
+/// Gives the figure whose `response` this is its `description` (what it shows now, in words),
+/// and a polite live region that says the description once it has rested for [`SETTLE`]: a
+/// screen reader hears the result of a drag, not each of its frames. Nothing for "".
+pub fn describe(ui: &Ui, response: &Response, description: &str) {
+    if description.is_empty() {
+        return;
+    }
+    ui.ctx()
+        .accesskit_node_builder(response.id, |node| node.set_description(description));
+    let live_id = response.id.with("live");
+    let said = settled(ui, live_id, description);
+    let at = Rect::from_min_size(response.rect.min, Vec2::ZERO);
+    let live = ui.interact(at, live_id, Sense::hover());
+    live.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &said));
+    ui.ctx().accesskit_node_builder(live_id, |node| {
+        node.set_live(egui::accesskit::Live::Polite);
+    });
+}
+
+/// The description as last announced: `now` once it has stayed the same for [`SETTLE`].
+fn settled(ui: &Ui, id: egui::Id, now: &str) -> String {
+    #[derive(Clone, Default)]
+    struct Announce {
+        seen: String,
+        since: f64,
+        said: String,
+    }
+    let time = ui.input(|i| i.time);
+    let mut a: Announce = ui.data(|d| d.get_temp(id)).unwrap_or_default();
+    if a.seen != now {
+        a.seen = now.to_owned();
+        a.since = time;
+        ui.ctx().request_repaint_after(SETTLE);
+    } else if a.said != now && time - a.since >= SETTLE.as_secs_f64() {
+        a.said = now.to_owned();
+    }
+    let said = a.said.clone();
+    ui.data_mut(|d| d.insert_temp(id, a));
+    said
 }
 
 fn show_figure(
@@ -57,12 +162,17 @@ fn show_figure(
     camera: &mut OrbitCamera,
     mut scene: Scene,
     size: Vec2,
+    name: &str,
     description: &str,
 ) -> Response {
     let (rect, response) = ui.allocate_exact_size(size, Sense::click_and_drag());
-    let response = response
-        .on_hover_text("Drag to turn the view, scroll or pinch to zoom, double-click to reset");
-    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, description));
+    let response = response.on_hover_text(
+        "Drag or use the arrow keys to turn the view, scroll, pinch or +/− to zoom, \
+         double-click or Home to reset",
+    );
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, name));
+    describe(ui, &response, description);
+    keyboard(ui, &response, camera);
 
     if response.dragged() {
         let d = response.drag_delta();
@@ -76,11 +186,7 @@ fn show_figure(
         }
     }
     if response.double_clicked() {
-        let target = camera.target;
-        *camera = OrbitCamera {
-            target,
-            ..OrbitCamera::default()
-        };
+        reset(camera);
     }
 
     let painter = ui.painter_at(rect);

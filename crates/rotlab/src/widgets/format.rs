@@ -84,6 +84,30 @@ pub fn fmt_vec(v: [f64; 3]) -> String {
     format!("({}, {}, {})", fmt(v[0]), fmt(v[1]), fmt(v[2]))
 }
 
+/// Where a rotation sends the basis, in words, 2 decimals:
+/// `x_r points to (0.71, 0.71, 0), y_r to (−0.71, 0.71, 0), z_r to (0, 0, 1)`.
+#[must_use]
+pub fn fmt_basis(m: rotmath::Mat3<f64>) -> String {
+    let col = |i: usize| fmt_point(m.col(i).to_array());
+    format!(
+        "x_r points to {}, y_r to {}, z_r to {}",
+        col(0),
+        col(1),
+        col(2)
+    )
+}
+
+/// `(x, y, z)` to 2 decimals, as a description reads a direction: `(0.71, −0.71, 0)`.
+#[must_use]
+pub fn fmt_point(v: [f64; 3]) -> String {
+    format!(
+        "({}, {}, {})",
+        fmt_dec(v[0], 2),
+        fmt_dec(v[1], 2),
+        fmt_dec(v[2], 2)
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -103,6 +127,17 @@ mod tests {
         assert_eq!(
             fmt_quat(Quat::new(-60.0, 12.0, -3.0, 24.0)),
             "−60 + 12i − 3j + 24k"
+        );
+        // Rz(45°), written out by hand: its columns are the images of x₀, y₀, z₀.
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let rz45 = rotmath::Mat3::from_cols(
+            rotmath::Vec3::new(h, h, 0.0),
+            rotmath::Vec3::new(-h, h, 0.0),
+            rotmath::Vec3::new(0.0, 0.0, 1.0),
+        );
+        assert_eq!(
+            fmt_basis(rz45),
+            "x_r points to (0.71, 0.71, 0), y_r to (−0.71, 0.71, 0), z_r to (0, 0, 1)"
         );
     }
 }

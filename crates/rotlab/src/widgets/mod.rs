@@ -21,9 +21,12 @@ pub use field::{
     MAX_MAGNITUDE, NOT_A_NUMBER,
 };
 pub use figure::{
-    figure_and_controls, fixed_figure_and_controls, scene_point, set_gpu_available, Figure,
+    describe, figure_and_controls, fixed_figure_and_controls, scene_point, set_gpu_available,
+    Figure,
 };
-pub use format::{fmt, fmt_dec, fmt_fixed, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec};
+pub use format::{
+    fmt, fmt_basis, fmt_dec, fmt_fixed, fmt_point, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec,
+};
 pub use matrix::{matrix, matrix2, matrix3};
 pub use plot2d::{letter_f, letter_f_mapped, Plot2d};
 pub use table::TextTable;

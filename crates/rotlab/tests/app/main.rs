@@ -4,6 +4,7 @@
 
 mod cli;
 mod common;
+mod figures;
 mod fonts;
 mod layout;
 mod lessons;

@@ -256,3 +256,69 @@ fn text_stays_text() {
         }
     }
 }
+
+#[test]
+fn a_figure_is_focusable_described_and_announced_in_a_polite_live_region() {
+    let ctx = context();
+    let mut app = RotlabApp::new(
+        None,
+        StartOptions {
+            link: Some("#basis-3d?v=1&axis=Z&theta_deg=45".to_owned()),
+            ..Default::default()
+        },
+    );
+    let mut dom = ParallelDom::default();
+    let mut page = Page::default();
+    // Frames a tenth of a second apart, for one second: past the 0.7 s a description rests.
+    for step in 0..10 {
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(
+                egui::Pos2::ZERO,
+                egui::vec2(1280.0, 800.0),
+            )),
+            time: Some(f64::from(step) * 0.1),
+            ..Default::default()
+        };
+        let mut output = ctx.run_ui(input, |ui| app.show(ui));
+        output.textures_delta.clear();
+        let tree = output.platform_output.accesskit_update.expect("a tree");
+        page.apply(&dom.update(&tree));
+    }
+    let rz45 = "Rz(45°): x_r points to (0.71, 0.71, 0), y_r to (−0.71, 0.71, 0), z_r to (0, 0, 1)";
+    let figure = page
+        .elements
+        .values()
+        .find(|(_, a, ..)| {
+            a.get("aria-label").map(String::as_str) == Some("3D view of the rotated basis vectors")
+        })
+        .expect("the figure is in the page");
+    // An application region (a screen reader hands it the arrow keys), announced as a figure.
+    assert_eq!(
+        figure.1.get("role").map(String::as_str),
+        Some("application")
+    );
+    assert_eq!(
+        figure.1.get("aria-roledescription").map(String::as_str),
+        Some("figure")
+    );
+    assert_eq!(
+        figure.1.get("tabindex").map(String::as_str),
+        Some("0"),
+        "Tab reaches it"
+    );
+    assert_eq!(
+        figure.1.get("aria-description").map(String::as_str),
+        Some(rz45)
+    );
+    let live: Vec<&PageElement> = page
+        .elements
+        .values()
+        .filter(|(_, a, ..)| a.get("aria-live").map(String::as_str) == Some("polite"))
+        .collect();
+    assert_eq!(live.len(), 1, "one live region: {live:?}");
+    assert_eq!(
+        name(&live[0].1, &live[0].2),
+        rz45,
+        "it says the description"
+    );
+}

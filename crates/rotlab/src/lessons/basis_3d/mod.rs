@@ -160,7 +160,14 @@ impl Lesson for Basis3d {
 impl Basis3d {
     fn figure(&mut self, ui: &mut egui::Ui) {
         let scene = self.scene(ui.visuals().dark_mode);
+        let said = format!(
+            "R{}({}°): {}",
+            self.axis.letter().to_ascii_lowercase(),
+            widgets::fmt(self.theta_deg),
+            widgets::fmt_basis(self.matrix())
+        );
         Figure::new(scene, "3D view of the rotated basis vectors")
+            .describe(said)
             .max_height(460.0)
             .show(ui, &mut self.camera);
     }

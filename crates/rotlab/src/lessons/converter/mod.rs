@@ -413,8 +413,33 @@ impl Converter {
             scene,
             "The aircraft turned by the converted rotation, with its axis",
         )
+        .describe(self.describe())
         .max_height(360.0)
         .show(ui, &mut self.state.camera);
+    }
+
+    /// The figure in words: the rotation drawn, as an angle about an axis, and where the
+    /// aircraft's nose (y) and right wing (x) point.
+    fn describe(&self) -> String {
+        let Some(q) = self.last_good.as_ref().map(|c| c.quat) else {
+            return "No rotation yet: the input does not read as one, so the aircraft is not turned"
+                .into();
+        };
+        let (axis, angle) = q.to_axis_angle();
+        let turn = if angle.abs() < 1e-9 {
+            "No turn (the identity)".to_owned()
+        } else {
+            format!(
+                "A turn of {}° about {}",
+                w::fmt_dec(angle.to_degrees(), 1),
+                w::fmt_point(axis.to_array())
+            )
+        };
+        format!(
+            "{turn}: the nose points to {}, the right wing to {}",
+            w::fmt_point(q.mul_vec3(rotmath::Vec3::Y).to_array()),
+            w::fmt_point(q.mul_vec3(rotmath::Vec3::X).to_array()),
+        )
     }
 
     fn scene(&self, dark: bool) -> Scene {

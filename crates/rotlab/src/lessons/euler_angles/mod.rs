@@ -243,10 +243,36 @@ impl Lesson for EulerAngles {
 
 impl EulerAngles {
     fn figure(&mut self, ui: &mut egui::Ui) {
-        let scene = self.scene(ui.visuals().dark_mode, self.partial(self.step));
+        let turned = self.partial(self.step);
+        let scene = self.scene(ui.visuals().dark_mode, turned);
         Figure::new(scene, "3D view of the aircraft turned by the Euler angles")
+            .describe(self.describe(turned))
             .max_height(420.0)
             .show(ui, &mut self.camera);
+    }
+
+    /// The figure in words: the angles, how far the step-through has gone, and where the
+    /// aircraft's nose (its y) and right wing (its x) point.
+    fn describe(&self, turned: glam::DQuat) -> String {
+        let angles = if self.order.is_proper() {
+            let [a, b, c] = self.proper_deg.map(widgets::fmt);
+            format!("angles {a}°, {b}°, {c}°")
+        } else {
+            let a = &self.attitude;
+            let [y, p, r] = [a.yaw_deg, a.pitch_deg, a.roll_deg].map(widgets::fmt);
+            format!("yaw {y}°, pitch {p}°, roll {r}°")
+        };
+        let shown = if self.step < 3.0 {
+            format!(", shown {} of 3 turns in", widgets::fmt_dec(self.step, 1))
+        } else {
+            String::new()
+        };
+        let nose = widgets::fmt_point((turned * glam::DVec3::Y).to_array());
+        let wing = widgets::fmt_point((turned * glam::DVec3::X).to_array());
+        format!(
+            "Order {}, {angles}{shown}: the nose points to {nose}, the right wing to {wing}",
+            self.order
+        )
     }
 
     fn controls(&mut self, ui: &mut egui::Ui) {

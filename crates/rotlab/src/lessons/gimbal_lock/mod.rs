@@ -189,9 +189,35 @@ impl Lesson for GimbalLock {
 }
 
 impl GimbalLock {
+    /// The figure in words: the angles, and whether the gimbal is locked (and which rings then
+    /// turn about one axis) or how far from the lock it is.
+    fn describe(&self, analysis: &GimbalAnalysis) -> String {
+        let [a, b, c] = self.angles_deg.map(widgets::fmt);
+        let frame = match self.frame {
+            Frame::Intrinsic => "intrinsic",
+            Frame::Extrinsic => "extrinsic",
+        };
+        let angles = format!("Order {} {frame}, angles {a}°, {b}°, {c}°", self.order);
+        match analysis.coupled.filter(|_| analysis.locked) {
+            Some([i, j]) => format!(
+                "Gimbal locked. {angles}: the rings of angles {} and {} turn about the same axis, \
+                 so only 2 of 3 degrees of freedom are left",
+                i + 1,
+                j + 1
+            ),
+            None => format!(
+                "{angles}: not locked, 3 degrees of freedom; the middle angle is {}° from the \
+                 lock, σ_min {} (0 is locked)",
+                widgets::fmt_dec(analysis.margin_deg, 1),
+                widgets::fmt_dec(analysis.min_singular_value, 2)
+            ),
+        }
+    }
+
     fn figure(&mut self, ui: &mut egui::Ui, analysis: &GimbalAnalysis) {
         let scene = self.scene(ui.visuals().dark_mode, analysis);
         Figure::new(scene, "3D view of a three-ring gimbal holding the aircraft")
+            .describe(self.describe(analysis))
             .max_height(480.0)
             .show(ui, &mut self.camera);
         ui.label(

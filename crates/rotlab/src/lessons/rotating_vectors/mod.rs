@@ -117,6 +117,31 @@ pub fn glam_matrix(q: Quat<f64>) -> Mat3<f64> {
 }
 
 impl RotatingVectors {
+    /// The figure in words: the axis, the angle, v and its image, as the figure draws them
+    /// (with the half angle; the full-angle mistake is named when it is shown).
+    fn describe(&self) -> String {
+        let Some(n) = axis_unit(self.axis) else {
+            return "No axis: the axis is the zero vector, so there is no rotation to show".into();
+        };
+        let theta = self.angle_deg.to_radians();
+        let r = Quat::from_axis_angle(n, theta)
+            .unwrap_or(Quat::IDENTITY)
+            .rotate_literal(v3(self.v))
+            .result;
+        let full = if self.full_angle {
+            "; in pink, q built with the full angle turns v by twice as much"
+        } else {
+            ""
+        };
+        format!(
+            "Axis {}, θ = {}°: v = {} turns to r = {}{full}",
+            w::fmt_point(n.to_array()),
+            fmt(self.angle_deg),
+            w::fmt_point(self.v),
+            w::fmt_point(r.to_array()),
+        )
+    }
+
     fn scene(&self, dark: bool) -> Scene {
         let s = self;
         let n = axis_unit(s.axis).unwrap_or(Vec3::Z);
@@ -234,6 +259,7 @@ impl RotatingVectors {
             scene,
             "The unit sphere with the axis, the vector p (purple), its image r (orange) and the arc between them",
         )
+        .describe(self.describe())
         .max_height(420.0)
         .show(ui, &mut self.camera);
         self.drag_axis(&resp, before);

@@ -125,6 +125,22 @@ fn faint(ui: &Ui) -> Stroke {
     Stroke::new(1.0, ui.visuals().weak_text_color().gamma_multiply(0.35))
 }
 
+/// Figure 3 in words: each tip with its direction, e.g. "x-axis tip at (0.71, 0.71): 45°".
+fn describe_tips(x: [f64; 2], y: [f64; 2]) -> String {
+    let tip = |name: &str, [a, b]: [f64; 2]| {
+        let at = format!("({}, {})", widgets::fmt_dec(a, 2), widgets::fmt_dec(b, 2));
+        if a.hypot(b) < 1e-9 {
+            format!("{name} tip at {at}, the origin: no direction")
+        } else {
+            format!(
+                "{name} tip at {at}: {}°",
+                widgets::fmt_dec(b.atan2(a).to_degrees(), 1)
+            )
+        }
+    };
+    format!("{}; {}", tip("x-axis", x), tip("y-axis", y))
+}
+
 /// A figure's square plot, as wide as the column allows (less on a phone).
 fn figure_plot(
     ui: &mut Ui,
@@ -225,13 +241,21 @@ fn section(
 
 impl Rotation2d {
     fn figure1(&mut self, ui: &mut Ui, narrow: bool) {
-        let (plot, _) = figure_plot(
+        let (plot, response) = figure_plot(
             ui,
             narrow,
             1.4,
             Sense::hover(),
             "Figure 1: the vector (1, 0) rotated by θ",
         );
+        let (s, c) = self.theta_deg.to_radians().sin_cos();
+        let said = format!(
+            "(1, 0) turned by θ = {}° points to ({}, {})",
+            widgets::fmt(self.theta_deg),
+            widgets::fmt_dec(c, 2),
+            widgets::fmt_dec(s, 2)
+        );
+        widgets::describe(ui, &response, &said);
         let painter = ui.painter_at(plot.rect);
         plot.lattice(&painter, [0.5, 0.0], [0.0, 0.5], 3, faint(ui));
         let theta = self.theta_deg.to_radians();
@@ -391,6 +415,7 @@ impl Rotation2d {
             Sense::drag(),
             "Figure 3: drag the tips of the transformed basis vectors",
         );
+        widgets::describe(ui, &response, &describe_tips(self.x_image, self.y_image));
         // Drag whichever tip the pointer started nearest to.
         let mut tips = [self.x_image, self.y_image];
         if plot.drag_points(ui, &response, &mut tips, 100.0, 1e3) {

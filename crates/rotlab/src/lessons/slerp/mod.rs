@@ -253,12 +253,35 @@ impl Slerp {
         w::field_message(ui, &self.errors[which]);
     }
 
+    /// The figure in words: t, the method followed, how far the aircraft has turned from A
+    /// and has left to B, and where its nose points.
+    fn describe(&self) -> String {
+        let (a, b) = (quat(self.from), quat(self.to));
+        let now = display(interpolate(self, self.follow, self.t));
+        let arc = match (self.follow, self.arc) {
+            (Interpolation::Slerp, Arc::Shortest) => " on the shortest arc",
+            (Interpolation::Slerp, Arc::Long) => " on the long arc",
+            _ => "",
+        };
+        let deg = |x: Quat<f64>, y: Quat<f64>| w::fmt_dec(x.angle_to(y).to_degrees(), 1);
+        format!(
+            "t = {}, following {}{arc}: the aircraft has turned {}° from A and is {}° from B; \
+             its nose points to {}",
+            w::fmt_dec(self.t, 2),
+            self.follow.name(),
+            deg(a, now),
+            deg(now, b),
+            w::fmt_point(nose(now).to_array()),
+        )
+    }
+
     fn figure(&mut self, ui: &mut Ui) {
         let scene = self.scene(ui.visuals().dark_mode);
         Figure::new(
             scene,
             "The aircraft between orientations A and B with the nose paths of slerp, nlerp, lerp and Euler lerp",
         )
+        .describe(self.describe())
         .max_height(440.0)
         .show(ui, &mut self.camera);
         ui.horizontal_wrapped(|ui| {

@@ -1,0 +1,144 @@
+//! Figures are controls (#27): the keyboard reaches a figure and turns, zooms and resets its
+//! view in round steps, without the arrows changing lesson; what a figure shows is its
+//! description, and its polite live region says it once it has settled, not while it changes.
+
+use crate::common::{app, set_number, state, DESKTOP, H};
+use egui::accesskit::{Live, Role};
+use egui::{Key, Modifiers};
+use egui_kittest::kittest::{By, NodeT, Queryable};
+
+const BASIS_FIGURE: &str = "3D view of the rotated basis vectors";
+
+/// The camera's yaw and pitch in degrees, and its distance, as the lesson's state has them.
+fn camera(h: &H) -> (f64, f64, f64) {
+    let c = &state(h)["camera"];
+    let f = |k: &str| c[k].as_f64().unwrap_or_else(|| panic!("camera.{k} in {c}"));
+    (
+        f("yaw").to_degrees(),
+        f("pitch").to_degrees(),
+        f("distance"),
+    )
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-3
+}
+
+/// The text of the figure's live region: what a screen reader was last told.
+fn announced(h: &H) -> String {
+    let live = h
+        .query_all(By::new().predicate(|n| n.role() == Role::Label && n.live() == Live::Polite))
+        .collect::<Vec<_>>();
+    assert_eq!(live.len(), 1, "one polite live region on the page");
+    let node = live[0].accesskit_node();
+    node.label().or_else(|| node.value()).unwrap_or_default()
+}
+
+#[test]
+fn the_keyboard_turns_zooms_and_resets_a_focused_figure_in_round_steps() {
+    let mut h = app("basis-3d", DESKTOP, false);
+    // The default view: yaw −62°, pitch 24°, distance 4.2 (rotrender's OrbitCamera).
+    let (yaw, pitch, distance) = camera(&h);
+    assert!(close(yaw, -62.0) && close(pitch, 24.0) && close(distance, 4.2));
+    h.get_by_role_and_label(Role::Figure, BASIS_FIGURE).focus();
+    h.run();
+
+    // → as a drag to the right: −62° snaps to −60°, one 15° step on is −75°, kept as 285°.
+    h.key_press(Key::ArrowRight);
+    h.run();
+    assert_eq!(
+        h.state().current_lesson().id(),
+        "basis-3d",
+        "→ turned the view, not the page"
+    );
+    let (yaw, pitch, _) = camera(&h);
+    assert!(close(yaw, 285.0), "yaw {yaw}");
+    assert!(
+        close(pitch, 24.0),
+        "a turn sideways leaves the elevation: {pitch}"
+    );
+    // Shift+↑: a fine step of 5°, 24° snaps to 25°, then 30°.
+    h.key_press_modifiers(Modifiers::SHIFT, Key::ArrowUp);
+    h.run();
+    assert!(close(camera(&h).1, 30.0), "pitch {}", camera(&h).1);
+    // ↓ twice: 30° − 2·15° = 0°.
+    h.key_press(Key::ArrowDown);
+    h.key_press(Key::ArrowDown);
+    h.run();
+    assert!(close(camera(&h).1, 0.0), "pitch {}", camera(&h).1);
+    // + zooms in by 1.25: 4.2 / 1.25 = 3.36; − back out.
+    h.key_press(Key::Plus);
+    h.run();
+    assert!(close(camera(&h).2, 3.36), "distance {}", camera(&h).2);
+    h.key_press(Key::Minus);
+    h.run();
+    assert!(close(camera(&h).2, 4.2), "distance {}", camera(&h).2);
+    // Home: the default view again.
+    h.key_press(Key::Home);
+    h.run();
+    let (yaw, pitch, distance) = camera(&h);
+    assert!(close(yaw, -62.0) && close(pitch, 24.0) && close(distance, 4.2));
+    assert_eq!(h.state().current_lesson().id(), "basis-3d");
+}
+
+#[test]
+fn a_figure_describes_what_it_shows_and_announces_it_once_settled() {
+    let mut h = app("basis-3d?v=1&axis=Z&theta_deg=45", DESKTOP, false);
+    // Rz(45°) by hand: its columns, cos 45° = sin 45° = 0.71 to 2 decimals.
+    let rz45 = "Rz(45°): x_r points to (0.71, 0.71, 0), y_r to (−0.71, 0.71, 0), z_r to (0, 0, 1)";
+    let figure = h.get_by_role_and_label(Role::Figure, BASIS_FIGURE);
+    assert_eq!(figure.accesskit_node().description().as_deref(), Some(rz45));
+    for _ in 0..4 {
+        h.step(); // kittest's steps are 0.25 s: 1 s, past the 0.7 s a description must rest
+    }
+    assert_eq!(announced(&h), rz45);
+
+    // A change: the description follows at once, the announcement only once it rests.
+    set_number(&mut h, "θ", 90.0);
+    let rz90 = "Rz(90°): x_r points to (0, 1, 0), y_r to (−1, 0, 0), z_r to (0, 0, 1)";
+    let figure = h.get_by_role_and_label(Role::Figure, BASIS_FIGURE);
+    assert_eq!(figure.accesskit_node().description().as_deref(), Some(rz90));
+    assert_eq!(
+        announced(&h),
+        rz45,
+        "nothing is said while the value may still move"
+    );
+    for _ in 0..4 {
+        h.step();
+    }
+    assert_eq!(announced(&h), rz90);
+}
+
+#[test]
+fn the_2d_basis_figure_gives_each_tip_with_its_direction() {
+    let h = app(
+        "rotation-2d?v=1&x_image=0.7071,0.7071&y_image=0,0",
+        DESKTOP,
+        false,
+    );
+    let figure = h.get_by_role_and_label(
+        Role::Figure,
+        "Figure 3: drag the tips of the transformed basis vectors",
+    );
+    assert_eq!(
+        figure.accesskit_node().description().as_deref(),
+        Some("x-axis tip at (0.71, 0.71): 45°; y-axis tip at (0, 0), the origin: no direction")
+    );
+}
+
+#[test]
+fn the_gimbal_figure_says_when_it_is_locked() {
+    let h = app("gimbal-lock?v=1&angles_deg=30,90,20", DESKTOP, false);
+    let figure = h.get_by_role_and_label(
+        Role::Figure,
+        "3D view of a three-ring gimbal holding the aircraft",
+    );
+    // Intrinsic ZYX with the middle angle at 90°: the first and third rings line up.
+    assert_eq!(
+        figure.accesskit_node().description().as_deref(),
+        Some(
+            "Gimbal locked. Order ZYX intrinsic, angles 30°, 90°, 20°: the rings of angles 1 \
+             and 3 turn about the same axis, so only 2 of 3 degrees of freedom are left"
+        )
+    );
+}
