@@ -39,6 +39,9 @@ const server = useServer();
 
 for (const backend of BACKENDS) {
   describe(`${backend.name}: a person using the page`, () => {
+    // Keys and the address are read by the same Rust whatever draws: the first backend checks
+    // them; each backend checks what it draws (a drag, the keyboard's turn, the phone layout).
+    const firstOnly = { skip: backend !== BACKENDS[0] && 'the first backend covers it' };
     const browser = useBrowser(backend.flags);
     let page;
     let problems;
@@ -54,7 +57,7 @@ for (const backend of BACKENDS) {
       assert.equal(await page.evaluate(() => location.hash), '#gimbal-lock', 'the fragment is kept');
     });
 
-    test('Page Down, Page Up and the arrow keys change lesson, and the address follows', async () => {
+    test('Page Down, Page Up and the arrow keys change lesson, and the address follows', firstOnly, async () => {
       const ids = await lessonIds(page);
       await page.focus('#rotlab-canvas');
       const historyLength = await page.evaluate(() => history.length);
@@ -69,7 +72,7 @@ for (const backend of BACKENDS) {
       assert.equal(await page.evaluate(() => history.length), historyLength + 5);
     });
 
-    test('editing the fragment opens the lesson it names; a bad one opens the first lesson', async () => {
+    test('editing the fragment opens the lesson it names; a bad one opens the first lesson', firstOnly, async () => {
       await page.evaluate(() => {
         location.hash = '#slerp';
       });

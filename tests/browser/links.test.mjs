@@ -89,9 +89,12 @@ for (const backend of BACKENDS) {
   describe(`${backend.name}: links, history, memory, offline`, () => {
     const browser = useBrowser(backend.flags);
 
-    // A link gives a state, which is the same whatever draws it; each backend's drawing of every
-    // lesson is checked in backends.test.mjs. So this walk runs once, in the first backend.
-    test('every lesson: controls used through the parallel DOM, and the link opens the same view in a fresh browser', { skip: backend !== BACKENDS[0] && 'the first backend covers it' }, async () => {
+    // A link, history and storage give a state, which is the same whatever draws it; each
+    // backend's drawing of every lesson is checked in backends.test.mjs. So the walk, history
+    // and memory run once, in the first backend; mutated links run in both (fewer in the
+    // second), for the page they leave drawn.
+    const firstOnly = { skip: backend !== BACKENDS[0] && 'the first backend covers it' };
+    test('every lesson: controls used through the parallel DOM, and the link opens the same view in a fresh browser', firstOnly, async () => {
       const { page, problems } = await openPage(browser.context, server.url);
       const fresh = await launch(backend.flags);
       try {
@@ -137,7 +140,7 @@ for (const backend of BACKENDS) {
       }
     });
 
-    test('a change of lesson is a history entry; moving a slider is not; Back and Forward restore both', async () => {
+    test('a change of lesson is a history entry; moving a slider is not; Back and Forward restore both', firstOnly, async () => {
       const { page, problems } = await openPage(browser.context, server.url);
       await page.setViewportSize(SHORT);
       await page.goto(`${server.url}?backend=${backend.query}#basis-3d`);
@@ -166,7 +169,7 @@ for (const backend of BACKENDS) {
       await page.close();
     });
 
-    test('a visit comes back to the last lesson and its settings; Start over forgets them', async () => {
+    test('a visit comes back to the last lesson and its settings; Start over forgets them', firstOnly, async () => {
       const { page, problems } = await openPage(browser.context, server.url);
       await page.setViewportSize(SHORT);
       await page.goto(`${server.url}?backend=${backend.query}#slerp`);

@@ -455,8 +455,22 @@ fn fuzz_lesson(
     Ok(())
 }
 
+// One test per seed, so that the two run side by side with the other tests: each is about
+// half a minute on lavapipe, the longest tests of the suite.
 #[test]
-fn every_lesson_survives_random_input() {
+fn every_lesson_survives_random_input_from_the_first_seed() {
+    every_lesson_survives_random_input(seeds()[0]);
+}
+
+#[test]
+fn every_lesson_survives_random_input_from_the_second_seed() {
+    match seeds().get(1) {
+        Some(&seed) => every_lesson_survives_random_input(seed),
+        None => println!("skipped: ROTLAB_FUZZ_SEED names one seed, which the first test runs"),
+    }
+}
+
+fn every_lesson_survives_random_input(seed: u64) {
     let start = Instant::now();
     let steps = env_u64("ROTLAB_FUZZ_STEPS").map_or(STEPS_PER_SEED, |s| s as usize);
     let mut scratch = Scratch::new();
@@ -466,17 +480,15 @@ fn every_lesson_survives_random_input() {
         if !wanted(id) {
             continue;
         }
-        for seed in seeds() {
-            let t = Instant::now();
-            if let Err(e) = fuzz_lesson(id, seed, steps, &mut scratch) {
-                failures.push(e);
-            }
-            ran += steps;
-            println!(
-                "{id} seed {seed:#x}: {steps} steps in {:.1} s",
-                t.elapsed().as_secs_f64()
-            );
+        let t = Instant::now();
+        if let Err(e) = fuzz_lesson(id, seed, steps, &mut scratch) {
+            failures.push(e);
         }
+        ran += steps;
+        println!(
+            "{id} seed {seed:#x}: {steps} steps in {:.1} s",
+            t.elapsed().as_secs_f64()
+        );
     }
     println!(
         "{ran} random steps in {:.1} s",
