@@ -24,10 +24,9 @@ export const RESULTS = process.env.ROTLAB_TEST_RESULTS ?? path.join(REPO, 'test-
 export const FIRST_FRAME_TIMEOUT_MS = 60_000;
 export const VIEWPORT = { width: 1280, height: 800 };
 /** The height of the windows of tests that read the page, not its look. Headless chromium
- * composites in software: a frame of rotlab costs about 0.6 s of its GPU thread at 1280×800 and
- * 0.03 s at 1280×400, or at any width 400 high, 10 to 20 times less (a plain WebGL canvas costs
- * 0.02 s at either; docs/benchmarks.md, "Frames in headless chromium"). A test that presses
- * keys or opens links by the dozen spends its time in those frames. */
+ * composites in software, and a frame of rotlab caused by input costs about 0.7 s at 1280×800
+ * and half that at 1280×400 (docs/benchmarks.md, "Frames in headless chromium"). A test that
+ * presses keys or opens links by the dozen spends most of its time in those frames. */
 export const SHORT_HEIGHT = 400;
 
 export const BASE_FLAGS = [
