@@ -221,6 +221,7 @@ impl WebApp {
             });
         set_data("backend", &backend);
         set_data("lessons", &RotlabApp::lesson_ids().join(" "));
+        crate::parallel_dom::web::name_text_agent();
         web_sys::console::info_1(&format!("rotlab: backend={backend} adapter={adapter}").into());
         self.introduced = true;
     }

@@ -268,7 +268,8 @@ fn element(node: &Node, name: Option<String>) -> Element {
     let mut a: BTreeMap<&'static str, String> = BTreeMap::new();
     let mut text = None;
     let tag = match node.role() {
-        Role::Button | Role::DefaultButton => {
+        // A collapsing header is a disclosure button: a <button> with aria-expanded (below).
+        Role::Button | Role::DefaultButton | Role::DisclosureTriangle => {
             text = name.clone().or(value.clone());
             if let Some(t) = node.toggled() {
                 a.insert("aria-pressed", toggled(t).to_owned());

@@ -85,6 +85,19 @@ pub fn listen(ctx: &egui::Context, queue: &InputQueue) -> Result<Vec<Listener>, 
     Ok(closures)
 }
 
+/// Names eframe's text agent, the hidden `<input>` it appends to `<body>` to receive typed text
+/// (and to raise a phone's keyboard) while an egui text field has the focus: a form field with
+/// no name fails WCAG 4.1.2, and it is what a screen reader finds focused while the learner
+/// types into a field on the canvas.
+pub fn name_text_agent() {
+    let agent = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.query_selector("body > input[type=text]").ok().flatten());
+    if let Some(agent) = agent {
+        let _ = agent.set_attribute("aria-label", "Text typed into the field being edited");
+    }
+}
+
 /// A key pressed or released on a figure's element, as egui's key event; `None` for any other
 /// element (a button, a slider and a text field act on their keys themselves) and for keys
 /// egui does not know.
