@@ -402,6 +402,9 @@ fn element(node: &Node, name: Option<String>) -> Element {
     if let Some(d) = node.description() {
         a.insert("aria-description", d.to_owned());
     }
+    if let Some(d) = node.role_description() {
+        a.insert("aria-roledescription", d.to_owned());
+    }
     match node.live() {
         Some(accesskit::Live::Polite) => _ = a.insert("aria-live", "polite".to_owned()),
         Some(accesskit::Live::Assertive) => _ = a.insert("aria-live", "assertive".to_owned()),
@@ -467,6 +470,7 @@ fn aria_role(role: Role) -> Option<&'static str> {
         Role::Cell => "cell",
         Role::Tooltip => "tooltip",
         Role::ScrollView => "region",
+        Role::Application => "application",
         _ => return None,
     })
 }

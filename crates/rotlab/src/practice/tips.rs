@@ -21,7 +21,11 @@ pub fn tips(ui: &mut Ui, label: &str, text: &str) -> Option<String> {
     let (plot, response) = Plot2d::new(ui, side, 2.0, Sense::drag(), label);
     let mut tips = [x, y];
     // Snapped to 0.05: the exercises' tolerance is wider than that.
-    let changed = plot.drag_points(ui, &response, &mut tips, 20.0, 1.9);
+    let mut changed = plot.drag_points(ui, &response, &mut tips, 20.0, 1.9);
+    for (tip, name) in tips.iter_mut().zip(["x-axis tip", "y-axis tip"]) {
+        let value = widgets::fmt_tip(*tip);
+        changed |= plot.key_handle(ui, name, tip, 0.05, 1.9, &value);
+    }
     let [x, y] = tips;
     let painter = ui.painter_at(plot.rect);
     let faint = Stroke::new(1.0, ui.visuals().weak_text_color().gamma_multiply(0.35));

@@ -97,6 +97,18 @@ pub fn fmt_basis(m: rotmath::Mat3<f64>) -> String {
     )
 }
 
+/// Where the tip of a 2D arrow from the origin is, in words, 2 decimals and its direction:
+/// `at (0.71, 0.71): 45°`.
+#[must_use]
+pub fn fmt_tip([x, y]: [f64; 2]) -> String {
+    let at = format!("({}, {})", fmt_dec(x, 2), fmt_dec(y, 2));
+    if x.hypot(y) < 1e-9 {
+        format!("at {at}, the origin: no direction")
+    } else {
+        format!("at {at}: {}°", fmt_dec(y.atan2(x).to_degrees(), 1))
+    }
+}
+
 /// `(x, y, z)` to 2 decimals, as a description reads a direction: `(0.71, −0.71, 0)`.
 #[must_use]
 pub fn fmt_point(v: [f64; 3]) -> String {

@@ -25,7 +25,8 @@ pub use figure::{
     Figure,
 };
 pub use format::{
-    fmt, fmt_basis, fmt_dec, fmt_fixed, fmt_point, fmt_quat, fmt_quat_with, fmt_sci, fmt_vec,
+    fmt, fmt_basis, fmt_dec, fmt_fixed, fmt_point, fmt_quat, fmt_quat_with, fmt_sci, fmt_tip,
+    fmt_vec,
 };
 pub use matrix::{matrix, matrix2, matrix3};
 pub use plot2d::{letter_f, letter_f_mapped, Plot2d};

@@ -83,6 +83,61 @@ impl Plot2d {
         }
     }
 
+    /// A point of the plot as a control of its own, beside the pointer's drag
+    /// ([`Plot2d::drag_points`]). Tab reaches it. Its arrow keys move it by `step` (a tenth of
+    /// that with Shift), landing on multiples of the step and kept within ±`limit`. A screen
+    /// reader finds a movable point named `name`, described by `value` (where it is, in words).
+    /// Returns whether the keys moved it.
+    pub fn key_handle(
+        &self,
+        ui: &mut Ui,
+        name: &str,
+        point: &mut [f64; 2],
+        step: f64,
+        limit: f64,
+        value: &str,
+    ) -> bool {
+        let centre = self.to_screen(*point);
+        let id = ui.make_persistent_id(("movable point", name));
+        let rect = Rect::from_center_size(centre, vec2(20.0, 20.0));
+        let response = ui.interact(rect, id, Sense::focusable_noninteractive());
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Group, true, name));
+        ui.ctx().accesskit_node_builder(id, |node| {
+            node.set_role(egui::accesskit::Role::Application);
+            node.set_role_description("movable point");
+            node.set_description(value);
+        });
+        // egui's focus: in the browser the point's element in the parallel DOM holds the
+        // page's focus and hands its keys to egui (widgets::Figure says the same).
+        if !ui.memory(|m| m.has_focus(id)) {
+            return false;
+        }
+        ui.painter()
+            .circle_stroke(centre, 11.0, ui.visuals().selection.stroke);
+        let filter = egui::EventFilter {
+            horizontal_arrows: true,
+            vertical_arrows: true,
+            ..Default::default()
+        };
+        ui.memory_mut(|m| m.set_focus_lock_filter(id, filter));
+        let mut moved = false;
+        ui.input_mut(|i| {
+            use egui::{Key, Modifiers};
+            for (modifiers, step) in [(Modifiers::SHIFT, step / 10.0), (Modifiers::NONE, step)] {
+                let mut count = |key| f64::from(i.count_and_consume_key(modifiers, key) as u32);
+                let dx = count(Key::ArrowRight) - count(Key::ArrowLeft);
+                let dy = count(Key::ArrowUp) - count(Key::ArrowDown);
+                for (c, d) in [(0, dx), (1, dy)] {
+                    if d != 0.0 {
+                        point[c] = (((point[c] / step).round() + d) * step).clamp(-limit, limit);
+                        moved = true;
+                    }
+                }
+            }
+        });
+        moved
+    }
+
     /// Grid lines of the lattice spanned by columns `a`, `b` (integer combinations).
     pub fn lattice(&self, painter: &Painter, a: [f64; 2], b: [f64; 2], n: i32, stroke: Stroke) {
         let n_f = f64::from(n);

@@ -142,3 +142,43 @@ fn the_gimbal_figure_says_when_it_is_locked() {
         )
     );
 }
+
+#[test]
+fn the_2d_basis_tips_are_controls_the_arrow_keys_move_in_round_steps() {
+    let mut h = app("rotation-2d?v=1&x_image=0.87,0.5", DESKTOP, false);
+    let tip = h.get_by_role_and_label(Role::Application, "x-axis tip");
+    assert_eq!(
+        tip.accesskit_node().description().as_deref(),
+        Some("at (0.87, 0.5): 29.9°"),
+        "atan2(0.5, 0.87) = 29.89°"
+    );
+    tip.focus();
+    h.run();
+    // ← from 0.87: snapped to 0.9 (steps of 0.1), one step left, 0.8; ↑ twice: 0.5 to 0.7.
+    h.key_press(Key::ArrowLeft);
+    h.key_press(Key::ArrowUp);
+    h.key_press(Key::ArrowUp);
+    h.run();
+    let x = &state(&h)["x_image"];
+    let at = |i: usize| x[i].as_f64().unwrap_or(f64::NAN);
+    assert!(close(at(0), 0.8) && close(at(1), 0.7), "x_image {x}");
+    // Shift: a step of 0.01.
+    h.key_press_modifiers(Modifiers::SHIFT, Key::ArrowRight);
+    h.run();
+    let x = &state(&h)["x_image"];
+    assert!(
+        close(x[0].as_f64().unwrap_or(f64::NAN), 0.81),
+        "x_image {x}"
+    );
+    assert_eq!(
+        h.state().current_lesson().id(),
+        "rotation-2d",
+        "the arrows kept the lesson"
+    );
+    let tip = h.get_by_role_and_label(Role::Application, "x-axis tip");
+    assert_eq!(
+        tip.accesskit_node().description().as_deref(),
+        Some("at (0.81, 0.7): 40.8°"),
+        "atan2(0.7, 0.81) = 40.83°"
+    );
+}

@@ -127,18 +127,11 @@ fn faint(ui: &Ui) -> Stroke {
 
 /// Figure 3 in words: each tip with its direction, e.g. "x-axis tip at (0.71, 0.71): 45°".
 fn describe_tips(x: [f64; 2], y: [f64; 2]) -> String {
-    let tip = |name: &str, [a, b]: [f64; 2]| {
-        let at = format!("({}, {})", widgets::fmt_dec(a, 2), widgets::fmt_dec(b, 2));
-        if a.hypot(b) < 1e-9 {
-            format!("{name} tip at {at}, the origin: no direction")
-        } else {
-            format!(
-                "{name} tip at {at}: {}°",
-                widgets::fmt_dec(b.atan2(a).to_degrees(), 1)
-            )
-        }
-    };
-    format!("{}; {}", tip("x-axis", x), tip("y-axis", y))
+    format!(
+        "x-axis tip {}; y-axis tip {}",
+        widgets::fmt_tip(x),
+        widgets::fmt_tip(y)
+    )
 }
 
 /// A figure's square plot, as wide as the column allows (less on a phone).
@@ -420,6 +413,13 @@ impl Rotation2d {
         let mut tips = [self.x_image, self.y_image];
         if plot.drag_points(ui, &response, &mut tips, 100.0, 1e3) {
             [self.x_image, self.y_image] = tips;
+        }
+        for (name, tip) in [
+            ("x-axis tip", &mut self.x_image),
+            ("y-axis tip", &mut self.y_image),
+        ] {
+            let value = widgets::fmt_tip(*tip);
+            plot.key_handle(ui, name, tip, 0.1, 1e3, &value);
         }
         let painter = ui.painter_at(plot.rect);
         plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 3, faint(ui));
