@@ -182,3 +182,19 @@ fn the_2d_basis_tips_are_controls_the_arrow_keys_move_in_round_steps() {
         "atan2(0.7, 0.81) = 40.83°"
     );
 }
+
+#[test]
+fn the_centre_c_moves_from_the_keyboard() {
+    // Centre c starts at (1, 0.5); → twice and ↓ once: (1.2, 0.4).
+    let mut h = app("rotation-2d", DESKTOP, false);
+    h.get_by_role_and_label(Role::Application, "centre c")
+        .focus();
+    h.run();
+    h.key_press(Key::ArrowRight);
+    h.key_press(Key::ArrowRight);
+    h.key_press(Key::ArrowDown);
+    h.run();
+    let c = &state(&h)["pivot"];
+    let at = |i: usize| c[i].as_f64().unwrap_or(f64::NAN);
+    assert!(close(at(0), 1.2) && close(at(1), 0.4), "pivot {c}");
+}

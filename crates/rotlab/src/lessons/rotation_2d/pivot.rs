@@ -33,6 +33,13 @@ impl Rotation2d {
                     .map(|c| ((c * 20.0).round() / 20.0).clamp(-limit, limit));
             }
         }
+        let [cx, cy] = self.pivot;
+        let at = format!(
+            "at ({}, {})",
+            widgets::fmt_dec(cx, 2),
+            widgets::fmt_dec(cy, 2)
+        );
+        plot.key_handle(ui, "centre c", &mut self.pivot, 0.1, 2.2, &at);
         let painter = ui.painter_at(plot.rect);
         plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 3, faint(ui));
         let m = self.pivot_matrix();
