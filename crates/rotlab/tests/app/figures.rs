@@ -198,3 +198,30 @@ fn the_centre_c_moves_from_the_keyboard() {
     let at = |i: usize| c[i].as_f64().unwrap_or(f64::NAN);
     assert!(close(at(0), 1.2) && close(at(1), 0.4), "pivot {c}");
 }
+
+#[test]
+fn each_comparison_figure_of_the_euler_lesson_says_where_the_nose_points() {
+    // Yaw alone, 90° about z: in every order that is Rz(90°), which sends y (the nose) to
+    // (−1, 0, 0) and x (the right wing) to (0, 1, 0).
+    let h = app(
+        "euler-angles?v=1&attitude.yaw_deg=90&attitude.pitch_deg=0&attitude.roll_deg=0",
+        DESKTOP,
+        false,
+    );
+    let compared: Vec<String> = h
+        .query_all(By::new().predicate(|n| n.role() == Role::Figure))
+        .filter(|n| {
+            n.accesskit_node()
+                .label()
+                .is_some_and(|l| l.starts_with("3D view of the aircraft in order "))
+        })
+        .map(|n| n.accesskit_node().description().unwrap_or_default())
+        .collect();
+    assert_eq!(compared.len(), 2, "two orders compared: {compared:?}");
+    for d in &compared {
+        assert!(
+            d.ends_with(": the nose points to (−1, 0, 0), the right wing to (0, 1, 0)"),
+            "{d}"
+        );
+    }
+}

@@ -474,7 +474,14 @@ impl EulerAngles {
                         order: EulerOrder,
                         m: &Mat3<f64>| {
                 ui.label(RichText::new(order.to_string()).strong());
+                // The matrix's columns are where the aircraft's x (right wing) and y (nose) go.
+                let said = format!(
+                    "Order {order}: the nose points to {}, the right wing to {}",
+                    widgets::fmt_point(m.col(1).to_array()),
+                    widgets::fmt_point(m.col(0).to_array())
+                );
                 Figure::new(scene, &format!("3D view of the aircraft in order {order}"))
+                    .describe(said)
                     .max_height(300.0)
                     .show(ui, cam);
                 widgets::matrix3(ui, &format!("euler-compare-{k}"), m);
