@@ -70,31 +70,20 @@ impl<'a> Figure<'a> {
 /// How long a description must stay the same before it is announced.
 const SETTLE: std::time::Duration = std::time::Duration::from_millis(700);
 
-/// Keys that turn, zoom and reset the view of a figure that has the keyboard focus.
-fn keyboard(ui: &Ui, response: &Response, camera: &mut OrbitCamera) {
-    // egui's focus, not `response.has_focus()`, which also asks that the canvas have the
-    // page's focus: in the browser the figure's element in the parallel DOM has it, and hands
-    // its keys to egui (parallel_dom/web.rs).
-    if !ui.memory(|m| m.has_focus(response.id)) {
-        return;
-    }
-    // Arrow keys stay with the figure instead of moving the focus (as a slider's do).
-    let filter = egui::EventFilter {
-        horizontal_arrows: true,
-        vertical_arrows: true,
-        ..Default::default()
+/// Keys that turn, zoom and reset the view of a figure that has the keyboard focus; returns
+/// whether it has it.
+fn keyboard(ui: &Ui, response: &Response, camera: &mut OrbitCamera) -> bool {
+    let Some(arrows) = super::keys::arrows(ui, response.id) else {
+        return false;
     };
-    ui.memory_mut(|m| m.set_focus_lock_filter(response.id, filter));
+    // → turns the view as a drag to the right would: the yaw goes down.
+    for (steps, step_deg) in [(arrows.fine, 5.0), (arrows.coarse, 15.0)] {
+        if steps != [0, 0] {
+            camera.step(-steps[0], steps[1], step_deg);
+        }
+    }
     use egui::{Key, Modifiers};
     ui.input_mut(|i| {
-        for (modifiers, step) in [(Modifiers::SHIFT, 5.0), (Modifiers::NONE, 15.0)] {
-            let mut count = |key| i.count_and_consume_key(modifiers, key) as i32;
-            let (left, right) = (count(Key::ArrowLeft), count(Key::ArrowRight));
-            let (up, down) = (count(Key::ArrowUp), count(Key::ArrowDown));
-            if left + right + up + down > 0 {
-                camera.step(left - right, up - down, step);
-            }
-        }
         let zoom_in = i.count_and_consume_key(Modifiers::NONE, Key::Plus)
             + i.count_and_consume_key(Modifiers::NONE, Key::Equals);
         let zoom_out = i.count_and_consume_key(Modifiers::NONE, Key::Minus);
@@ -106,6 +95,7 @@ fn keyboard(ui: &Ui, response: &Response, camera: &mut OrbitCamera) {
             reset(camera);
         }
     });
+    true
 }
 
 /// The default view, around the same target.
@@ -144,16 +134,21 @@ fn settled(ui: &Ui, id: egui::Id, now: &str) -> String {
         said: String,
     }
     let time = ui.input(|i| i.time);
-    let mut a: Announce = ui.data(|d| d.get_temp(id)).unwrap_or_default();
-    if a.seen != now {
-        a.seen = now.to_owned();
-        a.since = time;
+    // In place: a frame where nothing changed copies only what is said.
+    let (said, changed) = ui.data_mut(|d| {
+        let a = d.get_temp_mut_or_default::<Announce>(id);
+        let changed = a.seen != now;
+        if changed {
+            now.clone_into(&mut a.seen);
+            a.since = time;
+        } else if a.said != now && time - a.since >= SETTLE.as_secs_f64() {
+            now.clone_into(&mut a.said);
+        }
+        (a.said.clone(), changed)
+    });
+    if changed {
         ui.ctx().request_repaint_after(SETTLE);
-    } else if a.said != now && time - a.since >= SETTLE.as_secs_f64() {
-        a.said = now.to_owned();
     }
-    let said = a.said.clone();
-    ui.data_mut(|d| d.insert_temp(id, a));
     said
 }
 
@@ -172,7 +167,7 @@ fn show_figure(
     );
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, name));
     describe(ui, &response, description);
-    keyboard(ui, &response, camera);
+    let focused = keyboard(ui, &response, camera);
 
     if response.dragged() {
         let d = response.drag_delta();
@@ -190,6 +185,13 @@ fn show_figure(
     }
 
     let painter = ui.painter_at(rect);
+    // The keyboard's focus, drawn last so it stays on top: a focused figure must look focused.
+    let focus_ring = |painter: &egui::Painter| {
+        if focused {
+            let stroke = egui::Stroke::new(2.0, ui.visuals().selection.stroke.color);
+            painter.rect_stroke(rect.shrink(1.0), 6.0, stroke, egui::StrokeKind::Inside);
+        }
+    };
     if !gpu_available(ui.ctx()) {
         painter.rect_filled(rect, 6.0, ui.visuals().extreme_bg_color);
         painter.text(
@@ -199,6 +201,7 @@ fn show_figure(
             FontId::proportional(15.0),
             ui.visuals().warn_fg_color,
         );
+        focus_ring(&painter);
         return response;
     }
 
@@ -238,6 +241,7 @@ fn show_figure(
             }
         }
     }
+    focus_ring(&painter);
     response
 }
 

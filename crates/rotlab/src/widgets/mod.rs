@@ -8,6 +8,7 @@ mod color;
 mod field;
 mod figure;
 mod format;
+mod keys;
 mod matrix;
 mod plot2d;
 mod table;

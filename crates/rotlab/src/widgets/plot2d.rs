@@ -107,34 +107,21 @@ impl Plot2d {
             node.set_role_description("movable point");
             node.set_description(value);
         });
-        // egui's focus: in the browser the point's element in the parallel DOM holds the
-        // page's focus and hands its keys to egui (widgets::Figure says the same).
-        if !ui.memory(|m| m.has_focus(id)) {
+        let Some(arrows) = super::keys::arrows(ui, id) else {
             return false;
-        }
+        };
         ui.painter()
             .circle_stroke(centre, 11.0, ui.visuals().selection.stroke);
-        let filter = egui::EventFilter {
-            horizontal_arrows: true,
-            vertical_arrows: true,
-            ..Default::default()
-        };
-        ui.memory_mut(|m| m.set_focus_lock_filter(id, filter));
         let mut moved = false;
-        ui.input_mut(|i| {
-            use egui::{Key, Modifiers};
-            for (modifiers, step) in [(Modifiers::SHIFT, step / 10.0), (Modifiers::NONE, step)] {
-                let mut count = |key| f64::from(i.count_and_consume_key(modifiers, key) as u32);
-                let dx = count(Key::ArrowRight) - count(Key::ArrowLeft);
-                let dy = count(Key::ArrowUp) - count(Key::ArrowDown);
-                for (c, d) in [(0, dx), (1, dy)] {
-                    if d != 0.0 {
-                        point[c] = (((point[c] / step).round() + d) * step).clamp(-limit, limit);
-                        moved = true;
-                    }
+        for (steps, step) in [(arrows.fine, step / 10.0), (arrows.coarse, step)] {
+            for (c, d) in steps.into_iter().enumerate() {
+                if d != 0 {
+                    let d = f64::from(d);
+                    point[c] = (((point[c] / step).round() + d) * step).clamp(-limit, limit);
+                    moved = true;
                 }
             }
-        });
+        }
         moved
     }
 
