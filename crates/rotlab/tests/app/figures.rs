@@ -20,6 +20,15 @@ fn camera(h: &H) -> (f64, f64, f64) {
     )
 }
 
+/// A 2D point of the lesson's state, e.g. `x_image`.
+fn point(h: &H, key: &str) -> [f64; 2] {
+    let p = &state(h)[key];
+    [0, 1].map(|i| {
+        p[i].as_f64()
+            .unwrap_or_else(|| panic!("{key} in the state: {p}"))
+    })
+}
+
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() < 1e-3
 }
@@ -159,17 +168,13 @@ fn the_2d_basis_tips_are_controls_the_arrow_keys_move_in_round_steps() {
     h.key_press(Key::ArrowUp);
     h.key_press(Key::ArrowUp);
     h.run();
-    let x = &state(&h)["x_image"];
-    let at = |i: usize| x[i].as_f64().unwrap_or(f64::NAN);
-    assert!(close(at(0), 0.8) && close(at(1), 0.7), "x_image {x}");
+    let x = point(&h, "x_image");
+    assert!(close(x[0], 0.8) && close(x[1], 0.7), "x_image {x:?}");
     // Shift: a step of 0.01.
     h.key_press_modifiers(Modifiers::SHIFT, Key::ArrowRight);
     h.run();
-    let x = &state(&h)["x_image"];
-    assert!(
-        close(x[0].as_f64().unwrap_or(f64::NAN), 0.81),
-        "x_image {x}"
-    );
+    let x = point(&h, "x_image");
+    assert!(close(x[0], 0.81), "x_image {x:?}");
     assert_eq!(
         h.state().current_lesson().id(),
         "rotation-2d",
@@ -194,9 +199,8 @@ fn the_centre_c_moves_from_the_keyboard() {
     h.key_press(Key::ArrowRight);
     h.key_press(Key::ArrowDown);
     h.run();
-    let c = &state(&h)["pivot"];
-    let at = |i: usize| c[i].as_f64().unwrap_or(f64::NAN);
-    assert!(close(at(0), 1.2) && close(at(1), 0.4), "pivot {c}");
+    let c = point(&h, "pivot");
+    assert!(close(c[0], 1.2) && close(c[1], 0.4), "pivot {c:?}");
 }
 
 #[test]

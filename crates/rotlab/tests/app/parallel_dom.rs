@@ -11,8 +11,19 @@ use rotlab::{RotlabApp, StartOptions};
 
 /// The accessibility tree of `app`'s next frame, as egui sends it to a screen reader.
 fn frame(ctx: &egui::Context, app: &mut RotlabApp, size: [f32; 2]) -> TreeUpdate {
+    frame_at(ctx, app, size, None)
+}
+
+/// [`frame`] at a chosen `time` (seconds), for what waits on the clock.
+fn frame_at(
+    ctx: &egui::Context,
+    app: &mut RotlabApp,
+    size: [f32; 2],
+    time: Option<f64>,
+) -> TreeUpdate {
     let input = egui::RawInput {
         screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size.into())),
+        time,
         ..Default::default()
     };
     let mut output = ctx.run_ui(input, |ui| app.show(ui));
@@ -271,17 +282,7 @@ fn a_figure_is_focusable_described_and_announced_in_a_polite_live_region() {
     let mut page = Page::default();
     // Frames a tenth of a second apart, for one second: past the 0.7 s a description rests.
     for step in 0..10 {
-        let input = egui::RawInput {
-            screen_rect: Some(egui::Rect::from_min_size(
-                egui::Pos2::ZERO,
-                egui::vec2(1280.0, 800.0),
-            )),
-            time: Some(f64::from(step) * 0.1),
-            ..Default::default()
-        };
-        let mut output = ctx.run_ui(input, |ui| app.show(ui));
-        output.textures_delta.clear();
-        let tree = output.platform_output.accesskit_update.expect("a tree");
+        let tree = frame_at(&ctx, &mut app, [1280.0, 800.0], Some(f64::from(step) * 0.1));
         page.apply(&dom.update(&tree));
     }
     let rz45 = "Rz(45°): x_r points to (0.71, 0.71, 0), y_r to (−0.71, 0.71, 0), z_r to (0, 0, 1)";
