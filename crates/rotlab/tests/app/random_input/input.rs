@@ -165,7 +165,7 @@ fn random_point(rng: &mut Rng, size: [f32; 2]) -> Pos2 {
 
 /// Queues one random action (running frames of its own where a person would pause, e.g.
 /// between clicking a field and typing) and says what it was.
-fn act(
+pub(super) fn act(
     h: &mut H,
     rng: &mut Rng,
     size: &mut [f32; 2],

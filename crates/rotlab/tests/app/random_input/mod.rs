@@ -1,6 +1,8 @@
 //! The app survives anything a person can do: seeded random input on every
-//! lesson, through the real app in kittest, and a few hundred mutated deep links (the JSON
-//! form and the short form).
+//! lesson, through the real app in kittest (`input.rs`); one walk through the whole app with
+//! lesson changes, Back, Forward and reloads, whose every link and stored state must reopen
+//! what was shown (`walk.rs`); and a few hundred mutated deep links, the JSON form and the
+//! short form (`links.rs`).
 //!
 //! After every random step: nothing panicked, no number on screen reads NaN or ∞ (except where
 //! a lesson shows the essay's formula failing, allowed below by the text that introduces it),
@@ -34,6 +36,7 @@ use serde_json::{json, Value};
 mod found;
 mod input;
 mod links;
+mod walk;
 
 // ---------------------------------------------------------------------------------------------
 // Seeds and the random number generator
