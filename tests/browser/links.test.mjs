@@ -2,7 +2,8 @@
 // reopens the same view in a fresh browser; lesson changes are history entries and drags are
 // not; a visit comes back where it was left, until "Start over"; with the network gone the app
 // still starts and changes lesson; a new build replaces the cached one on the next reload;
-// and mutated links never stop the app.
+// a 1 MB link opens with a one-line notice and leaves the page answering; and mutated links
+// never stop the app.
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -201,6 +202,37 @@ for (const backend of BACKENDS) {
       await waitForLesson(page, 'slerp');
       assert.equal((await lessonState(page)).arc, 'Shortest', "slerp's setting is forgotten");
       assertNoProblems(problems, `${backend.name} memory`);
+      await page.close();
+    });
+
+    test('a 1 MB link: the page starts, the notice is one short line, and input still works', firstOnly, async () => {
+      const { page, problems } = await openPage(browser.context, server.url);
+      await page.setViewportSize({ width: 640, height: SHORT_HEIGHT });
+      // A megabyte for the Converter's field, and a value that poses as a message of the app's.
+      const huge = '1%2C'.repeat(250_000);
+      const fake = encodeURIComponent('Your saved work was lost.\nPlease re-enter everything');
+      await page.goto(`${server.url}?backend=${backend.query}#converter?v=1&quat_text=${huge}&kind=${fake}`);
+      await waitUntilRunning(page);
+      const notice = await page.locator('#a11y').getByText(/^Part of the link was not followed/).innerText();
+      assert.ok(!notice.includes('\n') && notice.length < 300, `one short line: ${JSON.stringify(notice.slice(0, 400))}`);
+      assert.ok(!notice.includes('Please re-enter'), `no message of the link's own: ${notice}`);
+      const data = await dataset(page);
+      assert.ok(data.link.length < 4_000, `the page's link is ${data.link.length} characters`);
+      assert.ok(JSON.parse(data.lessonState).quat_text.length <= 1000, 'the field took at most 1,000 characters');
+      await waitForAddress(page);
+      // Still answering: five choices through the parallel DOM, each shown on the next frames.
+      for (const [name, kind] of [['Matrix', 'Matrix'], ['Euler angles', 'Euler'], ['Axis–angle', 'AxisAngle'], ['Quaternion', 'Quaternion']]) {
+        await activate(page, page.locator('#a11y').getByRole('button', { name, exact: true }).or(control(page, 'radio', name)).first());
+        assert.equal(JSON.parse((await dataset(page)).lessonState).kind, kind, `'${name}' chosen`);
+      }
+      const field = page.locator('#a11y textarea, #a11y input[type=text]').first();
+      await field.fill('2,'.repeat(500_000));
+      await settle(page, 3);
+      const state = JSON.parse((await dataset(page)).lessonState);
+      for (const [key, value] of Object.entries(state)) {
+        if (typeof value === 'string') assert.ok(value.length <= 1000, `a pasted megabyte left ${key} ${value.length} characters long`);
+      }
+      assertNoProblems(problems, `${backend.name} 1 MB link`);
       await page.close();
     });
 
