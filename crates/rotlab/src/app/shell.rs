@@ -35,6 +35,7 @@ impl RotlabApp {
                 .insert(egui::TextStyle::Monospace, egui::FontId::monospace(14.0));
             s.text_styles
                 .insert(egui::TextStyle::Heading, egui::FontId::proportional(24.0));
+            readable_text(&mut s.visuals);
         });
         self.theme_applied = Some(self.dark);
     }
@@ -343,5 +344,27 @@ pub fn adapter_name(name: &str) -> &str {
         "not named by the browser"
     } else {
         name
+    }
+}
+
+/// Text colours that keep WCAG's 4.5:1 on panels and buttons in both themes (egui's defaults
+/// do not: weak text is about 2.9:1, and warnings, errors and links 2.8–3.8:1 on light
+/// panels; tests/app/contrast.rs measures what is drawn).
+fn readable_text(v: &mut egui::Visuals) {
+    use crate::widgets::readable_on;
+    if v.dark_mode {
+        v.widgets.noninteractive.fg_stroke.color = egui::Color32::from_gray(205);
+        v.weak_text_color = Some(egui::Color32::from_gray(160));
+    } else {
+        v.widgets.noninteractive.fg_stroke.color = egui::Color32::from_gray(45);
+        v.weak_text_color = Some(egui::Color32::from_gray(100));
+    }
+    let (panel, button) = (v.panel_fill, v.widgets.inactive.weak_bg_fill);
+    for c in [
+        &mut v.warn_fg_color,
+        &mut v.error_fg_color,
+        &mut v.hyperlink_color,
+    ] {
+        *c = readable_on(readable_on(*c, panel), button);
     }
 }

@@ -30,6 +30,55 @@ pub fn rgba(c: Color32) -> [f32; 4] {
     c.to_srgba_unmultiplied().map(|v| f32::from(v) / 255.0)
 }
 
+/// WCAG 2's relative luminance of an opaque sRGB colour (0 black, 1 white).
+fn luminance(c: Color32) -> f32 {
+    let channel = |v: u8| {
+        let s = f32::from(v) / 255.0;
+        if s <= 0.04045 {
+            s / 12.92
+        } else {
+            ((s + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    0.2126 * channel(c.r()) + 0.7152 * channel(c.g()) + 0.0722 * channel(c.b())
+}
+
+/// `c` as text on `background`: the same hue, mixed toward black on a light background (toward
+/// white on a dark one) just far enough for WCAG's 4.5:1, with a little to spare for rounding.
+/// A colour that already has it comes back unchanged. Both are taken as opaque.
+///
+/// The axis colours are chosen for strokes (3:1), and green on white or blue on near-black is
+/// too faint for small text: the labels and matrix entries drawn in them go through this.
+#[must_use]
+pub fn readable_on(c: Color32, background: Color32) -> Color32 {
+    const WANTED: f32 = 4.6;
+    let bg = luminance(background);
+    let contrast = |c: Color32| {
+        let l = luminance(c);
+        (l.max(bg) + 0.05) / (l.min(bg) + 0.05)
+    };
+    let toward = if bg > 0.18 {
+        Color32::BLACK
+    } else {
+        Color32::WHITE
+    };
+    let opaque = Color32::from_rgb(c.r(), c.g(), c.b());
+    (0..=32)
+        .map(|step| opaque.lerp_to_gamma(toward, step as f32 / 32.0))
+        .find(|&c| contrast(c) >= WANTED)
+        .unwrap_or(toward)
+}
+
+/// `c` as text on this ui's panels and buttons ([`readable_on`] both fills of its theme).
+#[must_use]
+pub fn readable(ui: &egui::Ui, c: Color32) -> Color32 {
+    let v = ui.visuals();
+    readable_on(
+        readable_on(c, v.panel_fill),
+        v.widgets.inactive.weak_bg_fill,
+    )
+}
+
 /// Colours for things that are not axes (never red, green or blue).
 pub mod palette {
     use egui::Color32;
@@ -50,5 +99,25 @@ mod tests {
         let c = Color32::from_rgba_unmultiplied(240, 128, 16, 200);
         assert_eq!(color32(rgba(c)), c);
         assert_eq!(rgba(Color32::WHITE), [1.0; 4]);
+    }
+
+    #[test]
+    fn readable_keeps_what_is_readable_and_darkens_or_lightens_the_rest() {
+        let white = Color32::WHITE;
+        let black = Color32::BLACK;
+        // Black on white is 21:1: kept.
+        assert_eq!(readable_on(black, white), black);
+        // #777777 on white is 4.48:1 (WCAG's own example): one step darker is enough.
+        let grey = Color32::from_gray(0x77);
+        let darker = readable_on(grey, white);
+        assert!(darker.r() < 0x77 && darker.r() > 0x60, "{darker:?}");
+        assert!(darker.r() == darker.g() && darker.g() == darker.b());
+        // On black the same grey is 4.69:1, kept; a dark blue is lightened.
+        assert_eq!(readable_on(grey, black), grey);
+        let blue = Color32::from_rgb(20, 40, 160);
+        let lighter = readable_on(blue, black);
+        assert!(lighter.r() > 20 && lighter.b() > 160, "{lighter:?}");
+        // White on white can only become black.
+        assert_eq!(readable_on(white, white), black);
     }
 }

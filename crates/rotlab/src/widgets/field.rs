@@ -11,7 +11,7 @@ use std::ops::RangeInclusive;
 use egui::{RichText, Ui};
 use rotmath::EulerOrder;
 
-use super::color::axis_color;
+use super::color::{axis_color, readable};
 
 /// What a field did this frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -218,7 +218,11 @@ pub fn vec3_fields(ui: &mut Ui, name: &str, v: &mut [f64; 3], speed: f64) -> Edi
     let mut out = Edit::Same;
     ui.horizontal(|ui| {
         for (i, c) in ["x", "y", "z"].iter().enumerate() {
-            ui.label(RichText::new(*c).color(axis_color(i)).strong());
+            ui.label(
+                RichText::new(*c)
+                    .color(readable(ui, axis_color(i)))
+                    .strong(),
+            );
             let name = format!("{name} {c}");
             out = out.or(NumberField::new(&mut v[i], &name).speed(speed).show(ui));
         }
@@ -235,7 +239,7 @@ pub fn quat_fields(ui: &mut Ui, name: &str, q: &mut [f64; 4]) -> Edit {
             ui.label(if i == 0 {
                 label
             } else {
-                label.color(axis_color(i - 1))
+                label.color(readable(ui, axis_color(i - 1)))
             });
             let name = format!("{name} {c}");
             out = out.or(NumberField::new(&mut q[i], &name).show(ui));

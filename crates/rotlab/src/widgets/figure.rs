@@ -212,6 +212,7 @@ fn show_figure(
     ];
     // The labels are painted by egui, not the GPU: move them out instead of copying.
     let labels = std::mem::take(&mut scene.labels);
+    let background = color32(scene.background);
     painter.add(egui_wgpu::Callback::new_paint_callback(
         rect,
         SceneCallback {
@@ -227,17 +228,19 @@ fn show_figure(
         if let Some([x, y]) = camera.project(label.position, rect.width(), rect.height()) {
             let pos = rect.min + Vec2::new(x, y);
             if rect.shrink(4.0).contains(pos) {
+                // Faint axes are drawn faint; their names must still be read (4.5:1).
+                let text_color = super::readable_on(color32(label.color), background);
                 let galley = painter.layout_no_wrap(
                     label.text.clone(),
                     FontId::proportional(16.0),
-                    color32(label.color),
+                    text_color,
                 );
                 let at = place_label(
                     Align2::CENTER_CENTER.anchor_size(pos, galley.size()),
                     &placed,
                 );
                 placed.push(at);
-                painter.galley(at.min, galley, color32(label.color));
+                painter.galley(at.min, galley, text_color);
             }
         }
     }

@@ -71,7 +71,7 @@ fn matrix_at_current_size(
                     .map(|(c, cell)| {
                         let text = RichText::new(cell).monospace();
                         match col_colors.and_then(|cols| cols.get(c)) {
-                            Some(color) => text.color(*color).into(),
+                            Some(color) => text.color(super::readable(ui, *color)).into(),
                             None => text.into(),
                         }
                     })

@@ -10,6 +10,8 @@ pub struct Plot2d {
     pub rect: Rect,
     /// Screen points per world unit.
     pub scale: f32,
+    /// The square's fill, which labels must stay readable on.
+    background: Color32,
 }
 
 impl Plot2d {
@@ -30,10 +32,16 @@ impl Plot2d {
         let plot = Self {
             rect,
             scale: side / (2.0 * extent),
+            background: ui.visuals().extreme_bg_color,
         };
-        ui.painter()
-            .rect_filled(rect, 6.0, ui.visuals().extreme_bg_color);
+        ui.painter().rect_filled(rect, 6.0, plot.background);
         (plot, response)
+    }
+
+    /// `color` for text on the plot: the same hue, readable on its fill (4.5:1).
+    #[must_use]
+    pub fn text_color(&self, color: Color32) -> Color32 {
+        super::readable_on(color, self.background)
     }
 
     pub fn to_screen(&self, v: [f64; 2]) -> Pos2 {
@@ -173,7 +181,7 @@ impl Plot2d {
                 Align2::CENTER_CENTER,
                 label,
                 FontId::proportional(15.0),
-                color,
+                self.text_color(color),
             );
         }
     }

@@ -27,7 +27,7 @@ pub fn math(ui: &mut Ui, text: &str) -> Response {
 
 /// [`math`] at a given size and colour.
 pub fn math_sized(ui: &mut Ui, text: &str, size: f32, color: Option<Color32>) -> Response {
-    let color = color.unwrap_or_else(|| ui.visuals().text_color());
+    let color = color.map_or_else(|| ui.visuals().text_color(), |c| super::readable(ui, c));
     let mut job = egui::text::LayoutJob::default();
     let normal = egui::TextFormat {
         font_id: FontId::monospace(size),
@@ -138,13 +138,24 @@ pub fn erratum(ui: &mut Ui, essay_says: &str, in_fact: &str) {
 
 /// A short badge, e.g. "rotation" or "shear".
 pub fn badge(ui: &mut Ui, text: &str, color: Color32) {
+    let fill = color.gamma_multiply(0.18);
+    // The text on the tint over the panel, kept readable there.
+    let under = ui.visuals().panel_fill;
+    let keep = 1.0 - f32::from(fill.a()) / 255.0;
+    let mix = |t: u8, b: u8| (f32::from(t) + f32::from(b) * keep).round().min(255.0) as u8;
+    let tinted = Color32::from_rgb(
+        mix(fill.r(), under.r()),
+        mix(fill.g(), under.g()),
+        mix(fill.b(), under.b()),
+    );
+    let text_color = super::readable_on(color, tinted);
     egui::Frame::new()
-        .fill(color.gamma_multiply(0.18))
+        .fill(fill)
         .stroke(egui::Stroke::new(1.0, color))
         .corner_radius(10.0)
         .inner_margin(egui::Margin::symmetric(8, 2))
         .show(ui, |ui| {
-            ui.label(RichText::new(text).color(color).strong());
+            ui.label(RichText::new(text).color(text_color).strong());
         });
 }
 

@@ -4,6 +4,7 @@
 
 mod cli;
 mod common;
+mod contrast;
 mod figures;
 mod fonts;
 mod layout;

@@ -176,9 +176,19 @@ impl Basis3d {
         ui.horizontal(|ui| {
             ui.label("Turn about");
             for axis in Axis::ALL {
-                let text = RichText::new(format!("{} axis", axis.letter()))
-                    .color(widgets::axis_color(axis.index()));
-                if ui.selectable_label(self.axis == axis, text).clicked() {
+                let selected = self.axis == axis;
+                // Readable on the button as it is drawn: the selection's fill when chosen.
+                let on = if selected {
+                    ui.visuals().selection.bg_fill
+                } else {
+                    ui.visuals().widgets.inactive.weak_bg_fill
+                };
+                let color = widgets::readable_on(
+                    widgets::readable(ui, widgets::axis_color(axis.index())),
+                    on,
+                );
+                let text = RichText::new(format!("{} axis", axis.letter())).color(color);
+                if ui.selectable_label(selected, text).clicked() {
                     self.axis = axis;
                 }
             }

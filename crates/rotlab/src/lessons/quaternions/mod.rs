@@ -140,7 +140,7 @@ impl Quaternions {
                             unit_text(p)
                         ))
                         .size(12.5)
-                        .color(w::palette::TEAL),
+                        .color(w::readable(ui, w::palette::TEAL)),
                     );
                 }
             });
@@ -285,13 +285,14 @@ impl Quaternions {
         // One product of the table, in one text of two or three lines: its symbols, the rule
         // that simplifies it, and its value.
         let mono_size = egui::TextStyle::Monospace.resolve(ui.style()).size;
+        let rule_color = w::readable(ui, w::palette::TEAL);
         let term_cell = |r: usize, c: usize, size: f32, value_size: Option<f32>| -> WidgetText {
             let (sym, rule, value) = term(r, c);
             let mono = |size: f32, color| TextFormat::simple(FontId::monospace(size), color);
             let mut job = LayoutJob::default();
             job.append(&sym, 0.0, mono(size, Color32::PLACEHOLDER));
             if !rule.is_empty() {
-                job.append(&format!("\n{rule}"), 0.0, mono(size, w::palette::TEAL));
+                job.append(&format!("\n{rule}"), 0.0, mono(size, rule_color));
             }
             let value_size = value_size.unwrap_or(mono_size);
             job.append(

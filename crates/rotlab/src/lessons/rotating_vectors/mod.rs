@@ -356,7 +356,7 @@ impl RotatingVectors {
                     "With the full angle, q acts once from the left and once from the right, so v turns by 2θ (pink), \
                      not θ. Halving the angle fixes it.",
                 )
-                .color(w::palette::PINK),
+                .color(w::readable(ui, w::palette::PINK)),
             );
         }
         ui.checkbox(&mut self.negate, "Use −q")
@@ -478,7 +478,7 @@ impl RotatingVectors {
                     let sep = if why.starts_with('(') { " " } else { ": " };
                     ui.label(
                         RichText::new(format!("Re(q p) = {}{sep}{why}", fmt_sci(re)))
-                            .color(w::palette::TEAL),
+                            .color(w::readable(ui, w::palette::TEAL)),
                     );
                     let with = if s.negate { " (with −q)" } else { "" };
                     crate::widgets::erratum(
@@ -545,7 +545,7 @@ impl RotatingVectors {
                             fmt(turned),
                             fmt(s.angle_deg)
                         ))
-                        .color(w::palette::PINK),
+                        .color(w::readable(ui, w::palette::PINK)),
                     );
                 }
             });

@@ -285,7 +285,7 @@ impl Rotation2d {
                 widgets::fmt_fixed(r.y, 3)
             ),
             FontId::proportional(14.0),
-            result_color(),
+            plot.text_color(result_color()),
         );
     }
 
@@ -463,13 +463,13 @@ impl Rotation2d {
         ));
         ui.horizontal(|ui| {
             let [a, b] = &mut self.x_image;
-            ui.label(RichText::new("image of (1, 0):").color(x_color()));
+            ui.label(RichText::new("image of (1, 0):").color(widgets::readable(ui, x_color())));
             widgets::coordinate(ui, a, "x");
             widgets::coordinate(ui, b, "y");
         });
         ui.horizontal(|ui| {
             let [a, b] = &mut self.y_image;
-            ui.label(RichText::new("image of (0, 1):").color(y_color()));
+            ui.label(RichText::new("image of (0, 1):").color(widgets::readable(ui, y_color())));
             widgets::coordinate(ui, a, "x");
             widgets::coordinate(ui, b, "y");
         });

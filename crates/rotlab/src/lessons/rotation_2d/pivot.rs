@@ -75,7 +75,7 @@ impl Rotation2d {
             egui::Align2::LEFT_TOP,
             "c",
             egui::FontId::proportional(16.0),
-            color32(colors::Z),
+            plot.text_color(color32(colors::Z)),
         );
     }
 

@@ -288,7 +288,7 @@ impl Slerp {
             for m in Interpolation::ALL {
                 ui.label(
                     RichText::new(format!("— {}", m.name()))
-                        .color(m.color())
+                        .color(w::readable(ui, m.color()))
                         .strong(),
                 );
             }
@@ -380,8 +380,11 @@ impl Slerp {
             ui.label("Paths:");
             for m in Interpolation::ALL {
                 let i = m.index();
-                ui.checkbox(&mut self.show[i], RichText::new(m.name()).color(m.color()))
-                    .on_hover_text(format!("Show the {} path", m.name()));
+                ui.checkbox(
+                    &mut self.show[i],
+                    RichText::new(m.name()).color(w::readable(ui, m.color())),
+                )
+                .on_hover_text(format!("Show the {} path", m.name()));
             }
         });
     }

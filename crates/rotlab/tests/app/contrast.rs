@@ -1,0 +1,190 @@
+//! Text keeps its contrast in both themes (WCAG 2.2, 1.4.3): 4.5:1 against what is behind it,
+//! 3:1 from 24 points (WCAG's "large text", 18 pt). Measured on what each lesson paints: every
+//! text shape of a frame, its colour as drawn (the section's colour, the shape's override and
+//! opacity), against the fills painted under its centre before it (panels, buttons, plot
+//! areas, the 3D figures' background), each composited over the ones below.
+//!
+//! The contrast formula is WCAG's own, written here from its definition, and checked against
+//! the values WCAG's documents give.
+
+use crate::common::{app, show_whole_lesson};
+use egui::epaint::{ClippedShape, Shape};
+use egui::{Color32, Pos2};
+use egui_kittest::kittest::{By, Queryable};
+use rotlab::RotlabApp;
+
+/// WCAG 2's relative luminance of an opaque sRGB colour.
+fn luminance(c: Color32) -> f64 {
+    let channel = |v: u8| {
+        let s = f64::from(v) / 255.0;
+        if s <= 0.04045 {
+            s / 12.92
+        } else {
+            ((s + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    0.2126 * channel(c.r()) + 0.7152 * channel(c.g()) + 0.0722 * channel(c.b())
+}
+
+/// WCAG 2's contrast ratio of two opaque colours, 1 to 21.
+fn contrast(a: Color32, b: Color32) -> f64 {
+    let (la, lb) = (luminance(a), luminance(b));
+    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+}
+
+/// `top` (premultiplied, as egui keeps colours) painted over the opaque `below`.
+fn over(top: Color32, below: Color32) -> Color32 {
+    let keep = 1.0 - f32::from(top.a()) / 255.0;
+    let mix = |t: u8, b: u8| (f32::from(t) + f32::from(b) * keep).round().min(255.0) as u8;
+    Color32::from_rgb(
+        mix(top.r(), below.r()),
+        mix(top.g(), below.g()),
+        mix(top.b(), below.b()),
+    )
+}
+
+#[test]
+fn the_contrast_formula_gives_wcags_values() {
+    assert!((contrast(Color32::BLACK, Color32::WHITE) - 21.0).abs() < 1e-9);
+    assert!((contrast(Color32::WHITE, Color32::WHITE) - 1.0).abs() < 1e-9);
+    // #767676 is the lightest grey that keeps 4.5:1 on white (4.54:1); #777777 is not (4.48:1).
+    let grey = |v| Color32::from_rgb(v, v, v);
+    assert!((contrast(grey(0x76), Color32::WHITE) - 4.54).abs() < 0.005);
+    assert!((contrast(grey(0x77), Color32::WHITE) - 4.48).abs() < 0.005);
+    // Pure red on white: 4.0:1.
+    assert!((contrast(Color32::from_rgb(255, 0, 0), Color32::WHITE) - 4.0).abs() < 0.005);
+    // Half-transparent black over white is mid grey.
+    assert_eq!(
+        over(Color32::from_black_alpha(128), Color32::WHITE),
+        grey(127)
+    );
+}
+
+/// Every shape of the frame, nested lists opened, in paint order, with its clip rectangle.
+fn flat_shapes(shapes: &[ClippedShape]) -> Vec<(egui::Rect, &Shape)> {
+    fn push<'a>(clip: egui::Rect, shape: &'a Shape, out: &mut Vec<(egui::Rect, &'a Shape)>) {
+        match shape {
+            Shape::Vec(shapes) => shapes.iter().for_each(|s| push(clip, s, out)),
+            shape => out.push((clip, shape)),
+        }
+    }
+    let mut out = Vec::new();
+    for s in shapes {
+        push(s.clip_rect, &s.shape, &mut out);
+    }
+    out
+}
+
+/// What is behind `at`, painted by `below` (in paint order): the fills under it, each over the
+/// one before, from the last opaque one. 3D figures count as their scene's background.
+fn background_at(
+    below: &[(egui::Rect, &Shape)],
+    at: Pos2,
+    panel: Color32,
+    figure: Color32,
+) -> Color32 {
+    let mut fills = Vec::new();
+    for (clip, shape) in below.iter().rev() {
+        if !clip.contains(at) {
+            continue;
+        }
+        let fill = match shape {
+            Shape::Rect(r) if r.rect.contains(at) => r.fill,
+            Shape::Callback(c) if c.rect.contains(at) => figure,
+            _ => continue,
+        };
+        if fill.a() == 0 {
+            continue;
+        }
+        fills.push(fill);
+        if fill.is_opaque() {
+            break;
+        }
+    }
+    let base = if fills.last().is_some_and(|f| f.is_opaque()) {
+        fills.pop().unwrap_or(panel)
+    } else {
+        panel
+    };
+    fills.iter().rev().fold(base, |bg, &fill| over(fill, bg))
+}
+
+/// Every text the frame paints with too little contrast, as "text: colour on background".
+/// Text inside `inactive` (disabled controls) is left out, as WCAG leaves it out.
+fn low_contrast_texts(
+    output: &egui::FullOutput,
+    panel: Color32,
+    figure: Color32,
+    inactive: &[egui::Rect],
+) -> Vec<String> {
+    let shapes = flat_shapes(&output.shapes);
+    let mut found = Vec::new();
+    for (k, (clip, shape)) in shapes.iter().enumerate() {
+        let Shape::Text(text) = shape else { continue };
+        let galley = &text.galley;
+        let at = text.pos + galley.rect.center().to_vec2();
+        if !clip.contains(at)
+            || text.opacity_factor <= 0.0
+            || inactive.iter().any(|r| r.contains(at))
+        {
+            continue;
+        }
+        let bg = background_at(&shapes[..k], at, panel, figure);
+        for section in &galley.job.sections {
+            let (from, to) = (section.byte_range.start.0, section.byte_range.end.0);
+            let words = galley.job.text.get(from..to).unwrap_or_default();
+            if words.trim().is_empty() {
+                continue;
+            }
+            let colour = text.override_text_color.unwrap_or(
+                if section.format.color == Color32::PLACEHOLDER {
+                    text.fallback_color
+                } else {
+                    section.format.color
+                },
+            );
+            let colour = colour.gamma_multiply(text.opacity_factor);
+            let fg = over(colour, bg);
+            let size = section.format.font_id.size;
+            let needed = if size >= 24.0 { 3.0 } else { 4.5 };
+            let ratio = contrast(fg, bg);
+            if ratio < needed {
+                found.push(format!(
+                    "{:?} ({size} pt): {fg:?} on {bg:?} is {ratio:.2}:1, needs {needed}:1",
+                    words.chars().take(40).collect::<String>()
+                ));
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn every_text_keeps_its_contrast_in_both_themes() {
+    let mut problems = Vec::new();
+    for dark in [false, true] {
+        let figure = rotlab::widgets::color32(rotrender::Scene::themed(dark).background);
+        for id in RotlabApp::lesson_ids() {
+            let mut h = app(id, [1280.0, 800.0], dark);
+            show_whole_lesson(&mut h);
+            let panel = h.ctx.global_style().visuals.panel_fill;
+            let inactive: Vec<egui::Rect> = h
+                .query_all(By::new().predicate(|n| n.is_disabled()))
+                .map(|n| n.rect())
+                .collect();
+            let theme = if dark { "dark" } else { "light" };
+            let mut seen = std::collections::BTreeSet::new();
+            for problem in low_contrast_texts(h.output(), panel, figure, &inactive) {
+                if seen.insert(problem.clone()) {
+                    problems.push(format!("{id}, {theme}: {problem}"));
+                }
+            }
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{} texts are too faint to read:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
+}
