@@ -229,3 +229,39 @@ fn each_comparison_figure_of_the_euler_lesson_says_where_the_nose_points() {
         );
     }
 }
+
+#[test]
+fn the_other_2d_figures_of_section_2_1_describe_themselves() {
+    // Worked by hand: axes turned 90° send x to (0, 1) and y to (−1, 0), and R v for v = (1, 0)
+    // is (0, 1). A half turn about c = (1, 0) sends the origin to 2c = (2, 0). With T₁ the
+    // quarter turn [[0, −1], [1, 0]] and T₂ the shear [[1, 1], [0, 1]]: T₂T₁ = [[1, −1], [1, 0]]
+    // and T₁T₂ = [[0, −1], [1, 1]], whose columns are where x and y go.
+    let h = app(
+        "rotation-2d?v=1&frame_deg=90&coords=1,0&pivot_deg=180&pivot=1,0",
+        DESKTOP,
+        false,
+    );
+    let said = |name: &str| {
+        h.get_by_role_and_label(Role::Figure, name)
+            .accesskit_node()
+            .description()
+            .unwrap_or_default()
+    };
+    assert_eq!(
+        said("Figure 2: the axes rotated, and a vector in both frames"),
+        "v = (1, 0) in the fixed axes; R v = (0, 1); the axes turned by 90°: x' points to \
+         (0, 1), y' to (−1, 0)"
+    );
+    assert_eq!(
+        said("Figure: the letter F turned about a centre c; drag to move c"),
+        "The letter F turned by 180° about c = (1, 0); the origin moves to (2, 0)"
+    );
+    assert_eq!(
+        said("T₂T₁: T₁ first"),
+        "The letter F, and F mapped by T₂T₁: T₁ first: x goes to (1, 1), y to (−1, 0)"
+    );
+    assert_eq!(
+        said("T₁T₂: T₂ first"),
+        "The letter F, and F mapped by T₁T₂: T₂ first: x goes to (0, 1), y to (−1, 1)"
+    );
+}

@@ -316,7 +316,7 @@ impl Rotation2d {
     }
 
     fn figure2(&mut self, ui: &mut Ui, narrow: bool) {
-        let (plot, _) = figure_plot(
+        let (plot, response) = figure_plot(
             ui,
             narrow,
             2.2,
@@ -328,6 +328,31 @@ impl Rotation2d {
         let r = Mat2::from_angle(self.frame_deg.to_radians());
         let xp = r.mul_vec2(Vec2::new(1.0, 0.0));
         let yp = r.mul_vec2(Vec2::new(0.0, 1.0));
+        let [a, b] = self.coords;
+        let rv = r.mul_vec2(Vec2::new(a, b));
+        let pair = |v: Vec2<f64>| {
+            format!(
+                "({}, {})",
+                widgets::fmt_dec(v.x, 2),
+                widgets::fmt_dec(v.y, 2)
+            )
+        };
+        let axes = if self.show_axes {
+            format!(
+                "; the axes turned by {}°: x' points to {}, y' to {}",
+                widgets::fmt(self.frame_deg),
+                pair(xp),
+                pair(yp)
+            )
+        } else {
+            String::new()
+        };
+        let said = format!(
+            "v = {} in the fixed axes; R v = {}{axes}",
+            pair(Vec2::new(a, b)),
+            pair(rv)
+        );
+        widgets::describe(ui, &response, &said);
         if self.show_axes {
             plot.lattice(
                 &painter,
@@ -351,9 +376,7 @@ impl Rotation2d {
                 "y'",
             );
         }
-        let [a, b] = self.coords;
         plot.arrow(&painter, [0.0, 0.0], [a, b], vector_color(), "v");
-        let rv = r.mul_vec2(Vec2::new(a, b));
         plot.arrow(&painter, [0.0, 0.0], [rv.x, rv.y], result_color(), "Rv");
     }
 
@@ -546,7 +569,20 @@ impl Rotation2d {
                 let ui = &mut c[if cols == 2 { k } else { 0 }];
                 ui.label(RichText::new(*name).strong());
                 let side = ui.available_width().min(300.0);
-                let (plot, _) = Plot2d::new(ui, side, 2.4, Sense::hover(), name);
+                let (plot, response) = Plot2d::new(ui, side, 2.4, Sense::hover(), name);
+                let column = |c: usize| {
+                    format!(
+                        "({}, {})",
+                        widgets::fmt_dec(m.get(0, c), 2),
+                        widgets::fmt_dec(m.get(1, c), 2)
+                    )
+                };
+                let said = format!(
+                    "The letter F, and F mapped by {name}: x goes to {}, y to {}",
+                    column(0),
+                    column(1)
+                );
+                widgets::describe(ui, &response, &said);
                 let painter = ui.painter_at(plot.rect);
                 plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 3, faint(ui));
                 letter_f(

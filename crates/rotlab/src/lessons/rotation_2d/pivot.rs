@@ -43,6 +43,16 @@ impl Rotation2d {
         let painter = ui.painter_at(plot.rect);
         plot.lattice(&painter, [1.0, 0.0], [0.0, 1.0], 3, faint(ui));
         let m = self.pivot_matrix();
+        let o = m.transform_point_2d(Vec2::new(0.0, 0.0));
+        let said = format!(
+            "The letter F turned by {}° about c = ({}, {}); the origin moves to ({}, {})",
+            widgets::fmt(self.pivot_deg),
+            widgets::fmt_dec(cx, 2),
+            widgets::fmt_dec(cy, 2),
+            widgets::fmt_dec(o.x, 2),
+            widgets::fmt_dec(o.y, 2)
+        );
+        widgets::describe(ui, &response, &said);
         let about_origin = Mat2::from_angle(self.pivot_deg.to_radians());
         letter_f(
             &plot,
@@ -64,7 +74,6 @@ impl Rotation2d {
             Stroke::new(3.0, vector_color()),
         );
         // The origin and where the turn about c sends it.
-        let o = m.transform_point_2d(Vec2::new(0.0, 0.0));
         plot.arrow(&painter, [0.0, 0.0], [o.x, o.y], result_color(), "0 moves");
         let c = plot.to_screen(self.pivot);
         let ring = Stroke::new(2.0, color32(colors::Z));
