@@ -1,14 +1,21 @@
 #!/usr/bin/env node
 // What a frame caused by input costs in headless chromium, by window size: the pointer moves
 // five times over a lesson, a frame is waited for after each, and the mean wall time of a move
-// is printed per size, with a plain WebGL2 canvas cleared every frame at the same sizes as the
-// floor. Headless chromium composites in software and reads the canvas back each frame, so
-// this is the cost every browser test pays per frame (docs/benchmarks.md, "Frames in headless
+// is printed per size. Beside rotlab, in the same run:
+// - rotlab with its canvas hidden (`visibility: hidden`): the app still runs and renders each
+//   frame, but the compositor has no canvas to read back;
+// - the empty eframe + wgpu app (crates/bench/floor-web, built once by floor.mjs);
+// - the floor: a plain WebGL2 canvas, cleared on each move.
+// Headless chromium composites in software and reads the canvas back each frame, so this is
+// the cost every browser test pays per frame (docs/benchmarks.md, "Frames in headless
 // chromium"), not what a reader with a GPU sees.
 //
 //   bash scripts/web.sh build && node crates/bench/headless-frames.mjs [--lesson errata] [--backend webgl|webgpu]
 
 import { parseArgs } from 'node:util';
+import { writeFile } from 'node:fs/promises';
+import path from 'node:path';
+import { FLOOR_DIST, buildFloor } from './floor.mjs';
 import { BACKENDS, launch, openPage, settle, startServer, waitUntilRunning } from '../../tests/browser/helpers.mjs';
 
 const { values: args } = parseArgs({
@@ -28,15 +35,32 @@ const SIZES = [
 ];
 const MOVES = 5;
 
-const server = await startServer();
-const browser = await launch(backend.flags, { serviceWorkers: 'block' });
-try {
-  const { page } = await openPage(browser.context, server.url);
-  await page.goto(`${server.url}?backend=${backend.query}#${args.lesson}`);
-  await waitUntilRunning(page);
-  const rows = [];
-  // Twice round the sizes: the first round warms the page up (a size's first frames lay out
-  // and upload more), the second is reported.
+await buildFloor();
+// The plain canvas, served beside the empty app (its page's CSP allows no inline script).
+await writeFile(
+  path.join(FLOOR_DIST, 'plain-canvas.html'),
+  `<!DOCTYPE html><html><head><meta charset="utf-8"><link rel="stylesheet" href="style.css"></head>
+<body><canvas id="rotlab-canvas"></canvas><script src="plain-canvas.js"></script></body></html>`,
+);
+await writeFile(
+  path.join(FLOOR_DIST, 'plain-canvas.js'),
+  `const c = document.getElementById('rotlab-canvas');
+c.width = innerWidth;
+c.height = innerHeight;
+const gl = c.getContext('webgl2', { antialias: false });
+let i = 0;
+addEventListener('mousemove', () => requestAnimationFrame(() => {
+  gl.clearColor((i++ % 10) / 10, 0.5, 0.5, 1);
+  gl.clear(gl.COLOR_BUFFER_BIT);
+}));
+document.documentElement.dataset.state = 'running';`,
+);
+
+/** Milliseconds per pointer move and the frame it causes, at each size (twice round: the first
+ * warms the page up, as a size's first frames lay out and upload more; the second counts). */
+async function perMove(page, before = async () => {}) {
+  const out = [];
+  await before();
   for (const [width, height] of [...SIZES, ...SIZES]) {
     await page.setViewportSize({ width, height });
     await settle(page, 5);
@@ -45,28 +69,43 @@ try {
       await page.mouse.move(width / 2 + 5 * i, height / 2);
       await settle(page, 1);
     }
-    rows.push({ width, height, rotlab: (Date.now() - start) / MOVES });
+    out.push((Date.now() - start) / MOVES);
   }
-  rows.splice(0, SIZES.length);
-  const plain = await openPage(browser.context, server.url);
-  for (const row of rows) {
-    await plain.page.setViewportSize({ width: row.width, height: row.height });
-    await plain.page.setContent(`<body style="margin:0"><canvas id=c width=${row.width} height=${row.height}></canvas></body>`);
-    row.canvas = await plain.page.evaluate(async (frames) => {
-      const gl = document.getElementById('c').getContext('webgl2');
-      const start = performance.now();
-      for (let i = 0; i < frames; i++) {
-        gl.clearColor(i / frames, 0.5, 0.5, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT);
-        await new Promise((resolve) => requestAnimationFrame(resolve));
-      }
-      return (performance.now() - start) / frames;
-    }, 20);
-  }
-  console.log(`${backend.name}, lesson ${args.lesson}: ms per pointer move and its frame, and per frame of a plain WebGL2 canvas\n`);
-  console.log('| window | rotlab | plain canvas |\n|---|---|---|');
-  for (const r of rows) console.log(`| ${r.width}×${r.height} | ${r.rotlab.toFixed(0)} | ${r.canvas.toFixed(0)} |`);
+  return out.slice(SIZES.length);
+}
+
+const server = await startServer();
+const floor = await startServer({ root: FLOOR_DIST });
+const browser = await launch(backend.flags, { serviceWorkers: 'block' });
+try {
+  const open = async (url) => {
+    const { page } = await openPage(browser.context, url);
+    await page.goto(url);
+    await waitUntilRunning(page);
+    return page;
+  };
+  const rotlab = await open(`${server.url}?backend=${backend.query}#${args.lesson}`);
+  const columns = { rotlab: await perMove(rotlab) };
+  columns.hidden = await perMove(rotlab, () =>
+    rotlab.evaluate(() => {
+      document.getElementById('rotlab-canvas').style.visibility = 'hidden';
+    }),
+  );
+  await rotlab.close();
+  const empty = await open(`${floor.url}?backend=${backend.query}`);
+  columns.empty = await perMove(empty);
+  await empty.close();
+  const plain = await open(`${floor.url}plain-canvas.html`);
+  columns.plain = await perMove(plain);
+  await plain.close();
+  console.log(`${backend.name}, lesson ${args.lesson}: ms per pointer move and the frame it causes\n`);
+  console.log('| window | rotlab | rotlab, canvas hidden | empty eframe app | plain canvas |\n|---|---|---|---|---|');
+  SIZES.forEach(([w, h], i) => {
+    const cells = ['rotlab', 'hidden', 'empty', 'plain'].map((k) => columns[k][i].toFixed(0));
+    console.log(`| ${w}×${h} | ${cells.join(' | ')} |`);
+  });
 } finally {
   await browser.close();
   await server.close();
+  await floor.close();
 }

@@ -23,10 +23,11 @@
 // figures. Every run uses a fresh chromium profile, so nothing is cached between runs.
 
 import { execFileSync } from 'node:child_process';
-import { cp, mkdir, readdir, readFile, rm, stat, writeFile } from 'node:fs/promises';
+import { readdir, readFile, stat, writeFile } from 'node:fs/promises';
 import { cpus, loadavg, totalmem } from 'node:os';
 import path from 'node:path';
 import { brotliCompressSync, constants, gzipSync } from 'node:zlib';
+import { FLOOR_DIST, buildFloor } from './floor.mjs';
 import {
   BACKENDS,
   CHROMIUM,
@@ -90,36 +91,6 @@ function ratioInterval(a, b, draws = 2000) {
 const interval = (a, b) => ratioInterval(a, b).map((x) => x.toFixed(2)).join('–');
 const mb = (n) => (n / 1e6).toFixed(2);
 const kb = (n) => (n / 1e3).toFixed(1);
-
-/** The empty app's build (crates/bench/floor-web), made once: kept while no source is newer, nor
- * the workspace's build settings (its profile, the SIMD flag), which it must share with rotlab's. */
-const FLOOR_DIST = path.join(REPO, 'target', 'floor-web-dist');
-async function buildFloor() {
-  const crate = path.join(REPO, 'crates', 'bench', 'floor-web');
-  const newest = async (dir) => {
-    let t = 0;
-    for (const e of await readdir(dir, { withFileTypes: true })) {
-      const p = path.join(dir, e.name);
-      t = Math.max(t, e.isDirectory() ? await newest(p) : (await stat(p)).mtimeMs);
-    }
-    return t;
-  };
-  const built = await stat(path.join(FLOOR_DIST, 'floor_bg.wasm')).then((s) => s.mtimeMs, () => 0);
-  const shared = ['web/style.css', 'Cargo.toml', 'Cargo.lock', '.cargo/config.toml'];
-  const sharedTimes = await Promise.all(shared.map(async (f) => (await stat(path.join(REPO, f))).mtimeMs));
-  if (built > Math.max(await newest(crate), ...sharedTimes)) return;
-  process.stderr.write('building the empty app (crates/bench/floor-web) for the floor, once\n');
-  const profile = process.env.WASM_PROFILE ?? 'wasm-release';
-  execFileSync('cargo', ['build', '-p', 'rotlab-floor-web', '--lib', '--target', 'wasm32-unknown-unknown', '--profile', profile], { stdio: 'inherit', cwd: REPO });
-  const targetDir = process.env.CARGO_TARGET_DIR ?? path.join(REPO, 'target');
-  await rm(FLOOR_DIST, { recursive: true, force: true });
-  await mkdir(FLOOR_DIST, { recursive: true });
-  execFileSync('wasm-bindgen', ['--target', 'web', '--no-typescript', '--remove-name-section', '--remove-producers-section', '--out-dir', FLOOR_DIST, '--out-name', 'floor', path.join(targetDir, 'wasm32-unknown-unknown', profile, 'rotlab_floor_web.wasm')], { stdio: 'inherit' });
-  await cp(path.join(crate, 'web'), FLOOR_DIST, { recursive: true });
-  // The same page style as rotlab's (one file, not a copy that drifts).
-  await cp(path.join(REPO, 'web', 'style.css'), path.join(FLOOR_DIST, 'style.css'));
-  execFileSync('node', [path.join(REPO, 'scripts', 'compress.mjs'), FLOOR_DIST], { stdio: 'ignore' });
-}
 
 /** Raw, gzip -9 and brotli q11 sizes of every file the page in `dir` loads. */
 async function sizes(dir = DIST) {
