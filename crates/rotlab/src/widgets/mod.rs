@@ -5,6 +5,7 @@
 mod below_the_fold;
 mod chart;
 mod color;
+mod direction_handle;
 mod field;
 mod figure;
 mod format;
@@ -17,6 +18,7 @@ mod text;
 pub use below_the_fold::below_the_fold;
 pub use chart::{bar_chart, line_chart, Bar, ChartAxes, Series};
 pub use color::{axis_color, axis_colors, color32, palette, readable, readable_on, rgba};
+pub use direction_handle::DirectionHandle;
 pub use field::{
     coordinate, order_picker, quat_fields, vec3_fields, AngleField, Edit, NumberField,
     MAX_MAGNITUDE, NOT_A_NUMBER,

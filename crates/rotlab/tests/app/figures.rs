@@ -265,3 +265,31 @@ fn the_other_2d_figures_of_section_2_1_describe_themselves() {
         "The letter F, and F mapped by T₁T₂: T₂ first: x goes to (0, 1), y to (−1, 1)"
     );
 }
+
+#[test]
+fn the_axis_handle_of_section_3_4_turns_the_axis_from_the_keyboard() {
+    // The axis starts at (1, 1, 1): azimuth 45°, elevation asin(1/√3) = 35.26°. → twice gives
+    // azimuth 45° + 2 × 15° = 75°; ↑ once moves the elevation onto the next multiple of 15°
+    // above 30°, 45°. By hand: (cos 45° cos 75°, cos 45° sin 75°, sin 45°)
+    // = (0.183, 0.683, 0.707).
+    let mut h = app("rotating-vectors", DESKTOP, false);
+    let handle = h.get_by_role_and_label(Role::Application, "axis handle");
+    assert_eq!(
+        handle.accesskit_node().description().as_deref(),
+        Some("points to (1, 1, 1): azimuth 45°, elevation 35°")
+    );
+    handle.focus();
+    h.run();
+    h.key_press(Key::ArrowRight);
+    h.key_press(Key::ArrowRight);
+    h.key_press(Key::ArrowUp);
+    h.run();
+    let axis = crate::common::f64s(&crate::common::state(&h)["axis"]);
+    assert_eq!(axis, [0.183, 0.683, 0.707], "axis");
+    // Shift+↓ is 5° down: 40°.
+    h.key_press_modifiers(egui::Modifiers::SHIFT, Key::ArrowDown);
+    h.run();
+    let axis = crate::common::f64s(&crate::common::state(&h)["axis"]);
+    let el = axis[2].asin().to_degrees();
+    assert!((el - 40.0).abs() < 0.1, "elevation {el}");
+}

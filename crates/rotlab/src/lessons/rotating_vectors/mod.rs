@@ -263,6 +263,17 @@ impl RotatingVectors {
         .max_height(420.0)
         .show(ui, &mut self.camera);
         self.drag_axis(&resp, before);
+        // The handle for the keyboard, where the figure draws it (the figure's middle when it
+        // is out of view), so that arrow keys do what a drag of the handle does.
+        let n = axis_unit(self.axis).unwrap_or(Vec3::Z);
+        let rect = resp.rect;
+        let at = self
+            .camera
+            .project(w::scene_point(n), rect.width(), rect.height())
+            .map_or(rect.center(), |[x, y]| rect.min + egui::vec2(x, y));
+        if w::DirectionHandle::new("axis handle", &mut self.axis, at).show(ui) {
+            self.axis_error = None;
+        }
         let pink = if self.full_angle {
             " Pink: q p q* built with the full angle."
         } else {
@@ -271,7 +282,8 @@ impl RotatingVectors {
         ui.label(
             RichText::new(format!(
                 "Purple: p = v. Orange: v turned by θ about the axis (q p q* with the half angle).{pink} \
-                 Drag the teal handle to turn the axis; drag elsewhere to turn the view."
+                 Drag the teal handle to turn the axis (or Tab to it and use the arrow keys); drag \
+                 elsewhere to turn the view."
             ))
             .weak(),
         );
