@@ -7,6 +7,7 @@ mod common;
 mod contrast;
 mod figures;
 mod fonts;
+mod keyboard;
 mod layout;
 mod lessons;
 mod links;
