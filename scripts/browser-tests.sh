@@ -54,5 +54,7 @@ done
 
 # The files, not the folder: Node 21 and later read `node --test DIR` as a glob and find nothing.
 tests=(tests/browser/*.test.mjs)
-say "server at $url; running node --test ${tests[*]}"
-ROTLAB_URL="$url" node --test "${tests[@]}"
+# Two files at a time (node's default on 2 cores is one): much of a browser test is waiting on
+# frames and page loads, and the suite took 366 s instead of 421 s (docs/benchmarks.md).
+say "server at $url; running node --test --test-concurrency=2 ${tests[*]}"
+ROTLAB_URL="$url" node --test --test-concurrency=2 "${tests[@]}"

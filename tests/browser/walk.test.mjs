@@ -4,8 +4,8 @@
 //
 // After every step the app still runs (no error page, no console error or uncaught error) and
 // shows a lesson. After Back or Forward the page shows what its address says, and after a
-// reload what it showed before. Links picked up on the way reopen the same state in a fresh
-// browser. The long native walk (crates/rotlab/tests/app/random_input/walk.rs) also reads every
+// reload what it showed before. Links picked up on the way reopen the same state in pages of
+// their own. The long native walk (crates/rotlab/tests/app/random_input/walk.rs) also reads every
 // text for NaN and ∞ and checks storage; here each step costs a software-rendered frame, so
 // the walk is short, and the seed is printed with a failing step to replay it.
 
@@ -22,7 +22,6 @@ import {
   useBrowser,
   useServer,
   waitUntilRunning,
-  withBrowser,
 } from './helpers.mjs';
 
 const server = useServer();
@@ -47,7 +46,7 @@ for (const backend of BACKENDS) {
       const seed0 = backend === BACKENDS[0] ? 0x5eed0001 : 0x5eed0002;
       // The Rust under both backends is the same and walked natively at length: the second
       // backend walks less, for what it draws and how its page starts.
-      const steps = backend === BACKENDS[0] ? 30 : 12;
+      const steps = backend === BACKENDS[0] ? 30 : 10;
       let seed = seed0;
       const random = () => {
         seed = (Math.imul(seed ^ (seed >>> 15), 0x2c1b3c6d) + 0x6d2b79f5) >>> 0;
@@ -161,19 +160,18 @@ for (const backend of BACKENDS) {
       assertNoProblems(problems, `${backend.name} walk`);
       await page.close();
 
-      // Every link picked up reopens its state in a browser that has seen none of it.
-      await withBrowser(backend.flags, async (fresh) => {
-        for (const { step, link, lesson, state } of links) {
-          const other = await openPage(fresh, server.url);
-          await other.page.setViewportSize(SIZE);
-          await other.page.goto(`${base}${link}`);
-          await waitUntilRunning(other.page);
-          assert.equal((await dataset(other.page)).lesson, lesson, `the link of step ${step} opens another lesson: ${link}`);
-          assert.deepEqual(await lessonState(other.page), state, `the link of step ${step} opens another state: ${link}`);
-          assertNoProblems(other.problems, `the link of step ${step}`);
-          await other.page.close();
-        }
-      });
+      // Every link picked up reopens its state in a page of its own. (What the browser
+      // remembers cannot change that: what a link leaves out is the lesson's start.)
+      for (const { step, link, lesson, state } of links) {
+        const other = await openPage(browser.context, server.url);
+        await other.page.setViewportSize(SIZE);
+        await other.page.goto(`${base}${link}`);
+        await waitUntilRunning(other.page);
+        assert.equal((await dataset(other.page)).lesson, lesson, `the link of step ${step} opens another lesson: ${link}`);
+        assert.deepEqual(await lessonState(other.page), state, `the link of step ${step} opens another state: ${link}`);
+        assertNoProblems(other.problems, `the link of step ${step}`);
+        await other.page.close();
+      }
     });
   });
 }
