@@ -38,6 +38,62 @@ fn answers_are_read_as_people_write_them_by_hand() {
 }
 
 #[test]
+fn roots_and_brackets_read_as_written_in_a_list_too() {
+    // The values by hand: √14 = 3.7416573867739413, √3/2 = 0.8660254037844386,
+    // √2/2 = 0.7071067811865476, 1/(2√3) = 0.28867513459481287.
+    let near = |a: f64, b: f64| (a - b).abs() < 1e-15;
+    let one = |text: &str| parse_numbers(text, 1).map(|v| v[0]);
+    for (text, want) in [
+        ("sqrt(14)", 3.741_657_386_773_941_3),
+        ("-sqrt(3)/2", -0.866_025_403_784_438_6),
+        ("√(3)/2", 0.866_025_403_784_438_6),
+        ("(√2)/2", std::f64::consts::FRAC_1_SQRT_2),
+        ("sqrt(3/4)", 0.866_025_403_784_438_6),
+        ("1/√2", std::f64::consts::FRAC_1_SQRT_2),
+        ("1/2√3", 0.288_675_134_594_812_87),
+        ("2√3/12", 0.288_675_134_594_812_87),
+        ("SQRT(2) / 2", std::f64::consts::FRAC_1_SQRT_2),
+        ("1 - √3/2", 1.0 - 0.866_025_403_784_438_6),
+        ("(1/2)", 0.5),
+    ] {
+        let got = one(text).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+        assert!(near(got, want), "{text:?} read as {got}, not {want}");
+        let exact = parse_exact(text).unwrap_or_else(|e| panic!("{text:?} alone: {e}"));
+        assert!(near(exact, want), "{text:?} alone read as {exact}");
+    }
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    for text in [
+        "sqrt(2)/2, 0, 0, sqrt(2)/2",
+        "(sqrt(2)/2, 0, 0, sqrt(2)/2)",
+        "[√2/2; 0; 0; √(2)/2]",
+        "sqrt(2)/2 0 0 sqrt(2)/2",
+        "(√2/2 0 0 √2/2)",
+    ] {
+        let v = parse_numbers(text, 4).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+        assert!(
+            near(v[0], h) && v[1] == 0.0 && v[2] == 0.0 && near(v[3], h),
+            "{text:?}: {v:?}"
+        );
+    }
+    assert_eq!(parse_numbers("(1, -1/2, 0)", 3), Ok(vec![1.0, -0.5, 0.0]));
+    // Spaces beside an operator join; a sign against its number starts the next one.
+    assert_eq!(parse_numbers("1 - 1/2 0", 2), Ok(vec![0.5, 0.0]));
+    assert_eq!(parse_numbers("1 -1", 2), Ok(vec![1.0, -1.0]));
+    assert_eq!(parse_numbers("1 / 4 3", 2), Ok(vec![0.25, 3.0]));
+    for (bad, why) in [
+        ("sqrt(-1)", "takes the root of a negative number"),
+        ("√(2", "is not a number"),
+        ("sqrt 2)", "is not a number"),
+        ("2 3", "is not a number"),
+        ("1/(1-1)", "divides by zero"),
+        ("sqr(2)", "is not a number"),
+    ] {
+        let e = parse_exact(bad).expect_err(bad);
+        assert!(e.contains(why), "{bad:?}: {e}");
+    }
+}
+
+#[test]
 fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
     let k = kinds("rotation-2d");
     for n in 0..20 {
