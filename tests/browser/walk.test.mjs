@@ -2,8 +2,8 @@
 // DOM clicked, keyed and typed into (NaN, ∞, 1e309, 5,000 characters), drags and the wheel
 // over the canvas, lessons changed, Back and Forward, and reloads.
 //
-// After every step the app still runs (no error page, no console error or uncaught error) and
-// shows a lesson. After Back or Forward the page shows what its address says, and after a
+// After every step the app still runs (no error page, no console error or uncaught error),
+// shows a lesson, and no slider or number field shows NaN or ∞. After Back or Forward the page shows what its address says, and after a
 // reload what it showed before. Links picked up on the way reopen the same state in pages of
 // their own. The long native walk (crates/rotlab/tests/app/random_input/walk.rs) also reads every
 // text for NaN and ∞ and checks storage; here each step costs a software-rendered frame, so
@@ -144,6 +144,14 @@ for (const backend of BACKENDS) {
         assert.notEqual(data.state, 'error', fail(step, `the page shows its error box: ${await page.locator('#error').innerText().catch(() => '')}`));
         assert.ok(ids.includes(data.lesson), fail(step, `no lesson shown: ${data.lesson}`));
         assert.deepEqual(problems, [], fail(step, 'the page reported problems'));
+        // No control shows a non-finite value (what is typed into a text field is the
+        // learner's own text, and left out, as the native walk leaves it out).
+        const nonFinite = await page.$$eval('#a11y :is(input[type=range], input[type=number], [aria-valuenow], [aria-valuetext])', (els) =>
+          els
+            .map((e) => [e.getAttribute('aria-label') ?? '', e.value ?? '', e.getAttribute('value') ?? '', e.getAttribute('aria-valuenow') ?? '', e.getAttribute('aria-valuetext') ?? ''])
+            .filter(([, ...values]) => values.some((v) => /NaN|Infinity|∞|(^|[^a-z])inf($|[^a-z])/i.test(v))),
+        );
+        assert.deepEqual(nonFinite, [], fail(step, 'a control shows a value that is not a number'));
         if (expect) {
           assert.equal(data.lesson, expect.lesson, fail(step, 'the reload opened another lesson'));
           assert.deepEqual(await lessonState(page), expect.state, fail(step, 'the reload changed the lesson'));
