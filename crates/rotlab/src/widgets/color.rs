@@ -117,7 +117,8 @@ mod tests {
         let blue = Color32::from_rgb(20, 40, 160);
         let lighter = readable_on(blue, black);
         assert!(lighter.r() > 20 && lighter.b() > 160, "{lighter:?}");
-        // White on white can only become black.
-        assert_eq!(readable_on(white, white), black);
+        // White on white: mixed 18/32 of the way to black, grey 112 (0x70), the first step at
+        // 4.6:1 (by hand: 17/32 gives grey 120, luminance 0.188, 4.3:1; 112 has 0.162, 5.0:1).
+        assert_eq!(readable_on(white, white), Color32::from_gray(0x70));
     }
 }
