@@ -10,7 +10,7 @@
 //! }
 //! ```
 
-use egui::{Pos2, Rect, Sense, Ui};
+use egui::{Pos2, Ui};
 
 /// The keyboard handle of a direction drawn at a point of a figure.
 #[must_use = "call .show(ui)"]
@@ -45,8 +45,6 @@ impl<'a> DirectionHandle<'a> {
     /// Adds the handle; returns whether the keys moved the direction this frame.
     pub fn show(self, ui: &mut Ui) -> bool {
         let id = ui.make_persistent_id(("direction handle", self.name));
-        let rect = Rect::from_center_size(self.at, egui::vec2(24.0, 24.0));
-        let response = ui.interact(rect, id, Sense::focusable_noninteractive());
         let (azimuth, elevation) = Self::angles(*self.direction);
         let value = format!(
             "points to {}: azimuth {}°, elevation {}°",
@@ -54,17 +52,11 @@ impl<'a> DirectionHandle<'a> {
             super::fmt(azimuth.round()),
             super::fmt(elevation.round())
         );
-        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Group, true, self.name));
-        ui.ctx().accesskit_node_builder(id, |node| {
-            node.set_role(egui::accesskit::Role::Application);
-            node.set_role_description("movable direction");
-            node.set_description(value);
-        });
-        let Some(arrows) = super::keys::arrows(ui, id) else {
+        let kind = "movable direction";
+        let Some(arrows) = super::keys::movable(ui, id, self.at, 13.0, self.name, kind, &value)
+        else {
             return false;
         };
-        ui.painter()
-            .circle_stroke(self.at, 13.0, ui.visuals().selection.stroke);
         let (mut az, mut el) = (azimuth, elevation);
         let mut moved = false;
         for ([right, up], step) in [(arrows.fine, FINE_STEP_DEG), (arrows.coarse, STEP_DEG)] {

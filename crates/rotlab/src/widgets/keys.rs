@@ -1,7 +1,7 @@
 //! The arrow keys of a widget that owns them while it has egui's focus: a figure turns its
 //! view with them, a movable point moves. One reader, so both step the same way.
 
-use egui::{Id, Key, Modifiers, Ui};
+use egui::{Id, Key, Modifiers, Pos2, Rect, Ui};
 
 /// Arrow presses this frame, as steps right (+) or left (−) and up (+) or down (−): `coarse`
 /// without Shift, `fine` with it.
@@ -39,4 +39,31 @@ pub fn arrows(ui: &Ui, id: Id) -> Option<Arrows> {
         let coarse = steps(Modifiers::NONE);
         Arrows { coarse, fine }
     }))
+}
+
+/// A thing the pointer drags on a figure (a point, a direction's handle), made a control of its
+/// own at `at`: focusable, named `name`, and to a screen reader an application of kind `kind`
+/// ("movable point") described by `value`. While it has the focus it draws a ring of `ring`
+/// points around `at` and gets the arrow presses, as [`arrows`] gives them.
+pub fn movable(
+    ui: &mut Ui,
+    id: Id,
+    at: Pos2,
+    ring: f32,
+    name: &str,
+    kind: &str,
+    value: &str,
+) -> Option<Arrows> {
+    let rect = Rect::from_center_size(at, egui::vec2(2.0 * ring - 2.0, 2.0 * ring - 2.0));
+    let response = ui.interact(rect, id, egui::Sense::focusable_noninteractive());
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Group, true, name));
+    ui.ctx().accesskit_node_builder(id, |node| {
+        node.set_role(egui::accesskit::Role::Application);
+        node.set_role_description(kind);
+        node.set_description(value);
+    });
+    let arrows = arrows(ui, id)?;
+    ui.painter()
+        .circle_stroke(at, ring, ui.visuals().selection.stroke);
+    Some(arrows)
 }

@@ -105,21 +105,12 @@ impl Plot2d {
         limit: f64,
         value: &str,
     ) -> bool {
-        let centre = self.to_screen(*point);
         let id = ui.make_persistent_id(("movable point", name));
-        let rect = Rect::from_center_size(centre, vec2(20.0, 20.0));
-        let response = ui.interact(rect, id, Sense::focusable_noninteractive());
-        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Group, true, name));
-        ui.ctx().accesskit_node_builder(id, |node| {
-            node.set_role(egui::accesskit::Role::Application);
-            node.set_role_description("movable point");
-            node.set_description(value);
-        });
-        let Some(arrows) = super::keys::arrows(ui, id) else {
+        let at = self.to_screen(*point);
+        let Some(arrows) = super::keys::movable(ui, id, at, 11.0, name, "movable point", value)
+        else {
             return false;
         };
-        ui.painter()
-            .circle_stroke(centre, 11.0, ui.visuals().selection.stroke);
         let mut moved = false;
         for (steps, step) in [(arrows.fine, step / 10.0), (arrows.coarse, step)] {
             for (c, d) in steps.into_iter().enumerate() {
