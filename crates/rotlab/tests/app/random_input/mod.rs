@@ -143,6 +143,11 @@ fn short(s: &str, n: usize) -> String {
 /// animation outlasts kittest's four steps: `run` would call that a failure), and a character
 /// no font has is drawn as a box, as the real app does (kittest panics by default).
 fn app_at(fragment: &str, size: [f32; 2]) -> H {
+    app_with(fragment, None, size)
+}
+
+/// [`app_at`], started from `stored` as well, as a page reloads with what it stored.
+fn app_with(fragment: &str, stored: Option<String>, size: [f32; 2]) -> H {
     let fragment = fragment.to_owned();
     let mut h = Harness::builder()
         .with_size(Vec2::new(size[0], size[1]))
@@ -154,6 +159,7 @@ fn app_at(fragment: &str, size: [f32; 2]) -> H {
                 StartOptions {
                     link: Some(fragment),
                     dark: false,
+                    stored,
                     ..Default::default()
                 },
             )

@@ -54,24 +54,8 @@ struct Page {
 
 impl Page {
     fn open(address: &str, stored: Option<String>, size: [f32; 2], history: History) -> Self {
-        let link = address.to_owned();
-        let mut h = Harness::builder()
-            .with_size(Vec2::new(size[0], size[1]))
-            .allow_missing_glyphs()
-            .wgpu()
-            .build_eframe(move |cc| {
-                RotlabApp::from_creation_context(
-                    cc,
-                    StartOptions {
-                        link: Some(link),
-                        stored,
-                        ..Default::default()
-                    },
-                )
-            });
-        h.run_ok();
         let mut page = Self {
-            h,
+            h: app_with(address, stored, size),
             bar: AddressBar::new(address),
             history,
             now_ms: 0.0,
