@@ -107,3 +107,38 @@ pub fn list(values: &[f64]) -> String {
         .collect::<Vec<_>>()
         .join(", ")
 }
+
+/// A known mistake: its short name, the answer it gives, and what to tell a learner who made
+/// it. A kind lists its mistakes and [`mistake_made`] names the one an answer shows.
+pub struct Mistake {
+    pub name: &'static str,
+    pub answer: Vec<f64>,
+    pub message: String,
+}
+
+/// The verdict for `given` when it is what one or more of `mistakes` give (`same` says when two
+/// answers are the same): the first one's message, and when others give the same answer at
+/// this `at` ("θ = 120°"), a sentence naming them, since the answer cannot tell them apart.
+#[must_use]
+pub fn mistake_made(
+    given: &[f64],
+    mistakes: &[Mistake],
+    same: impl Fn(&[f64], &[f64]) -> bool,
+    at: &str,
+) -> Option<Verdict> {
+    let mut made = mistakes.iter().filter(|m| same(given, &m.answer));
+    let first = made.next()?;
+    let others: Vec<&str> = made.map(|m| m.name).collect();
+    Some(Verdict::wrong(match others.as_slice() {
+        [] => first.message.clone(),
+        [other] => format!(
+            "{} At {at} {other} gives the same answer, so it may be that instead.",
+            first.message
+        ),
+        [init @ .., last] => format!(
+            "{} At {at} {} and {last} give the same answer, so it may be one of those instead.",
+            first.message,
+            init.join(", ")
+        ),
+    }))
+}

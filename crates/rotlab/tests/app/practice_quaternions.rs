@@ -211,6 +211,14 @@ fn rotating_vectors_build_q() {
         refused(ex, &[numbers(wxyz(full))], "your q turns by 2θ");
         let radians = DQuat::from_axis_angle(axis.normalize(), theta);
         refused(ex, &[numbers(wxyz(radians))], "as radians");
+        // A dropped sign: q*, the turn by −θ. At ±120° it is also −(the full angle's q), and
+        // the verdict says it may be either; at 180° q* is −q, a right answer.
+        if theta.abs() == 120.0 {
+            refused(ex, &[numbers(wxyz(q.conjugate()))], "At θ = ");
+            refused(ex, &[numbers(wxyz(q.conjugate()))], "gives the same answer");
+        } else if theta.abs() != 180.0 {
+            refused(ex, &[numbers(wxyz(q.conjugate()))], "turns by −θ");
+        }
         if (axis.length() - 1.0).abs() > 1e-9 {
             let (s, c) = (theta / 2.0).to_radians().sin_cos();
             let raw = vec![c, axis.x * s, axis.y * s, axis.z * s];
@@ -229,6 +237,23 @@ fn rotating_vectors_predict() {
         let r = q.mul_vec3(v);
         accepted(ex, &[numbers(r.to_array().to_vec())]);
         let back = q.conjugate().mul_vec3(v);
+        let double = DQuat::from_axis_angle(axis, 2.0 * theta).mul_vec3(v);
+        // Where two mistakes give one answer, both are named: at 120° the doubled angle is the
+        // turn back; at 180° it is v unturned.
+        if (double - v).length() < 0.005 {
+            refused(ex, &[numbers(v.to_array().to_vec())], "v itself, unturned");
+            refused(
+                ex,
+                &[numbers(v.to_array().to_vec())],
+                "the doubled angle gives the same",
+            );
+        } else if (double - back).length() < 0.005 && (back - r).length() > 0.05 {
+            refused(
+                ex,
+                &[numbers(double.to_array().to_vec())],
+                "may be that instead",
+            );
+        }
         if (back - r).length() > 0.05 {
             refused(ex, &[numbers(back.to_array().to_vec())], "turned by −θ");
         } else {

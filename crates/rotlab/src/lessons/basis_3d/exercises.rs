@@ -308,6 +308,8 @@ fn axis_and_angle(rng: &mut Rng) -> Exercise {
                 return Verdict::wrong(PICK_ONE);
             };
             let given = ans[1].numbers()[0];
+            // Echoed as the lessons print numbers, not as the float it became.
+            let typed = crate::widgets::fmt(given);
             let off = wrap_deg(given - theta);
             if pick != i {
                 return Verdict::wrong(format!(
@@ -323,7 +325,7 @@ fn axis_and_angle(rng: &mut Rng) -> Exercise {
             }
             if wrap_deg(given + theta).abs() <= 0.5 {
                 return Verdict::wrong(format!(
-                    "{given}° is −θ: that reads M transposed (the rows as columns). The image of \
+                    "{typed}° is −θ: that reads M transposed (the rows as columns). The image of \
                      {bn} is column {}, and its entry {} is sin θ = {}.",
                     next + 1,
                     last + 1,
@@ -332,11 +334,11 @@ fn axis_and_angle(rng: &mut Rng) -> Exercise {
             }
             if wrap_deg(given.to_degrees() - theta).abs() <= 0.5 {
                 return Verdict::wrong(format!(
-                    "{given} is θ in radians ({th}°); the answer is in degrees."
+                    "{typed} is θ in radians ({th}°); the answer is in degrees."
                 ));
             }
             Verdict::wrong(format!(
-                "The axis is right; a turn by {given}° is {:.1}° away from this one.",
+                "The axis is right; a turn by {typed}° is {:.1}° away from this one.",
                 off.abs()
             ))
         }),

@@ -80,6 +80,7 @@ fn build_q(rng: &mut Rng) -> Exercise {
     let len = length(axis);
     let want = quat_of(u, theta).to_array();
     let full = quat_of(u, 2.0 * theta).to_array();
+    let conjugate = quat_of(u, -theta).to_array();
     let half = (theta / 2.0).to_radians();
     let raw = [
         half.cos(),
@@ -153,12 +154,34 @@ fn build_q(rng: &mut Rng) -> Exercise {
                 }
                 None => {}
             }
-            if plus_or_minus(g, &full, tol).is_some() {
-                return Verdict::wrong(format!(
-                    "You used the full angle θ: your q turns by 2θ = {}°. q = cos(θ/2) + \
-                     û sin(θ/2) takes the half angle.",
-                    2.0 * theta
-                ));
+            // The mistakes whose q this is (±: q and −q are one rotation). At ±120° the full
+            // angle and a dropped sign give the same q, and both are named.
+            let mistakes = [
+                Mistake {
+                    name: "the full angle θ",
+                    answer: full.to_vec(),
+                    message: format!(
+                        "You used the full angle θ: your q turns by 2θ = {}°. q = cos(θ/2) + \
+                         û sin(θ/2) takes the half angle.",
+                        2.0 * theta
+                    ),
+                },
+                Mistake {
+                    name: "a sign dropped",
+                    answer: conjugate.to_vec(),
+                    message: format!(
+                        "Your q turns by −θ = {}°: the sign of û sin(θ/2) is flipped (that is q*, \
+                         the turn back). q = cos(θ/2) + û sin(θ/2).",
+                        -theta
+                    ),
+                },
+            ];
+            let same = |a: &[f64], b: &[f64]| {
+                let minus: Vec<f64> = b.iter().map(|x| -x).collect();
+                close(a, b, tol) || close(a, &minus, tol)
+            };
+            if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {theta}°")) {
+                return v;
             }
             if (len - 1.0).abs() > 1e-9 && plus_or_minus(g, &raw, tol).is_some() {
                 return Verdict::wrong(format!(
@@ -284,29 +307,51 @@ fn predict(rng: &mut Rng) -> Exercise {
                     exact_list(&want)
                 ));
             }
-            if close(g, &back, tol) {
-                return Verdict::wrong(
-                    "That is q* p q: v turned by −θ. The sandwich is q p q*, with q on the left.",
-                );
-            }
-            if close(g, &half, tol) {
-                return Verdict::wrong(format!(
-                    "You turned v by θ/2 = {}°: q = cos(θ/2) + û sin(θ/2) holds half the angle, \
-                     and q p q* turns by the whole θ = {theta}°.",
-                    theta / 2.0
-                ));
-            }
-            if close(g, &double, tol) {
-                return Verdict::wrong(format!(
-                    "You turned v by 2θ = {}°, as a q built with the full angle would: this q \
-                     holds θ/2, so q p q* turns by θ = {theta}°.",
-                    2.0 * theta
-                ));
-            }
-            if close(g, &qp_only, tol) {
-                return Verdict::wrong(
-                    "That is the vector part of q p alone: finish the sandwich, (q p) q*.",
-                );
+            // Each mistake's answer; where two coincide (at 120° the doubled angle is the turn
+            // back, at 180° it is no turn at all) the verdict names both.
+            let mistakes = [
+                Mistake {
+                    name: "v left as it was",
+                    answer: v.to_vec(),
+                    message: "That is v itself, unturned: q p q* moves v unless v lies along the \
+                              axis."
+                        .to_owned(),
+                },
+                Mistake {
+                    name: "q* p q",
+                    answer: back.to_vec(),
+                    message: "That is q* p q: v turned by −θ. The sandwich is q p q*, with q on \
+                              the left."
+                        .to_owned(),
+                },
+                Mistake {
+                    name: "the half angle",
+                    answer: half.to_vec(),
+                    message: format!(
+                        "You turned v by θ/2 = {}°: q = cos(θ/2) + û sin(θ/2) holds half the \
+                         angle, and q p q* turns by the whole θ = {theta}°.",
+                        theta / 2.0
+                    ),
+                },
+                Mistake {
+                    name: "the doubled angle",
+                    answer: double.to_vec(),
+                    message: format!(
+                        "You turned v by 2θ = {}°, as a q built with the full angle would: this \
+                         q holds θ/2, so q p q* turns by θ = {theta}°.",
+                        2.0 * theta
+                    ),
+                },
+                Mistake {
+                    name: "q p alone",
+                    answer: qp_only.to_vec(),
+                    message: "That is the vector part of q p alone: finish the sandwich, (q p) q*."
+                        .to_owned(),
+                },
+            ];
+            let same = |a: &[f64], b: &[f64]| close(a, b, tol);
+            if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {theta}°")) {
+                return v;
             }
             Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, tol)))
         }),

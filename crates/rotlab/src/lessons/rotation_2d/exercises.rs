@@ -66,13 +66,15 @@ fn read_angle(rng: &mut Rng) -> Exercise {
         ],
         check: Box::new(move |a: &[Answer]| {
             let given = a[0].numbers()[0];
+            // Echoed as the lessons print numbers, not as the float it became.
+            let typed = crate::widgets::fmt(given);
             let off = wrap_deg(given - theta);
             if off.abs() <= 0.5 {
                 return Verdict::right(format!("R turns by {theta}°."));
             }
             if wrap_deg(given + theta).abs() <= 0.5 {
                 return Verdict::wrong(format!(
-                    "{given}° is −θ: the turn back. Read the first column, (cos θ, sin θ): sin θ = {} \
+                    "{typed}° is −θ: the turn back. Read the first column, (cos θ, sin θ): sin θ = {} \
                      is the second entry of the first column, not of the first row.",
                     list(&[m.get(1, 0)])
                 ));
@@ -80,11 +82,11 @@ fn read_angle(rng: &mut Rng) -> Exercise {
             let as_radians = given.to_degrees();
             if wrap_deg(as_radians - theta).abs() <= 0.5 {
                 return Verdict::wrong(format!(
-                    "{given} is θ in radians ({theta}°); the answer is in degrees."
+                    "{typed} is θ in radians ({theta}°); the answer is in degrees."
                 ));
             }
             Verdict::wrong(format!(
-                "A turn by {given}° is {:.1}° away from this one.",
+                "A turn by {typed}° is {:.1}° away from this one.",
                 off.abs()
             ))
         }),
@@ -208,11 +210,18 @@ fn build_matrix(rng: &mut Rng) -> Exercise {
             if close(gx, &y, 0.005) && close(gy, &x, 0.005) {
                 return Verdict::wrong("The two images are swapped.");
             }
-            Verdict::wrong(format!(
-                "Wrong {} of the image of (1, 0); wrong {} of the image of (0, 1).",
-                wrong_entries(gx, &x, 0.005),
-                wrong_entries(gy, &y, 0.005)
-            ))
+            // Only the images that are wrong, each with its wrong entries.
+            let wrong: Vec<String> = [("(1, 0)", gx, &x), ("(0, 1)", gy, &y)]
+                .into_iter()
+                .filter(|(_, given, want)| !close(given, want.as_slice(), 0.005))
+                .map(|(e, given, want)| {
+                    format!(
+                        "{} of the image of {e}",
+                        wrong_entries(given, want.as_slice(), 0.005)
+                    )
+                })
+                .collect();
+            Verdict::wrong(format!("Wrong {}.", wrong.join("; wrong ")))
         }),
         ghost: None,
         summary: format!("theta={theta}"),
