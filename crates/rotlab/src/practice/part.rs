@@ -33,7 +33,11 @@ pub struct Practice {
     /// link gives the exercise, not the sender's answers.
     #[serde(skip)]
     pub answers: Vec<String>,
+    /// Whether the hint and the solution are open. Not part of links or storage either: a
+    /// link copied with the solution open must not hand the solution to a class.
+    #[serde(skip)]
     pub hint: bool,
+    #[serde(skip)]
     pub solution: bool,
     pub camera: OrbitCamera,
     /// The verdict of the last check, for these answers.
@@ -42,6 +46,10 @@ pub struct Practice {
     /// This exercise was checked at least once since it was shown.
     #[serde(skip)]
     checked: bool,
+    /// The hint or the solution was open at some time since this exercise was shown: a right
+    /// first check then is not right the first time.
+    #[serde(skip)]
+    revealed: bool,
 }
 
 impl Practice {
@@ -172,14 +180,25 @@ impl Practice {
                     Ok(answers) => (exercise.check)(&answers),
                     Err(why) => Verdict::wrong(format!("Cannot read the answer: {why}.")),
                 };
+                // Tips not moved yet are no answer: a Check then is not a first try.
+                let untouched = exercise.inputs.iter().enumerate().any(|(i, input)| {
+                    matches!(input, Input::Tips { .. }) && typed(&self.answers, i).is_empty()
+                });
                 let readable = read_answers(&exercise.inputs, &self.answers).is_ok();
-                if readable && !self.checked {
+                let verdict = if untouched {
+                    Verdict::wrong(
+                        "Drag the tips (or move them with the arrow keys) to your answer first.",
+                    )
+                } else {
+                    verdict
+                };
+                if readable && !untouched && !self.checked {
                     self.checked = true;
                     shown.attempt = Some(Attempt {
                         lesson,
                         kind: self.kind,
                         number: self.number,
-                        right: verdict.correct,
+                        right: verdict.correct && !self.revealed,
                     });
                 }
                 self.verdict = Some(verdict);
@@ -187,6 +206,7 @@ impl Practice {
             ui.toggle_value(&mut self.hint, "Hint");
             ui.toggle_value(&mut self.solution, "Show solution");
         });
+        self.revealed |= self.hint || self.solution;
         if let Some(v) = &self.verdict {
             let (mark, color) = if v.correct {
                 ("Right.", color32_ok(ui))
@@ -226,6 +246,7 @@ impl Practice {
         self.solution = false;
         self.verdict = None;
         self.checked = false;
+        self.revealed = false;
     }
 }
 

@@ -277,3 +277,87 @@ fn dragging_the_basis_tips_answers_the_exercise() {
         "dragged onto the columns of {m:?}"
     );
 }
+
+#[test]
+fn a_verdict_names_only_what_is_wrong_and_echoes_numbers_as_printed() {
+    let k = kinds("rotation-2d");
+    for n in 0..10 {
+        // build R(θ): the image of (1, 0) right, (cos θ, sin θ) by hand; the image of (0, 1)
+        // wrong in its second entry.
+        let ex = k[2].exercise("rotation-2d", 2, n);
+        let theta = num(&ex.summary, "theta").to_radians();
+        let (s, c) = theta.sin_cos();
+        let v = (ex.check)(&[
+            Answer::Numbers(vec![c, s]),
+            Answer::Numbers(vec![-s, c + 0.5]),
+        ]);
+        assert!(!v.correct);
+        assert_eq!(
+            v.message, "Wrong entry 2 of the image of (0, 1).",
+            "{}",
+            ex.summary
+        );
+        // read the angle: −θ typed with a rounding error is echoed as the lesson prints it.
+        let ex = k[0].exercise("rotation-2d", 0, n);
+        let theta = num(&ex.summary, "theta");
+        if theta.rem_euclid(180.0) == 0.0 {
+            continue;
+        }
+        let typed = -theta - 4e-15 * theta.abs().max(1.0);
+        let v = (ex.check)(&[Answer::Numbers(vec![typed])]);
+        let echoed = v.message.split('°').next().unwrap_or_default();
+        assert!(
+            echoed.chars().filter(char::is_ascii_digit).count() <= 6,
+            "{typed} echoed as {echoed:?}: {}",
+            v.message
+        );
+    }
+}
+
+#[test]
+fn a_solution_seen_first_or_tips_never_moved_are_not_right_the_first_time() {
+    let mut h = app("#rotation-2d?v=1&practice.kind=0", DESKTOP, false);
+    let ex = kinds("rotation-2d")[0].exercise("rotation-2d", 0, 0);
+    let theta = num(&ex.summary, "theta");
+    // The solution opened and closed again, then the right answer: tried, not first time.
+    click(&mut h, "Show solution");
+    click(&mut h, "Show solution");
+    let field = "θ in degrees:";
+    input(&h, field).set_text_value_accesskit(&theta.to_string());
+    h.run();
+    click(&mut h, "Check");
+    assert!(has_label_containing(&h, "Right."));
+    assert!(has_label(&h, "§2.1  1 tried, 0 first time"));
+    // The drag exercise checked before any tip moved: no try at all.
+    let mut h = app("#rotation-2d?v=1&practice.kind=1", DESKTOP, false);
+    click(&mut h, "Check");
+    assert!(has_label_containing(&h, "(or move them with the arrow keys)"));
+    assert!(has_label(&h, "§2.1  0 tried, 0 first time"));
+}
+
+#[test]
+fn a_link_copied_with_the_solution_open_gives_the_exercise_not_the_solution() {
+    let mut h = app(
+        "#rotation-2d?v=1&practice.kind=2&practice.number=3",
+        DESKTOP,
+        false,
+    );
+    let ex = kinds("rotation-2d")[2].exercise("rotation-2d", 2, 3);
+    click(&mut h, "Hint");
+    click(&mut h, "Show solution");
+    assert!(has_label(&h, &ex.solution[0]), "the solution is open");
+    let link = h.state().fragment();
+    assert!(
+        link.contains("practice.number=3") && !link.contains("solution") && !link.contains("hint"),
+        "{link}"
+    );
+    let opened = app(&link, DESKTOP, false);
+    assert!(
+        !has_label(&opened, &ex.solution[0]),
+        "{link} shows the solution"
+    );
+    assert!(
+        !has_label_containing(&opened, "Hint:"),
+        "{link} shows the hint"
+    );
+}

@@ -558,11 +558,15 @@ fn every_kind_fits_a_phone() {
     for lesson in ["basis-3d", "euler-angles", "gimbal-lock"] {
         for kind in 0..kinds(lesson).len() {
             for number in 0..2 {
-                let link = format!(
-                    "{lesson}?v=1&practice.kind={kind}&practice.number={number}\
-                     &practice.hint=true&practice.solution=true"
-                );
+                let link = format!("{lesson}?v=1&practice.kind={kind}&practice.number={number}");
                 let mut h = crate::common::app(&link, [width, 800.0], false);
+                // Opened on the page: links carry neither.
+                for toggle in ["Hint", "Show solution"] {
+                    h.get_by_label(toggle).scroll_to_me();
+                    h.run();
+                    h.get_by_label(toggle).click();
+                    h.run();
+                }
                 crate::common::show_whole_lesson(&mut h);
                 let state = crate::common::state(&h);
                 assert_eq!(state["practice"]["kind"], kind, "{link} opens the kind");

@@ -90,11 +90,7 @@ fn practice_wrong_answer_and_solution() {
             !(ex.check)(&read).correct,
             "{id}: 1, 2, 3… is a wrong answer"
         );
-        let mut h = app(
-            &format!("#{id}?v=1&practice.kind={k}&practice.solution=true"),
-            DESKTOP,
-            false,
-        );
+        let mut h = app(&format!("#{id}?v=1&practice.kind={k}"), DESKTOP, false);
         // Typed through the page: the practice part's fields are the lesson's only text boxes.
         let fields: Vec<_> = h
             .query_all_by_role(egui::accesskit::Role::TextInput)
@@ -109,6 +105,14 @@ fn practice_wrong_answer_and_solution() {
         h.run();
         h.get_by_label("Check").click();
         h.run();
+        // The solution is opened on the page: no link carries it.
+        h.get_by_label("Show solution").click_accesskit();
+        h.run();
+        // Its last step in view, with the question and the feedback above it.
+        if let Some(last) = ex.solution.last() {
+            h.get_by_label(last).scroll_to_me();
+            h.run();
+        }
         assert!(
             h.query_by_label_contains("Not yet.").is_some(),
             "{id}: the feedback is shown"
