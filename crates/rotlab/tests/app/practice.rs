@@ -331,7 +331,10 @@ fn a_solution_seen_first_or_tips_never_moved_are_not_right_the_first_time() {
     // The drag exercise checked before any tip moved: no try at all.
     let mut h = app("#rotation-2d?v=1&practice.kind=1", DESKTOP, false);
     click(&mut h, "Check");
-    assert!(has_label_containing(&h, "(or move them with the arrow keys)"));
+    assert!(has_label_containing(
+        &h,
+        "(or move them with the arrow keys)"
+    ));
     assert!(has_label(&h, "§2.1  0 tried, 0 first time"));
 }
 
