@@ -176,23 +176,20 @@ impl Practice {
         ui.label(RichText::new(format!("Counted right: {}.", exercise.tolerance)).weak());
         ui.horizontal_wrapped(|ui| {
             if ui.button("Check").clicked() {
-                let verdict = match read_answers(&exercise.inputs, &self.answers) {
-                    Ok(answers) => (exercise.check)(&answers),
-                    Err(why) => Verdict::wrong(format!("Cannot read the answer: {why}.")),
-                };
                 // Tips not moved yet are no answer: a Check then is not a first try.
                 let untouched = exercise.inputs.iter().enumerate().any(|(i, input)| {
                     matches!(input, Input::Tips { .. }) && typed(&self.answers, i).is_empty()
                 });
-                let readable = read_answers(&exercise.inputs, &self.answers).is_ok();
-                let verdict = if untouched {
-                    Verdict::wrong(
+                let read = read_answers(&exercise.inputs, &self.answers);
+                let counts = read.is_ok() && !untouched;
+                let verdict = match read {
+                    _ if untouched => Verdict::wrong(
                         "Drag the tips (or move them with the arrow keys) to your answer first.",
-                    )
-                } else {
-                    verdict
+                    ),
+                    Ok(answers) => (exercise.check)(&answers),
+                    Err(why) => Verdict::wrong(format!("Cannot read the answer: {why}.")),
                 };
-                if readable && !untouched && !self.checked {
+                if counts && !self.checked {
                     self.checked = true;
                     shown.attempt = Some(Attempt {
                         lesson,

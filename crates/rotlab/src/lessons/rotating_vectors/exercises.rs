@@ -52,10 +52,10 @@ fn quat_of(u: [f64; 3], deg: f64) -> Quat<f64> {
 }
 
 /// `g` is `want` or `−want`, entry by entry: `Some(false)` for `want`, `Some(true)` for `−want`.
-fn plus_or_minus(g: &[f64], want: &[f64; 4], tol: f64) -> Option<bool> {
+fn plus_or_minus(g: &[f64], want: &[f64], tol: f64) -> Option<bool> {
     if close(g, want, tol) {
         Some(false)
-    } else if close(g, &want.map(|x| -x), tol) {
+    } else if g.len() == want.len() && g.iter().zip(want).all(|(a, b)| (a + b).abs() <= tol) {
         Some(true)
     } else {
         None
@@ -176,10 +176,7 @@ fn build_q(rng: &mut Rng) -> Exercise {
                     ),
                 },
             ];
-            let same = |a: &[f64], b: &[f64]| {
-                let minus: Vec<f64> = b.iter().map(|x| -x).collect();
-                close(a, b, tol) || close(a, &minus, tol)
-            };
+            let same = |a: &[f64], b: &[f64]| plus_or_minus(a, b, tol).is_some();
             if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {theta}°")) {
                 return v;
             }
