@@ -4,6 +4,10 @@
 // prints the sizes.
 //
 //   node scripts/compress.mjs [DIR]        (default dist/, what scripts/web.sh builds)
+//
+// ROTLAB_BROTLI_QUALITY=N (0-11) trades size for time: quality 11 took 38 CPU-seconds for the
+// 6 MB module here, quality 9 two; the test suite uses 9, as the bytes a browser gets back
+// are the same at any quality (docs/decisions.md).
 
 import { readdir, readFile, rm } from 'node:fs/promises';
 import path from 'node:path';
@@ -26,6 +30,12 @@ async function files(folder) {
   return found.sort();
 }
 
+const QUALITY = Number(process.env.ROTLAB_BROTLI_QUALITY ?? 11);
+if (!Number.isInteger(QUALITY) || QUALITY < 0 || QUALITY > 11) {
+  console.error(`compress.mjs: ROTLAB_BROTLI_QUALITY is a whole number from 0 to 11, not '${process.env.ROTLAB_BROTLI_QUALITY}'`);
+  process.exit(2);
+}
+
 const kb = (n) => `${(n / 1024).toFixed(1)} KiB`;
 const names = await files(dir);
 const plain = names.filter((n) => !n.endsWith('.gz') && !n.endsWith('.br'));
@@ -38,7 +48,7 @@ for (const name of plain) {
   const gz = gzipSync(raw, { level: 9 });
   const br = brotliCompressSync(raw, {
     params: {
-      [constants.BROTLI_PARAM_QUALITY]: 11,
+      [constants.BROTLI_PARAM_QUALITY]: QUALITY,
       [constants.BROTLI_PARAM_SIZE_HINT]: raw.length,
       [constants.BROTLI_PARAM_MODE]: name.endsWith('.wasm') ? constants.BROTLI_MODE_GENERIC : constants.BROTLI_MODE_TEXT,
     },

@@ -65,4 +65,7 @@ step "cargo test --doc (the examples in the documentation)"
 cargo test --workspace --doc
 
 step "browser tests (headless chromium, WebGL2 and WebGPU)"
+# Brotli at quality 9, not 11: the same bytes reach the browser, in 2 s instead of 38
+# (scripts/compress.mjs). The shipped build, scripts/web.sh build, keeps 11.
+export ROTLAB_BROTLI_QUALITY=9
 CARGO_TARGET_DIR="$WEB_TARGET_DIR" bash scripts/browser-tests.sh
