@@ -46,7 +46,9 @@ function showLoadingLater() {
     if (document.documentElement.dataset.state === 'error') return;
     $('loading').hidden = false;
     performance.mark('rotlab:loading-shown');
-  }, Math.max(0, 1000 - performance.now()));
+    // A millisecond to spare: a timer may fire a fraction of one before its delay by the clock
+    // performance.now() reads (999.8 ms was seen).
+  }, Math.max(0, Math.ceil(1000 - performance.now()) + 1));
 }
 
 function webgl2Available() {
