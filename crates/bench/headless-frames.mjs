@@ -11,6 +11,7 @@
 // chromium"), not what a reader with a GPU sees.
 //
 //   bash scripts/web.sh build && node crates/bench/headless-frames.mjs [--lesson errata] [--backend webgl|webgpu]
+//     [--sizes 1280x400,800x600] [--only rotlab,hidden,empty,plain]
 
 import { parseArgs } from 'node:util';
 import { writeFile } from 'node:fs/promises';
@@ -19,32 +20,48 @@ import { FLOOR_DIST, buildFloor } from './floor.mjs';
 import { BACKENDS, launch, openPage, settle, startServer, waitUntilRunning } from '../../tests/browser/helpers.mjs';
 
 const { values: args } = parseArgs({
-  options: { lesson: { type: 'string', default: 'errata' }, backend: { type: 'string', default: 'webgl' } },
+  options: {
+    lesson: { type: 'string', default: 'errata' },
+    backend: { type: 'string', default: 'webgl' },
+    sizes: { type: 'string', default: '1280x400,1280x450,640x1000,800x600,1280x800' },
+    only: { type: 'string', default: 'rotlab,hidden,empty,plain' },
+  },
 });
 const backend = BACKENDS.find((b) => b.query === args.backend);
 if (!backend) {
   console.error(`headless-frames.mjs: --backend is webgl or webgpu, not '${args.backend}'`);
   process.exit(2);
 }
-const SIZES = [
-  [1280, 400],
-  [1280, 450],
-  [640, 1000],
-  [800, 600],
-  [1280, 800],
-];
+const SIZES = args.sizes.split(',').map((size) => {
+  const [w, h] = size.split('x').map(Number);
+  if (!(w > 0 && h > 0)) {
+    console.error(`headless-frames.mjs: --sizes is a list such as 1280x400,800x600, not '${args.sizes}'`);
+    process.exit(2);
+  }
+  return [w, h];
+});
+const COLUMNS = args.only.split(',');
 const MOVES = 5;
 
-await buildFloor();
-// The plain canvas, served beside the empty app (its page's CSP allows no inline script).
-await writeFile(
-  path.join(FLOOR_DIST, 'plain-canvas.html'),
-  `<!DOCTYPE html><html><head><meta charset="utf-8"><link rel="stylesheet" href="style.css"></head>
+const COLUMN_NAMES = { rotlab: 'rotlab', hidden: 'rotlab, canvas hidden', empty: 'empty eframe app', plain: 'plain canvas' };
+for (const c of COLUMNS) {
+  if (!(c in COLUMN_NAMES)) {
+    console.error(`headless-frames.mjs: --only takes ${Object.keys(COLUMN_NAMES).join(', ')}, not '${c}'`);
+    process.exit(2);
+  }
+}
+const floorNeeded = COLUMNS.includes('empty') || COLUMNS.includes('plain');
+if (floorNeeded) {
+  await buildFloor();
+  // The plain canvas, served beside the empty app (its page's CSP allows no inline script).
+  await writeFile(
+    path.join(FLOOR_DIST, 'plain-canvas.html'),
+    `<!DOCTYPE html><html><head><meta charset="utf-8"><link rel="stylesheet" href="style.css"></head>
 <body><canvas id="rotlab-canvas"></canvas><script src="plain-canvas.js"></script></body></html>`,
-);
-await writeFile(
-  path.join(FLOOR_DIST, 'plain-canvas.js'),
-  `const c = document.getElementById('rotlab-canvas');
+  );
+  await writeFile(
+    path.join(FLOOR_DIST, 'plain-canvas.js'),
+    `const c = document.getElementById('rotlab-canvas');
 c.width = innerWidth;
 c.height = innerHeight;
 const gl = c.getContext('webgl2', { antialias: false });
@@ -54,7 +71,8 @@ addEventListener('mousemove', () => requestAnimationFrame(() => {
   gl.clear(gl.COLOR_BUFFER_BIT);
 }));
 document.documentElement.dataset.state = 'running';`,
-);
+  );
+}
 
 /** Milliseconds per pointer move and the frame it causes, at each size (twice round: the first
  * warms the page up, as a size's first frames lay out and upload more; the second counts). */
@@ -75,7 +93,7 @@ async function perMove(page, before = async () => {}) {
 }
 
 const server = await startServer();
-const floor = await startServer({ root: FLOOR_DIST });
+const floor = floorNeeded ? await startServer({ root: FLOOR_DIST }) : null;
 const browser = await launch(backend.flags, { serviceWorkers: 'block' });
 try {
   const open = async (url) => {
@@ -84,28 +102,36 @@ try {
     await waitUntilRunning(page);
     return page;
   };
-  const rotlab = await open(`${server.url}?backend=${backend.query}#${args.lesson}`);
-  const columns = { rotlab: await perMove(rotlab) };
-  columns.hidden = await perMove(rotlab, () =>
-    rotlab.evaluate(() => {
-      document.getElementById('rotlab-canvas').style.visibility = 'hidden';
-    }),
-  );
-  await rotlab.close();
-  const empty = await open(`${floor.url}?backend=${backend.query}`);
-  columns.empty = await perMove(empty);
-  await empty.close();
-  const plain = await open(`${floor.url}plain-canvas.html`);
-  columns.plain = await perMove(plain);
-  await plain.close();
+  const columns = {};
+  if (COLUMNS.includes('rotlab') || COLUMNS.includes('hidden')) {
+    const rotlab = await open(`${server.url}?backend=${backend.query}#${args.lesson}`);
+    if (COLUMNS.includes('rotlab')) columns.rotlab = await perMove(rotlab);
+    if (COLUMNS.includes('hidden')) {
+      columns.hidden = await perMove(rotlab, () =>
+        rotlab.evaluate(() => {
+          document.getElementById('rotlab-canvas').style.visibility = 'hidden';
+        }),
+      );
+    }
+    await rotlab.close();
+  }
+  if (COLUMNS.includes('empty')) {
+    const empty = await open(`${floor.url}?backend=${backend.query}`);
+    columns.empty = await perMove(empty);
+    await empty.close();
+  }
+  if (COLUMNS.includes('plain')) {
+    const plain = await open(`${floor.url}plain-canvas.html`);
+    columns.plain = await perMove(plain);
+    await plain.close();
+  }
   console.log(`${backend.name}, lesson ${args.lesson}: ms per pointer move and the frame it causes\n`);
-  console.log('| window | rotlab | rotlab, canvas hidden | empty eframe app | plain canvas |\n|---|---|---|---|---|');
+  console.log(`| window | ${COLUMNS.map((c) => COLUMN_NAMES[c]).join(' | ')} |\n|---|${COLUMNS.map(() => '---|').join('')}`);
   SIZES.forEach(([w, h], i) => {
-    const cells = ['rotlab', 'hidden', 'empty', 'plain'].map((k) => columns[k][i].toFixed(0));
-    console.log(`| ${w}×${h} | ${cells.join(' | ')} |`);
+    console.log(`| ${w}×${h} | ${COLUMNS.map((k) => columns[k][i].toFixed(0)).join(' | ')} |`);
   });
 } finally {
   await browser.close();
   await server.close();
-  await floor.close();
+  await floor?.close();
 }
