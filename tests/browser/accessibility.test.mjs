@@ -9,7 +9,7 @@ import { createRequire } from 'node:module';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { lessonIds } from './lessons.mjs';
-import { BACKENDS, REPO, SHORT_HEIGHT, VIEWPORT, assertNoProblems, openPage, useBrowser, useServer, waitForLesson, waitUntilRunning } from './helpers.mjs';
+import { BACKENDS, REPO, SHORT, assertNoProblems, openPage, useBrowser, useServer, waitForLesson, waitUntilRunning } from './helpers.mjs';
 
 const server = useServer();
 const requireFromScripts = createRequire(path.join(REPO, 'scripts', 'package.json'));
@@ -22,8 +22,8 @@ for (const backend of BACKENDS.slice(0, 1)) {
 
     test('axe-core finds no WCAG 2.2 A or AA violation in any lesson', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
-      // The page reads the same at any height; a short window makes each frame cheaper.
-      await page.setViewportSize({ width: VIEWPORT.width, height: SHORT_HEIGHT });
+      // The page reads the same in any wide window; a short one makes each frame cheaper.
+      await page.setViewportSize(SHORT);
       await page.goto(`${server.url}?backend=${backend.query}`);
       await waitUntilRunning(page);
       // Through the devtools protocol: the page's CSP rightly refuses inline scripts.

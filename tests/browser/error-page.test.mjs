@@ -1,5 +1,5 @@
 // When rotlab cannot start, the page says why in words: never a blank page. When it starts
-// slowly, the page says that it is loading.
+// slowly, the page says that it is loading. Small windows: the words are read, not the look.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -7,6 +7,7 @@ import {
   BASE_FLAGS,
   FIRST_FRAME_TIMEOUT_MS,
   NO_GPU_FLAGS,
+  SMALL,
   openPage,
   screenshot,
   useServer,
@@ -55,7 +56,7 @@ test('with WebGPU and WebGL2 both unavailable the error page explains', () =>
     assert.ok(message.length > 20, `a message in words, got '${message}'`);
     assert.match(text, /WebGPU/);
     assert.match(text, /WebGL2/);
-  }));
+  }, { viewport: SMALL }));
 
 test('a forced backend the browser lacks, or an unknown one, is explained', () =>
   withBrowser(BASE_FLAGS, async (context) => {
@@ -65,7 +66,7 @@ test('a forced backend the browser lacks, or an unknown one, is explained', () =
     assert.ok(gpu.message.length > 20, `a message in words, got '${gpu.message}'`);
     const bogus = await errorText(context, `${server.url}?backend=bogus`, 'unknown-backend');
     assert.match(bogus.text, /unknown backend 'bogus'/);
-  }));
+  }, { viewport: SMALL }));
 
 test('a lost WebGL context stops the app with a message, not a frozen canvas', () =>
   withBrowser(BASE_FLAGS, async (context) => {
@@ -81,7 +82,7 @@ test('a lost WebGL context stops the app with a message, not a frozen canvas', (
     assert.match(await page.locator('#error-message').innerText(), /graphics context/);
     await screenshot(page, 'error/context-lost');
     assert.deepEqual(problems, await expectedProblems(page), 'the page reports its own account of the loss and nothing else');
-  }));
+  }, { viewport: SMALL }));
 
 test('a browser whose WebAssembly lacks SIMD is told so before the download fails', () =>
   withBrowser(BASE_FLAGS, async (context) => {
@@ -95,7 +96,7 @@ test('a browser whose WebAssembly lacks SIMD is told so before the download fail
     assert.match(text, /rotlab could not start/);
     assert.match(message, /WebAssembly without its SIMD instructions/);
     assert.match(message, /Safari 16\.4/);
-  }));
+  }, { viewport: SMALL }));
 
 test('a slow download shows the loading screen after a second, then the app replaces it', () =>
   withBrowser(BASE_FLAGS, async (context) => {
@@ -134,4 +135,4 @@ test('a slow download shows the loading screen after a second, then the app repl
     await waitUntilRunning(page);
     assert.equal(await loading.isHidden(), true, 'the loading screen is gone');
     assert.deepEqual(problems, [], 'a slow download is not a problem');
-  }));
+  }, { viewport: SMALL }));

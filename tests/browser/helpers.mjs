@@ -28,6 +28,12 @@ export const VIEWPORT = { width: 1280, height: 800 };
  * and half that at 1280×400 (docs/benchmarks.md, "Frames in headless chromium"). A test that
  * presses keys or opens links by the dozen spends most of its time in those frames. */
 export const SHORT_HEIGHT = 400;
+/** The window of tests that press keys and open links by the dozen: the wide layout at its
+ * narrow end, and short. A frame costs two thirds of one at 1280×400 here. */
+export const SHORT = { width: 900, height: SHORT_HEIGHT };
+/** The window of tests that read the page and check only that it drew: a frame costs a third
+ * of one at 1280×800 here. */
+export const SMALL = { width: 640, height: SHORT_HEIGHT };
 
 export const BASE_FLAGS = [
   '--headless',
@@ -127,9 +133,10 @@ export function useBrowser(flags) {
   return browser;
 }
 
-/** Runs `fn(context)` in a chromium of its own with `flags`, and closes it whatever happens. */
-export async function withBrowser(flags, fn) {
-  const browser = await launch(flags);
+/** Runs `fn(context)` in a chromium of its own with `flags` (and launch's `options`), and
+ * closes it whatever happens. */
+export async function withBrowser(flags, fn, options) {
+  const browser = await launch(flags, options);
   try {
     return await fn(browser.context);
   } finally {

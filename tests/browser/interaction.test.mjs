@@ -6,6 +6,8 @@ import assert from 'node:assert/strict';
 import { DRAG_LESSON, FIGURES, MIN_SHADED_PIXELS, lessonIds } from './lessons.mjs';
 import {
   BACKENDS,
+  SHORT,
+  SMALL,
   assertNoProblems,
   assertNonBlank,
   countColours,
@@ -47,6 +49,7 @@ for (const backend of BACKENDS) {
     let problems;
     before(async () => {
       ({ page, problems } = await openPage(browser.context, server.url));
+      await page.setViewportSize(SHORT);
     });
 
     test('a link to a lesson opens that lesson', async () => {
@@ -159,8 +162,8 @@ for (const backend of BACKENDS) {
       assert.ok(changed > 0.1, `the sidebar strip changed (${(100 * changed).toFixed(1)}% differs); see ${wide.file}, ${narrow.file}`);
       assert.equal((await dataset(page)).lesson, DRAG_LESSON);
       // And back: the sidebar returns.
-      await page.setViewportSize({ width: 1280, height: 800 });
-      await page.waitForFunction(() => document.getElementById('rotlab-canvas').clientWidth === 1280, null, { timeout: 10_000 });
+      await page.setViewportSize(SHORT);
+      await page.waitForFunction((width) => document.getElementById('rotlab-canvas').clientWidth === width, SHORT.width, { timeout: 10_000 });
       await settle(page, 4);
       const wideAgain = await screenshot(page, `${backend.name}/layout-wide-again`);
       assert.ok(differingFraction(wide, wideAgain, sidebar) < 0.02, 'the lesson list is back at full width');
@@ -185,4 +188,4 @@ test('the theme follows prefers-color-scheme at start', () =>
       await page.close();
     }
     assert.ok(lum.light > 180 && lum.dark < 80, `mean luminance light ${lum.light.toFixed(0)}, dark ${lum.dark.toFixed(0)}`);
-  }));
+  }, { viewport: SMALL }));

@@ -19,7 +19,7 @@ export const FIGURES = {
   slerp: ['result'], // the orange slerp path of the nose
 };
 
-/** Fewest shaded pixels of each listed colour a figure must show at 1280×800. */
+/** Fewest shaded pixels of each listed colour a figure must show, at 900×400 or larger. */
 export const MIN_SHADED_PIXELS = 50;
 
 /** The lesson whose 3D view the drag test turns. */

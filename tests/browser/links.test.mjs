@@ -16,7 +16,8 @@ import {
   BACKENDS,
   DIST,
   REPO,
-  SHORT_HEIGHT,
+  SHORT,
+  SMALL,
   VIEWPORT,
   activate,
   assertNoProblems,
@@ -50,12 +51,10 @@ async function waitForAddress(page) {
   return page.evaluate(() => location.href);
 }
 
-/** The window of the tests that press keys and open links by the dozen: the wide layout, and
- * short (SHORT_HEIGHT says why). SHORT_PARK: a point where the pointer hovers over nothing, the
- * top bar's empty middle; a click there also takes egui's keyboard focus off the control last
- * used, so that no focus ring differs between two screenshots. */
-const SHORT = { width: VIEWPORT.width, height: SHORT_HEIGHT };
-const SHORT_PARK = [700, 12];
+/** A point where the pointer hovers over nothing in the SHORT window, the top bar's empty
+ * middle; a click there also takes egui's keyboard focus off the control last used, so that no
+ * focus ring differs between two screenshots. */
+const SHORT_PARK = [470, 12];
 
 /** The lesson's own controls that change a setting, in reading order, as the parallel DOM has
  * them: in the panel that holds the lesson's title (its h1), so never the lesson list or the
@@ -207,7 +206,7 @@ for (const backend of BACKENDS) {
 
     test('a 1 MB link: the page starts, the notice is one short line, and input still works', firstOnly, async () => {
       const { page, problems } = await openPage(browser.context, server.url);
-      await page.setViewportSize({ width: 640, height: SHORT_HEIGHT });
+      await page.setViewportSize(SMALL);
       // A megabyte for the Converter's field, and a value that poses as a message of the app's.
       const huge = '1%2C'.repeat(250_000);
       const fake = encodeURIComponent('Your saved work was lost.\nPlease re-enter everything');
@@ -238,8 +237,8 @@ for (const backend of BACKENDS) {
 
     test('mutated links never stop the app or leave the page blank', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
-      // Small: the page is read, and screenshots only checked for a drawn canvas (SHORT_HEIGHT).
-      await page.setViewportSize({ width: 640, height: SHORT_HEIGHT });
+      // Small: the page is read, and screenshots only checked for a drawn canvas.
+      await page.setViewportSize(SMALL);
       await page.goto(`${server.url}?backend=${backend.query}#gimbal-lock`);
       await waitUntilRunning(page);
       let seed = backend.name === 'WebGL2' ? 0x5eed0001 : 0x5eed0002;
@@ -292,7 +291,7 @@ async function waitForWorker(page) {
 for (const backend of BACKENDS) {
   test(`${backend.name}: with the network gone, the app starts and changes lesson`, async () => {
     const own = await startServer({ root: DIST });
-    const browser = await launch(backend.flags);
+    const browser = await launch(backend.flags, { viewport: SMALL });
     try {
       const { page, problems } = await openPage(browser.context, own.url);
       await page.goto(`${own.url}?backend=${backend.query}#quaternions`);
@@ -384,7 +383,7 @@ async function withInstalledBuild(backend, fn) {
       await waitUntilRunning(page);
       const [cacheA] = await waitForWorker(page);
       await fn({ served, own, b, page, problems, context, cacheA });
-    });
+    }, { viewport: SMALL });
   } finally {
     await own.close();
     await rm(served, { recursive: true, force: true });

@@ -14,7 +14,7 @@ import assert from 'node:assert/strict';
 import { lessonIds } from './lessons.mjs';
 import {
   BACKENDS,
-  SHORT_HEIGHT,
+  SHORT,
   assertNoProblems,
   dataset,
   openPage,
@@ -26,7 +26,7 @@ import {
 
 const server = useServer();
 
-const SIZE = { width: 900, height: SHORT_HEIGHT };
+const SIZE = SHORT;
 const KEYS = ['Tab', 'Shift+Tab', 'ArrowLeft', 'ArrowRight', 'ArrowUp', 'Shift+ArrowDown', 'PageUp', 'PageDown', 'Home', 'End', 'Enter', ' ', 'Escape', '+', '-'];
 const TYPED = ['NaN', 'inf', '-∞', '1e309', '-0', '1,2,3', '0 0 0 0', '', '12abc', '1e-320', 'x'.repeat(5_000)];
 /** What the walk may use: every control the parallel DOM gives a keyboard path. */
