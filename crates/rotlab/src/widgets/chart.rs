@@ -3,6 +3,7 @@
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Response, Sense, Stroke, Ui, Vec2};
 
+use super::color::visible_on;
 use super::format::fmt_dec;
 
 /// One line of a [`line_chart`].
@@ -72,6 +73,8 @@ pub fn line_chart(
     let grid = visuals.widgets.noninteractive.bg_stroke.color;
     let font = FontId::proportional(12.0);
     painter.rect_filled(rect, 4.0, visuals.extreme_bg_color);
+    // Each line keeps 3:1 on the chart's fill (WCAG 1.4.11): orange on white is 2.7:1 as given.
+    let line_color = |s: &Series<'_>| visible_on(s.color, visuals.extreme_bg_color);
 
     // Legend layout first: it wraps onto more rows when the chart is narrow.
     let mut legend: Vec<(Pos2, usize)> = Vec::new();
@@ -225,7 +228,7 @@ pub fn line_chart(
         let s = &series[i];
         painter.line_segment(
             [pos, Pos2::new(pos.x + 16.0, pos.y)],
-            Stroke::new(3.0, s.color),
+            Stroke::new(3.0, line_color(s)),
         );
         painter.text(
             Pos2::new(pos.x + 20.0, pos.y),
@@ -247,14 +250,14 @@ pub fn line_chart(
             } else if !run.is_empty() {
                 clip.add(egui::Shape::line(
                     std::mem::take(&mut run),
-                    Stroke::new(s.width, s.color),
+                    Stroke::new(s.width, line_color(s)),
                 ));
             }
         }
         if run.len() == 1 {
-            clip.circle_filled(run[0], s.width, s.color);
+            clip.circle_filled(run[0], s.width, line_color(s));
         } else if !run.is_empty() {
-            clip.add(egui::Shape::line(run, Stroke::new(s.width, s.color)));
+            clip.add(egui::Shape::line(run, Stroke::new(s.width, line_color(s))));
         }
     }
     if let Some(mx) = axes.marker_x {

@@ -51,7 +51,18 @@ fn luminance(c: Color32) -> f32 {
 /// too faint for small text: the labels and matrix entries drawn in them go through this.
 #[must_use]
 pub fn readable_on(c: Color32, background: Color32) -> Color32 {
-    const WANTED: f32 = 4.6;
+    contrasting(c, background, 4.6)
+}
+
+/// `c` as a line or mark of a figure on `background`: as [`readable_on`], for WCAG's 3:1 for
+/// graphical objects (1.4.11). Orange on white (2.5:1) comes back a darker orange.
+#[must_use]
+pub fn visible_on(c: Color32, background: Color32) -> Color32 {
+    contrasting(c, background, 3.1)
+}
+
+/// `c`, mixed toward black or white in 32 steps until it has `wanted`:1 on `background`.
+fn contrasting(c: Color32, background: Color32, wanted: f32) -> Color32 {
     let bg = luminance(background);
     let contrast = |c: Color32| {
         let l = luminance(c);
@@ -65,7 +76,7 @@ pub fn readable_on(c: Color32, background: Color32) -> Color32 {
     let opaque = Color32::from_rgb(c.r(), c.g(), c.b());
     (0..=32)
         .map(|step| opaque.lerp_to_gamma(toward, step as f32 / 32.0))
-        .find(|&c| contrast(c) >= WANTED)
+        .find(|&c| contrast(c) >= wanted)
         .unwrap_or(toward)
 }
 
@@ -120,5 +131,22 @@ mod tests {
         // White on white: mixed 18/32 of the way to black, grey 112 (0x70), the first step at
         // 4.6:1 (by hand: 17/32 gives grey 120, luminance 0.188, 4.3:1; 112 has 0.162, 5.0:1).
         assert_eq!(readable_on(white, white), Color32::from_gray(0x70));
+    }
+
+    #[test]
+    fn visible_darkens_a_line_only_as_far_as_three_to_one() {
+        let white = Color32::WHITE;
+        assert_eq!(visible_on(Color32::BLACK, white), Color32::BLACK);
+        // #767676 (4.54:1 on white) is kept as a line, where text needs no change either.
+        assert_eq!(
+            visible_on(Color32::from_gray(0x76), white),
+            Color32::from_gray(0x76)
+        );
+        // The palette's orange on white is 2.5:1 (luminance 0.38, by hand): darkened, less
+        // than text needs.
+        let orange = palette::ORANGE;
+        let line = visible_on(orange, white);
+        let text = readable_on(orange, white);
+        assert!(line != orange && line.r() > text.r(), "{line:?} {text:?}");
     }
 }

@@ -17,7 +17,9 @@ mod text;
 
 pub use below_the_fold::below_the_fold;
 pub use chart::{bar_chart, line_chart, Bar, ChartAxes, Series};
-pub use color::{axis_color, axis_colors, color32, palette, readable, readable_on, rgba};
+pub use color::{
+    axis_color, axis_colors, color32, palette, readable, readable_on, rgba, visible_on,
+};
 pub use direction_handle::DirectionHandle;
 pub use field::{
     coordinate, order_picker, quat_fields, vec3_fields, AngleField, Edit, NumberField,

@@ -44,6 +44,14 @@ impl Plot2d {
         super::readable_on(color, self.background)
     }
 
+    /// A line of the figure, `width` points wide, in `color` made visible on the plot's fill
+    /// (3:1): what a line 1.5 points wide or more shows must be seen. Guides (grids, the
+    /// untransformed outlines) are thinner, and keep their faint colours.
+    #[must_use]
+    pub fn stroke(&self, width: f32, color: Color32) -> Stroke {
+        Stroke::new(width, super::visible_on(color, self.background))
+    }
+
     pub fn to_screen(&self, v: [f64; 2]) -> Pos2 {
         self.rect.center() + vec2(v[0] as f32 * self.scale, -(v[1] as f32) * self.scale)
     }
@@ -144,7 +152,7 @@ impl Plot2d {
         label: &str,
     ) {
         let (a, b) = (self.to_screen(from), self.to_screen(to));
-        let stroke = Stroke::new(3.0, color);
+        let stroke = self.stroke(3.0, color);
         let d = b - a;
         if d.length() > 1.0 {
             painter.line_segment([a, b], stroke);
@@ -157,7 +165,7 @@ impl Plot2d {
                     b - dir * head + side * head * 0.45,
                     b - dir * head - side * head * 0.45,
                 ],
-                color,
+                stroke.color,
                 Stroke::NONE,
             ));
         }

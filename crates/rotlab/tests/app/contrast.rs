@@ -4,6 +4,9 @@
 //! opacity), against the fills painted under its centre before it (panels, buttons, plot
 //! areas, the 3D figures' background), each composited over the ones below.
 //!
+//! Lines of figures keep 3:1 (1.4.11) the same way: every stroke 1.5 points wide or more inside
+//! a figure, against what is behind its middle.
+//!
 //! The contrast formula is WCAG's own, written here from its definition, and checked against
 //! the values WCAG's documents give.
 
@@ -157,6 +160,106 @@ fn low_contrast_texts(
         }
     }
     found
+}
+
+/// Lines this wide or wider carry what a figure shows, and keep 3:1 (WCAG 1.4.11); thinner
+/// ones are guides (grids, the faint untransformed outlines), which WCAG leaves out.
+const CONTENT_LINE_WIDTH: f32 = 1.5;
+
+/// How many lines of a figure (in one of `figures`) 1.5 points wide or more were measured,
+/// and those with too little contrast, as "width colour on background", each measured at its
+/// middle (a circle's at its rightmost point) against the fills painted under it there.
+fn faint_lines(
+    output: &egui::FullOutput,
+    panel: Color32,
+    figure: Color32,
+    figures: &[egui::Rect],
+) -> (usize, Vec<String>) {
+    let shapes = flat_shapes(&output.shapes);
+    let mut found = Vec::new();
+    let mut measured = 0;
+    for (k, (clip, shape)) in shapes.iter().enumerate() {
+        let (width, colour, at) = match shape {
+            Shape::LineSegment { points, stroke } => {
+                (stroke.width, stroke.color, points[0].lerp(points[1], 0.5))
+            }
+            Shape::Path(path) if path.points.len() >= 2 => match path.stroke.color {
+                egui::epaint::ColorMode::Solid(c) => (
+                    path.stroke.width,
+                    c,
+                    path.points[0].lerp(path.points[1], 0.5),
+                ),
+                egui::epaint::ColorMode::UV(_) => continue,
+            },
+            Shape::Circle(c) => (
+                c.stroke.width,
+                c.stroke.color,
+                c.center + egui::vec2(c.radius, 0.0),
+            ),
+            _ => continue,
+        };
+        if width < CONTENT_LINE_WIDTH
+            || colour.a() == 0
+            || !clip.contains(at)
+            || !figures.iter().any(|r| r.contains(at))
+        {
+            continue;
+        }
+        measured += 1;
+        let bg = background_at(&shapes[..k], at, panel, figure);
+        let fg = over(colour, bg);
+        let ratio = contrast(fg, bg);
+        if ratio < 3.0 {
+            found.push(format!(
+                "a {width}-point line: {fg:?} on {bg:?} is {ratio:.2}:1, needs 3:1"
+            ));
+        }
+    }
+    (measured, found)
+}
+
+/// The 3D figures are drawn by the GPU, not as egui shapes: this measures the 2D figures'
+/// lines (docs/accessibility.md says what is known of the 3D colours).
+#[test]
+fn every_line_a_figure_draws_keeps_three_to_one_in_both_themes() {
+    let mut problems = Vec::new();
+    for dark in [false, true] {
+        let figure = rotlab::widgets::color32(rotrender::Scene::themed(dark).background);
+        // §3.5's drift chart with its renormalized runs drawn too.
+        let views = RotlabApp::lesson_ids()
+            .into_iter()
+            .chain(["#cost?v=1&renormalize=true"]);
+        for id in views {
+            let mut h = app(id, [1280.0, 800.0], dark);
+            show_whole_lesson(&mut h);
+            let panel = h.ctx.global_style().visuals.panel_fill;
+            let figures: Vec<egui::Rect> = h
+                .query_all(By::new().role(egui::accesskit::Role::Figure))
+                .map(|n| n.rect())
+                .collect();
+            let theme = if dark { "dark" } else { "light" };
+            let (measured, faint) = faint_lines(h.output(), panel, figure, &figures);
+            // §2.1 is drawn in 2D throughout: a test that found no line there measured nothing.
+            if id == "rotation-2d" {
+                assert!(
+                    measured >= 20,
+                    "{theme}: only {measured} lines measured in §2.1"
+                );
+            }
+            let mut seen = std::collections::BTreeSet::new();
+            for problem in faint {
+                if seen.insert(problem.clone()) {
+                    problems.push(format!("{id}, {theme}: {problem}"));
+                }
+            }
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{} lines of figures are too faint to see:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
 }
 
 #[test]

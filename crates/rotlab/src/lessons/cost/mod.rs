@@ -432,7 +432,10 @@ impl Cost {
             self.drift = Some((key, Drift::compose(key.0, self.drift_step_deg, key.2)));
         }
         let Some((_, d)) = &self.drift else { return };
-        let faded = |c: Color32| c.gamma_multiply(0.55);
+        // The renormalized runs: the same hue, greyed toward the text colour, which keeps them
+        // visible in both themes (a see-through orange was 1.8:1 on white).
+        let text = ui.visuals().text_color();
+        let faded = |c: Color32| c.lerp_to_gamma(text, 0.45);
         let mut series = vec![
             w::Series {
                 name: "matrix",

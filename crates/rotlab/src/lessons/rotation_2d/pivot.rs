@@ -60,12 +60,13 @@ impl Rotation2d {
             &Mat2::IDENTITY,
             Stroke::new(2.0, ui.visuals().weak_text_color()),
         );
-        // The 2×2 matrix alone: turned about the origin, for comparison.
+        // The 2×2 matrix alone: turned about the origin, for comparison (thinner than the
+        // turn about c, and orange, not purple).
         letter_f(
             &plot,
             &painter,
             &about_origin,
-            Stroke::new(2.0, result_color().gamma_multiply(0.45)),
+            plot.stroke(2.0, result_color()),
         );
         letter_f_mapped(
             &plot,
