@@ -114,4 +114,18 @@ impl Kind {
     pub fn exercise(&self, lesson: &str, index: usize, number: u64) -> Exercise {
         (self.generate)(&mut Rng::for_exercise(lesson, index, number))
     }
+
+    /// The number "Next exercise" goes to from `number`: the first after it whose exercise is
+    /// another one (its summary differs). Where parameters are drawn from a small set, the
+    /// next seed alone gave the same exercise again up to a third of the time. A kind that
+    /// makes one exercise only goes on to `number + 1`.
+    #[must_use]
+    pub fn next_after(&self, lesson: &str, index: usize, number: u64) -> u64 {
+        const TRIES: u64 = 64;
+        let now = self.exercise(lesson, index, number).summary;
+        (1..=TRIES)
+            .map(|step| number.wrapping_add(step))
+            .find(|&n| self.exercise(lesson, index, n).summary != now)
+            .unwrap_or(number.wrapping_add(1))
+    }
 }

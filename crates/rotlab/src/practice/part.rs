@@ -96,7 +96,7 @@ impl Practice {
                 .on_hover_text("Another exercise of this kind")
                 .clicked()
             {
-                self.number = self.number.wrapping_add(1);
+                self.number = kinds[self.kind].next_after(lesson, self.kind, self.number);
                 self.fresh();
             }
             ui.label(
@@ -225,7 +225,10 @@ impl Practice {
             let answers = read_answers(&exercise.inputs, &self.answers).ok();
             let (target, yours) = ghost(answers.as_deref().unwrap_or(&[]));
             let yours = if answers.is_some() { yours } else { None };
-            ghost_figure(ui, target, yours, &mut self.camera);
+            // Yours shows once checked, for the answers checked: while typing, a figure that
+            // says how far off the answer is would do the checking before Check.
+            let checked = self.verdict.as_ref().map(|v| v.correct);
+            ghost_figure(ui, target, yours, checked, &mut self.camera);
         }
         shown
     }
@@ -255,11 +258,13 @@ fn color32_ok(ui: &Ui) -> Color32 {
     }
 }
 
-/// The target orientation (solid axes x, y, z) and the learner's (faint axes, beside it).
+/// The target orientation (solid axes x, y, z) and, once Check has judged them (`checked`: the
+/// verdict's rightness), the learner's answers' (faint axes, beside it).
 fn ghost_figure(
     ui: &mut Ui,
     target: Quat<f64>,
     yours: Option<Quat<f64>>,
+    checked: Option<bool>,
     camera: &mut OrbitCamera,
 ) {
     let dark = ui.visuals().dark_mode;
@@ -273,26 +278,30 @@ fn ghost_figure(
         "target",
         colors::VECTOR,
     );
-    match yours {
-        Some(q) => {
+    let status = match (checked, yours) {
+        (None, _) => "yours: shown after Check".to_owned(),
+        (Some(_), None) => "yours: none".to_owned(),
+        (Some(correct), Some(q)) => {
             scene.axis_triad(right, to_glam(q), 1.0, colors::AXES_FAINT, ["x", "y", "z"]);
             let off = q.angle_to(target).to_degrees();
-            scene.label(
-                right + glam::Vec3::new(0.0, 0.0, -1.15),
-                format!("yours ({}° off)", widgets::fmt_fixed(off, 1)),
-                colors::VECTOR_RESULT,
-            );
+            // The figure turns by the answer made unit; a refused 2q still turns as q does.
+            if !correct && off < 0.5 {
+                "yours: the target's turn, yet not right (see why above)".to_owned()
+            } else {
+                format!("yours ({}° off)", widgets::fmt_fixed(off, 1))
+            }
         }
-        None => scene.label(
-            right + glam::Vec3::new(0.0, 0.0, -1.15),
-            "yours: none yet",
-            colors::VECTOR_RESULT,
-        ),
-    }
+    };
+    scene.label(
+        right + glam::Vec3::new(0.0, 0.0, -1.15),
+        status.clone(),
+        colors::VECTOR_RESULT,
+    );
     Figure::new(
         scene,
         "The target orientation (left) and the one your answer gives (right)",
     )
+    .describe(format!("Target on the left; {status}"))
     .max_height(280.0)
     .show(ui, camera);
 }

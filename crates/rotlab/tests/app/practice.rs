@@ -96,10 +96,12 @@ fn roots_and_brackets_read_as_written_in_a_list_too() {
 #[test]
 fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
     let k = kinds("rotation-2d");
-    for n in 0..20 {
+    let mut angles = std::collections::BTreeSet::new();
+    for n in 0..60 {
         // read the angle
         let ex = k[0].exercise("rotation-2d", 0, n);
         let theta = num(&ex.summary, "theta");
+        angles.insert(theta as i64);
         let right = (ex.check)(&[Answer::Numbers(vec![theta + 360.0])]);
         assert!(right.correct, "{}: {}", ex.summary, right.message);
         if theta.rem_euclid(180.0) != 0.0 {
@@ -111,7 +113,31 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
             );
         }
         let rad = (ex.check)(&[Answer::Numbers(vec![theta.to_radians()])]);
-        assert!(!rad.correct);
+        assert!(
+            !rad.correct && rad.message.contains("in radians"),
+            "{}",
+            rad.message
+        );
+        // The inverse functions' slips, by hand: acos gives |θ|, asin 180° − θ (−180° − θ below
+        // zero), atan half a turn off; where two give the same answer, both are named.
+        let said = |typed: f64| (ex.check)(&[Answer::Numbers(vec![typed])]).message;
+        if theta < 0.0 && theta > -180.0 {
+            let m = said(-theta);
+            assert!(
+                m.contains("the turn back") && m.contains("acos of cos θ alone"),
+                "{theta}: {m}"
+            );
+        }
+        if theta.abs() > 90.0 && theta.abs() < 180.0 {
+            let m = said(theta.signum() * 180.0 - theta);
+            assert!(m.contains("is asin(sin θ)"), "{theta}: {m}");
+            let m = said(theta - theta.signum() * 180.0);
+            assert!(m.contains("is atan(sin θ / cos θ)"), "{theta}: {m}");
+        }
+        if theta == 180.0 {
+            let m = said(0.0);
+            assert!(m.contains("asin") && m.contains("atan"), "{m}");
+        }
         // drag the basis to M: M's columns, from the summary's entries as glam reads them
         let ex = k[1].exercise("rotation-2d", 1, n);
         let m: Vec<f64> = param(&ex.summary, "m")
@@ -156,6 +182,12 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
             * glam::DVec2::new(v[0], v[1]);
         let right = (ex.check)(&[Answer::Numbers(vec![r.x, r.y])]);
         assert!(right.correct, "{}: {}", ex.summary, right.message);
+    }
+    for want in [-150, -90, -30, 120, 180] {
+        assert!(
+            angles.contains(&want),
+            "no exercise at {want}° among {angles:?}"
+        );
     }
     // rotation, reflection or shear: the kind generated is the choice that is right
     for n in 0..30 {
@@ -204,6 +236,67 @@ fn exercises_are_the_committed_ones() {
     }
 }
 
+/// "Next exercise" never shows the exercise just done again: along a hundred presses from the
+/// first exercise of every kind, each one's parameters differ from those before it.
+#[test]
+fn next_exercise_is_never_the_one_just_done() {
+    for lesson in rotlab::lessons::all() {
+        let id = lesson.id();
+        for (k, kind) in lesson.kinds().iter().enumerate() {
+            let mut number = 0;
+            for _ in 0..100 {
+                let next = kind.next_after(id, k, number);
+                let (was, now) = (kind.exercise(id, k, number), kind.exercise(id, k, next));
+                assert!(
+                    next > number,
+                    "{id} kind {k}: Next went from {number} to {next}"
+                );
+                assert_ne!(
+                    was.summary, now.summary,
+                    "{id} kind {k}: exercise {number} came again as {next}"
+                );
+                number = next;
+            }
+        }
+    }
+}
+
+/// A choice is a real choice: in the exercises whose one input is a choice, exactly one option
+/// is right, and which one it is changes from exercise to exercise among the first two hundred
+/// (an answer that is always the same option is learnt once and never again thought about).
+#[test]
+fn every_choice_has_one_right_option_and_not_always_the_same() {
+    use rotlab::practice::Input;
+    let mut problems = Vec::new();
+    for lesson in rotlab::lessons::all() {
+        let id = lesson.id();
+        for (k, kind) in lesson.kinds().iter().enumerate() {
+            let mut right_ones = std::collections::BTreeSet::new();
+            for n in 0..200 {
+                let ex = kind.exercise(id, k, n);
+                let [Input::Choice { options, .. }] = ex.inputs.as_slice() else {
+                    break;
+                };
+                let right: Vec<&String> = (0..options.len())
+                    .filter(|&o| (ex.check)(&[Answer::Choice(o)]).correct)
+                    .map(|o| &options[o])
+                    .collect();
+                if right.len() != 1 {
+                    problems.push(format!("{id} kind {k} #{n}: right options {right:?}"));
+                }
+                right_ones.extend(right.into_iter().cloned());
+            }
+            if right_ones.len() == 1 {
+                problems.push(format!(
+                    "{id} kind {k} ({}): always {right_ones:?}",
+                    kind.name
+                ));
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
 fn input<'a>(h: &'a H, label: &'a str) -> egui_kittest::Node<'a> {
     h.get_by_role_and_label(egui::accesskit::Role::TextInput, label)
 }
@@ -226,7 +319,8 @@ fn progress_is_counted_remembered_and_cleared() {
     assert!(has_label(&h, "§2.1  1 tried, 1 first time"));
     // The next exercise, wrong first: tried, not first time.
     click(&mut h, "Next exercise");
-    let ex = kinds("rotation-2d")[0].exercise("rotation-2d", 0, 1);
+    let next = kinds("rotation-2d")[0].next_after("rotation-2d", 0, 0);
+    let ex = kinds("rotation-2d")[0].exercise("rotation-2d", 0, next);
     let theta = num(&ex.summary, "theta");
     input(&h, field).set_text_value_accesskit(&(theta + 7.0).to_string());
     h.run();
@@ -239,11 +333,44 @@ fn progress_is_counted_remembered_and_cleared() {
     let stored: serde_json::Value = serde_json::from_str(&h.state().stored()).unwrap();
     assert_eq!(
         stored["practice"]["rotation-2d"]["tried"],
-        serde_json::json!({"0-0": true, "0-1": false})
+        serde_json::json!({"0-0": true, format!("0-{next}"): false})
     );
     h.state_mut().start_over();
     h.run();
     assert!(has_label(&h, "§2.1  0 tried, 0 first time"));
+}
+
+/// The figure beside an exercise shows the learner's answer only once Check has judged it:
+/// while typing, "N° off" would check the answer before Check does.
+#[test]
+fn the_figure_shows_your_answer_only_after_check() {
+    let mut h = app("#rotation-2d?v=1&practice.kind=0", DESKTOP, false);
+    let ex = kinds("rotation-2d")[0].exercise("rotation-2d", 0, 0);
+    let theta = num(&ex.summary, "theta");
+    let field = "θ in degrees:";
+    input(&h, field).scroll_to_me();
+    h.run();
+    let figure = |h: &H| {
+        use egui_kittest::kittest::NodeT;
+        h.get_by_role_and_label(
+            egui::accesskit::Role::Figure,
+            "The target orientation (left) and the one your answer gives (right)",
+        )
+        .accesskit_node()
+        .description()
+        .unwrap_or_default()
+    };
+    input(&h, field).set_text_value_accesskit(&(theta + 10.0).to_string());
+    h.run();
+    assert_eq!(figure(&h), "Target on the left; yours: shown after Check");
+    click(&mut h, "Check");
+    assert_eq!(figure(&h), "Target on the left; yours (10.0° off)");
+    // Typing again hides it until the next Check.
+    input(&h, field).set_text_value_accesskit(&theta.to_string());
+    h.run();
+    assert_eq!(figure(&h), "Target on the left; yours: shown after Check");
+    click(&mut h, "Check");
+    assert_eq!(figure(&h), "Target on the left; yours (0.0° off)");
 }
 
 /// The dragged answer: the tips of x and y moved with the pointer onto M's columns.
