@@ -37,6 +37,59 @@ fn about_z(deg: f64) -> Quat<f64> {
     Quat::from_unit_axis_angle(Vec3::new(0.0, 0.0, 1.0), deg.to_radians())
 }
 
+/// What each known slip gives for "by what angle does this matrix turn?" at `theta` (degrees
+/// in −180..180], those that give θ itself left out: the matrix's first row read for its first
+/// column, one inverse function of one entry (each gives two angles, and picks one), and
+/// radians. `typed`, `cos` and `sin` are as the verdict prints them.
+fn read_angle_mistakes(theta: f64, typed: &str, cos: &str, sin: &str) -> Vec<Mistake> {
+    let t = theta.to_radians();
+    let mut mistakes = vec![
+        Mistake {
+            name: "reading the first row",
+            answer: vec![-theta],
+            message: format!(
+                "{typed}° is −θ, the turn back: sin θ = {sin} is the second entry of the first \
+                 column, not of the first row."
+            ),
+        },
+        Mistake {
+            name: "acos of cos θ alone",
+            answer: vec![t.cos().clamp(-1.0, 1.0).acos().to_degrees()],
+            message: format!(
+                "{typed}° is acos(cos θ): the cosine alone cannot tell θ from −θ. The sign of \
+                 sin θ = {sin} says which."
+            ),
+        },
+        Mistake {
+            name: "asin of sin θ alone",
+            answer: vec![t.sin().clamp(-1.0, 1.0).asin().to_degrees()],
+            message: format!(
+                "{typed}° is asin(sin θ): the sine alone cannot tell θ from 180° − θ. The sign \
+                 of cos θ = {cos} says which."
+            ),
+        },
+        Mistake {
+            name: "radians",
+            answer: vec![t],
+            message: format!("{typed} is θ in radians ({theta}°); the answer is in degrees."),
+        },
+    ];
+    // atan(sin θ / cos θ) has no value where cos θ = 0.
+    if theta.abs() != 90.0 {
+        mistakes.push(Mistake {
+            name: "atan of sin θ / cos θ",
+            answer: vec![(t.sin() / t.cos()).atan().to_degrees()],
+            message: format!(
+                "{typed}° is atan(sin θ / cos θ), half a turn off: the ratio loses both signs. \
+                 atan2(sin θ, cos θ) keeps them."
+            ),
+        });
+    }
+    let not_right = |m: &Mistake| wrap_deg(m.answer[0] - theta).abs() > 0.5;
+    mistakes.retain(not_right);
+    mistakes
+}
+
 fn read_angle(rng: &mut Rng) -> Exercise {
     let theta = rng.pick(&ANGLES) as f64;
     let m = Mat2::from_angle(theta.to_radians());
@@ -72,18 +125,11 @@ fn read_angle(rng: &mut Rng) -> Exercise {
             if off.abs() <= 0.5 {
                 return Verdict::right(format!("R turns by {theta}°."));
             }
-            if wrap_deg(given + theta).abs() <= 0.5 {
-                return Verdict::wrong(format!(
-                    "{typed}° is −θ: the turn back. Read the first column, (cos θ, sin θ): sin θ = {} \
-                     is the second entry of the first column, not of the first row.",
-                    list(&[m.get(1, 0)])
-                ));
-            }
-            let as_radians = given.to_degrees();
-            if wrap_deg(as_radians - theta).abs() <= 0.5 {
-                return Verdict::wrong(format!(
-                    "{typed} is θ in radians ({theta}°); the answer is in degrees."
-                ));
+            let (c, s) = (list(&[m.get(0, 0)]), list(&[m.get(1, 0)]));
+            let mistakes = read_angle_mistakes(theta, &typed, &c, &s);
+            let same = |g: &[f64], m: &[f64]| wrap_deg(g[0] - m[0]).abs() <= 0.5;
+            if let Some(v) = mistake_made(&[given], &mistakes, same, &format!("θ = {theta}°")) {
+                return v;
             }
             Verdict::wrong(format!(
                 "A turn by {typed}° is {:.1}° away from this one.",
