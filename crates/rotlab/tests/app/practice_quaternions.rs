@@ -322,6 +322,9 @@ fn cost_count_per_point() {
             }
             "optimized" => {
                 accepted(ex, &[pair(OPTIMIZED)]);
+                // 2·(u×v) as u×v + u×v: 15 ×, 15 +, as correct a count.
+                accepted(ex, &[pair((15, 15))]);
+                refused(ex, &[pair((15, 12))], "Doubling u×v is 3 more");
                 refused(ex, &[pair(LITERAL)], "literally");
             }
             other => panic!("unknown method {other}"),

@@ -78,8 +78,8 @@ fn per_point(rng: &mut Rng) -> Exercise {
         ),
         1 => (
             "Rotating one point v with its quaternion literally, r = q p q* (two full Hamilton \
-             products, p = 0 + v): how many multiplications (×) and additions (+, subtractions \
-             included)?",
+             products, p = 0 + v, its zero real part multiplied like any other): how many \
+             multiplications (×) and additions (+, subtractions included)?",
             vec![
                 format!(
                     "One Hamilton product: each of its 4 parts has 4 products and 3 sums: {} ×, \
@@ -126,6 +126,17 @@ fn per_point(rng: &mut Rng) -> Exercise {
             let g = ans[0].numbers();
             if is_pair(g, c.mul, c.add) {
                 return Verdict::right(format!("{} × and {} + per point.", c.mul, c.add));
+            }
+            // Doubling u×v as u×v + u×v is as correct as 2·(u×v): 3 + for 3 ×.
+            if method == 2 && is_pair(g, c.mul.saturating_sub(3), c.add + 3) {
+                return Verdict::right(format!(
+                    "{} × and {} + per point, the doubling done as three additions ({} × and \
+                     {} + with it as three multiplications).",
+                    c.mul.saturating_sub(3),
+                    c.add + 3,
+                    c.mul,
+                    c.add
+                ));
             }
             if is_pair(g, c.add, c.mul) {
                 return Verdict::wrong("The two counts are swapped: × first, then +.");
