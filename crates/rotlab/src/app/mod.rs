@@ -8,7 +8,7 @@ pub use shell::{adapter_name, backend_name};
 use crate::lesson::AnyLesson;
 use crate::lessons;
 use crate::link;
-use crate::practice::Progress;
+use crate::practice::{self, Progress};
 use egui::Ui;
 use serde::{de::DeserializeOwned, Deserialize, Deserializer, Serialize};
 use serde_json::{Map, Value};
@@ -105,8 +105,8 @@ pub struct RotlabApp {
     copied_at: Option<f64>,
     /// Practice done, per lesson id (remembered with the rest).
     progress: BTreeMap<String, Progress>,
-    /// The id and essay section of each lesson with exercises, for the practice overview.
-    practised: Vec<(&'static str, &'static str)>,
+    /// Each lesson with exercises, for the practice overview and Review.
+    practised: Vec<practice::Practised>,
     /// The exercise the Practice part showed on the last frame (see [`crate::practice::Shown`]).
     exercise: Option<String>,
     notice: Option<String>,
@@ -143,7 +143,11 @@ impl RotlabApp {
             .iter_mut()
             .filter_map(|l| {
                 let (id, section) = (l.id(), l.section());
-                l.practice().map(|_| (id, section))
+                l.practice().map(|(_, kinds)| practice::Practised {
+                    id,
+                    section,
+                    kinds: kinds.len(),
+                })
             })
             .collect();
         let mut app = Self {
@@ -353,6 +357,21 @@ impl RotlabApp {
     #[must_use]
     pub fn progress(&self) -> &BTreeMap<String, Progress> {
         &self.progress
+    }
+
+    /// Review: opens a new exercise of the kind [`practice::review`] serves, in its lesson.
+    pub fn review(&mut self) {
+        let lessons: Vec<_> = self.practised.iter().map(|p| (p.id, p.kinds)).collect();
+        let Some((id, kind)) = practice::review(&lessons, &self.progress) else {
+            return;
+        };
+        if self.select(id).is_err() {
+            return;
+        }
+        let progress = self.progress.get(id).cloned().unwrap_or_default();
+        if let Some((part, kinds)) = self.lessons[self.current].practice() {
+            part.go_to(id, kinds, kind, &progress);
+        }
     }
 
     /// "Start over": every lesson back at its start, the first lesson, the system's theme, and

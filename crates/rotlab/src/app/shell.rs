@@ -114,9 +114,9 @@ impl RotlabApp {
                     ui.add_space(6.0);
                     lesson.ui(ui, &mut cx);
                     let id = lesson.id();
-                    let shown = lesson
-                        .practice()
-                        .map(|(part, kinds)| part.show(ui, cx.first_frame, id, kinds));
+                    let shown = lesson.practice().map(|(part, kinds)| {
+                        part.show(ui, cx.first_frame, id, kinds, self.progress.get(id))
+                    });
                     ui.add_space(24.0);
                     shown
                 });
@@ -135,12 +135,11 @@ impl RotlabApp {
                 self.exercise = shown.exercise;
             }
             if let Some(attempt) = shown.attempt {
+                let clock = practice::clock(&self.progress);
                 self.progress
                     .entry(attempt.lesson.to_owned())
                     .or_default()
-                    .tried
-                    .entry(format!("{}-{}", attempt.kind, attempt.number))
-                    .or_insert(attempt.right);
+                    .record(&attempt, clock);
             }
             if let Some((id, state)) = cx.open_request.take() {
                 if self.select(&id).is_ok() {
@@ -242,9 +241,16 @@ impl RotlabApp {
                 clicked = Some(i);
             }
         }
-        if let Some(id) = practice::overview(ui, &self.practised, &self.progress) {
-            let _ = self.select(id);
-            ui.close();
+        match practice::overview(ui, &self.practised, &self.progress) {
+            Some(practice::Picked::Lesson(id)) => {
+                let _ = self.select(id);
+                ui.close();
+            }
+            Some(practice::Picked::Review) => {
+                self.review();
+                ui.close();
+            }
+            None => {}
         }
         if let Some(i) = clicked {
             self.current = i;

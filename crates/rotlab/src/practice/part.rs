@@ -7,7 +7,9 @@ use rotmath::Quat;
 use rotrender::{colors, OrbitCamera, Scene};
 use serde::{Deserialize, Serialize};
 
-use super::{read_answers, tips, Attempt, Given, Input, Kind, Progress, Verdict};
+use super::{
+    read_answers, tips, Attempt, Given, Input, Kind, Mastery, Progress, Verdict, MASTERED_AFTER,
+};
 use crate::widgets::{self, Figure};
 
 /// What the Practice part did in one frame.
@@ -63,18 +65,41 @@ impl Practice {
         first_frame: bool,
         lesson: &'static str,
         kinds: &[Kind],
+        progress: Option<&Progress>,
     ) -> Shown {
         let mut shown = Shown::default();
         if kinds.is_empty() {
             return shown;
         }
         widgets::below_the_fold(ui, first_frame, "practice", |ui| {
-            shown = self.draw(ui, lesson, kinds);
+            shown = self.draw(ui, lesson, kinds, progress);
         });
         shown
     }
 
-    fn draw(&mut self, ui: &mut Ui, lesson: &'static str, kinds: &[Kind]) -> Shown {
+    /// Goes to a new exercise of kind `kind` for Review: the first after the last one checked
+    /// that `progress` has no check of (the first exercise for a kind not started).
+    pub fn go_to(&mut self, lesson: &str, kinds: &[Kind], kind: usize, progress: &Progress) {
+        let Some(k) = kinds.get(kind) else { return };
+        let mut number = progress.kinds.get(&kind).map_or(0, |p| p.last);
+        for _ in 0..64 {
+            if !progress.was_tried(kind, number) {
+                break;
+            }
+            number = k.next_after(lesson, kind, number);
+        }
+        self.kind = kind;
+        self.number = number;
+        self.fresh();
+    }
+
+    fn draw(
+        &mut self,
+        ui: &mut Ui,
+        lesson: &'static str,
+        kinds: &[Kind],
+        progress: Option<&Progress>,
+    ) -> Shown {
         self.kind = self.kind.min(kinds.len() - 1);
         ui.add_space(16.0);
         ui.separator();
@@ -105,6 +130,8 @@ impl Practice {
                     .small(),
             );
         });
+        let mastery = progress.map_or(Mastery::NotStarted, |p| p.mastery(self.kind));
+        ui.label(RichText::new(mastery_text(mastery)).weak());
         let exercise = kinds[self.kind].exercise(lesson, self.kind, self.number);
         let mut shown = Shown {
             exercise: Some(format!(
@@ -306,31 +333,81 @@ fn ghost_figure(
     .show(ui, camera);
 }
 
-/// The practice overview under the lesson list: for each lesson with exercises (`lessons`: its
-/// id and essay section), the exercises tried and solved first time. Returns the lesson
-/// clicked, if any.
+/// A lesson with exercises, as the practice overview and Review list it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Practised {
+    pub id: &'static str,
+    /// Its essay section, e.g. "§2.1".
+    pub section: &'static str,
+    /// How many kinds of exercise it has.
+    pub kinds: usize,
+}
+
+/// What the learner picked in the practice overview.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Picked {
+    /// A lesson's line: open its practice.
+    Lesson(&'static str),
+    /// Review: the exercise [`super::review`] serves.
+    Review,
+}
+
+/// The practice overview under the lesson list: Review, then for each lesson with exercises
+/// the exercises tried, those solved first time and the kinds mastered.
 pub fn overview(
     ui: &mut Ui,
-    lessons: &[(&'static str, &'static str)],
+    lessons: &[Practised],
     progress: &BTreeMap<String, Progress>,
-) -> Option<&'static str> {
-    let mut clicked = None;
+) -> Option<Picked> {
+    let mut picked = None;
     ui.add_space(6.0);
-    ui.label(RichText::new("PRACTICE").weak().small());
-    for (id, section) in lessons {
-        let p = progress.get(*id).cloned().unwrap_or_default();
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("PRACTICE").weak().small());
+        if ui
+            .small_button("Review")
+            .on_hover_text(
+                "A new exercise of the kind most due: kinds answered right come back after \
+                 longer and longer gaps, a mistake brings one back next",
+            )
+            .clicked()
+        {
+            picked = Some(Picked::Review);
+        }
+    });
+    for lesson in lessons {
+        let p = progress.get(lesson.id).cloned().unwrap_or_default();
         let text = format!(
-            "{section}  {} tried, {} first time",
+            "{}  {} tried, {} first time, {} of {} mastered",
+            lesson.section,
             p.attempted(),
-            p.first_time()
+            p.first_time(),
+            p.mastered(lesson.kinds),
+            lesson.kinds
         );
         if ui
             .add(egui::Label::new(RichText::new(text).small()).sense(egui::Sense::click()))
             .on_hover_text("Open this lesson's practice")
             .clicked()
         {
-            clicked = Some(*id);
+            picked = Some(Picked::Lesson(lesson.id));
         }
     }
-    clicked
+    picked
+}
+
+/// What the Practice part says of the kind shown: mastered, practising or not started.
+fn mastery_text(mastery: Mastery) -> String {
+    match mastery {
+        Mastery::NotStarted => format!(
+            "Not started. {MASTERED_AFTER} right in a row at the first check, without Hint or \
+             Show solution, master a kind."
+        ),
+        Mastery::Practising(streak) => format!(
+            "Practising: {streak} right in a row of the {MASTERED_AFTER} that master this kind."
+        ),
+        Mastery::Mastered => format!(
+            "Mastered: the last {MASTERED_AFTER} right at the first check. Review brings it \
+             back now and then."
+        ),
+    }
 }

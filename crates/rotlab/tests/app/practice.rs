@@ -316,7 +316,10 @@ fn progress_is_counted_remembered_and_cleared() {
     click(&mut h, "Check");
     assert!(has_label_containing(&h, "Right."));
     click(&mut h, "Check");
-    assert!(has_label(&h, "§2.1  1 tried, 1 first time"));
+    assert!(has_label(
+        &h,
+        "§2.1  1 tried, 1 first time, 0 of 5 mastered"
+    ));
     // The next exercise, wrong first: tried, not first time.
     click(&mut h, "Next exercise");
     let next = kinds("rotation-2d")[0].next_after("rotation-2d", 0, 0);
@@ -329,7 +332,10 @@ fn progress_is_counted_remembered_and_cleared() {
     input(&h, field).set_text_value_accesskit(&theta.to_string());
     h.run();
     click(&mut h, "Check");
-    assert!(has_label(&h, "§2.1  2 tried, 1 first time"));
+    assert!(has_label(
+        &h,
+        "§2.1  2 tried, 1 first time, 0 of 5 mastered"
+    ));
     let stored: serde_json::Value = serde_json::from_str(&h.state().stored()).unwrap();
     assert_eq!(
         stored["practice"]["rotation-2d"]["tried"],
@@ -337,7 +343,82 @@ fn progress_is_counted_remembered_and_cleared() {
     );
     h.state_mut().start_over();
     h.run();
-    assert!(has_label(&h, "§2.1  0 tried, 0 first time"));
+    assert!(has_label(
+        &h,
+        "§2.1  0 tried, 0 first time, 0 of 5 mastered"
+    ));
+}
+
+/// Through the page: three right first checks in a row master a kind, a mistake undoes it,
+/// Review opens the kind that is due (here, the first not started), and Start over clears it.
+#[test]
+fn three_right_in_a_row_master_a_kind_and_review_serves_what_is_due() {
+    let mut h = app("#rotation-2d?v=1&practice.kind=0", DESKTOP, false);
+    let kind = &kinds("rotation-2d")[0];
+    let field = "θ in degrees:";
+    input(&h, field).scroll_to_me();
+    h.run();
+    assert!(has_label_containing(&h, "Not started. 3 right in a row"));
+    let mut number = 0;
+    let mut answer = |h: &mut H, number: u64, off: f64| {
+        let theta = num(&kind.exercise("rotation-2d", 0, number).summary, "theta");
+        input(h, field).set_text_value_accesskit(&(theta + off).to_string());
+        h.run();
+        click(h, "Check");
+    };
+    for streak in 1..=3 {
+        if streak > 1 {
+            click(&mut h, "Next exercise");
+            number = kind.next_after("rotation-2d", 0, number);
+        }
+        answer(&mut h, number, 0.0);
+        assert!(has_label_containing(&h, "Right."));
+        if streak < 3 {
+            let said = format!("Practising: {streak} right in a row of the 3");
+            assert!(has_label_containing(&h, &said), "after {streak} right");
+        }
+    }
+    assert!(has_label_containing(&h, "Mastered: the last 3 right"));
+    assert!(has_label(
+        &h,
+        "§2.1  3 tried, 3 first time, 1 of 5 mastered"
+    ));
+    // Checking the same exercise again after a reload or a link counts nothing.
+    h.state_mut()
+        .open_fragment(&format!("#rotation-2d?v=1&practice.number={number}"));
+    h.run();
+    answer(&mut h, number, 5.0);
+    assert!(has_label(
+        &h,
+        "§2.1  3 tried, 3 first time, 1 of 5 mastered"
+    ));
+    // Review: kind 0 is not due for 8 checks; the first kind not started comes first.
+    click(&mut h, "Review");
+    assert_eq!(
+        h.state().exercise().map(|e| e.split(':').next()),
+        Some(Some("rotation-2d 1 0"))
+    );
+    // A mistake in kind 0 makes it practising again.
+    h.state_mut().open_fragment(&format!(
+        "#rotation-2d?v=1&practice.kind=0&practice.number={number}"
+    ));
+    h.run();
+    click(&mut h, "Next exercise");
+    number = kind.next_after("rotation-2d", 0, number);
+    answer(&mut h, number, 7.0);
+    assert!(has_label_containing(&h, "Practising: 0 right in a row"));
+    assert!(has_label(
+        &h,
+        "§2.1  4 tried, 3 first time, 0 of 5 mastered"
+    ));
+    let stored: serde_json::Value = serde_json::from_str(&h.state().stored()).unwrap();
+    assert_eq!(stored["practice"]["rotation-2d"]["kinds"]["0"]["streak"], 0);
+    h.state_mut().start_over();
+    h.run();
+    assert!(has_label(
+        &h,
+        "§2.1  0 tried, 0 first time, 0 of 5 mastered"
+    ));
 }
 
 /// The figure beside an exercise shows the learner's answer only once Check has judged it:
@@ -454,7 +535,10 @@ fn a_solution_seen_first_or_tips_never_moved_are_not_right_the_first_time() {
     h.run();
     click(&mut h, "Check");
     assert!(has_label_containing(&h, "Right."));
-    assert!(has_label(&h, "§2.1  1 tried, 0 first time"));
+    assert!(has_label(
+        &h,
+        "§2.1  1 tried, 0 first time, 0 of 5 mastered"
+    ));
     // The drag exercise checked before any tip moved: no try at all.
     let mut h = app("#rotation-2d?v=1&practice.kind=1", DESKTOP, false);
     click(&mut h, "Check");
@@ -462,7 +546,10 @@ fn a_solution_seen_first_or_tips_never_moved_are_not_right_the_first_time() {
         &h,
         "(or move them with the arrow keys)"
     ));
-    assert!(has_label(&h, "§2.1  0 tried, 0 first time"));
+    assert!(has_label(
+        &h,
+        "§2.1  0 tried, 0 first time, 0 of 5 mastered"
+    ));
 }
 
 #[test]
