@@ -360,7 +360,7 @@ fn three_right_in_a_row_master_a_kind_and_review_serves_what_is_due() {
     h.run();
     assert!(has_label_containing(&h, "Not started. 3 right in a row"));
     let mut number = 0;
-    let mut answer = |h: &mut H, number: u64, off: f64| {
+    let answer = |h: &mut H, number: u64, off: f64| {
         let theta = num(&kind.exercise("rotation-2d", 0, number).summary, "theta");
         input(h, field).set_text_value_accesskit(&(theta + off).to_string());
         h.run();
