@@ -4,8 +4,9 @@
 //! A lesson lists its exercise kinds, easiest first (`Lesson::practice`, in the lesson's own
 //! `exercises.rs`). An exercise is `(kind.generate)(&mut Rng::for_exercise(lesson, kind, number))`: the same lesson,
 //! kind and number give the same exercise on the web, natively and in tests, because the
-//! generator only makes integer choices (angles from a small set, signs, indices) and everything
-//! else is computed from them. The kind and number are part of the lesson's state, so a link
+//! generator only makes integer choices (angles, signs, indices) and everything else is
+//! computed from them. The first [`NICE_FIRST`] exercises of a kind choose from the values
+//! worked by hand; later ones from finer grids ([`Rng::nice`], [`Rng::angle`]). The kind and number are part of the lesson's state, so a link
 //! (a teacher's "class link") gives everyone the same exercise.
 //!
 //! The learner types numbers (as the Converter reads them, plus `1/2`, `√2/2` and `sqrt(3)/2`)
@@ -32,4 +33,4 @@ pub use exact::{exact, exact_list, plain, quat_text, small_quat};
 pub use exercise::{Answer, Check, Exercise, Ghost, Given, Input, Kind, Verdict, PICK_ONE};
 pub use part::{overview, Picked, Practice, Practised, Shown};
 pub use progress::{clock, review, Attempt, KindProgress, Mastery, Progress, MASTERED_AFTER};
-pub use rng::Rng;
+pub use rng::{Rng, NICE_FIRST};

@@ -3,7 +3,15 @@
 /// splitmix64, seeded from the lesson, the kind and the exercise's number: small, the same on
 /// every platform, and good enough to pick exercises with.
 #[derive(Clone, Debug)]
-pub struct Rng(u64);
+pub struct Rng {
+    state: u64,
+    number: u64,
+}
+
+/// Exercises numbered below this draw the "nice" parameters a kind lists (angles whose sines
+/// are worked by hand, small whole numbers); later ones draw from finer grids, so that a kind
+/// has hundreds of different exercises and cannot be learnt by heart.
+pub const NICE_FIRST: u64 = 20;
 
 impl Rng {
     /// The generator for exercise `number` of kind `kind` in lesson `lesson` (FNV-1a of the
@@ -19,12 +27,29 @@ impl Rng {
             h ^= u64::from(b);
             h = h.wrapping_mul(0x0100_0000_01b3);
         }
-        Self(h)
+        Self { state: h, number }
+    }
+
+    /// Whether this exercise is one of the first, which draw "nice" parameters
+    /// ([`NICE_FIRST`]).
+    #[must_use]
+    pub fn nice(&self) -> bool {
+        self.number < NICE_FIRST
+    }
+
+    /// An angle in degrees, never 0: one of `nice` for the first exercises, later any multiple
+    /// of `step` in −180..=180 (`step` divides 180).
+    pub fn angle(&mut self, nice: &[i64], step: i64) -> i64 {
+        if self.nice() {
+            return self.pick(nice);
+        }
+        let most = 180 / step;
+        self.nonzero(-most + 1, most) * step
     }
 
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)

@@ -183,10 +183,20 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
         let right = (ex.check)(&[Answer::Numbers(vec![r.x, r.y])]);
         assert!(right.correct, "{}: {}", ex.summary, right.message);
     }
-    for want in [-150, -90, -30, 120, 180] {
+    // The first 20 turn by the angles worked by hand; the later ones by any whole degree.
+    let nice = [
+        30, 45, 60, 90, 120, 135, 150, 180, -30, -45, -60, -90, -120, -150,
+    ];
+    assert!(
+        angles.len() >= 30,
+        "only {} different angles in 60",
+        angles.len()
+    );
+    for n in 0..20 {
+        let theta = num(&k[0].exercise("rotation-2d", 0, n).summary, "theta") as i64;
         assert!(
-            angles.contains(&want),
-            "no exercise at {want}° among {angles:?}"
+            nice.contains(&theta),
+            "exercise {n} turns by {theta}°, not a nice angle"
         );
     }
     // rotation, reflection or shear: the kind generated is the choice that is right
@@ -261,22 +271,51 @@ fn next_exercise_is_never_the_one_just_done() {
     }
 }
 
-/// A choice is a real choice: in the exercises whose one input is a choice, exactly one option
-/// is right, and which one it is changes from exercise to exercise among the first two hundred
-/// (an answer that is always the same option is learnt once and never again thought about).
+/// Enough variety that it cannot be memorized: every kind makes at least 100 different
+/// exercises (by their parameters) among its first 400 numbers.
 #[test]
-fn every_choice_has_one_right_option_and_not_always_the_same() {
+fn every_kind_makes_at_least_a_hundred_different_exercises() {
+    let mut small = Vec::new();
+    for lesson in rotlab::lessons::all() {
+        let id = lesson.id();
+        for (k, kind) in lesson.kinds().iter().enumerate() {
+            let different: std::collections::BTreeSet<String> =
+                (0..400).map(|n| kind.exercise(id, k, n).summary).collect();
+            if different.len() < 100 {
+                small.push(format!(
+                    "{id} kind {k} ({}): {}",
+                    kind.name,
+                    different.len()
+                ));
+            }
+        }
+    }
+    assert!(
+        small.is_empty(),
+        "kinds with fewer than 100 exercises:\n{}",
+        small.join("\n")
+    );
+}
+
+/// A choice is a real choice: in the exercises whose one input is a choice, exactly one option
+/// is right; which one it is changes from exercise to exercise among the first two hundred (an
+/// answer that is always the same option is learnt once and never again thought about); and
+/// every option offered is the right one somewhere (an option never right is a giveaway too).
+#[test]
+fn every_choice_is_a_real_choice() {
     use rotlab::practice::Input;
     let mut problems = Vec::new();
     for lesson in rotlab::lessons::all() {
         let id = lesson.id();
         for (k, kind) in lesson.kinds().iter().enumerate() {
             let mut right_ones = std::collections::BTreeSet::new();
+            let mut offered = std::collections::BTreeSet::new();
             for n in 0..200 {
                 let ex = kind.exercise(id, k, n);
                 let [Input::Choice { options, .. }] = ex.inputs.as_slice() else {
                     break;
                 };
+                offered.extend(options.iter().cloned());
                 let right: Vec<&String> = (0..options.len())
                     .filter(|&o| (ex.check)(&[Answer::Choice(o)]).correct)
                     .map(|o| &options[o])
@@ -289,6 +328,12 @@ fn every_choice_has_one_right_option_and_not_always_the_same() {
             if right_ones.len() == 1 {
                 problems.push(format!(
                     "{id} kind {k} ({}): always {right_ones:?}",
+                    kind.name
+                ));
+            }
+            for never in offered.difference(&right_ones) {
+                problems.push(format!(
+                    "{id} kind {k} ({}): {never:?} never right",
                     kind.name
                 ));
             }

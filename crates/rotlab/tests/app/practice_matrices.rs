@@ -15,7 +15,7 @@ use egui_kittest::kittest::Queryable;
 use glam::{DMat3, DQuat, DVec3, EulerRot};
 use rotlab::practice::{Answer, Exercise, Given};
 
-const NUMBERS: u64 = 20;
+const NUMBERS: u64 = 200;
 
 // ---------------------------------------------------------------------------------------------
 // Reading an exercise
@@ -465,7 +465,10 @@ fn gimbal_lock_it() {
         let order = p["order"].clone();
         let l: Vec<char> = order.chars().collect();
         let proper = l[0] == l[2];
-        let t = [25.0, if proper { 180.0 } else { -90.0 }, -40.0];
+        // The outer angles the exercise gives, where it gives them.
+        let outer = |key: &str, default: f64| p.get(key).map_or(default, |v| v.parse().unwrap());
+        let (t1, t3) = (outer("t1", 25.0), outer("t3", -40.0));
+        let t = [t1, if proper { 180.0 } else { -90.0 }, t3];
         let (u0, u2) = outer_axes(&order, &t);
         assert!(u0.cross(u2).length() < 1e-12, "glam: locked at {t:?}");
         let msg = assert_right(&ex, &[numbers(&t)]);
@@ -476,7 +479,10 @@ fn gimbal_lock_it() {
         assert!(u0.cross(u2).length() > 0.01);
         assert_refused(&ex, &[numbers(&[t[0], t[1] + 1.0, t[2]])], "from the lock");
         assert_refused(&ex, &[numbers(&[t[0], t[1].to_radians(), t[2]])], "radians");
-        if proper {
+        if p.contains_key("t1") {
+            // Given outer angles must stay: the lock at other ones is refused.
+            assert_refused(&ex, &[numbers(&[t1 + 5.0, t[1], t3])], "Keep t1");
+        } else if proper {
             assert_refused(&ex, &[numbers(&[10.0, 90.0, 20.0])], "Tait–Bryan orders");
         } else {
             assert_refused(&ex, &[numbers(&[10.0, 0.0, 20.0])], "proper Euler orders");
@@ -487,15 +493,28 @@ fn gimbal_lock_it() {
 
 #[test]
 fn gimbal_coupled_pair() {
-    let mut sums = [0, 0];
+    // Sum, difference, not locked.
+    let mut seen = [0, 0, 0];
     for ex in each("gimbal-lock", 1) {
         let p = params(&ex);
         let order = p["order"].clone();
         let t = nums(&p, "angles");
         let (u0, u2) = outer_axes(&order, &t);
-        assert!(u0.cross(u2).length() < 1e-12, "[{}] locked", ex.summary);
+        if u0.cross(u2).length() > 1e-9 {
+            // Not locked: the outer axes, worked by glam, are far from parallel.
+            assert!(
+                u0.cross(u2).length() > 0.3,
+                "[{}] far from a lock",
+                ex.summary
+            );
+            seen[2] += 1;
+            assert_right(&ex, &[Answer::Choice(2)]);
+            assert_refused(&ex, &[Answer::Choice(0)], "not locked");
+            assert_refused(&ex, &[Answer::Choice(1)], "not locked");
+            continue;
+        }
         let right = usize::from(u0.dot(u2) < 0.0);
-        sums[right] += 1;
+        seen[right] += 1;
         assert_right(&ex, &[Answer::Choice(right)]);
         let wrong = if right == 0 { "difference" } else { "sum" };
         assert_refused(
@@ -503,10 +522,12 @@ fn gimbal_coupled_pair() {
             &[Answer::Choice(1 - right)],
             &format!("Not the {wrong}"),
         );
-        assert_refused(&ex, &[Answer::Choice(2)], "right angles");
-        assert_refused(&ex, &[Answer::Choice(3)], "right angles");
+        assert_refused(&ex, &[Answer::Choice(2)], "It is locked");
     }
-    assert!(sums[0] > 0 && sums[1] > 0, "sums and differences: {sums:?}");
+    assert!(
+        seen.iter().all(|&n| n > 0),
+        "sums, differences, not locked: {seen:?}"
+    );
 }
 
 #[test]

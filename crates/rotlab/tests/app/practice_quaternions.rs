@@ -6,10 +6,11 @@
 use std::collections::HashMap;
 
 use crate::common::kinds;
-use glam::{DQuat, DVec3};
+use glam::{DQuat, DVec3, EulerRot};
 use rotlab::practice::{Answer, Exercise, Input, Kind, Verdict};
 
-const NUMBERS: std::ops::Range<u64> = 0..20;
+/// The first exercises (nice parameters) and many later ones (finer grids).
+const NUMBERS: std::ops::Range<u64> = 0..200;
 
 /// The kind of `lesson` called `name`, with its index.
 fn kind(lesson: &str, name: &str) -> (usize, &'static Kind) {
@@ -61,6 +62,32 @@ fn numbers(v: Vec<f64>) -> Answer {
 }
 
 /// The index of the choice whose text is `text`.
+/// A quaternion as the page writes it, `w + xi − yj + (√2/2)k`, read back term by term.
+fn quat_from_text(text: &str) -> DQuat {
+    let mut q = [0.0; 4];
+    let spaced = text.replace(" − ", " + −");
+    for term in spaced.split(" + ") {
+        let term = term.trim();
+        let (slot, number) = match term.chars().last() {
+            Some('i') => (1, &term[..term.len() - 1]),
+            Some('j') => (2, &term[..term.len() - 1]),
+            Some('k') => (3, &term[..term.len() - 1]),
+            _ => (0, term),
+        };
+        let (sign, number) = match number.strip_prefix('−') {
+            Some(rest) => (-1.0, rest),
+            None => (1.0, number),
+        };
+        let number = number.trim_start_matches('(').trim_end_matches(')');
+        q[slot] = sign
+            * match number {
+                "" => 1.0,
+                n => rotlab::practice::parse_exact(n).unwrap_or_else(|e| panic!("{text}: {e}")),
+            };
+    }
+    DQuat::from_xyzw(q[1], q[2], q[3], q[0])
+}
+
 fn choice(ex: &Exercise, text: &str) -> Answer {
     let Input::Choice { options, .. } = &ex.inputs[0] else {
         panic!("{}: not a choice", ex.summary)
@@ -121,8 +148,48 @@ fn quaternions_fill_the_table() {
     ]
     .into_iter()
     .collect();
-    let mut seen = (0, 0);
+    let mut seen = (0, 0, 0);
+    // ±1, ±i, ±j, ±k as glam's quaternions, by name.
+    let unit = |name: &str| {
+        let (sign, u) = match name.strip_prefix('−') {
+            Some(u) => (-1.0, u),
+            None => (1.0, name),
+        };
+        let q = match u {
+            "i" => DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0),
+            "j" => DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0),
+            "k" => DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0),
+            other => panic!("not a unit: {other}"),
+        };
+        q * sign
+    };
+    let name_of = |q: DQuat| {
+        let names = [
+            ("1", DQuat::IDENTITY),
+            ("i", unit("i")),
+            ("j", unit("j")),
+            ("k", unit("k")),
+        ];
+        let (name, u) = names.iter().find(|(_, u)| q.dot(*u).abs() > 0.5).unwrap();
+        if q.dot(*u) > 0.0 {
+            (*name).to_owned()
+        } else {
+            format!("−{name}")
+        }
+    };
     each("quaternions", "fill the table", |ex, p| {
+        if let Some(product) = p.get("product") {
+            // A product of three signed units, worked by glam left to right.
+            seen.2 += 1;
+            let factors: Vec<DQuat> = product.split(',').map(unit).collect();
+            let right = name_of(factors[0] * factors[1] * factors[2]);
+            accepted(ex, &[choice(ex, &right)]);
+            let backwards = name_of(factors[2] * factors[1] * factors[0]);
+            if backwards != right {
+                refused(ex, &[choice(ex, &backwards)], "reverse order");
+            }
+            return;
+        }
         let (r, c) = (p["row"].as_str(), p["col"].as_str());
         accepted(ex, &[choice(ex, table[&(r, c)])]);
         if r == c {
@@ -137,7 +204,8 @@ fn quaternions_fill_the_table() {
             );
         }
     });
-    assert!(seen.1 > 0, "no off-diagonal cell in 20 exercises");
+    assert!(seen.1 > 0, "no off-diagonal cell among the exercises");
+    assert!(seen.2 > 100, "only {} products of three units", seen.2);
 }
 
 #[test]
@@ -167,7 +235,10 @@ fn quaternions_conjugate_norm_inverse() {
         match p["ask"].as_str() {
             "conjugate" => {
                 accepted(ex, &[numbers(wxyz(q.conjugate()))]);
-                refused(ex, &[numbers(wxyz(-q))], "That is −q");
+                // A pure q (w = 0) has q* = −q: then −q is the answer itself.
+                if q.w != 0.0 {
+                    refused(ex, &[numbers(wxyz(-q))], "That is −q");
+                }
             }
             "norm" => {
                 accepted(ex, &[numbers(vec![q.length()])]);
@@ -297,6 +368,16 @@ const LITERAL: (u64, u64) = (32, 24);
 const OPTIMIZED: (u64, u64) = (18, 12);
 const TO_MATRIX: (u64, u64) = (18, 12);
 const TO_MATRIX_FACTORED: (u64, u64) = (9, 15);
+const MAT_MAT: (u64, u64) = (27, 18);
+const HAMILTON: (u64, u64) = (16, 12);
+
+fn times((m, a): (u64, u64), k: u64) -> (u64, u64) {
+    (m * k, a * k)
+}
+
+fn plus(x: (u64, u64), y: (u64, u64)) -> (u64, u64) {
+    (x.0 + y.0, x.1 + y.1)
+}
 
 fn pair((m, a): (u64, u64)) -> Answer {
     Answer::Numbers(vec![m as f64, a as f64])
@@ -308,7 +389,32 @@ fn one(n: u64) -> Answer {
 
 #[test]
 fn cost_count_per_point() {
+    let mut chains = std::collections::BTreeSet::new();
     each("cost", "count per point", |ex, p| {
+        if let Some(chain) = p.get("chain") {
+            // k rotations in turn, or composed (k − 1 products) and applied once.
+            let k = num(p, "k") as u64;
+            chains.insert(chain.clone());
+            let (right, one_step) = match chain.as_str() {
+                "matrices-in-turn" => (times(MATRIX_VECTOR, k), MATRIX_VECTOR),
+                "literal-in-turn" => (times(LITERAL, k), LITERAL),
+                "optimized-in-turn" => (times(OPTIMIZED, k), OPTIMIZED),
+                "matrices-composed" => (plus(times(MAT_MAT, k - 1), MATRIX_VECTOR), MAT_MAT),
+                "quaternions-composed" => (plus(times(HAMILTON, k - 1), OPTIMIZED), HAMILTON),
+                other => panic!("unknown chain {other}"),
+            };
+            accepted(ex, &[pair(right)]);
+            refused(ex, &[pair((right.1, right.0))], "swapped");
+            if chain.ends_with("in-turn") {
+                refused(ex, &[pair(times(one_step, 1))], "That is one rotation");
+            } else {
+                refused(ex, &[pair(plus(right, one_step))], "need k − 1");
+            }
+            if chain == "optimized-in-turn" {
+                accepted(ex, &[pair((right.0 - 3 * k, right.1 + 3 * k))]);
+            }
+            return;
+        }
         match p["method"].as_str() {
             "matrix" => {
                 accepted(ex, &[pair(MATRIX_VECTOR)]);
@@ -330,6 +436,11 @@ fn cost_count_per_point() {
             other => panic!("unknown method {other}"),
         }
     });
+    assert_eq!(
+        chains.len(),
+        5,
+        "not every chain among the exercises: {chains:?}"
+    );
 }
 
 #[test]
@@ -359,6 +470,7 @@ fn cost_break_even() {
             "both" => m + a,
             "mul" => m,
             "add" => a,
+            "cycles" => num(p, "mul") as u64 * m + num(p, "add") as u64 * a,
             other => panic!("unknown measure {other}"),
         };
         let (k, m, q) = (of(conv), of(MATRIX_VECTOR), of(OPTIMIZED));
@@ -384,18 +496,70 @@ fn slerp_midpoint() {
     each("slerp", "the midpoint", |ex, p| {
         let axis = vec3(&nums(&p["axis"])).normalize();
         let theta = num(p, "angle");
+        let t = p.get("t").map_or(0.5, |t| t.parse().unwrap());
         let qb = DQuat::from_axis_angle(axis, theta.to_radians());
-        let mid = DQuat::IDENTITY.slerp(qb, 0.5);
+        let mid = DQuat::IDENTITY.slerp(qb, t);
         let (_, angle) = mid.to_axis_angle();
         accepted(ex, &[numbers(vec![angle.to_degrees()])]);
         refused(ex, &[numbers(vec![theta])], "whole turn");
-        refused(ex, &[numbers(vec![theta / 4.0])], "halved twice");
+        refused(
+            ex,
+            &[numbers(vec![angle.to_degrees() / 2.0])],
+            "already half",
+        );
+        if t != 0.5 {
+            refused(
+                ex,
+                &[numbers(vec![theta - angle.to_degrees()])],
+                "what is left",
+            );
+        }
     });
 }
 
 #[test]
 fn slerp_which_method() {
+    let mut gave = std::collections::BTreeSet::new();
     each("slerp", "which method", |ex, p| {
+        if let Some(method) = p.get("method") {
+            // Which method gave the q(t) shown: each method worked out by glam, from no turn to
+            // the yaw, pitch and roll (intrinsic z, x′, y″: glam's EulerRot::ZXY).
+            let to: Vec<f64> = nums(&p["to"]).iter().map(|d| d.to_radians()).collect();
+            let t = num(p, "t");
+            let at = |t: f64| DQuat::from_euler(EulerRot::ZXY, t * to[0], t * to[1], t * to[2]);
+            let qb = at(1.0);
+            let qb_up = if qb.w < 0.0 { -qb } else { qb };
+            let by_method = [
+                ("slerp", DQuat::IDENTITY.slerp(qb, t)),
+                ("nlerp", DQuat::IDENTITY.lerp(qb, t)),
+                ("lerp-(raw)", DQuat::IDENTITY * (1.0 - t) + qb_up * t),
+                ("Euler-lerp", at(t)),
+            ];
+            let shown = ex.given.iter().find_map(|g| match g {
+                rotlab::practice::Given::Math(m) => m.strip_prefix("q(t) = ").map(str::to_owned),
+                _ => None,
+            });
+            let shown = quat_from_text(&shown.expect("q(t) is shown"));
+            let mut matching = Vec::new();
+            for (name, q) in by_method {
+                let close = [1.0, -1.0]
+                    .iter()
+                    .any(|s| (shown - q * *s).to_array().iter().all(|d| d.abs() < 0.002));
+                if close {
+                    matching.push(name);
+                }
+            }
+            assert_eq!(matching, [method.as_str()], "{}", ex.summary);
+            gave.insert(method.clone());
+            for name in ["slerp", "nlerp", "lerp (raw)", "Euler lerp"] {
+                if name.replace(' ', "-") == *method {
+                    accepted(ex, &[choice(ex, name)]);
+                } else {
+                    refused(ex, &[choice(ex, name)], &format!("Not {name}"));
+                }
+            }
+            return;
+        }
         let (right, wrong, phrase) = match p["ask"].as_str() {
             "0" => ("slerp", "nlerp", "fastest in the middle"),
             "1" => ("Euler lerp", "slerp", "constant angular speed"),
@@ -406,6 +570,11 @@ fn slerp_which_method() {
         accepted(ex, &[choice(ex, right)]);
         refused(ex, &[choice(ex, wrong)], phrase);
     });
+    assert_eq!(
+        gave.len(),
+        3,
+        "slerp, nlerp and lerp (raw) each shown: {gave:?}"
+    );
 }
 
 #[test]
@@ -416,7 +585,22 @@ fn slerp_short_or_long() {
             quat(&nums(&p["qb"])).normalize(),
         );
         let negative = qa.dot(qb) < 0.0;
+        // The edges, worked by glam: at right angles, or the same rotation (|cos φ| = 1).
+        let at_right_angles = qa.dot(qb).abs() < 1e-12;
+        let parallel = (qa.dot(qb).abs() - 1.0).abs() < 1e-12;
         match p["ask"].as_str() {
+            "0" if at_right_angles => {
+                accepted(
+                    ex,
+                    &[choice(ex, "either: q_a·q_b = 0, both ways are as long")],
+                );
+                refused(ex, &[choice(ex, "yes: q_a·q_b < 0")], "it is 0");
+                refused(ex, &[choice(ex, "no: q_a·q_b > 0")], "it is 0");
+            }
+            "1" if parallel => {
+                accepted(ex, &[choice(ex, "it divides by zero")]);
+                refused(ex, &[choice(ex, "the short way (≤ 180°)")], "a multiple");
+            }
             "0" => {
                 let (right, wrong) = if negative {
                     ("yes: q_a·q_b < 0", "no: q_a·q_b > 0")
@@ -427,8 +611,8 @@ fn slerp_short_or_long() {
                 refused(ex, &[choice(ex, wrong)], "q_a·q_b =");
                 refused(
                     ex,
-                    &[choice(ex, "no: −q_b is another rotation")],
-                    "unit quaternions cover the rotations twice",
+                    &[choice(ex, "either: q_a·q_b = 0, both ways are as long")],
+                    "not 0",
                 );
             }
             "1" => {

@@ -27,6 +27,17 @@ const ANGLES: [i64; 13] = [
     30, 45, 60, 90, 120, 135, 150, -30, -45, -60, -90, -120, -150,
 ];
 
+/// One of [`ANGLES`] for the first exercises, later any whole degree from 10° to 170° either
+/// way: nearer 0° or 180° a row and a column differ by less than a slip of 0.1 in one entry.
+fn angle(rng: &mut Rng) -> f64 {
+    loop {
+        let theta = rng.angle(&ANGLES, 1);
+        if (10..=170).contains(&theta.abs()) {
+            return theta as f64;
+        }
+    }
+}
+
 /// What `check` allows per entry.
 const TOL: f64 = 0.005;
 
@@ -78,7 +89,7 @@ fn cell(v: f64) -> String {
 
 fn missing_column(rng: &mut Rng) -> Exercise {
     let axis = Axis::ALL[rng.below(3)];
-    let theta = rng.pick(&ANGLES) as f64;
+    let theta = angle(rng);
     let th = fmt(theta);
     // Not the axis's own column: that one is the basis vector itself, whatever θ is.
     let others: Vec<usize> = (0..3).filter(|&k| k != axis.index()).collect();
@@ -261,7 +272,7 @@ fn send_vector(rng: &mut Rng) -> Exercise {
 
 fn axis_and_angle(rng: &mut Rng) -> Exercise {
     let axis = Axis::ALL[rng.below(3)];
-    let theta = rng.pick(&ANGLES) as f64;
+    let theta = angle(rng);
     let th = fmt(theta);
     let m = rotation(axis, theta);
     let i = axis.index();

@@ -28,6 +28,7 @@ const OPTIMIZED: &str = "optimized quaternion rotation (v + w·t + u×t, t = 2 u
 const TO_MATRIX: &str = "quaternion → matrix";
 const TO_MATRIX_FACTORED: &str = "quaternion → matrix, factored (2x, 2y, 2z first, as glam does)";
 const HAMILTON: &str = "quat × quat";
+const MAT_MAT: &str = "mat × mat";
 
 /// The counts of the row `name` of `cost_table()` (all zero if there is none). The table is
 /// counted once: the practice part makes its exercise every frame.
@@ -53,6 +54,9 @@ fn is_pair(g: &[f64], mul: u64, add: u64) -> bool {
 // 1. Count per point
 
 fn per_point(rng: &mut Rng) -> Exercise {
+    if !rng.nice() {
+        return through_a_chain(rng);
+    }
     // The matrix most often: it is the case the lesson ends on.
     let method = rng.pick(&[0usize, 0, 1, 2]);
     let mv = counts(MATRIX_VECTOR);
@@ -187,11 +191,192 @@ fn per_point(rng: &mut Rng) -> Exercise {
     }
 }
 
+/// The ways a point can go through a chain of rotations, for [`through_a_chain`].
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Chain {
+    MatricesInTurn,
+    LiteralInTurn,
+    OptimizedInTurn,
+    MatricesComposed,
+    QuaternionsComposed,
+}
+
+/// One point through k rotations, one after the other: applied in turn, or composed first
+/// (k − 1 products) and applied once.
+fn through_a_chain(rng: &mut Rng) -> Exercise {
+    use Chain::*;
+    let chain = rng.pick(&[
+        MatricesInTurn,
+        LiteralInTurn,
+        OptimizedInTurn,
+        MatricesComposed,
+        QuaternionsComposed,
+    ]);
+    let k = rng.int(2, 30) as u64;
+    let (mv, lit, opt) = (counts(MATRIX_VECTOR), counts(LITERAL), counts(OPTIMIZED));
+    let (mm, qq) = (counts(MAT_MAT), counts(HAMILTON));
+    let times = |c: OpCounts, n: u64| (c.mul * n, c.add * n);
+    let plus = |a: (u64, u64), b: (u64, u64)| (a.0 + b.0, a.1 + b.1);
+    let (how, steps, right, optimized_uses) = match chain {
+        MatricesInTurn => (
+            "as k matrices, each applied to the point in turn (M v, k times)",
+            format!("k M v: {k} × ({} ×, {} +).", mv.mul, mv.add),
+            times(mv, k),
+            0,
+        ),
+        LiteralInTurn => (
+            "as k unit quaternions, each applied in turn literally (q p q*, two Hamilton \
+             products, k times)",
+            format!("k q p q*: {k} × ({} ×, {} +).", lit.mul, lit.add),
+            times(lit, k),
+            0,
+        ),
+        OptimizedInTurn => (
+            "as k unit quaternions, each applied in turn with the optimized formula (t = 2 u×v, \
+             v + w t + u×t, k times)",
+            format!(
+                "k optimized rotations: {k} × ({} ×, {} +).",
+                opt.mul, opt.add
+            ),
+            times(opt, k),
+            k,
+        ),
+        MatricesComposed => (
+            "as k matrices multiplied together first (k − 1 matrix products), then one M v",
+            format!(
+                "k − 1 = {} matrix products of {} ×, {} +, then one M v ({} ×, {} +).",
+                k - 1,
+                mm.mul,
+                mm.add,
+                mv.mul,
+                mv.add
+            ),
+            plus(times(mm, k - 1), times(mv, 1)),
+            0,
+        ),
+        QuaternionsComposed => (
+            "as k unit quaternions multiplied together first (k − 1 Hamilton products), then \
+             the optimized formula once",
+            format!(
+                "k − 1 = {} Hamilton products of {} ×, {} +, then one optimized rotation ({} ×, \
+                 {} +).",
+                k - 1,
+                qq.mul,
+                qq.add,
+                opt.mul,
+                opt.add
+            ),
+            plus(times(qq, k - 1), times(opt, 1)),
+            1,
+        ),
+    };
+    // 2·(u×v) as three additions instead of three multiplications, in each optimized rotation.
+    let doubled_by_adding = (right.0 - 3 * optimized_uses, right.1 + 3 * optimized_uses);
+    let composed = matches!(chain, MatricesComposed | QuaternionsComposed);
+    let (product, apply) = match chain {
+        MatricesComposed => (mm, mv),
+        _ => (qq, opt),
+    };
+    let mistakes: Vec<((u64, u64), String)> = if composed {
+        vec![
+            (
+                plus(times(product, k), times(apply, 1)),
+                format!(
+                    "That counts k = {k} products: k rotations need k − 1 = {} to compose.",
+                    k - 1
+                ),
+            ),
+            (
+                times(product, k - 1),
+                "That composes the chain but does not apply it to the point: one more \
+                 rotation of v."
+                    .to_owned(),
+            ),
+        ]
+    } else {
+        let per = match chain {
+            MatricesInTurn => mv,
+            LiteralInTurn => lit,
+            _ => opt,
+        };
+        let mut m = vec![(
+            times(per, 1),
+            format!("That is one rotation: the point goes through k = {k}."),
+        )];
+        if k > 2 {
+            m.push((
+                times(per, k - 1),
+                format!(
+                    "That is k − 1 = {} rotations: each of the k = {k} is applied.",
+                    k - 1
+                ),
+            ));
+        }
+        m
+    };
+    Exercise {
+        question: format!(
+            "One point v goes through k = {k} rotations, one after the other, kept {how}. How \
+             many multiplications (×) and additions (+, subtractions included) in all?"
+        ),
+        given: vec![],
+        inputs: vec![Input::Numbers {
+            label: "× and +",
+            count: 2,
+        }],
+        tolerance: "exact (whole numbers)".to_owned(),
+        hint: "Count one of each step (one M v, one q p q*, one product), then how many of each \
+               the chain needs."
+            .to_owned(),
+        solution: vec![steps, format!("Together: {} ×, {} +.", right.0, right.1)],
+        check: Box::new(move |ans: &[Answer]| {
+            let g = ans[0].numbers();
+            if is_pair(g, right.0, right.1) {
+                return Verdict::right(format!("{} × and {} + in all.", right.0, right.1));
+            }
+            if optimized_uses > 0 && is_pair(g, doubled_by_adding.0, doubled_by_adding.1) {
+                return Verdict::right(format!(
+                    "{} × and {} + in all, each doubling 2·(u×v) done as three additions.",
+                    doubled_by_adding.0, doubled_by_adding.1
+                ));
+            }
+            if is_pair(g, right.1, right.0) {
+                return Verdict::wrong("The two counts are swapped: × first, then +.");
+            }
+            for ((mul, add), why) in &mistakes {
+                if is_pair(g, *mul, *add) {
+                    return Verdict::wrong(why.clone());
+                }
+            }
+            Verdict::wrong(format!(
+                "Not {}: count one step of each sort, then how many the chain needs.",
+                list(g)
+            ))
+        }),
+        ghost: None,
+        summary: format!("chain={} k={k}", chain_name(chain)),
+    }
+}
+
+fn chain_name(chain: Chain) -> &'static str {
+    match chain {
+        Chain::MatricesInTurn => "matrices-in-turn",
+        Chain::LiteralInTurn => "literal-in-turn",
+        Chain::OptimizedInTurn => "optimized-in-turn",
+        Chain::MatricesComposed => "matrices-composed",
+        Chain::QuaternionsComposed => "quaternions-composed",
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // 2. N points
 
 fn n_points(rng: &mut Rng) -> Exercise {
-    let n = rng.pick(&[10u64, 50, 100, 500, 1000]);
+    let n = if rng.nice() {
+        rng.pick(&[10u64, 50, 100, 500, 1000])
+    } else {
+        rng.int(2, 2000) as u64
+    };
     let mv = counts(MATRIX_VECTOR);
     let opt = counts(OPTIMIZED);
     let lit = counts(LITERAL);
@@ -277,6 +462,8 @@ fn n_points(rng: &mut Rng) -> Exercise {
 fn break_even(rng: &mut Rng) -> Exercise {
     let factored = rng.below(2) == 1;
     let measure = rng.below(3);
+    // Later exercises price the two operations: a multiplication w cycles, an addition a.
+    let prices = (!rng.nice()).then(|| (rng.int(1, 12) as u64, rng.int(1, 6) as u64));
     let mv = counts(MATRIX_VECTOR);
     let opt = counts(OPTIMIZED);
     let conv = counts(if factored {
@@ -284,16 +471,24 @@ fn break_even(rng: &mut Rng) -> Exercise {
     } else {
         TO_MATRIX
     });
-    let of = |c: OpCounts| match measure {
-        0 => c.mul + c.add,
-        1 => c.mul,
-        _ => c.add,
+    let of = |c: OpCounts| match (prices, measure) {
+        (Some((w, a)), _) => w * c.mul + a * c.add,
+        (None, 0) => c.mul + c.add,
+        (None, 1) => c.mul,
+        (None, _) => c.add,
     };
     let (q, m, k) = (of(opt), of(mv), of(conv));
-    let (measure_text, measure_name) = match measure {
-        0 => ("multiplications and additions together", "both"),
-        1 => ("multiplications only", "mul"),
-        _ => ("additions only", "add"),
+    let (measure_text, measure_name) = match (prices, measure) {
+        (Some((w, a)), _) => (
+            format!("a multiplication as {w} cycles and an addition as {a}"),
+            format!("cycles mul={w} add={a}"),
+        ),
+        (None, 0) => (
+            "multiplications and additions together".to_owned(),
+            "both".to_owned(),
+        ),
+        (None, 1) => ("multiplications only".to_owned(), "mul".to_owned()),
+        (None, _) => ("additions only".to_owned(), "add".to_owned()),
     };
     let conv_text = if factored {
         "in the factored form glam uses, 2x, 2y, 2z first"

@@ -91,10 +91,20 @@ fn lock_it(rng: &mut Rng) -> Exercise {
     let [l0, l1, l2] = order.axes().map(|a| a.letter());
     let locks = lock_values(order);
     let kind = kind_of(order);
+    // Later exercises give the outer angles: which angle locks is then the whole question.
+    let outer = (!rng.nice()).then(|| [rng.pick(&OUTER) as f64, rng.pick(&OUTER) as f64]);
+    let keep = outer.map_or(String::new(), |[a, b]| {
+        format!(
+            " Keep t1 = {}° and t3 = {}°: only t2 is yours to choose.",
+            fmt(a),
+            fmt(b)
+        )
+    });
+    let [e1, e3] = outer.unwrap_or([30.0, 20.0]);
     Exercise {
         question: format!(
             "Give three angles that put intrinsic {order} (R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3)) in \
-             gimbal lock."
+             gimbal lock.{keep}"
         ),
         given: vec![],
         inputs: vec![Input::Numbers {
@@ -112,13 +122,24 @@ fn lock_it(rng: &mut Rng) -> Exercise {
                 "{order} is a {kind} order: the lock is at t2 = {locks}, whatever t1 and t3 are."
             ),
             format!(
-                "For example t1, t2, t3 = 30°, {}°, 20°: the {l2} axis, carried by the turn \
+                "For example t1, t2, t3 = {}°, {}°, {}°: the {l2} axis, carried by the turn \
                  about {l1}, lies along {l0}.",
-                if order.is_proper() { 0 } else { 90 }
+                fmt(e1),
+                if order.is_proper() { 0 } else { 90 },
+                fmt(e3)
             ),
         ],
         check: Box::new(move |a: &[Answer]| {
             let g = a[0].numbers();
+            if let Some([a, b]) = outer {
+                if (g[0] - a).abs() > 0.5 || (g[2] - b).abs() > 0.5 {
+                    return Verdict::wrong(format!(
+                        "Keep t1 = {}° and t3 = {}° as given: the lock is for t2 to make.",
+                        fmt(a),
+                        fmt(b)
+                    ));
+                }
+            }
             let an = analyze(order, g);
             if counts_as_locked(&an) {
                 let snapped = [g[0], nearest_lock(order, g[1]), g[2]];
@@ -177,8 +198,21 @@ fn lock_it(rng: &mut Rng) -> Exercise {
             ))
         }),
         ghost: None,
-        summary: format!("order={order}"),
+        summary: match outer {
+            Some([a, b]) => format!("order={order} t1={a} t3={b}"),
+            None => format!("order={order}"),
+        },
     }
+}
+
+/// The angle between two directions, in degrees.
+fn angle_between(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let dot: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+    let len = |v: [f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (dot / (len(a) * len(b)))
+        .clamp(-1.0, 1.0)
+        .acos()
+        .to_degrees()
 }
 
 fn coupled_pair(rng: &mut Rng) -> Exercise {
@@ -188,15 +222,25 @@ fn coupled_pair(rng: &mut Rng) -> Exercise {
     } else {
         rng.pick(&[90i64, -90])
     } as f64;
-    let t = [rng.pick(&OUTER) as f64, lock, rng.pick(&OUTER) as f64];
+    let mut t = [rng.pick(&OUTER) as f64, lock, rng.pick(&OUTER) as f64];
+    // Later exercises are not always locked: a third of them have the middle angle off the
+    // lock, and then often an outer angle at the other orders' lock (the essay's "any angle at
+    // ±90°", see the errata), which locks nothing.
+    if !rng.nice() && rng.below(3) == 0 {
+        t[1] = loop {
+            let middle = rng.int(-17, 17) as f64 * 10.0;
+            if lock_margin(order, middle) >= 20.0 {
+                break middle;
+            }
+        };
+        if rng.below(2) == 0 {
+            t[2 * rng.below(2)] = rng.pick(&[90.0, -90.0]);
+        }
+    }
     let an = analyze(order, &t);
-    let pair = an.coupled.unwrap_or([0, 2]);
+    let locked = counts_as_locked(&an);
     let sum = an.coupled_sum.unwrap_or(true);
-    let right = match pair {
-        [0, 2] => usize::from(!sum),
-        [0, 1] => 2,
-        _ => 3,
-    };
+    let right = if locked { usize::from(!sum) } else { 2 };
     let (c0, c2) = (an.column(0), an.column(2));
     let [l0, l1, l2] = order.axes().map(|a| a.letter());
     let way = if sum { "the same way" } else { "opposite ways" };
@@ -206,18 +250,31 @@ fn coupled_pair(rng: &mut Rng) -> Exercise {
     } else {
         "(t1 + s, t2, t3 + s)"
     };
-    let why = format!(
-        "Turning t1 spins the body about ({}); turning t3 spins it about ({}), the {l2} axis \
-         carried there by the turns about {l0} and {l1}. They point {way}, so only the {op} of \
-         t1 and t3 matters.",
-        list(&c0),
-        list(&c2)
-    );
+    let why = if locked {
+        format!(
+            "Turning t1 spins the body about ({}); turning t3 spins it about ({}), the {l2} \
+             axis carried there by the turns about {l0} and {l1}. They point {way}, so only the \
+             {op} of t1 and t3 matters.",
+            list(&c0),
+            list(&c2)
+        )
+    } else {
+        format!(
+            "Turning t1 spins the body about ({}); turning t3 spins it about ({}), the {l2} \
+             axis carried there by the turns about {l0} and {l1}. They are {:.1}° apart: three \
+             different directions of turning, no lock. Only the middle angle locks {order}, at \
+             {}.",
+            list(&c0),
+            list(&c2),
+            angle_between(c0, c2),
+            lock_values(order)
+        )
+    };
     let why_check = why.clone();
     Exercise {
         question: format!(
-            "Intrinsic {order}, R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3), at the triple below is in gimbal \
-             lock. Which two angles now make the same motion, and how?"
+            "Intrinsic {order}, R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3), at the triple below: is it in \
+             gimbal lock, and if so, which two angles now make the same motion, and how?"
         ),
         given: vec![Given::Math(format!("t = ({})", degrees(&t)))],
         inputs: vec![Input::Choice {
@@ -225,8 +282,7 @@ fn coupled_pair(rng: &mut Rng) -> Exercise {
             options: vec![
                 "1st and 3rd, by their sum".to_owned(),
                 "1st and 3rd, by their difference".to_owned(),
-                "1st and 2nd".to_owned(),
-                "2nd and 3rd".to_owned(),
+                "none: it is not locked".to_owned(),
             ],
         }],
         tolerance: "exactly one is right".to_owned(),
@@ -244,18 +300,25 @@ fn coupled_pair(rng: &mut Rng) -> Exercise {
             let Some(pick) = a[0].choice() else {
                 return Verdict::wrong(PICK_ONE);
             };
-            if pick == right {
-                return Verdict::right(format!(
+            match (pick == right, locked) {
+                (true, true) => Verdict::right(format!(
                     "The 1st and 3rd, by their {op}: their axes point {way}."
-                ));
+                )),
+                (true, false) => Verdict::right(format!("Not locked. {why_check}")),
+                (false, false) => Verdict::wrong(format!(
+                    "This triple is not locked: the middle angle t2 = {}° is not at {}. \
+                     {why_check}",
+                    fmt(t[1]),
+                    lock_values(order)
+                )),
+                (false, true) if pick == 2 => Verdict::wrong(format!(
+                    "It is locked: t2 = {}° is a lock value of {order}. {why_check}",
+                    fmt(t[1])
+                )),
+                (false, true) => {
+                    Verdict::wrong(format!("Not the {}. {why_check}", sum_or_difference(!sum)))
+                }
             }
-            if pick >= 2 {
-                return Verdict::wrong(
-                    "The middle axis is always at right angles to the other two, so it never \
-                     lines up with either: the pair is the 1st and 3rd.",
-                );
-            }
-            Verdict::wrong(format!("Not the {}. {why_check}", sum_or_difference(!sum)))
         }),
         ghost: None,
         summary: format!("order={order} angles={},{},{}", t[0], t[1], t[2]),

@@ -39,6 +39,9 @@ fn cell_index((sign, symbol): (i8, char)) -> usize {
 }
 
 fn fill_table(rng: &mut Rng) -> Exercise {
+    if !rng.nice() {
+        return three_units(rng);
+    }
     let (r, c) = (rng.below(3), rng.below(3));
     let table = basis_product_table();
     let want = cell_index(table[r][c]);
@@ -136,6 +139,103 @@ fn fill_table(rng: &mut Rng) -> Exercise {
         }),
         ghost: None,
         summary: format!("row={a} col={b}"),
+    }
+}
+
+/// A signed unit, ±i, ±j or ±k, as a quaternion and as written: `(−j)`.
+fn signed_unit(negative: bool, unit: usize) -> (Quat<f64>, String) {
+    let q = [Quat::I, Quat::J, Quat::K][unit];
+    if negative {
+        (q.scale(-1.0), format!("(−{})", UNITS[unit]))
+    } else {
+        (q, UNITS[unit].to_owned())
+    }
+}
+
+/// The choice (an index into [`CELLS`]) that is `q`, a product of units: ±1, ±i, ±j or ±k.
+fn cell_of(q: Quat<f64>) -> usize {
+    let a = q.to_array();
+    let at = a.iter().position(|x| x.abs() > 0.5).unwrap_or(0);
+    2 * at + usize::from(a[at] < 0.0)
+}
+
+/// Later exercises: a product of three signed units, as (−j)·k·i, worked left to right with
+/// the table's rules.
+fn three_units(rng: &mut Rng) -> Exercise {
+    let factors: Vec<(bool, usize)> = (0..3).map(|_| (rng.below(2) == 1, rng.below(3))).collect();
+    let (qs, names): (Vec<Quat<f64>>, Vec<String>) =
+        factors.iter().map(|&(neg, u)| signed_unit(neg, u)).unzip();
+    let written = names.join("·");
+    let product = |qs: &[Quat<f64>]| qs.iter().fold(Quat::IDENTITY, |p, q| p.mul_quat(*q));
+    let want = cell_of(product(&qs));
+    let reversed: Vec<Quat<f64>> = qs.iter().rev().copied().collect();
+    let backwards = cell_of(product(&reversed));
+    let unsigned: Vec<Quat<f64>> = factors
+        .iter()
+        .map(|&(_, u)| signed_unit(false, u).0)
+        .collect();
+    let signless = cell_of(product(&unsigned));
+    let negatives = factors.iter().filter(|(neg, _)| *neg).count();
+    let first_two = product(&qs[..2]);
+    let steps = vec![
+        format!(
+            "Left to right: {}·{} = {}.",
+            names[0],
+            names[1],
+            CELLS[cell_of(first_two)]
+        ),
+        format!(
+            "Then ({})·{} = {}.",
+            CELLS[cell_of(first_two)],
+            names[2],
+            CELLS[want]
+        ),
+    ];
+    let answer = CELLS[want];
+    Exercise {
+        question: format!(
+            "Work out the product {written} with Hamilton's rules (ij = k, jk = i, ki = j, the \
+             reverses negated, i² = j² = k² = −1). Which of ±1, ±i, ±j, ±k is it?"
+        ),
+        given: vec![],
+        inputs: vec![Input::Choice {
+            label: "the product is",
+            options: CELLS.iter().map(|s| (*s).to_owned()).collect(),
+        }],
+        tolerance: "exactly one is right".to_owned(),
+        hint: "Take the signs out first (each minus sign flips the result), then multiply the \
+               units two at a time, keeping their order."
+            .to_owned(),
+        solution: steps,
+        check: Box::new(move |ans: &[Answer]| {
+            let Some(pick) = ans[0].choice() else {
+                return Verdict::wrong(PICK_ONE);
+            };
+            if pick == want {
+                return Verdict::right(format!("{written} = {answer}."));
+            }
+            let mut why = Vec::new();
+            if pick == backwards {
+                why.push("that is the product in the reverse order: quaternions do not commute, so keep the factors' order".to_owned());
+            }
+            if pick == signless && negatives > 0 {
+                why.push(format!(
+                    "that leaves out the {negatives} minus sign{}: each one flips the result",
+                    if negatives == 1 { "" } else { "s" }
+                ));
+            }
+            if why.is_empty() {
+                let picked = CELLS.get(pick).copied().unwrap_or("?");
+                return Verdict::wrong(format!(
+                    "{written} is not {picked}: work it left to right, two factors at a time."
+                ));
+            }
+            let mut text = why.join("; or ");
+            text[..1].make_ascii_uppercase();
+            Verdict::wrong(format!("{text}."))
+        }),
+        ghost: None,
+        summary: format!("product={}", names.join(",").replace(['(', ')'], "")),
     }
 }
 

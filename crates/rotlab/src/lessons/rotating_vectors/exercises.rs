@@ -75,7 +75,12 @@ fn build_q(rng: &mut Rng) -> Exercise {
     if length(axis) == 1.0 && rng.below(3) == 0 {
         axis = axis.map(|x| 2.0 * x);
     }
-    let theta = rng.pick(&[60i64, 90, 120, 180, -90, -120]) as f64;
+    // Later: any multiple of 10° from 30° up in size (cos and sin of half of it to 3 places).
+    let theta = if rng.nice() {
+        rng.pick(&[60i64, 90, 120, 180, -90, -120])
+    } else {
+        rng.pick(&[-1, 1]) * rng.int(3, 18) * 10
+    } as f64;
     let u = unit(axis);
     let len = length(axis);
     let want = quat_of(u, theta).to_array();
@@ -362,7 +367,13 @@ fn predict(rng: &mut Rng) -> Exercise {
 
 fn axis_angle(rng: &mut Rng) -> Exercise {
     let axis = rng.pick(&AXES);
-    let theta = rng.pick(&[60i64, 90, 120, 180, 240, 270]) as f64;
+    // Later: any multiple of 10° from 60° to 300°. Below 60° the vector part, shown to three
+    // places, is too short to give û within 0.01.
+    let theta = if rng.nice() {
+        rng.pick(&[60i64, 90, 120, 180, 240, 270])
+    } else {
+        rng.int(6, 30) * 10
+    } as f64;
     let u = unit(axis);
     let q = quat_of(u, theta);
     let target = q;

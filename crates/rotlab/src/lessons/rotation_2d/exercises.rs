@@ -33,6 +33,12 @@ const ANGLES: [i64; 14] = [
     30, 45, 60, 90, 120, 135, 150, 180, -30, -45, -60, -90, -120, -150,
 ];
 
+/// The mirror in the line through the origin at `phi` degrees: [[cos 2φ, sin 2φ], [sin 2φ, −cos 2φ]].
+fn mirror(phi: f64) -> Mat2<f64> {
+    let (s, c) = (2.0 * phi).to_radians().sin_cos();
+    Mat2::from_rows([[c, s], [s, -c]])
+}
+
 fn about_z(deg: f64) -> Quat<f64> {
     Quat::from_unit_axis_angle(Vec3::new(0.0, 0.0, 1.0), deg.to_radians())
 }
@@ -91,7 +97,7 @@ fn read_angle_mistakes(theta: f64, typed: &str, cos: &str, sin: &str) -> Vec<Mis
 }
 
 fn read_angle(rng: &mut Rng) -> Exercise {
-    let theta = rng.pick(&ANGLES) as f64;
+    let theta = rng.angle(&ANGLES, 1) as f64;
     let m = Mat2::from_angle(theta.to_radians());
     Exercise {
         question: "This matrix turns the plane about the origin. By what angle θ (in degrees, \
@@ -150,20 +156,43 @@ fn read_angle(rng: &mut Rng) -> Exercise {
 fn drag_to_matrix(rng: &mut Rng) -> Exercise {
     // A rotation most of the time; sometimes a shear or a mirror, so the columns are not
     // always a turned pair.
+    // Later exercises: turns by any multiple of 3°, shears along x or y by a multiple of ¼,
+    // mirrors in a line at a multiple of 15° (the tips snap to 0.05).
     let (m, what) = match rng.below(4) {
-        0 => {
+        0 if rng.nice() => {
             let k = rng.pick(&[-1.0, -0.5, 0.5, 1.0]);
             (
                 Mat2::from_rows([[1.0, k], [0.0, 1.0]]),
                 format!("a shear along x by {k}"),
             )
         }
-        1 => (
+        0 => {
+            let k = rng.nonzero(-4, 4) as f64 / 4.0;
+            if rng.below(2) == 0 {
+                (
+                    Mat2::from_rows([[1.0, k], [0.0, 1.0]]),
+                    format!("a shear along x by {k}"),
+                )
+            } else {
+                (
+                    Mat2::from_rows([[1.0, 0.0], [k, 1.0]]),
+                    format!("a shear along y by {k}"),
+                )
+            }
+        }
+        1 if rng.nice() => (
             Mat2::from_rows([[-1.0, 0.0], [0.0, 1.0]]),
             "the mirror in the y axis".to_owned(),
         ),
+        1 => {
+            let phi = rng.int(0, 11) * 15;
+            (
+                mirror(phi as f64),
+                format!("the mirror in the line at {phi}°"),
+            )
+        }
         _ => {
-            let theta = rng.pick(&ANGLES) as f64;
+            let theta = rng.angle(&ANGLES, 3) as f64;
             (Mat2::from_angle(theta.to_radians()), format!("R({theta}°)"))
         }
     };
@@ -211,7 +240,7 @@ fn drag_to_matrix(rng: &mut Rng) -> Exercise {
 }
 
 fn build_matrix(rng: &mut Rng) -> Exercise {
-    let theta = rng.pick(&ANGLES) as f64;
+    let theta = rng.angle(&ANGLES, 1) as f64;
     let m = Mat2::from_angle(theta.to_radians());
     let (x, y) = ([m.get(0, 0), m.get(1, 0)], [m.get(0, 1), m.get(1, 1)]);
     Exercise {
@@ -278,7 +307,7 @@ fn classify(rng: &mut Rng) -> Exercise {
     let which = rng.below(3);
     let (m, why) = match which {
         0 => {
-            let theta = rng.pick(&ANGLES) as f64;
+            let theta = rng.angle(&ANGLES, 1) as f64;
             (
                 Mat2::from_angle(theta.to_radians()),
                 format!("R({theta}°): orthonormal columns and det = +1."),
@@ -286,10 +315,13 @@ fn classify(rng: &mut Rng) -> Exercise {
         }
         1 => {
             // The mirror in the line at angle φ: [[cos 2φ, sin 2φ], [sin 2φ, −cos 2φ]].
-            let phi = rng.pick(&[0i64, 30, 45, 60, 90, 135]) as f64;
-            let (s, c) = (2.0 * phi).to_radians().sin_cos();
+            let phi = if rng.nice() {
+                rng.pick(&[0i64, 30, 45, 60, 90, 135])
+            } else {
+                rng.int(0, 179)
+            } as f64;
             (
-                Mat2::from_rows([[c, s], [s, -c]]),
+                mirror(phi),
                 format!(
                     "the mirror in the line at {phi}°: orthonormal columns but det = −1 (it turns \
                      the letter F over)."
@@ -297,7 +329,11 @@ fn classify(rng: &mut Rng) -> Exercise {
             )
         }
         _ => {
-            let k = rng.pick(&[-1.0, -0.5, 0.5, 1.0, 2.0]);
+            let k = if rng.nice() {
+                rng.pick(&[-1.0, -0.5, 0.5, 1.0, 2.0])
+            } else {
+                rng.nonzero(-8, 8) as f64 / 4.0
+            };
             let (m, along) = if rng.below(2) == 0 {
                 (Mat2::from_rows([[1.0, k], [0.0, 1.0]]), "x")
             } else {
