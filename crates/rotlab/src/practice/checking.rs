@@ -1,8 +1,8 @@
 //! Helpers the kinds check and explain answers with.
 
-use rotmath::Quat;
+use rotmath::{Mat3, Quat};
 
-use super::{Answer, Ghost, Verdict};
+use super::{Answer, Ghost, Input, Verdict};
 use crate::widgets;
 
 /// An angle difference brought into (−180°, 180°].
@@ -141,4 +141,51 @@ pub fn mistake_made(
             init.join(", ")
         ),
     }))
+}
+
+/// The three inputs of a 3×3 matrix typed row by row.
+#[must_use]
+pub fn matrix_inputs() -> Vec<Input> {
+    ["row 1", "row 2", "row 3"]
+        .into_iter()
+        .map(|label| Input::Numbers { label, count: 3 })
+        .collect()
+}
+
+/// A matrix typed in [`matrix_inputs`], row by row: nine numbers.
+#[must_use]
+pub fn typed_matrix(ans: &[Answer]) -> Vec<f64> {
+    ans.iter()
+        .take(3)
+        .flat_map(|a| a.numbers().to_vec())
+        .collect()
+}
+
+/// `m`'s nine entries, row by row, as [`typed_matrix`] reads an answer.
+#[must_use]
+pub fn row_major(m: &Mat3<f64>) -> Vec<f64> {
+    (0..3)
+        .flat_map(|r| (0..3).map(move |c| m.get(r, c)))
+        .collect()
+}
+
+/// Which entries of the typed matrix `typed` differ from `want` (both row by row) by more than
+/// `tol`: "row 2, column 3", or "rows 1 and 2" style when whole rows are wrong.
+#[must_use]
+pub fn wrong_cells(typed: &[f64], want: &[f64], tol: f64) -> String {
+    let bad: Vec<(usize, usize)> = (0..9)
+        .filter(|&i| (typed[i] - want[i]).abs() > tol)
+        .map(|i| (i / 3 + 1, i % 3 + 1))
+        .collect();
+    match bad.as_slice() {
+        [] => "none".to_owned(),
+        [(r, c)] => format!("the entry in row {r}, column {c}"),
+        _ => format!(
+            "the entries at {}",
+            bad.iter()
+                .map(|(r, c)| format!("({r}, {c})"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
 }

@@ -363,7 +363,7 @@ fn progress_is_counted_remembered_and_cleared() {
     click(&mut h, "Check");
     assert!(has_label(
         &h,
-        "§2.1  1 tried, 1 first time, 0 of 5 mastered"
+        "§2.1  1 tried, 1 first time, 0 of 6 mastered"
     ));
     // The next exercise, wrong first: tried, not first time.
     click(&mut h, "Next exercise");
@@ -379,7 +379,7 @@ fn progress_is_counted_remembered_and_cleared() {
     click(&mut h, "Check");
     assert!(has_label(
         &h,
-        "§2.1  2 tried, 1 first time, 0 of 5 mastered"
+        "§2.1  2 tried, 1 first time, 0 of 6 mastered"
     ));
     let stored: serde_json::Value = serde_json::from_str(&h.state().stored()).unwrap();
     assert_eq!(
@@ -390,7 +390,7 @@ fn progress_is_counted_remembered_and_cleared() {
     h.run();
     assert!(has_label(
         &h,
-        "§2.1  0 tried, 0 first time, 0 of 5 mastered"
+        "§2.1  0 tried, 0 first time, 0 of 6 mastered"
     ));
 }
 
@@ -426,7 +426,7 @@ fn three_right_in_a_row_master_a_kind_and_review_serves_what_is_due() {
     assert!(has_label_containing(&h, "Mastered: the last 3 right"));
     assert!(has_label(
         &h,
-        "§2.1  3 tried, 3 first time, 1 of 5 mastered"
+        "§2.1  3 tried, 3 first time, 1 of 6 mastered"
     ));
     // Checking the same exercise again after a reload or a link counts nothing.
     h.state_mut()
@@ -435,7 +435,7 @@ fn three_right_in_a_row_master_a_kind_and_review_serves_what_is_due() {
     answer(&mut h, number, 5.0);
     assert!(has_label(
         &h,
-        "§2.1  3 tried, 3 first time, 1 of 5 mastered"
+        "§2.1  3 tried, 3 first time, 1 of 6 mastered"
     ));
     // Review: kind 0 is not due for 8 checks; the first kind not started comes first.
     click(&mut h, "Review");
@@ -454,7 +454,7 @@ fn three_right_in_a_row_master_a_kind_and_review_serves_what_is_due() {
     assert!(has_label_containing(&h, "Practising: 0 right in a row"));
     assert!(has_label(
         &h,
-        "§2.1  4 tried, 3 first time, 0 of 5 mastered"
+        "§2.1  4 tried, 3 first time, 0 of 6 mastered"
     ));
     let stored: serde_json::Value = serde_json::from_str(&h.state().stored()).unwrap();
     assert_eq!(stored["practice"]["rotation-2d"]["kinds"]["0"]["streak"], 0);
@@ -462,7 +462,7 @@ fn three_right_in_a_row_master_a_kind_and_review_serves_what_is_due() {
     h.run();
     assert!(has_label(
         &h,
-        "§2.1  0 tried, 0 first time, 0 of 5 mastered"
+        "§2.1  0 tried, 0 first time, 0 of 6 mastered"
     ));
 }
 
@@ -582,7 +582,7 @@ fn a_solution_seen_first_or_tips_never_moved_are_not_right_the_first_time() {
     assert!(has_label_containing(&h, "Right."));
     assert!(has_label(
         &h,
-        "§2.1  1 tried, 0 first time, 0 of 5 mastered"
+        "§2.1  1 tried, 0 first time, 0 of 6 mastered"
     ));
     // The drag exercise checked before any tip moved: no try at all.
     let mut h = app("#rotation-2d?v=1&practice.kind=1", DESKTOP, false);
@@ -593,7 +593,7 @@ fn a_solution_seen_first_or_tips_never_moved_are_not_right_the_first_time() {
     ));
     assert!(has_label(
         &h,
-        "§2.1  0 tried, 0 first time, 0 of 5 mastered"
+        "§2.1  0 tried, 0 first time, 0 of 6 mastered"
     ));
 }
 

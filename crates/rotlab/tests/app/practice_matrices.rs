@@ -572,6 +572,122 @@ fn gimbal_leave_the_lock() {
 // ---------------------------------------------------------------------------------------------
 // On a phone: every kind, with its hint and solution open, stays inside the window
 
+/// A matrix typed row by row, as three answers.
+fn rows(m: DMat3) -> Vec<Answer> {
+    (0..3).map(|r| numbers(&m.row(r).to_array())).collect()
+}
+
+fn kind_named(lesson: &str, name: &str) -> usize {
+    kinds(lesson)
+        .iter()
+        .position(|k| k.name == name)
+        .unwrap_or_else(|| panic!("{lesson} has no kind {name:?}"))
+}
+
+#[test]
+fn basis_a_then_b() {
+    for ex in each("basis-3d", kind_named("basis-3d", "A then B")) {
+        let p = params(&ex);
+        let a = glam_rot_axis(p["a"].chars().next().unwrap(), num(&p, "alpha"));
+        let b = glam_rot_axis(p["b"].chars().next().unwrap(), num(&p, "beta"));
+        // What is shown is what is composed.
+        assert!(
+            given_matrix(&ex, 0).abs_diff_eq(a, 1e-12),
+            "[{}] A",
+            ex.summary
+        );
+        assert!(
+            given_matrix(&ex, 1).abs_diff_eq(b, 1e-12),
+            "[{}] B",
+            ex.summary
+        );
+        assert_right(&ex, &rows(b * a));
+        assert_refused(&ex, &rows(a * b), "That is A B");
+        assert_refused(&ex, &rows((b * a).transpose()), "(B A)^T");
+        let mut near = b * a;
+        near.z_axis.x += 0.1;
+        assert_refused(&ex, &rows(near), "row 1, column 3");
+    }
+}
+
+#[test]
+fn basis_the_inverse() {
+    for ex in each("basis-3d", kind_named("basis-3d", "the inverse")) {
+        let p = params(&ex);
+        let (ax, bx) = (
+            p["a"].chars().next().unwrap(),
+            p["b"].chars().next().unwrap(),
+        );
+        let (alpha, beta) = (num(&p, "alpha"), num(&p, "beta"));
+        let r = glam_rot_axis(ax, alpha) * glam_rot_axis(bx, beta);
+        assert!(
+            given_matrix(&ex, 0).abs_diff_eq(r, 1e-12),
+            "[{}] R",
+            ex.summary
+        );
+        assert_right(&ex, &rows(r.inverse()));
+        assert_refused(&ex, &rows(r), "R itself");
+        assert_refused(&ex, &rows(-r), "−R");
+        let same_order = glam_rot_axis(ax, -alpha) * glam_rot_axis(bx, -beta);
+        assert_refused(&ex, &rows(same_order), "backwards");
+    }
+}
+
+#[test]
+fn rotation_2d_coordinates_in_turned_axes() {
+    for ex in each(
+        "rotation-2d",
+        kind_named("rotation-2d", "coordinates in turned axes"),
+    ) {
+        let p = params(&ex);
+        let theta = num(&p, "theta").to_radians();
+        let w = nums(&p, "w");
+        let w = glam::DVec2::new(w[0], w[1]);
+        // The turned axes, and w's components along them: dot products, by hand.
+        let (x1, y1) = (
+            glam::DVec2::new(theta.cos(), theta.sin()),
+            glam::DVec2::new(-theta.sin(), theta.cos()),
+        );
+        let want = [w.dot(x1), w.dot(y1)];
+        assert_right(&ex, &[numbers(&want)]);
+        let active = glam::DMat2::from_angle(theta) * w;
+        if (active - glam::DVec2::from(want)).length() > 0.01 {
+            assert_refused(&ex, &[numbers(&active.to_array())], "active reading");
+        }
+        assert_refused(&ex, &[numbers(&w.to_array())], "old axes");
+    }
+}
+
+#[test]
+fn gimbal_angles_at_a_lock() {
+    for ex in each("gimbal-lock", kind_named("gimbal-lock", "angles at a lock")) {
+        let p = params(&ex);
+        let order = p["order"].clone();
+        let t = nums(&p, "angles");
+        let q = glam_quat(&order, true, &t);
+        assert!(
+            given_matrix(&ex, 0).abs_diff_eq(DMat3::from_quat(q), 1e-12),
+            "[{}] shows the locked matrix",
+            ex.summary
+        );
+        let (u0, u2) = outer_axes(&order, &t);
+        assert!(u0.cross(u2).length() < 1e-12, "[{}] locked", ex.summary);
+        // Any triple of the family: t1 moved by s, t3 by ∓s as the axes point.
+        let s = if u0.dot(u2) > 0.0 { -1.0 } else { 1.0 };
+        for shift in [0.0, 25.0, -70.0] {
+            assert_right(&ex, &[numbers(&[t[0] + shift, t[1], t[2] + s * shift])]);
+        }
+        // The same t2, but the coupled angle 10° off.
+        assert_refused(&ex, &[numbers(&[t[0] + 10.0, t[1], t[2]])], "only");
+        // Off the lock altogether.
+        assert_refused(
+            &ex,
+            &[numbers(&[t[0], t[1] + 30.0, t[2]])],
+            "not a lock value",
+        );
+    }
+}
+
 #[test]
 fn every_kind_fits_a_phone() {
     let width = 320.0;

@@ -61,7 +61,6 @@ fn numbers(v: Vec<f64>) -> Answer {
     Answer::Numbers(v)
 }
 
-/// The index of the choice whose text is `text`.
 /// A quaternion as the page writes it, `w + xi − yj + (√2/2)k`, read back term by term.
 fn quat_from_text(text: &str) -> DQuat {
     let mut q = [0.0; 4];
@@ -88,6 +87,7 @@ fn quat_from_text(text: &str) -> DQuat {
     DQuat::from_xyzw(q[1], q[2], q[3], q[0])
 }
 
+/// The index of the choice whose text is `text`.
 fn choice(ex: &Exercise, text: &str) -> Answer {
     let Input::Choice { options, .. } = &ex.inputs[0] else {
         panic!("{}: not a choice", ex.summary)
@@ -356,6 +356,152 @@ fn rotating_vectors_axis_and_angle() {
             assert!(v.message.contains("The same rotation"), "{}", v.message);
         }
         refused(ex, &[a(axis), deg(theta / 2.0)], "That is θ/2");
+    });
+}
+
+/// The quaternions shown as `name = …`, read back.
+fn shown_quat(ex: &Exercise, name: &str) -> DQuat {
+    let prefix = format!("{name} = ");
+    let text = ex
+        .given
+        .iter()
+        .find_map(|g| match g {
+            rotlab::practice::Given::Math(m) => m.strip_prefix(&prefix).map(str::to_owned),
+            _ => None,
+        })
+        .unwrap_or_else(|| panic!("{}: no {name} shown", ex.summary));
+    quat_from_text(&text)
+}
+
+/// A matrix typed row by row, as three answers.
+fn rows(m: glam::DMat3) -> Vec<Answer> {
+    (0..3)
+        .map(|r| numbers(m.row(r).to_array().to_vec()))
+        .collect()
+}
+
+fn close_quat(a: DQuat, b: DQuat) -> bool {
+    (a - b).length() < 0.002 || (a + b).length() < 0.002
+}
+
+#[test]
+fn rotating_vectors_q1_then_q2() {
+    each("rotating-vectors", "q₁ then q₂", |ex, p| {
+        let turn = |axis: &str, angle: &str| {
+            DQuat::from_axis_angle(vec3(&nums(&p[axis])), num(p, angle).to_radians())
+        };
+        let (q1, q2) = (turn("axis1", "angle1"), turn("axis2", "angle2"));
+        assert!(
+            close_quat(shown_quat(ex, "q₁"), q1),
+            "{}: q₁ shown",
+            ex.summary
+        );
+        assert!(
+            close_quat(shown_quat(ex, "q₂"), q2),
+            "{}: q₂ shown",
+            ex.summary
+        );
+        accepted(ex, &[numbers(wxyz(q2 * q1))]);
+        accepted(ex, &[numbers(wxyz(-(q2 * q1)))]);
+        refused(ex, &[numbers(wxyz(q1 * q2))], "That is q₁ q₂");
+        // Turning a vector by the answer is turning it by q₁, then by q₂.
+        let v = DVec3::new(0.3, -1.2, 2.0);
+        assert!(((q2 * q1) * v - q2 * (q1 * v)).length() < 1e-12);
+    });
+}
+
+#[test]
+fn rotating_vectors_q_and_matrix() {
+    each("rotating-vectors", "q ↔ matrix", |ex, p| {
+        let q = DQuat::from_axis_angle(
+            vec3(&nums(&p["axis"])).normalize(),
+            num(p, "angle").to_radians(),
+        );
+        let m = glam::DMat3::from_quat(q);
+        match p["direction"].as_str() {
+            "to-matrix" => {
+                assert!(
+                    close_quat(shown_quat(ex, "q"), q),
+                    "{}: q shown",
+                    ex.summary
+                );
+                accepted(ex, &rows(m));
+                // At 180° M is symmetric: its transpose is the answer itself.
+                if !m.abs_diff_eq(m.transpose(), 1e-9) {
+                    refused(ex, &rows(m.transpose()), "matrix of q*");
+                }
+            }
+            "to-quat" => {
+                let shown = ex.given.iter().find_map(|g| match g {
+                    rotlab::practice::Given::Matrix3(m) => Some(glam::DMat3::from(*m)),
+                    _ => None,
+                });
+                assert!(
+                    shown.unwrap().abs_diff_eq(m, 1e-12),
+                    "{}: M shown",
+                    ex.summary
+                );
+                accepted(ex, &[numbers(wxyz(q))]);
+                accepted(ex, &[numbers(wxyz(-q))]);
+                // At 180° (w = 0) q* = −q, the same rotation.
+                if q.w.abs() > 1e-9 {
+                    refused(ex, &[numbers(wxyz(q.conjugate()))], "That is q*");
+                }
+                // w last: unless that happens to be ±q, as at (1, −1, 1) and −120°.
+                let w_last = DQuat::from_xyzw(q.y, q.z, q.w, q.x);
+                if !close_quat(w_last, q) {
+                    refused(ex, &[numbers(vec![q.x, q.y, q.z, q.w])], "w first");
+                }
+            }
+            other => panic!("unknown direction {other}"),
+        }
+    });
+}
+
+#[test]
+fn rotating_vectors_axis_angle_to_matrix() {
+    each("rotating-vectors", "axis–angle → matrix", |ex, p| {
+        let u = vec3(&nums(&p["axis"])).normalize();
+        let theta = num(p, "angle").to_radians();
+        let m = glam::DMat3::from_axis_angle(u, theta);
+        accepted(ex, &rows(m));
+        refused(ex, &rows(m.transpose()), "−θ");
+        refused(
+            ex,
+            &rows(glam::DMat3::from_axis_angle(u, theta / 2.0)),
+            "θ/2",
+        );
+        assert!((m * u - u).length() < 1e-12, "the axis stays");
+    });
+}
+
+#[test]
+fn rotating_vectors_two_steps() {
+    each("rotating-vectors", "q p, then (q p) q*", |ex, p| {
+        let q = DQuat::from_axis_angle(vec3(&nums(&p["axis"])), num(p, "angle").to_radians());
+        let v = vec3(&nums(&p["v"]));
+        let pure = DQuat::from_xyzw(v.x, v.y, v.z, 0.0);
+        let (step1, step2) = (q * pure, q * pure * q.conjugate());
+        assert!(step2.w.abs() < 1e-12 && (step2.xyz() - q * v).length() < 1e-12);
+        accepted(ex, &[numbers(wxyz(step1)), numbers(wxyz(step2))]);
+        refused(
+            ex,
+            &[numbers(wxyz(pure * q)), numbers(wxyz(step2))],
+            "p q, the other order",
+        );
+        // A slip in step 1, carried through correctly: step 2 is said to follow.
+        let mut slip = step1;
+        slip.w += 1.0;
+        refused(
+            ex,
+            &[numbers(wxyz(slip)), numbers(wxyz(slip * q.conjugate()))],
+            "follows from your step 1",
+        );
+        refused(
+            ex,
+            &[numbers(wxyz(step1)), numbers(wxyz(step1 * q))],
+            "not by its conjugate",
+        );
     });
 }
 

@@ -121,3 +121,56 @@ fn practice_wrong_answer_and_solution() {
     }
     results.unwrap();
 }
+
+/// The kinds answered in several fields: a matrix row by row ("A then B", on a phone too), and
+/// q p q* in two steps, the second carried on from a wrong first one.
+#[test]
+fn practice_answered_row_by_row_and_step_by_step() {
+    use egui_kittest::kittest::{NodeT, Queryable};
+    let mut results = egui_kittest::SnapshotResults::new();
+    let views = [
+        (
+            "basis-3d",
+            3,
+            DESKTOP,
+            ["0, 0, 1", "0, 1, 0", "-1, 0, 0"].as_slice(),
+            "a-then-b",
+        ),
+        (
+            "basis-3d",
+            3,
+            PHONE,
+            ["0, 0, 1", "0, 1, 0", "-1, 0, 0"].as_slice(),
+            "a-then-b-phone",
+        ),
+        (
+            "rotating-vectors",
+            6,
+            DESKTOP,
+            ["1, 0, 0, 1", "0, 1, 1, 1"].as_slice(),
+            "two-steps",
+        ),
+    ];
+    for (id, kind, size, answers, name) in views {
+        let mut h = app(&format!("#{id}?v=1&practice.kind={kind}"), size, false);
+        let fields: Vec<_> = h
+            .query_all_by_role(egui::accesskit::Role::TextInput)
+            .map(|n| n.accesskit_node().id())
+            .collect();
+        assert_eq!(fields.len(), answers.len(), "{id}: one text box per input");
+        for (field, text) in fields.into_iter().zip(answers) {
+            h.get_by(|n| n.id() == field).set_text_value_accesskit(text);
+            h.run();
+        }
+        h.get_by_label("Check").scroll_to_me();
+        h.run();
+        h.get_by_label("Check").click();
+        h.run();
+        assert!(
+            h.query_by_label_contains("Not yet.").is_some(),
+            "{id}: the feedback is shown"
+        );
+        results.add(h.try_snapshot_options(format!("practice-{name}"), &snapshot_options()));
+    }
+    results.unwrap();
+}

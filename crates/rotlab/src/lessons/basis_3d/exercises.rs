@@ -1,6 +1,7 @@
 //! Practice for §2.2, basis vectors in three dimensions: the columns of R_x, R_y and R_z are
 //! the images of the basis vectors. Fill in a missing column, send a vector through a matrix,
-//! and read the axis and the angle back from a matrix.
+//! read the axis and the angle back from a matrix, compose two turns ("A then B" is B A) and
+//! undo one (R⁻¹ = Rᵀ).
 
 use crate::practice::*;
 use crate::widgets::fmt;
@@ -18,6 +19,14 @@ pub const KINDS: &[Kind] = &[
     Kind {
         name: "which axis and angle?",
         generate: axis_and_angle,
+    },
+    Kind {
+        name: "A then B",
+        generate: a_then_b,
+    },
+    Kind {
+        name: "the inverse",
+        generate: inverse,
     },
 ];
 
@@ -363,5 +372,164 @@ fn axis_and_angle(rng: &mut Rng) -> Exercise {
             (target, yours)
         })),
         summary: format!("axis={a} theta={theta}"),
+    }
+}
+
+/// Two turns about different coordinate axes, `(axis, degrees)` each, whose products in the two
+/// orders differ: the order is what the composing kinds are about.
+fn two_turns(rng: &mut Rng) -> ((Axis, f64), (Axis, f64)) {
+    loop {
+        let a = rng.below(3);
+        let b = (a + 1 + rng.below(2)) % 3;
+        let (first, second) = ((Axis::ALL[a], angle(rng)), (Axis::ALL[b], angle(rng)));
+        let (ma, mb) = (rotation(first.0, first.1), rotation(second.0, second.1));
+        if !close(
+            &row_major(&ma.mul_mat3(&mb)),
+            &row_major(&mb.mul_mat3(&ma)),
+            0.05,
+        ) {
+            return (first, second);
+        }
+    }
+}
+
+/// "R_x(30°)" for a turn.
+fn turn_name((axis, deg): (Axis, f64)) -> String {
+    format!("R_{}({}°)", name(axis), fmt(deg))
+}
+
+fn a_then_b(rng: &mut Rng) -> Exercise {
+    let (a, b) = two_turns(rng);
+    let (ma, mb) = (rotation(a.0, a.1), rotation(b.0, b.1));
+    let want = row_major(&mb.mul_mat3(&ma));
+    let (an, bn) = (turn_name(a), turn_name(b));
+    let mistakes = vec![
+        Mistake {
+            name: "the other order",
+            answer: row_major(&ma.mul_mat3(&mb)),
+            message: "That is A B: B first, then A. \"A then B\" sends v to A v, then to \
+                      B (A v) = (B A) v: the turn made first stands on the right."
+                .to_owned(),
+        },
+        Mistake {
+            name: "the transpose",
+            answer: row_major(&mb.mul_mat3(&ma).transpose()),
+            message: "That is (B A)^T: its rows are the columns of B A. Entry (i, j) of B A is \
+                      row i of B dotted with column j of A."
+                .to_owned(),
+        },
+        Mistake {
+            name: "B alone",
+            answer: row_major(&mb),
+            message: format!("That is B = {bn} alone: A comes first."),
+        },
+        Mistake {
+            name: "A alone",
+            answer: row_major(&ma),
+            message: format!("That is A = {an} alone: B follows it."),
+        },
+    ];
+    Exercise {
+        question: format!(
+            "A = {an} and B = {bn} are below. A body is turned first by A, then by B (both about \
+             the fixed axes x0, y0, z0). Which one matrix M does both? Type it row by row."
+        ),
+        given: vec![
+            Given::Math(format!("A = {an}:")),
+            Given::Matrix3(ma),
+            Given::Math(format!("B = {bn}:")),
+            Given::Matrix3(mb),
+        ],
+        inputs: matrix_inputs(),
+        tolerance: "within 0.005 per entry".to_owned(),
+        hint: "A point v goes to A v, then to B (A v). Which product is that one matrix?"
+            .to_owned(),
+        solution: vec![
+            "v → A v → B (A v) = (B A) v: M = B A, the first turn on the right.".to_owned(),
+            format!(
+                "Entry (i, j) of B A is row i of B dotted with column j of A: M's rows are ({}), \
+                 ({}) and ({}).",
+                list(&want[0..3]),
+                list(&want[3..6]),
+                list(&want[6..9])
+            ),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let g = typed_matrix(ans);
+            if close(&g, &want, TOL) {
+                return Verdict::right("M = B A: the turn made first stands on the right.");
+            }
+            let same = |g: &[f64], m: &[f64]| close(g, m, TOL);
+            if let Some(v) = mistake_made(&g, &mistakes, same, "these angles") {
+                return v;
+            }
+            Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, TOL)))
+        }),
+        ghost: None,
+        summary: format!("a={} alpha={} b={} beta={}", name(a.0), a.1, name(b.0), b.1),
+    }
+}
+
+fn inverse(rng: &mut Rng) -> Exercise {
+    let (a, b) = two_turns(rng);
+    let (ma, mb) = (rotation(a.0, a.1), rotation(b.0, b.1));
+    let r = ma.mul_mat3(&mb);
+    let want = row_major(&r.transpose());
+    let (an, bn) = (turn_name(a), turn_name(b));
+    let (an_back, bn_back) = (turn_name((a.0, -a.1)), turn_name((b.0, -b.1)));
+    let mistakes = vec![
+        Mistake {
+            name: "R itself",
+            answer: row_major(&r),
+            message: "That is R itself: R⁻¹ undoes it, R⁻¹ R = I.".to_owned(),
+        },
+        Mistake {
+            name: "every entry negated",
+            answer: row_major(&r).iter().map(|x| -x).collect(),
+            message: "That is −R, every entry negated: −R is not even a rotation (its \
+                      determinant is −1). For a rotation R⁻¹ = R^T."
+                .to_owned(),
+        },
+        Mistake {
+            name: "the factors undone in the same order",
+            answer: row_major(&rotation(a.0, -a.1).mul_mat3(&rotation(b.0, -b.1))),
+            message: format!(
+                "That is {an_back}·{bn_back}: each factor undone, but in the same order. \
+                 Undoing goes backwards: (A B)⁻¹ = B⁻¹ A⁻¹ = {bn_back}·{an_back}."
+            ),
+        },
+    ];
+    Exercise {
+        question: format!(
+            "R = {an}·{bn} is below. Type R⁻¹, the matrix that undoes it, row by row."
+        ),
+        given: vec![Given::Matrix3(r)],
+        inputs: matrix_inputs(),
+        tolerance: "within 0.005 per entry".to_owned(),
+        hint: "A rotation's columns are orthonormal, so R^T R = I: no elimination needed."
+            .to_owned(),
+        solution: vec![
+            "R's columns are unit vectors at right angles, so R^T R = I and R⁻¹ = R^T.".to_owned(),
+            format!(
+                "R^T's rows are R's columns: ({}), ({}) and ({}).",
+                list(&want[0..3]),
+                list(&want[3..6]),
+                list(&want[6..9])
+            ),
+            format!("It is also {bn_back}·{an_back}: undoing B after A, backwards."),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let g = typed_matrix(ans);
+            if close(&g, &want, TOL) {
+                return Verdict::right("R⁻¹ = R^T: the rows of R⁻¹ are the columns of R.");
+            }
+            let same = |g: &[f64], m: &[f64]| close(g, m, TOL);
+            if let Some(v) = mistake_made(&g, &mistakes, same, "these angles") {
+                return v;
+            }
+            Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, TOL)))
+        }),
+        ghost: None,
+        summary: format!("a={} alpha={} b={} beta={}", name(a.0), a.1, name(b.0), b.1),
     }
 }

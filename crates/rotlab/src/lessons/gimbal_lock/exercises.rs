@@ -19,6 +19,10 @@ pub const KINDS: &[Kind] = &[
         name: "leave the lock",
         generate: leave_lock,
     },
+    Kind {
+        name: "angles at a lock",
+        generate: angles_at_lock,
+    },
 ];
 
 /// Outer angles.
@@ -456,5 +460,95 @@ fn leave_lock(rng: &mut Rng) -> Exercise {
             "order={order} start={},{},{} target={},{},{}",
             start[0], start[1], start[2], want[0], want[1], want[2]
         ),
+    }
+}
+
+/// Read angles back from a matrix at a lock: any triple of the family is right, since every
+/// one of them gives this matrix.
+fn angles_at_lock(rng: &mut Rng) -> Exercise {
+    let order = EulerOrder::ALL[rng.below(EulerOrder::ALL.len())];
+    let lock = if order.is_proper() {
+        rng.pick(&[0i64, 180])
+    } else {
+        rng.pick(&[90i64, -90])
+    } as f64;
+    let made = [rng.pick(&OUTER) as f64, lock, rng.pick(&OUTER) as f64];
+    let target = euler_quat(order, Frame::Intrinsic, &made);
+    let m = target.to_mat3();
+    let an = analyze(order, &made);
+    let sum = an.coupled_sum.unwrap_or(true);
+    let (op, coupled) = if sum {
+        ("t1 + t3", made[0] + made[2])
+    } else {
+        ("t1 − t3", made[0] - made[2])
+    };
+    let [l0, l1, l2] = order.axes().map(|a| a.letter());
+    let family = if sum {
+        "(t1 + s, t2, t3 − s)"
+    } else {
+        "(t1 + s, t2, t3 + s)"
+    };
+    Exercise {
+        question: format!(
+            "This matrix is intrinsic {order}, R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3), at a gimbal \
+             lock. Give angles t1, t2, t3 (degrees) that make it. (Any that make it count.)"
+        ),
+        given: vec![Given::Matrix3(m)],
+        inputs: vec![Input::Numbers {
+            label: "t1, t2, t3 in degrees",
+            count: 3,
+        }],
+        tolerance: "the same rotation within 0.5°".to_owned(),
+        hint: format!(
+            "The middle angle is at a lock value ({}); there only {op} shows in the matrix, so \
+             choose t3 = 0 and read t1 from the entries that are left.",
+            lock_values(order)
+        ),
+        solution: vec![
+            format!(
+                "At the lock the axes of t1 and t3 line up: only {op} matters, and it is {}°.",
+                fmt(wrap_deg(coupled))
+            ),
+            format!(
+                "t2 = {}°; with t3 = 0, t1 = {}°. Every {family} gives the same matrix.",
+                fmt(lock),
+                fmt(wrap_deg(coupled))
+            ),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let g = a[0].numbers();
+            let yours = euler_quat(order, Frame::Intrinsic, g);
+            let off = off_deg(yours, target);
+            if off <= 0.5 {
+                return Verdict::right(format!(
+                    "It makes this matrix. So does every {family}: at the lock only {op} = {}° \
+                     shows.",
+                    fmt(wrap_deg(coupled))
+                ));
+            }
+            if lock_margin(order, g[1]) >= 0.5 {
+                return Verdict::wrong(format!(
+                    "t2 = {}° is not a lock value of {order} ({}), and the matrix is at a lock.",
+                    fmt(g[1]),
+                    lock_values(order)
+                ));
+            }
+            let theirs = if sum { g[0] + g[2] } else { g[0] - g[2] };
+            if (nearest_lock(order, g[1]) - lock).abs() < 0.5 {
+                return Verdict::wrong(format!(
+                    "t2 is right, but {op} = {}° in yours and {}° in the matrix: at the lock only \
+                     {op} shows.",
+                    fmt(wrap_deg(theirs)),
+                    fmt(wrap_deg(coupled))
+                ));
+            }
+            Verdict::wrong(format!(
+                "A lock, but the other one: t2 = {}° here. Your angles give a rotation {off:.1}° \
+                 away.",
+                fmt(lock)
+            ))
+        }),
+        ghost: None,
+        summary: format!("order={order} angles={},{},{}", made[0], made[1], made[2]),
     }
 }

@@ -1,5 +1,7 @@
 //! Practice for §3.4, rotating a vector with q p q*: build the quaternion of a turn, predict
-//! where q p q* sends a vector, and read the axis and angle back out of a quaternion.
+//! where q p q* sends a vector, read the axis and angle back out of a quaternion, compose two
+//! turns (q₁ then q₂ is q₂ q₁), go between q and its matrix both ways, build a matrix from an
+//! axis and an angle (Rodrigues), and work q p q* in two checked steps.
 
 use crate::practice::*;
 use rotmath::{Quat, Vec3};
@@ -16,6 +18,22 @@ pub const KINDS: &[Kind] = &[
     Kind {
         name: "axis and angle of q",
         generate: axis_angle,
+    },
+    Kind {
+        name: "q₁ then q₂",
+        generate: q1_then_q2,
+    },
+    Kind {
+        name: "q ↔ matrix",
+        generate: quat_and_matrix,
+    },
+    Kind {
+        name: "axis–angle → matrix",
+        generate: rodrigues,
+    },
+    Kind {
+        name: "q p, then (q p) q*",
+        generate: two_steps,
     },
 ];
 
@@ -494,5 +512,405 @@ fn axis_angle(rng: &mut Rng) -> Exercise {
             (target, yours)
         })),
         summary: format!("axis={} angle={theta}", plain(&axis)),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. q₁ then q₂
+
+/// Turns worked by hand: a coordinate axis (signed) and an angle whose half has a nice sine.
+fn coordinate_turn(rng: &mut Rng) -> ([f64; 3], f64) {
+    let axis = rng.pick(&AXES[..6]);
+    let deg = if rng.nice() {
+        rng.pick(&[90i64, -90, 180, 60, 120])
+    } else {
+        rng.pick(&[-1, 1]) * rng.int(2, 18) * 10
+    } as f64;
+    (axis, deg)
+}
+
+/// "a turn by 90° about (0, 0, 1)".
+fn turn_text((axis, deg): ([f64; 3], f64)) -> String {
+    format!(
+        "a turn by {}° about ({})",
+        crate::widgets::fmt(deg),
+        plain(&axis).replace(',', ", ")
+    )
+}
+
+fn q1_then_q2(rng: &mut Rng) -> Exercise {
+    // Two turns about different axes whose products differ in the two orders.
+    let (first, second) = loop {
+        let (a, b) = (coordinate_turn(rng), coordinate_turn(rng));
+        let (q1, q2) = (quat_of(a.0, a.1), quat_of(b.0, b.1));
+        let (ab, ba) = (q2.mul_quat(q1).to_array(), q1.mul_quat(q2).to_array());
+        if plus_or_minus(&ab, &ba, 0.01).is_none() {
+            break (a, b);
+        }
+    };
+    let (q1, q2) = (quat_of(first.0, first.1), quat_of(second.0, second.1));
+    let want = q2.mul_quat(q1).to_array();
+    let other = q1.mul_quat(q2).to_array();
+    Exercise {
+        question: format!(
+            "q₁ is {} and q₂ is {} (both below). A body turns first by q₁, then by q₂. Which \
+             one unit quaternion does both? Type it as w, x, y, z.",
+            turn_text(first),
+            turn_text(second)
+        ),
+        given: vec![
+            Given::Math(format!("q₁ = {}", quat_text(q1.to_array()))),
+            Given::Math(format!("q₂ = {}", quat_text(q2.to_array()))),
+        ],
+        inputs: vec![Input::Numbers {
+            label: "q (w, x, y, z)",
+            count: 4,
+        }],
+        tolerance: "within 0.005 per entry; −q is the same rotation".to_owned(),
+        hint: "v goes to q₁ v q₁*, then to q₂ (q₁ v q₁*) q₂* = (q₂ q₁) v (q₂ q₁)*.".to_owned(),
+        solution: vec![
+            "q₂ (q₁ p q₁*) q₂* = (q₂ q₁) p (q₂ q₁)*: the turn made first stands on the right, \
+             as with matrices (B A)."
+                .to_owned(),
+            format!("q₂ q₁ = {}.", quat_text(want)),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let g = ans[0].numbers();
+            match plus_or_minus(g, &want, 0.005) {
+                Some(false) => return Verdict::right(format!("q₂ q₁ = {}.", quat_text(want))),
+                Some(true) => {
+                    return Verdict::right(format!("That is −(q₂ q₁). {DOUBLE_COVER}"));
+                }
+                None => {}
+            }
+            if plus_or_minus(g, &other, 0.005).is_some() {
+                return Verdict::wrong(
+                    "That is q₁ q₂: q₂ first, then q₁. In q p q* the quaternion nearest p acts \
+                     first, so \"q₁ then q₂\" is q₂ q₁.",
+                );
+            }
+            Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, 0.005)))
+        }),
+        ghost: None,
+        summary: format!(
+            "axis1={} angle1={} axis2={} angle2={}",
+            plain(&first.0),
+            first.1,
+            plain(&second.0),
+            second.1
+        ),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 5. q ↔ matrix
+
+/// A unit quaternion of a turn worked by hand, about one of [`AXES`].
+fn hand_turn(rng: &mut Rng) -> ([f64; 3], f64) {
+    let axis = rng.pick(&AXES);
+    let deg = if rng.nice() {
+        rng.pick(&[90i64, 180, 120, -90, -120])
+    } else {
+        rng.pick(&[-1, 1]) * rng.int(2, 17) * 10
+    } as f64;
+    (axis, deg)
+}
+
+fn quat_and_matrix(rng: &mut Rng) -> Exercise {
+    let to_matrix = rng.below(2) == 0;
+    let (axis, deg) = hand_turn(rng);
+    let q = quat_of(unit(axis), deg).canonical();
+    let m = q.to_mat3();
+    let [a, b, c, d] = q.to_array();
+    let formula = "M = [[1 − 2(y² + z²), 2(xy − wz), 2(xz + wy)], [2(xy + wz), 1 − 2(x² + z²), \
+                   2(yz − wx)], [2(xz − wy), 2(yz + wx), 1 − 2(x² + y²)]]";
+    let summary = format!(
+        "direction={} axis={} angle={deg}",
+        if to_matrix { "to-matrix" } else { "to-quat" },
+        plain(&axis)
+    );
+    if to_matrix {
+        let want = row_major(&m);
+        let mistakes = vec![
+            Mistake {
+                name: "the transpose",
+                answer: row_major(&m.transpose()),
+                message: "That is M^T, the matrix of q* (the turn back): the signs of the wz, \
+                          wx and wy terms are swapped. Entry (1, 2) is 2(xy − wz)."
+                    .to_owned(),
+            },
+            Mistake {
+                name: "the full angle",
+                answer: row_major(&quat_of(unit(axis), 2.0 * deg).to_mat3()),
+                message: format!(
+                    "That turns by 2θ = {}°: q already holds the half angle, and the formula uses \
+                     q's components as they are.",
+                    2.0 * deg
+                ),
+            },
+        ];
+        return Exercise {
+            question: "This unit quaternion is a rotation. Type its matrix M (acting on column \
+                       vectors, v' = M v) row by row."
+                .to_owned(),
+            given: vec![Given::Math(format!("q = {}", quat_text(q.to_array())))],
+            inputs: matrix_inputs(),
+            tolerance: "within 0.005 per entry".to_owned(),
+            hint: format!("With q = w + xi + yj + zk: {formula}."),
+            solution: vec![
+                format!("w, x, y, z = {}.", list(&[a, b, c, d])),
+                formula.to_owned(),
+                format!(
+                    "M's rows: ({}), ({}), ({}).",
+                    list(&want[0..3]),
+                    list(&want[3..6]),
+                    list(&want[6..9])
+                ),
+            ],
+            check: Box::new(move |ans: &[Answer]| {
+                let g = typed_matrix(ans);
+                if close(&g, &want, 0.005) {
+                    return Verdict::right(
+                        "That is q's matrix: its columns are q i q*, q j q*, q k q*.",
+                    );
+                }
+                let same = |g: &[f64], m: &[f64]| close(g, m, 0.005);
+                if let Some(v) = mistake_made(&g, &mistakes, same, &format!("θ = {deg}°")) {
+                    return v;
+                }
+                Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, 0.005)))
+            }),
+            ghost: None,
+            summary,
+        };
+    }
+    let want = q.to_array();
+    let back = q.conjugate().to_array();
+    let xyzw = [b, c, d, a];
+    Exercise {
+        question: "This matrix is a rotation. Type a unit quaternion q = w + xi + yj + zk whose \
+                   q p q* does the same, as w, x, y, z."
+            .to_owned(),
+        given: vec![Given::Matrix3(m)],
+        inputs: vec![Input::Numbers {
+            label: "q (w, x, y, z)",
+            count: 4,
+        }],
+        tolerance: "within 0.005 per entry; −q is the same rotation".to_owned(),
+        hint:
+            "The trace is 1 + 2 cos θ = 4w² − 1; then x = (m₃₂ − m₂₃)/(4w), y = (m₁₃ − m₃₁)/(4w), \
+               z = (m₂₁ − m₁₂)/(4w). (If w is near 0, start from the largest diagonal entry.)"
+                .to_owned(),
+        solution: vec![
+            format!(
+                "The trace is {}, so 4w² = 1 + trace and w = {}.",
+                list(&[m.get(0, 0) + m.get(1, 1) + m.get(2, 2)]),
+                list(&[a])
+            ),
+            format!(
+                "Then x, y, z = {} (or, with w = 0, from the diagonal).",
+                list(&[b, c, d])
+            ),
+            format!("q = {} (or −q).", quat_text(want)),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let g = ans[0].numbers();
+            match plus_or_minus(g, &want, 0.005) {
+                Some(false) => return Verdict::right(format!("q = {}.", quat_text(want))),
+                Some(true) => return Verdict::right(format!("That is −q. {DOUBLE_COVER}")),
+                None => {}
+            }
+            if plus_or_minus(g, &back, 0.005).is_some() {
+                return Verdict::wrong(
+                    "That is q*, the turn back: the differences are m₃₂ − m₂₃ and so on, lower \
+                     triangle minus upper (you read M^T).",
+                );
+            }
+            if plus_or_minus(g, &xyzw, 0.005).is_some() {
+                return Verdict::wrong("The right numbers as x, y, z, w: the answer is w first.");
+            }
+            Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, 0.005)))
+        }),
+        ghost: None,
+        summary,
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 6. Axis–angle → matrix (Rodrigues)
+
+/// R = cos θ I + sin θ [û]× + (1 − cos θ) û ûᵀ, entry by entry, row by row.
+fn rodrigues_rows(u: [f64; 3], deg: f64) -> Vec<f64> {
+    let (s, c) = deg.to_radians().sin_cos();
+    let cross = [[0.0, -u[2], u[1]], [u[2], 0.0, -u[0]], [-u[1], u[0], 0.0]];
+    (0..3)
+        .flat_map(|r| {
+            (0..3).map(move |k| {
+                let id = if r == k { 1.0 } else { 0.0 };
+                c * id + s * cross[r][k] + (1.0 - c) * u[r] * u[k]
+            })
+        })
+        .collect()
+}
+
+fn rodrigues(rng: &mut Rng) -> Exercise {
+    let (axis, deg) = hand_turn(rng);
+    let u = unit(axis);
+    let want = rodrigues_rows(u, deg);
+    let mistakes = vec![
+        Mistake {
+            name: "the sign of sin θ",
+            answer: rodrigues_rows(u, -deg),
+            message: "That turns by −θ (it is R^T): [û]× has −u_z in row 1, column 2, and +u_z \
+                      in row 2, column 1."
+                .to_owned(),
+        },
+        Mistake {
+            name: "the half angle",
+            answer: rodrigues_rows(u, deg / 2.0),
+            message: format!(
+                "That turns by θ/2 = {}°: the half angle belongs to the quaternion; the matrix \
+                 uses θ itself.",
+                deg / 2.0
+            ),
+        },
+    ];
+    let (s, c) = deg.to_radians().sin_cos();
+    Exercise {
+        question: format!(
+            "Build the matrix of the turn by θ = {deg}° about û = {} (the unit vector along ({})), \
+             with Rodrigues' formula. Type it row by row.",
+            axis_text(u),
+            plain(&axis).replace(',', ", ")
+        ),
+        given: vec![Given::Math(
+            "R = cos θ I + sin θ [û]× + (1 − cos θ) û ûᵀ,  [û]× = [[0, −u_z, u_y], [u_z, 0, −u_x], \
+             [−u_y, u_x, 0]]"
+                .to_owned(),
+        )],
+        inputs: matrix_inputs(),
+        tolerance: "within 0.005 per entry".to_owned(),
+        hint:
+            "Three matrices, added: cos θ on the diagonal, sin θ times the cross-product matrix, \
+               and (1 − cos θ) times the outer product û ûᵀ (entry (i, j) = u_i u_j)."
+                .to_owned(),
+        solution: vec![
+            format!(
+                "cos θ = {}, sin θ = {}, 1 − cos θ = {}.",
+                list(&[c]),
+                list(&[s]),
+                list(&[1.0 - c])
+            ),
+            format!(
+                "R's rows: ({}), ({}), ({}).",
+                list(&want[0..3]),
+                list(&want[3..6]),
+                list(&want[6..9])
+            ),
+            "Check: R û = û, the axis stays.".to_owned(),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let g = typed_matrix(ans);
+            if close(&g, &want, 0.005) {
+                return Verdict::right(
+                    "That is R: it leaves û where it is and turns the rest by θ.",
+                );
+            }
+            let same = |g: &[f64], m: &[f64]| close(g, m, 0.005);
+            if let Some(v) = mistake_made(&g, &mistakes, same, &format!("θ = {deg}°")) {
+                return v;
+            }
+            Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, 0.005)))
+        }),
+        ghost: None,
+        summary: format!("axis={} angle={deg}", plain(&axis)),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 7. q p, then (q p) q*: two steps, each checked
+
+fn two_steps(rng: &mut Rng) -> Exercise {
+    let (axis, deg) = coordinate_turn(rng);
+    let v = loop {
+        let v = [(); 3].map(|()| rng.int(-2, 2) as f64);
+        // v off the axis, or q p q* = p and the steps show nothing.
+        if Vec3::from_array(v).cross(Vec3::from_array(axis)).length() > 0.0 {
+            break v;
+        }
+    };
+    let q = quat_of(axis, deg);
+    let p = Quat::pure(Vec3::from_array(v));
+    let qp = q.mul_quat(p);
+    let want1 = qp.to_array();
+    let want2 = qp.mul_quat(q.conjugate()).to_array();
+    let pq = p.mul_quat(q).to_array();
+    Exercise {
+        question: format!(
+            "Rotate v = ({}) by q = {} ({}) in two steps: first the Hamilton product q p with \
+             p = 0 + v, then (q p) q*. Type both, as w, x, y, z.",
+            plain(&v).replace(',', ", "),
+            quat_text(q.to_array()),
+            turn_text((axis, deg))
+        ),
+        given: vec![],
+        inputs: vec![
+            Input::Numbers {
+                label: "step 1: q p",
+                count: 4,
+            },
+            Input::Numbers {
+                label: "step 2: (q p) q*",
+                count: 4,
+            },
+        ],
+        tolerance: "within 0.005 per entry; step 2 is also checked against your own step 1"
+            .to_owned(),
+        hint: "(a + u)(b + v) = ab − u·v + a v + b u + u×v. With p pure, q p has a real part \
+               −u·v; the real part of (q p) q* comes out 0."
+            .to_owned(),
+        solution: vec![
+            format!("q p = {}.", quat_text(want1)),
+            format!(
+                "(q p) q* = {}: a pure quaternion, the turned vector ({}).",
+                quat_text(want2),
+                list(&want2[1..])
+            ),
+        ],
+        check: Box::new(move |ans: &[Answer]| {
+            let (s1, s2) = (ans[0].numbers(), ans[1].numbers());
+            let ok1 = close(s1, &want1, 0.005);
+            let ok2 = close(s2, &want2, 0.005);
+            if ok1 && ok2 {
+                return Verdict::right(format!(
+                    "Both steps right: v turns to ({}).",
+                    list(&want2[1..])
+                ));
+            }
+            let step1 = if ok1 {
+                "Step 1 is right.".to_owned()
+            } else if close(s1, &pq, 0.005) {
+                "Step 1 is p q, the other order: q stands on the left of p.".to_owned()
+            } else {
+                format!("Step 1 is wrong in {}.", wrong_entries(s1, &want1, 0.005))
+            };
+            // Carried forward: step 2 done right from the step 1 typed.
+            let from_yours = Quat::from_array([s1[0], s1[1], s1[2], s1[3]])
+                .mul_quat(q.conjugate())
+                .to_array();
+            let step2 = if ok2 {
+                "Step 2 is right.".to_owned()
+            } else if !ok1 && close(s2, &from_yours, 0.005) {
+                "Step 2 follows from your step 1 correctly: mend step 1 and it comes out right."
+                    .to_owned()
+            } else if close(s2, &qp.mul_quat(q).to_array(), 0.005) {
+                "Step 2 multiplies by q, not by its conjugate q* (negate x, y, z).".to_owned()
+            } else {
+                format!("Step 2 is wrong in {}.", wrong_entries(s2, &want2, 0.005))
+            };
+            Verdict::wrong(format!("{step1} {step2}"))
+        }),
+        ghost: None,
+        summary: format!("axis={} angle={deg} v={}", plain(&axis), plain(&v)),
     }
 }

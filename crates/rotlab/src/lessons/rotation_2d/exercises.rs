@@ -26,6 +26,10 @@ pub const KINDS: &[Kind] = &[
         name: "rotate a vector",
         generate: rotate_vector,
     },
+    Kind {
+        name: "coordinates in turned axes",
+        generate: turned_axes,
+    },
 ];
 
 /// Angles whose sines and cosines are worked by hand (½, √2/2, √3/2).
@@ -450,5 +454,84 @@ fn rotate_vector(rng: &mut Rng) -> Exercise {
         }),
         ghost: None,
         summary: format!("theta={theta} v={},{}", v[0], v[1]),
+    }
+}
+
+/// Passive, the other reading of a rotation: the axes turn, the vector stays; its new
+/// coordinates are R^T w = R(−θ) w.
+fn turned_axes(rng: &mut Rng) -> Exercise {
+    let theta = rng.angle(&ANGLES, 5) as f64;
+    let w = loop {
+        let w = [rng.int(-3, 3) as f64, rng.int(-3, 3) as f64];
+        if w != [0.0, 0.0] {
+            break w;
+        }
+    };
+    let m = Mat2::from_angle(theta.to_radians());
+    let wv = Vec2::new(w[0], w[1]);
+    let back = m.transpose().mul_vec2(wv);
+    let want = [back.x, back.y];
+    let turned = m.mul_vec2(wv);
+    let mistakes = vec![
+        Mistake {
+            name: "turning the vector instead",
+            answer: vec![turned.x, turned.y],
+            message: format!(
+                "That is R w, the vector turned by θ: the active reading. Here the vector stays \
+                 and the axes turn by {theta}°, so the arrow looks turned by −θ in them: R^T w."
+            ),
+        },
+        Mistake {
+            name: "the old coordinates",
+            answer: w.to_vec(),
+            message: "Those are w's coordinates in the old axes: in the turned axes they change."
+                .to_owned(),
+        },
+    ];
+    let (c, s) = (m.get(0, 0), m.get(1, 0));
+    Exercise {
+        question: format!(
+            "The axes turn anticlockwise by {theta}° about the origin; the arrow w = ({}, {}) \
+             stays where it is. What are its coordinates (x′, y′) in the turned axes?",
+            w[0], w[1]
+        ),
+        given: vec![],
+        inputs: vec![Input::Numbers {
+            label: "(x′, y′)",
+            count: 2,
+        }],
+        tolerance: "within 0.005 per entry".to_owned(),
+        hint: "x′ is how far w goes along the turned x axis, (cos θ, sin θ): a dot product. \
+               Likewise y′ along (−sin θ, cos θ)."
+            .to_owned(),
+        solution: vec![
+            format!(
+                "The turned axes are x′ = (cos θ, sin θ) = ({}) and y′ = (−sin θ, cos θ) = ({}).",
+                list(&[c, s]),
+                list(&[-s, c])
+            ),
+            format!(
+                "x′ = w · x′-axis = {}, y′ = w · y′-axis = {}: that is R^T w = R(−θ) w = ({}).",
+                list(&[want[0]]),
+                list(&[want[1]]),
+                list(&want)
+            ),
+            "So turning the axes by θ looks, in them, like turning the arrow by −θ (the lesson's \
+             Figure 2)."
+                .to_owned(),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let g = a[0].numbers();
+            if close(g, &want, 0.005) {
+                return Verdict::right(format!("(x′, y′) = ({}) = R^T w.", list(&want)));
+            }
+            let same = |g: &[f64], m: &[f64]| close(g, m, 0.005);
+            if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {theta}°")) {
+                return v;
+            }
+            Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, 0.005)))
+        }),
+        ghost: None,
+        summary: format!("theta={theta} w={},{}", w[0], w[1]),
     }
 }
