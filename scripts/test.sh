@@ -5,8 +5,9 @@
 #
 # On a fresh Debian machine with Rust (rustup) it installs what is missing and says so:
 # Mesa's lavapipe (software Vulkan: the image tests render on it, so no GPU is needed),
-# rustfmt and clippy, the wasm target, and — through scripts/browser-tests.sh — chromium, Node
-# packages and wasm-bindgen-cli. Then: formatting; every cargo test (math, CLI, shaders,
+# poppler's pdftotext (the worksheet tests read PDFs back), rustfmt and clippy, the wasm
+# target, and — through scripts/browser-tests.sh — chromium, Node packages and
+# wasm-bindgen-cli. Then: formatting; every cargo test (math, CLI, shaders,
 # kittest image and UI tests, each benchmark once), built with clippy's lints (warnings are
 # errors); the web build, linted the same way; and the browser tests.
 set -euo pipefail
@@ -19,6 +20,8 @@ if [ ! -f "$LVP_ICD" ] || ! ldconfig -p | grep -q libvulkan.so.1; then
   apt_install mesa-vulkan-drivers libvulkan1
 fi
 export WGPU_BACKEND=vulkan VK_ICD_FILENAMES="$LVP_ICD" NODEVICE_SELECT=1
+# poppler's pdftotext reads the worksheets back (crates/rotlab/tests/app/worksheet.rs).
+command -v pdftotext >/dev/null || apt_install poppler-utils
 # crates/rotlab/tests/app/ui.rs (renders_on_the_expected_backend) fails unless the figures really run on Vulkan.
 export ROTLAB_EXPECT_BACKEND=Vulkan
 

@@ -10,6 +10,7 @@
 //!                [--to-order ORDER] [--extrinsic] [--radians] [--json]
 //! rotlab slerp --from W,X,Y,Z --to W,X,Y,Z --t T [--long] [--json]
 //! rotlab quat (mul P Q | conj P | inv P | norm P) [--json]
+//! rotlab worksheet --lesson NAME [--kinds 1,3] [--count N] [--seed S] --out FILE.pdf
 //! rotlab completions SHELL
 //! ```
 //!
@@ -71,6 +72,15 @@ Examples:
   rotlab render --lesson=slerp --size 1920x1080 --theme dark --out slerp.png
   rotlab render --open 'https://…/#gimbal-lock?v=1&order=XYZ&angles_deg=0,90,0' --out lock.png";
 
+const WORKSHEET_EXAMPLES: &str = "\
+Examples:
+  rotlab worksheet --lesson rotating-vectors --out sheet.pdf      # every kind, the first exercises
+  rotlab worksheet --lesson basis-3d --kinds 4,5 --count 10 --seed 7 --out composing.pdf
+
+The same lesson, kinds, count and seed give the same sheet. Seed 0 starts at each kind's first
+exercises (values worked by hand); seed S at exercise 1000·S. Each exercise names the link that
+opens it in the app; the answer key, with the worked solutions, starts on a page of its own.";
+
 const COMPLETIONS_EXAMPLES: &str = "\
 Examples:
   rotlab completions bash > ~/.local/share/bash-completion/completions/rotlab
@@ -101,6 +111,9 @@ enum Command {
     /// Render one lesson offscreen to a PNG (the same pixels as the window)
     #[command(after_help = RENDER_EXAMPLES)]
     Render(RenderArgs),
+    /// Write a printable worksheet of a lesson's exercises, with an answer key (PDF)
+    #[command(after_help = WORKSHEET_EXAMPLES)]
+    Worksheet(WorksheetArgs),
     #[command(flatten)]
     Math(MathCommand),
     /// Print a shell completion script (bash, zsh, fish; also elvish, powershell)
@@ -146,6 +159,52 @@ struct RenderArgs {
     /// The PNG file to write
     #[arg(long, value_name = "FILE.png", value_parser = parse_png_path)]
     out: PathBuf,
+}
+
+#[derive(Debug, Args)]
+struct WorksheetArgs {
+    /// The lesson whose exercises the sheet holds
+    #[arg(long, value_name = "NAME", value_parser = lesson_names())]
+    lesson: String,
+    /// Which kinds, numbered as the lesson's Practice part shows them (default: all), taken in
+    /// turn
+    #[arg(long, value_name = "K,K…", value_delimiter = ',')]
+    kinds: Option<Vec<usize>>,
+    /// How many exercises, 1 to 40
+    #[arg(long, value_name = "N", default_value_t = 8)]
+    count: usize,
+    /// Which exercises: 0 for each kind's first ones
+    #[arg(long, value_name = "S", default_value_t = 0)]
+    seed: u64,
+    /// The PDF file to write
+    #[arg(long, value_name = "FILE.pdf", value_parser = parse_pdf_path)]
+    out: PathBuf,
+}
+
+fn parse_pdf_path(s: &str) -> Result<PathBuf, String> {
+    if s.to_ascii_lowercase().ends_with(".pdf") {
+        Ok(PathBuf::from(s))
+    } else {
+        Err("must name a .pdf file".to_owned())
+    }
+}
+
+/// `rotlab worksheet`: the sheet for the flags, written whole or not at all.
+fn worksheet(a: &WorksheetArgs) -> Result<(), Failure> {
+    let sheet = crate::worksheet::Worksheet::new(&a.lesson, a.kinds.as_deref(), a.count, a.seed)
+        .map_err(Failure::Input)?;
+    let pdf = sheet.to_pdf().map_err(Failure::Runtime)?;
+    write_atomically(&a.out, &pdf)
+        .map_err(|e| Failure::Runtime(format!("could not write {}: {e}", a.out.display())))?;
+    write_stdout(
+        format!(
+            "wrote {}: {} exercises of {} and their answer key\n",
+            a.out.display(),
+            a.count,
+            a.lesson
+        )
+        .as_bytes(),
+    )
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -210,6 +269,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         None => native::open_window(&cli.window).map_err(Failure::Runtime),
         Some(Command::Render(a)) => native::render(&a),
+        Some(Command::Worksheet(a)) => worksheet(&a),
         Some(Command::Math(m)) => m
             .run()
             .map_err(Failure::Input)

@@ -19,3 +19,4 @@ mod random_input;
 mod readme;
 mod snapshots;
 mod ui;
+mod worksheet;

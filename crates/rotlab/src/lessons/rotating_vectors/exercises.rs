@@ -784,7 +784,7 @@ fn rodrigues(rng: &mut Rng) -> Exercise {
             plain(&axis).replace(',', ", ")
         ),
         given: vec![Given::Math(
-            "R = cos θ I + sin θ [û]× + (1 − cos θ) û ûᵀ,  [û]× = [[0, −u_z, u_y], [u_z, 0, −u_x], \
+            "R = cos θ I + sin θ [û]× + (1 − cos θ) û û^T,  [û]× = [[0, −u_z, u_y], [u_z, 0, −u_x], \
              [−u_y, u_x, 0]]"
                 .to_owned(),
         )],
@@ -792,7 +792,7 @@ fn rodrigues(rng: &mut Rng) -> Exercise {
         tolerance: "within 0.005 per entry".to_owned(),
         hint:
             "Three matrices, added: cos θ on the diagonal, sin θ times the cross-product matrix, \
-               and (1 − cos θ) times the outer product û ûᵀ (entry (i, j) = u_i u_j)."
+               and (1 − cos θ) times the outer product û û^T (entry (i, j) = u_i u_j)."
                 .to_owned(),
         solution: vec![
             format!(
