@@ -52,6 +52,9 @@ pub struct Practice {
     /// first check then is not right the first time.
     #[serde(skip)]
     revealed: bool,
+    /// Where the last worksheet was saved, or why it was not (native only).
+    #[serde(skip)]
+    worksheet_saved: Option<String>,
 }
 
 impl Practice {
@@ -129,7 +132,27 @@ impl Practice {
                     .weak()
                     .small(),
             );
+            #[cfg(not(target_arch = "wasm32"))]
+            if ui
+                .small_button("Worksheet (PDF)")
+                .on_hover_text(
+                    "Save a printable sheet of this lesson's exercises, with an answer key",
+                )
+                .clicked()
+            {
+                let folder = crate::worksheet::default_folder();
+                self.worksheet_saved = Some(match crate::worksheet::save(lesson, &folder) {
+                    Ok(path) => format!(
+                        "Saved {} (the same as: rotlab worksheet --lesson {lesson} --out FILE.pdf).",
+                        path.display()
+                    ),
+                    Err(why) => format!("The worksheet could not be saved: {why}."),
+                });
+            }
         });
+        if let Some(saved) = &self.worksheet_saved {
+            widgets::note(ui, saved);
+        }
         let mastery = progress.map_or(Mastery::NotStarted, |p| p.mastery(self.kind));
         ui.label(RichText::new(mastery_text(mastery)).weak());
         let exercise = kinds[self.kind].exercise(lesson, self.kind, self.number);

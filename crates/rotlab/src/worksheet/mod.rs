@@ -12,6 +12,8 @@
 
 mod page;
 
+use std::path::{Path, PathBuf};
+
 use crate::lessons;
 use crate::practice::{Exercise, Given, Input, Kind};
 use crate::widgets::fmt_fixed;
@@ -31,6 +33,38 @@ pub struct Worksheet {
     pub kinds: Vec<usize>,
     pub count: usize,
     pub seed: u64,
+}
+
+/// The folder the app saves worksheets in: `$ROTLAB_WORKSHEET_DIR` if set, else the
+/// downloads folder (`$XDG_DOWNLOAD_DIR`, or `~/Downloads` where it exists), else the home
+/// folder, else the current one.
+#[must_use]
+pub fn default_folder() -> PathBuf {
+    let from = |var: &str| std::env::var_os(var).map(PathBuf::from);
+    if let Some(dir) = from("ROTLAB_WORKSHEET_DIR").or_else(|| from("XDG_DOWNLOAD_DIR")) {
+        return dir;
+    }
+    let home = from("HOME").or_else(|| from("USERPROFILE"));
+    match home {
+        Some(home) if home.join("Downloads").is_dir() => home.join("Downloads"),
+        Some(home) => home,
+        None => PathBuf::from("."),
+    }
+}
+
+/// Saves the app's worksheet of `lesson` (every kind twice, seed 0, as `rotlab worksheet
+/// --lesson LESSON` with `--count` twice the kinds) in `folder`, written whole or not at all.
+/// Returns the file's path.
+pub fn save(lesson: &str, folder: &Path) -> Result<PathBuf, String> {
+    let kinds = lessons::all()
+        .iter()
+        .find(|l| l.id() == lesson)
+        .map_or(0, |l| l.kinds().len());
+    let sheet = Worksheet::new(lesson, None, (2 * kinds).clamp(1, MOST), 0)?;
+    let pdf = sheet.to_pdf()?;
+    let path = folder.join(format!("rotlab-worksheet-{lesson}.pdf"));
+    crate::cli::write_atomically(&path, &pdf).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(path)
 }
 
 /// One exercise on the sheet.

@@ -246,3 +246,29 @@ fn the_command_line_writes_the_pdf_whole_and_refuses_bad_flags() {
         o.stderr
     );
 }
+
+/// The app's button saves the same sheet as the command line, and says where.
+#[test]
+fn the_practice_parts_button_saves_the_lessons_worksheet() {
+    use crate::common::{app, has_label_containing, DESKTOP};
+    use egui_kittest::kittest::Queryable;
+    let dir = std::env::temp_dir().join(format!("rotlab-worksheet-app-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // Only this test reads the variable.
+    std::env::set_var("ROTLAB_WORKSHEET_DIR", &dir);
+    let mut h = app("#cost?v=1", DESKTOP, false);
+    h.get_by_label("Worksheet (PDF)").scroll_to_me();
+    h.run();
+    h.get_by_label("Worksheet (PDF)").click_accesskit();
+    h.run();
+    let path = dir.join("rotlab-worksheet-cost.pdf");
+    assert!(has_label_containing(
+        &h,
+        &format!("Saved {}", path.display())
+    ));
+    let text = pdf_text(&std::fs::read(&path).unwrap(), "from-the-app");
+    let same = Worksheet::new("cost", None, 6, 0).unwrap();
+    let from_cli = pdf_text(&same.to_pdf().unwrap(), "from-the-cli");
+    assert_eq!(text, from_cli, "the app's sheet is the command line's");
+    assert!(text.contains("Answer key: "));
+}
