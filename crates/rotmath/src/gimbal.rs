@@ -24,11 +24,12 @@ use crate::euler::{Euler, Frame};
 use crate::mat::Mat3;
 use crate::vec::Vec3;
 
-/// `locked` is true when the smallest singular value of the Jacobian is below this (`1e-6`).
-/// Near a lock the smallest singular value is about `δ/√2`, δ the middle angle's distance in
-/// radians from the lock value, so this flags |δ| below about 1.4e-6 rad (8e-5°). Singular values
-/// are computed from the eigenvalues of JᵀJ, which are accurate to ~1e-16, so a smallest singular
-/// value at an exact lock comes out around 1e-8 — well below the tolerance.
+/// `locked` is true when the smallest singular value of the Jacobian is below this (`1e-6`),
+/// and this is the only place "locked" is decided. Near a lock the smallest singular value is
+/// `√2·sin(δ/2)` ≈ `δ/√2`, δ the middle angle's distance in radians from the lock value, so
+/// this flags |δ| below about 1.4e-6 rad (8e-5°). It is computed in closed form, as
+/// `|c₀ ∓ c₂|/√2` of the outer columns, which is accurate to about 1e-16 even at the lock
+/// (from the eigenvalues of JᵀJ it was only good to about 1e-8: 15 % off at 1e-6° from it).
 pub const LOCK_TOLERANCE: f64 = 1e-6;
 
 /// The result of [`analyze_gimbal`].
@@ -184,44 +185,33 @@ pub fn analyze_gimbal(euler: &Euler<f64>) -> GimbalAnalysis {
             jacobian[r][c] = a[r];
         }
     }
-    let mut jtj = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            jtj[i][j] = cols[i].dot(cols[j]);
-        }
-    }
-    let (eig, vecs) = symmetric_eigen3(jtj);
-    let mut idx = [0usize, 1, 2];
-    idx.sort_by(|&i, &j| {
-        eig[j]
-            .partial_cmp(&eig[i])
-            .unwrap_or(core::cmp::Ordering::Equal)
-    });
-    let sv = |i: usize| {
-        let l = eig[i];
-        if l > 0.0 {
-            l.sqrt()
-        } else if l.is_nan() {
-            f64::NAN
-        } else {
-            0.0
-        }
+    // The columns are unit vectors and the middle one is perpendicular to the outer two, so
+    // JᵀJ = [[1, 0, c], [0, 1, 0], [c, 0, 1]] with c = c₀·c₂: singular values √(1 ± |c|) and 1,
+    // right singular vectors (1, 0, ±1)/√2 and (0, 1, 0). √(1 − |c|) = |c₀ ∓ c₂|/√2, the sign
+    // that brings them together: a difference of unit vectors, accurate where 1 − |c| is not.
+    let (outer0, outer2) = (cols[0], cols[2]);
+    let same_way = outer0.dot(outer2) >= 0.0;
+    let (near, far) = if same_way {
+        (outer0 - outer2, outer0 + outer2)
+    } else {
+        (outer0 + outer2, outer0 - outer2)
     };
-    let singular_values = [sv(idx[0]), sv(idx[1]), sv(idx[2])];
-    let min_singular_value = singular_values[2];
-    let weakest = idx[2];
-    let null_direction = [vecs[0][weakest], vecs[1][weakest], vecs[2][weakest]];
+    let min_singular_value = near.length() / core::f64::consts::SQRT_2;
+    let singular_values = [
+        far.length() / core::f64::consts::SQRT_2,
+        1.0,
+        min_singular_value,
+    ];
+    let half = core::f64::consts::FRAC_1_SQRT_2;
+    // Turning t₀ and t₂ against each other as their axes point: least rotation.
+    let null_direction = if same_way {
+        [half, 0.0, -half]
+    } else {
+        [half, 0.0, half]
+    };
     let locked = min_singular_value < LOCK_TOLERANCE;
     let (coupled, coupled_sum) = if locked {
-        let mut by_size = [0usize, 1, 2];
-        by_size.sort_by(|&i, &j| {
-            null_direction[j]
-                .abs()
-                .partial_cmp(&null_direction[i].abs())
-                .unwrap_or(core::cmp::Ordering::Equal)
-        });
-        let (i, j) = (by_size[0].min(by_size[1]), by_size[0].max(by_size[1]));
-        (Some([i, j]), Some(cols[i].dot(cols[j]) > 0.0))
+        (Some([0, 2]), Some(same_way))
     } else {
         (None, None)
     };

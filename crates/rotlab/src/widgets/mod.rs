@@ -37,6 +37,6 @@ pub use matrix::{matrix, matrix2, matrix3};
 pub use plot2d::{letter_f, letter_f_mapped, Plot2d};
 pub use table::TextTable;
 pub use text::{
-    badge, conventions, conventions_link, erratum, field_message, heading, inline_error, kv_rows,
-    math, math_sized, note, section, section_title, with_mono_size,
+    badge, conventions, conventions_link, erratum, erratum_from_sources, field_message, heading,
+    inline_error, kv_rows, math, math_sized, note, section, section_title, with_mono_size,
 };

@@ -115,6 +115,20 @@ pub fn section_title(title: &str) -> RichText {
 /// "The essay says … / In fact …": a correction, with where to read the proof. Outlined, not
 /// filled, as the errata page's cards are (a fill barely visible, costly to a software renderer).
 pub fn erratum(ui: &mut Ui, essay_says: &str, in_fact: &str) {
+    correction(ui, essay_says, in_fact, "Proof and test: docs/errata.md");
+}
+
+/// A correction no test can check (history, other programs' documentation), with its source.
+pub fn erratum_from_sources(ui: &mut Ui, essay_says: &str, in_fact: &str, source: &str) {
+    correction(
+        ui,
+        essay_says,
+        in_fact,
+        &format!("No test: a question of record. Source: {source}"),
+    );
+}
+
+fn correction(ui: &mut Ui, essay_says: &str, in_fact: &str, evidence: &str) {
     egui::Frame::new()
         .stroke(egui::Stroke::new(1.0, ui.visuals().warn_fg_color))
         .corner_radius(6.0)
@@ -128,11 +142,7 @@ pub fn erratum(ui: &mut Ui, essay_says: &str, in_fact: &str) {
             ui.label(RichText::new(essay_says).italics());
             ui.label(RichText::new("In fact").strong());
             ui.label(in_fact);
-            ui.label(
-                RichText::new("Proof and test: docs/errata.md")
-                    .small()
-                    .weak(),
-            );
+            ui.label(RichText::new(evidence).small().weak());
         });
 }
 

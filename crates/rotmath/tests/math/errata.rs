@@ -433,3 +433,62 @@ fn essay_erratum_2_4_minus_z_is_the_axis_for_another_reason() {
     assert!((axis.abs() - glam::DVec3::Y).length() < 1e-12, "{axis:?}");
     assert!((angle - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
 }
+
+/// σ_min in closed form against nalgebra's SVD of the same Jacobian, for every order in both
+/// frames, from 10° down to 1e-9° from the lock: within a part in a million (the eigenvalues of
+/// JᵀJ were 15 % off at 1e-6°), and "locked" exactly where σ_min < LOCK_TOLERANCE.
+#[test]
+fn the_smallest_singular_value_is_accurate_up_to_the_lock() {
+    use nalgebra::Matrix3;
+    for order in EulerOrder::ALL {
+        let lock: f64 = if order.is_proper() { 0.0 } else { 90.0 };
+        for frame in [Frame::Intrinsic, Frame::Extrinsic] {
+            for delta_deg in [10.0f64, 1.0, 1e-3, 1e-6, 1e-9] {
+                // The middle angle, as listed: the same in both frames.
+                let t = [0.4, (lock - delta_deg).to_radians(), -1.1];
+                let g = analyze_gimbal(&Euler::new(order, frame, t));
+                let j = Matrix3::from_fn(|r, c| g.jacobian[r][c]);
+                let svd = j.svd(false, false).singular_values;
+                let smallest = svd.min();
+                let by_hand = 2f64.sqrt() * (delta_deg.to_radians() / 2.0).sin();
+                assert!(
+                    (g.min_singular_value - smallest).abs() <= 1e-6 * smallest + 1e-15,
+                    "{order:?} {frame:?} {delta_deg}°: {} against the SVD's {smallest}",
+                    g.min_singular_value
+                );
+                assert!(
+                    (g.min_singular_value - by_hand).abs() <= 1e-6 * by_hand + 1e-15,
+                    "{order:?} {frame:?} {delta_deg}°: {} against √2 sin(δ/2) = {by_hand}",
+                    g.min_singular_value
+                );
+                assert_eq!(g.locked, g.min_singular_value < rotmath::LOCK_TOLERANCE);
+                assert_eq!(
+                    g.locked,
+                    delta_deg < 1e-4,
+                    "{order:?} {frame:?} {delta_deg}°"
+                );
+            }
+        }
+    }
+}
+
+/// §3.5: storing floats is "computationally expensive". Holding a rotation costs memory, not
+/// arithmetic: 4 numbers for a quaternion (16 bytes in f32, 32 in f64), 9 for a matrix (36,
+/// 72), 3 angles for Euler; making and copying one counts no operation at all.
+#[test]
+fn essay_erratum_3_5_storage_costs_memory_not_computation() {
+    use rotmath::{count_ops, Counted};
+    use std::mem::size_of;
+    assert_eq!(size_of::<Quat<f32>>(), 16);
+    assert_eq!(size_of::<Quat<f64>>(), 32);
+    assert_eq!(size_of::<Mat3<f32>>(), 36);
+    assert_eq!(size_of::<Mat3<f64>>(), 72);
+    assert_eq!(size_of::<[f32; 3]>(), 12);
+    let (kept, ops) = count_ops(|| {
+        let q = Quat::new(Counted(0.5), Counted(0.5), Counted(0.5), Counted(0.5));
+        let copies = [q; 64];
+        copies[63]
+    });
+    assert_eq!(ops, OpCounts::ZERO, "holding a quaternion is no arithmetic");
+    assert_eq!(kept.w.0, 0.5);
+}

@@ -47,6 +47,23 @@ pub struct Escape {
     pub axis: [f64; 3],
     /// Fraction (0..1) of the requested angular velocity the three angle rates can produce.
     pub reachable: f64,
+    /// Off the lock: how many times the turn's own rate the angles must turn at to make it
+    /// (1/σ_min: 81 at 1° from the lock, 8,100 at 0.01°).
+    #[serde(default)]
+    pub rates: Option<f64>,
+}
+
+/// σ_min as the page prints it: three decimals, or scientific below 0.001, where three
+/// decimals would say 0.000 beside "3 of 3" (1.2e−4 at 89.99°); below 1e−12, 0 up to rounding.
+fn sigma_text(sigma: f64) -> String {
+    if sigma < 1e-12 {
+        // 90° in radians is not exactly π/2: what is left is rounding.
+        format!("0 (to rounding: {})", widgets::fmt_sci(sigma))
+    } else if sigma < 1e-3 {
+        widgets::fmt_sci(sigma)
+    } else {
+        format!("{sigma:.3}")
+    }
 }
 
 /// The degrees of the turn asked for by "try to escape".
@@ -209,7 +226,7 @@ impl GimbalLock {
                 "{angles}: not locked, 3 degrees of freedom; the middle angle is {}° from the \
                  lock, σ_min {} (0 is locked)",
                 widgets::fmt_dec(analysis.margin_deg, 1),
-                widgets::fmt_dec(analysis.min_singular_value, 2)
+                sigma_text(analysis.min_singular_value)
             ),
         }
     }
@@ -292,24 +309,25 @@ impl GimbalLock {
             ui.add(
                 egui::ProgressBar::new(sigma.clamp(0.0, 1.0) as f32)
                     .desired_width(140.0)
-                    .text(format!("{sigma:.3}")),
+                    .text(sigma_text(sigma)),
             );
         });
         ui.label(
             RichText::new(
                 "Each faint arrow in the figure is the spin that a small change of one angle makes. σ_min, the \
                  smallest singular value of the Jacobian (the three arrows side by side), is 0 exactly when the \
-                 three arrows lie in one plane: then no small change of the angles turns the aircraft out of it.",
+                 three arrows lie in one plane: then no small change of the angles turns the aircraft about the axis \
+                 at right angles to that plane (the lost axis, which the escape button below asks for).",
             )
             .weak(),
         );
         let sv = analysis.singular_values;
         ui.label(format!(
-            "Singular values of the Jacobian: {:.3}, {:.3}, {:.3}   (locked below {:.0e})",
+            "Singular values of the Jacobian: {:.3}, {:.3}, {}   (locked below {})",
             sv[0],
             sv[1],
-            sv[2],
-            rotmath::LOCK_TOLERANCE
+            sigma_text(sv[2]),
+            widgets::fmt_sci(rotmath::LOCK_TOLERANCE)
         ));
         ui.label(format!(
             "The middle angle is {:.2}° from the lock.",
@@ -345,14 +363,24 @@ impl GimbalLock {
         }
         if let Some(escape) = self.escape.clone() {
             let [x, y, z] = escape.axis;
-            ui.label(format!(
-                "Asked for a turn about ({x:.2}, {y:.2}, {z:.2}). The best any small change of the three angles \
-                 can do is {:.1}% of it.",
-                escape.reachable * 100.0
-            ));
-            if escape.reachable < 0.01 {
-                ui.label("No small change of the three angles produces it: the gimbal is locked.");
-            }
+            match escape.rates {
+                Some(rates) => ui.label(format!(
+                    "Asked for a turn about ({x:.2}, {y:.2}, {z:.2}). The three angles can make it, \
+                     but only by turning {} times as fast as the turn itself (1/σ_min): near the \
+                     lock that grows without bound.",
+                    if rates < 1e4 {
+                        widgets::fmt_dec(rates, 1)
+                    } else {
+                        widgets::fmt_sci(rates)
+                    }
+                )),
+                None => ui.label(format!(
+                    "Asked for a turn about ({x:.2}, {y:.2}, {z:.2}). The best any small change \
+                     of the three angles can do is {:.1}% of it: the gimbal is locked, and no \
+                     change of the angles produces it.",
+                    escape.reachable * 100.0
+                )),
+            };
             if ui.button("Do it with a quaternion").clicked() {
                 self.apply_escape(&escape);
             }
@@ -378,16 +406,20 @@ impl GimbalLock {
         let n = cols[i].cross(cols[j]).normalize_or_zero();
         // Least-squares reach of the three columns towards n: |J J⁺ n| = |projection on range(J)|.
         let j_mat = glam::DMat3::from_cols(cols[0], cols[1], cols[2]);
-        let reachable = if analysis.min_singular_value > 1e-9 {
-            1.0
-        } else {
+        // Locked is decided in one place, rotmath's analysis: off the lock every direction is
+        // reached, at angle rates 1/σ_min times larger than the best one's.
+        let reachable = if analysis.locked {
             let jjt = j_mat * j_mat.transpose();
             let along = (jjt * n).length();
             (along / analysis.singular_values[0].powi(2)).min(1.0)
+        } else {
+            1.0
         };
+        let rates = (!analysis.locked).then(|| 1.0 / analysis.min_singular_value);
         Escape {
             axis: n.to_array(),
             reachable,
+            rates,
         }
     }
 
@@ -549,13 +581,14 @@ fn apollo_note(ui: &mut egui::Ui) {
              and only then the fine alignment of P52. On Apollo 11 Michael Collins, warned by mission control \
              that he was close to gimbal lock, asked for \"a fourth gimbal for Christmas\".",
         );
-        widgets::erratum(
+        widgets::erratum_from_sources(
             ui,
             "§2.4: gimbal lock \"happened in-flight during the actual mission\" of Apollo 11, and each of three \
              gyroscopes \"measured the rotation ... in terms of yaw, pitch and roll\".",
             "The sources found (docs/sources.md) document a near approach to lock on Apollo 11, not a lock that \
              had to be undone with the stars; and the gyroscopes held the platform still — the angles were read \
              from the gimbals.",
+            "docs/sources.md §2",
         );
     });
 }

@@ -41,11 +41,45 @@ fn escaping_the_lock_needs_a_quaternion() {
     h.run();
     assert!(has_label_containing(
         &h,
-        "No small change of the three angles produces it"
+        "can do is 0.0% of it: the gimbal is locked, and no change of the angles produces it"
     ));
     click(&mut h, "Do it with a quaternion");
     assert!(
         !has_label(&h, "LOCKED"),
         "the quaternion turn left the lock"
     );
+}
+
+/// "Locked" is decided in one place: at an exact lock in the extrinsic frame too, the badge
+/// and "Try to escape" agree (the escape check once used 1e-9 against the lock's 1e-6, and
+/// said 100% reachable beside LOCKED). Off the lock, the escape says what it costs: 1/σ_min
+/// times the turn's rate, 81 at 1° from the lock (√2 sin(0.5°) = 0.01234).
+#[test]
+fn the_lock_badge_and_the_escape_agree_in_both_frames() {
+    for frame in ["Intrinsic", "Extrinsic"] {
+        let mut h = app(
+            &format!("#gimbal-lock?v=1&frame={frame}&angles_deg=25,90,-40"),
+            DESKTOP,
+            false,
+        );
+        assert!(has_label(&h, "LOCKED"), "{frame}: locked at 90°");
+        h.get_by_label_contains("Try to escape").click_accesskit();
+        h.run();
+        assert!(
+            has_label_containing(&h, "can do is 0.0% of it: the gimbal is locked"),
+            "{frame}: the escape agrees"
+        );
+        let mut h = app(
+            &format!("#gimbal-lock?v=1&frame={frame}&angles_deg=25,89,-40"),
+            DESKTOP,
+            false,
+        );
+        assert!(!has_label(&h, "LOCKED"), "{frame}: 1° off is not locked");
+        h.get_by_label_contains("Try to escape").click_accesskit();
+        h.run();
+        assert!(
+            has_label_containing(&h, "only by turning 81 times as fast as the turn itself"),
+            "{frame}: the escape's price"
+        );
+    }
 }
