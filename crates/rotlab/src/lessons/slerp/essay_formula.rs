@@ -30,9 +30,9 @@ impl Slerp {
             ),
             (
                 "θ = acos(q_a·q_b)".to_owned(),
-                format!("{}°", fmt(dot.acos().to_degrees())),
+                format!("{}°", fmt(theta.to_degrees())),
             ),
-            ("sin θ".to_owned(), w::fmt_sci(dot.acos().sin())),
+            ("sin θ".to_owned(), w::fmt_sci(theta.sin())),
             ("essay's q at this t".to_owned(), fmt_quat(essay)),
         ];
         w::kv_rows(ui, narrow, &rows);
@@ -40,7 +40,8 @@ impl Slerp {
             w::inline_error(
                 ui,
                 "NaN: the two quaternions are equal (to rounding), so θ = 0 and sin θ = 0, and the formula divides 0 by 0. \
-                 rotmath's slerp notices this and falls back to a normalized lerp.",
+                 (Rounding can make q_a·q_b a hair above 1, where acos has no value at all; the table clamps it to 1, \
+                 θ = 0.) rotmath's slerp notices this and falls back to a normalized lerp.",
             );
             crate::widgets::erratum(
                 ui,

@@ -101,6 +101,30 @@ fn slerp_equal_ends_make_the_essays_formula_nan() {
     assert_shows(&h, "NaN + NaNi + NaNj + NaNk");
 }
 
+/// Equal ends over a grid of orientations: q_a·q_b rounds to 1, or a hair above it, where acos
+/// has no value. The table's θ is 0 and sin θ 0, never NaN (it once printed "θ = NaN°").
+#[test]
+fn equal_ends_never_show_theta_as_nan() {
+    let mut above_one = 0;
+    for yaw in [0.0, 37.0, 120.0, -150.0] {
+        for pitch in [0.0, 10.0, -45.0, 80.0] {
+            for roll in [0.0, 33.3, 170.0] {
+                let ends = format!("{yaw},{pitch},{roll}");
+                let h = app(&format!("#slerp?v=1&from={ends}&to={ends}"), DESKTOP, false);
+                let (a, b) = slerp_quats(&state(&h));
+                above_one += usize::from(a.dot(b) > 1.0);
+                assert!(has_label(&h, "0°"), "{ends}: θ is 0°");
+                assert!(
+                    h.query_by_label_contains("NaN°").is_none(),
+                    "{ends}: θ shown as NaN (q_a·q_b = {})",
+                    a.dot(b)
+                );
+            }
+        }
+    }
+    assert!(above_one > 0, "no triple on the grid rounds q·q above 1");
+}
+
 #[test]
 fn slerp_play_advances_t_and_stops_at_one() {
     let mut h = app("slerp", DESKTOP, false);
