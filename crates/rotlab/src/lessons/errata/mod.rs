@@ -18,6 +18,18 @@ pub struct Erratum {
     pub in_fact: String,
     /// Buttons: (label, lesson id, state to open it in).
     pub links: Vec<(&'static str, &'static str, Option<Value>)>,
+    /// Where the proof is: a test, or, for history and other programs, the sources read.
+    pub evidence: Evidence,
+}
+
+/// What backs an erratum.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Evidence {
+    /// A test in crates/rotmath/tests/math/errata.rs, and its entry in docs/errata.md.
+    Test,
+    /// The sources read, where no test can check it (history, other programs' documentation,
+    /// the essay's own bibliography): the place in docs.
+    Source(&'static str),
 }
 
 /// A lesson's state for a button, written as the lesson writes its own (one serializer per
@@ -66,9 +78,11 @@ pub fn errata() -> Vec<Erratum> {
             title: "A 2×2 matrix cannot rotate about another point, nor translate",
             essay_says: "\"one may also choose to rotate the axes about a different point to the origin … without any \
                          changes to how the model is evaluated\"",
-            in_fact: "A 2×2 matrix always fixes the origin (M·0 = 0). Rotating about a point c ≠ 0, or translating, moves \
-                      the origin, so it needs a 3×3 homogeneous matrix acting on (x, y, 1): T(c)·R(θ)·T(−c).".into(),
+            in_fact: "A 2×2 matrix always fixes the origin (M·0 = 0). Rotating about a point c ≠ 0 by any angle but a \
+                      whole turn, or translating, moves the origin, so it needs a 3×3 homogeneous matrix acting on \
+                      (x, y, 1): T(c)·R(θ)·T(−c).".into(),
             links: vec![("Open: Rotation in two dimensions", "rotation-2d", None)],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 2,
@@ -78,6 +92,7 @@ pub fn errata() -> Vec<Erratum> {
             in_fact: "M·(1, 0, 0) is M's first column, (x_x, x_y, x_z). The matrix is the usual one (columns are the images \
                       of the basis vectors); the vectors should read x = (x_x, x_y, x_z) and so on.".into(),
             links: vec![("Open: Basis vectors in three dimensions", "basis-3d", None)],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 3,
@@ -87,6 +102,7 @@ pub fn errata() -> Vec<Erratum> {
             in_fact: "It is a triple of numbers, but adding two triples does not compose the rotations (in either order) \
                       and scaling one is not \"more of the same turn\".".into(),
             links: vec![("Open: Euler angles", "euler-angles", None)],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 4,
@@ -99,6 +115,7 @@ pub fn errata() -> Vec<Erratum> {
                     theta_deg: 40.0,
                     ..Default::default()
                 }))],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 5,
@@ -109,6 +126,7 @@ pub fn errata() -> Vec<Erratum> {
             in_fact: "With the essay's axes (y forward, z up), α turns about x: pitch; β about y, the nose: roll; γ about z: \
                       yaw.".into(),
             links: vec![("Open: Euler angles", "euler-angles", None)],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 6,
@@ -118,6 +136,7 @@ pub fn errata() -> Vec<Erratum> {
             in_fact: "Only the middle angle (β) locks, at ±90° (0° or 180° for orders like ZXZ). With α or γ at 90° all three \
                       degrees of freedom remain.".into(),
             links: vec![("Open: the lock at β = 90°", "gimbal-lock", gimbal_at([30.0, 90.0, 20.0])), ("Open: α = 90° does not lock", "gimbal-lock", gimbal_at([20.0, 0.0, 90.0]))],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 7,
@@ -125,8 +144,11 @@ pub fn errata() -> Vec<Erratum> {
             title: "Gimbal lock can always be left",
             essay_says: "\"the system … may even be unable to escape the gimball lock\"",
             in_fact: "At the lock the three turning axes still span a plane and the middle angle still works; turning it by \
-                      any small amount restores all three freedoms. What is lost is turning about one axis instantly.".into(),
+                      any small amount restores all three freedoms. What is lost is turning about one axis instantly, \
+                      and near the lock that turn is dear: the angle rates it needs grow like 1/σ_min, about 81 times \
+                      the turn's own rate at 1° from the lock and 8,100 times at 0.01°.".into(),
             links: vec![("Open: Gimbal lock at β = 90° (then try to escape)", "gimbal-lock", gimbal_at([30.0, 90.0, 20.0]))],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 8,
@@ -142,6 +164,7 @@ pub fn errata() -> Vec<Erratum> {
                 "gimbal-lock",
                 gimbal_at([30.0, 90.0, 20.0]),
             )],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 0,
@@ -153,6 +176,7 @@ pub fn errata() -> Vec<Erratum> {
                       \"fourth gimbal for Christmas\"); the manual realignment describes what would have been needed. \
                       The gyros held the platform still; the attitude was read from the gimbal angles.".into(),
             links: vec![("Open: Gimbal lock at β = 90°", "gimbal-lock", gimbal_at([30.0, 90.0, 20.0]))],
+            evidence: Evidence::Source("docs/sources.md §2"),
         },
         Erratum {
             number: 9,
@@ -166,6 +190,7 @@ pub fn errata() -> Vec<Erratum> {
                 "quaternions",
                 state(quaternions::Quaternions::essay_table()),
             )],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 10,
@@ -179,6 +204,7 @@ pub fn errata() -> Vec<Erratum> {
                 "quaternions",
                 state(quaternions::Quaternions::default()),
             )],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 11,
@@ -190,6 +216,7 @@ pub fn errata() -> Vec<Erratum> {
                       dimensions. Rodrigues had published the four parameters of a rotation in 1840, and Cayley \
                       published the rotation q p q⁻¹ in 1845 (docs/sources.md).".into(),
             links: vec![("Show q p q*", "rotating-vectors", None)],
+            evidence: Evidence::Source("docs/sources.md §4"),
         },
         Erratum {
             number: 12,
@@ -204,6 +231,7 @@ pub fn errata() -> Vec<Erratum> {
                 "rotating-vectors",
                 state(rotating_vectors::RotatingVectors::perpendicular()),
             )],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 13,
@@ -213,21 +241,23 @@ pub fn errata() -> Vec<Erratum> {
                          multiplications and additions\"",
             in_fact: operation_counts(),
             links: vec![("Show the counts", "cost", None)],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 14,
             section: "§3.5",
-            title: "Quaternions are not the stored rotation in all three engines",
+            title: "\"Preferred\" holds for computing, not for what users edit; Godot keeps a matrix",
             essay_says: "quaternions \"are the preferred rotation option in game popular game-making frameworks like the \
                          Unity Game Engine, Unreal Engine and Godot\"",
-            in_fact: "Their documentation says otherwise for two of the three. Unity stores a Transform's rotation as a \
-                      Quaternion and shows Euler angles in the Inspector. Unreal's scene component stores its relative \
-                      rotation as an FRotator (pitch, yaw, roll: Euler angles), with FQuat overloads for computing. \
-                      Godot's Node3D stores a Basis (a 3×3 matrix) and offers both Euler angles and a quaternion \
-                      as properties. All three use quaternions to interpolate and compose; only Unity stores one \
-                      (sources: docs/sources.md §5)."
+            in_fact: "The essay says \"preferred\", not \"stored\". Unity stores a Transform's rotation as a Quaternion \
+                      and shows Euler angles in the Inspector. Unreal's scene component keeps its world transform \
+                      (FTransform) with the rotation as a quaternion; its relative rotation, the one the editor \
+                      shows, is an FRotator (Euler angles). Godot's Node3D stores a Basis (a 3×3 matrix) with Euler \
+                      angles and a quaternion as properties. All three interpolate and compose with quaternions; none \
+                      has users type one, and Godot stores a matrix (sources: docs/sources.md §5)."
                 .into(),
             links: vec![("Open the engine presets", "euler-angles", None)],
+            evidence: Evidence::Source("docs/sources.md §5"),
         },
         Erratum {
             number: 15,
@@ -241,6 +271,7 @@ pub fn errata() -> Vec<Erratum> {
                 ("Show the long way (q_a·q_b < 0)", "slerp", state(slerp::Slerp::far_apart())),
                 ("Show NaN for equal ends", "slerp", state(slerp::Slerp::equal())),
             ],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 16,
@@ -253,6 +284,7 @@ pub fn errata() -> Vec<Erratum> {
                       than unit length. Without that sign check, between nearly opposite quaternions it passes close \
                       to 0 and whips round almost at once: that is the jump.".into(),
             links: vec![("Show lerp beside slerp", "slerp", state(slerp::Slerp::lerp_smooth()))],
+            evidence: Evidence::Test,
         },
         Erratum {
             number: 17,
@@ -263,6 +295,29 @@ pub fn errata() -> Vec<Erratum> {
             in_fact: "It is smooth, but not the shortest path and not at constant speed. Wrap-around makes it go the long way: \
                       from yaw 170° to −170° it turns 340° through 0°.".into(),
             links: vec![("Show Euler lerp across ±180°", "slerp", state(slerp_euler))],
+            evidence: Evidence::Test,
+        },
+        Erratum {
+            number: 18,
+            section: "§3.5",
+            title: "Storing floats costs memory, not computation",
+            essay_says: "\"Storing precise non-integer numbers, called \"floating point numbers\" in a computer's memory is \
+                         computationally expensive\"",
+            in_fact: "Holding numbers costs memory, no arithmetic: a unit quaternion is 4 floats (16 bytes in f32), a \
+                      matrix 9 (36 bytes), an Euler triple 3 (12 bytes). Using them is what computes: building the \
+                      matrix, rotating points (erratum 13).".into(),
+            links: vec![("Show the storage and the counts", "cost", None)],
+            evidence: Evidence::Test,
+        },
+        Erratum {
+            number: 19,
+            section: "§2.3.3",
+            title: "The citation for the Tait–Bryan order names a 2023 entry",
+            essay_says: "\"This is alternatively called the ZYX Tait-Bryan order (Wikipedia Contributors, 2023).\"",
+            in_fact: "The essay's bibliography dates its \"Rotation matrix\" entry 2019; its only 2023 Wikipedia entry is \
+                      \"Slerp\". The citation names the wrong year or the wrong entry.".into(),
+            links: vec![("Open: Euler angles", "euler-angles", None)],
+            evidence: Evidence::Source("the essay's bibliography"),
         },
     ]
 }
@@ -288,8 +343,8 @@ impl Lesson for Errata {
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label(
             "Mistakes found in the essay while turning it into code. Each one says what the essay says, what is true, \
-             and opens the lesson that shows it. The proofs and the tests that check them are in docs/errata.md \
-             (crates/rotmath/tests/math/errata.rs).",
+             and opens the lesson that shows it, and where its proof is: a test (crates/rotmath/tests/math/errata.rs, \
+             written up in docs/errata.md), or for history and other programs the sources read (docs/sources.md).",
         );
         for (i, e) in cards().iter().enumerate() {
             ui.add_space(8.0);
@@ -334,6 +389,15 @@ fn card(ui: &mut Ui, e: &Erratum, cx: &mut LessonContext) {
                 ui.label(RichText::new("In fact:").strong());
                 ui.label(e.in_fact.as_str());
             });
+            let evidence = match e.evidence {
+                Evidence::Test if e.number > 0 => format!(
+                    "Proof and test: docs/errata.md, entry {} (crates/rotmath/tests/math/errata.rs)",
+                    e.number
+                ),
+                Evidence::Test => "Proof and test: crates/rotmath/tests/math/errata.rs".to_owned(),
+                Evidence::Source(source) => format!("No test: a question of record. Source: {source}"),
+            };
+            ui.label(RichText::new(evidence).small().weak());
             ui.horizontal_wrapped(|ui| {
                 for (label, id, state) in &e.links {
                     if ui.button(*label).clicked() {
