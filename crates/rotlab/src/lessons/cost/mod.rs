@@ -227,21 +227,25 @@ impl Cost {
         ]);
         w::kv_rows(ui, narrow, &per_point);
         if let (Some(q2m), Some(mv), Some(qv)) = (q2m, mv, qv) {
-            let saving = qv.total() as f64 - mv.total() as f64;
-            let points = if saving > 0.0 {
-                (q2m.total() as f64 / saving).ceil()
-            } else {
-                f64::INFINITY
+            let saving = qv.total().saturating_sub(mv.total());
+            // The matrix route costs k + N m against N q: fewer once N (q − m) > k. Where k is a
+            // whole number of savings, the two tie at N = k/(q − m) and the matrix wins from the
+            // next point on (30/15: a tie at 2, cheaper from 3, as Practice's break-even says).
+            let when = match saving {
+                0 => "so it never pays off".to_owned(),
+                s if q2m.total() % s == 0 => format!(
+                    "so the two routes tie at {} points and the matrix is cheaper from {} on",
+                    q2m.total() / s,
+                    q2m.total() / s + 1
+                ),
+                s => format!("so it is cheaper from {} points on", q2m.total() / s + 1),
             };
             ui.label(format!(
                 "Converting q to a matrix costs {} multiplications and additions once (fewer factored, as \
-                 glam does) and saves {} per point, so it pays off from about {} points on. Hence the usual \
-                 design: keep an orientation as a quaternion (4 numbers, easy to interpolate and \
-                 renormalize) and convert it to a matrix once to transform many vertices. (What each engine \
-                 stores and shows differs; this page does not claim it for any one.)",
+                 glam does) and saves {saving} per point, {when}. Hence the usual design: keep an \
+                 orientation as a quaternion (4 numbers, easy to interpolate and renormalize) and convert \
+                 it to a matrix once to transform many vertices. (What three engines store: erratum 14.)",
                 q2m.total(),
-                fmt(saving),
-                fmt(points)
             ));
         }
     }

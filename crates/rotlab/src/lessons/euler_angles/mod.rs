@@ -292,19 +292,43 @@ impl EulerAngles {
                         .changed();
             }
         } else {
+            // The order's middle angle is the one kept within ±90°: every orientation has a
+            // triple with it there (the others then cover ±180°), and there it can lock. In ZYX
+            // that is the roll, about y; in ZXY the pitch.
+            let middle = self.order.axes()[1];
+            let range = |axis: Axis| {
+                if axis == middle {
+                    -90.0..=90.0
+                } else {
+                    -180.0..=180.0
+                }
+            };
             let a = &mut self.attitude;
             changed |=
-                widgets::AngleField::new(&mut a.yaw_deg, "Yaw (about z, up)", -180.0..=180.0)
+                widgets::AngleField::new(&mut a.yaw_deg, "Yaw (about z, up)", range(Axis::Z))
                     .show(ui)
                     .changed();
             changed |=
-                widgets::AngleField::new(&mut a.pitch_deg, "Pitch (about x, wing)", -90.0..=90.0)
+                widgets::AngleField::new(&mut a.pitch_deg, "Pitch (about x, wing)", range(Axis::X))
                     .show(ui)
                     .changed();
             changed |=
-                widgets::AngleField::new(&mut a.roll_deg, "Roll (about y, nose)", -180.0..=180.0)
+                widgets::AngleField::new(&mut a.roll_deg, "Roll (about y, nose)", range(Axis::Y))
                     .show(ui)
                     .changed();
+            let name = match middle {
+                Axis::Z => "yaw",
+                Axis::X => "pitch",
+                Axis::Y => "roll",
+            };
+            ui.label(
+                RichText::new(format!(
+                    "In {} the middle angle is the {name}: it is kept within ±90°, where every \
+                     orientation has a triple, and where it can lock (§2.4).",
+                    self.order
+                ))
+                .weak(),
+            );
         }
         ui.horizontal_wrapped(|ui| {
             let tait_bryan = EulerOrder::ALL.into_iter().filter(|o| !o.is_proper());

@@ -153,6 +153,18 @@ fn lock_it(rng: &mut Rng) -> Exercise {
                 } else {
                     ("difference t1 − t3", "(t1 + s, t2, t3 + s)")
                 };
+                let exact = nearest_lock(order, g[1]);
+                if an.margin_deg > 1e-9 {
+                    return Verdict::right(format!(
+                        "Counted as locked: t2 = {}° is within 0.5° of the lock at {}°. There \
+                         exactly, the axes of t1 and t3 line up and only their {op} matters (a \
+                         whole family, {family} for every s, gives one orientation); at your t2 \
+                         they are still {:.2}° apart.",
+                        fmt(g[1]),
+                        fmt(exact),
+                        an.margin_deg
+                    ));
+                }
                 return Verdict::right(format!(
                     "Locked: t2 = {}° lines up the axes of t1 and t3, so only their {op} \
                      matters. A whole family of triples, {family} for every s, gives this one \
@@ -164,7 +176,8 @@ fn lock_it(rng: &mut Rng) -> Exercise {
             // Read as radians (|t2| up to about 2π), t2 locks: degrees were meant.
             if g[1].abs() <= 7.0 && lock_margin(order, g[1].to_degrees()) < 0.5 {
                 return Verdict::wrong(format!(
-                    "t2 = {} is {}° in radians: the lock is right, but type degrees.",
+                    "t2 = {} reads as radians: in degrees it is {}°, which does lock, but the \
+                     answer is in degrees.",
                     g[1],
                     fmt(g[1].to_degrees())
                 ));

@@ -454,7 +454,10 @@ impl RotatingVectors {
         }
         if cur >= 2 {
             step_box(ui, cur == 2, &mut |ui| {
-                ui.label(RichText::new("3. q p: the product leaves the pure quaternions").strong());
+                ui.label(
+                    RichText::new("3. q p: the product usually leaves the pure quaternions")
+                        .strong(),
+                );
                 w::math(ui, &format!("q p = {}", fmt_quat(lit.qp)));
                 let re = lit.qp.w;
                 // Re(q p) = −(q's vector part)·v = −sin(angle)(û·v); −q flips the sign.
@@ -545,20 +548,23 @@ impl RotatingVectors {
                     w::fmt_dec(v.length(), 6)
                 ));
                 if s.full_angle {
-                    let turned = {
-                        let a = v - n * n.dot(v);
+                    // v's part off the axis: where it is (nearly) zero, no turn shows.
+                    let off_axis = v - n * n.dot(v);
+                    let text = if off_axis.length() <= 1e-9 * v.length().max(1.0) {
+                        "v lies on the axis, so no turn moves it, by θ or by 2θ: take a v off the \
+                         axis to see the full angle's mistake."
+                            .to_owned()
+                    } else {
                         let b = lit.result - n * n.dot(lit.result);
-                        let c = a.cross(b).dot(n);
-                        c.atan2(a.dot(b)).to_degrees().rem_euclid(360.0)
-                    };
-                    ui.label(
-                        RichText::new(format!(
+                        let c = off_axis.cross(b).dot(n);
+                        let turned = c.atan2(off_axis.dot(b)).to_degrees().rem_euclid(360.0);
+                        format!(
                             "With the full angle, v turned by {}° (= 2θ mod 360°), not θ = {}°.",
                             fmt(turned),
                             fmt(s.angle_deg)
-                        ))
-                        .color(w::readable(ui, w::palette::PINK)),
-                    );
+                        )
+                    };
+                    ui.label(RichText::new(text).color(w::readable(ui, w::palette::PINK)));
                 }
             });
         }
@@ -591,8 +597,9 @@ impl Lesson for RotatingVectors {
 
     fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
         ui.label(
-            "Hamilton rotates a vector v by turning it into a pure quaternion p and sandwiching it: r = q p q*, \
-             with q = cos(θ/2) + û sin(θ/2) for a turn by θ about the unit axis û.",
+            "A unit quaternion rotates a vector v by turning it into a pure quaternion p and sandwiching it: \
+             r = q p q*, with q = cos(θ/2) + û sin(θ/2) for a turn by θ about the unit axis û (Cayley published \
+             this in 1845, two years after Hamilton found the quaternions: erratum 11).",
         );
         if w::conventions_link(ui) {
             cx.open_request = Some(("basis-3d".to_owned(), None));

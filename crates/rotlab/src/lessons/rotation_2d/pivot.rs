@@ -117,8 +117,9 @@ impl Rotation2d {
         ));
         widgets::erratum(
             ui,
-            "§2.1: one may \"rotate the axes about a different point to the origin\" and \"translate\" them \
-             \"without any changes to how the model is evaluated\".",
+            "§2.1, after Figure 2: one may \"rotate the axes about a different point to the origin, and observe the \
+             correct off-centric rotations for vectors without any changes to how the model is evaluated\"; and \
+             after Figure 3: \"there is an opportunity to translate, dilate and shear the axes\".",
             "A 2×2 matrix always sends (0, 0) to (0, 0): it can turn, stretch or shear about the origin, never \
              translate. Turning about another point c needs a translation too: v → R(v − c) + c, which is one \
              3×3 matrix in homogeneous coordinates (above): the origin moves unless c = 0 or the turn is 0° (or a whole turn).",
