@@ -46,6 +46,7 @@
 
 mod axis;
 mod batch;
+mod compare;
 mod convert;
 mod count;
 mod drift;
@@ -65,6 +66,7 @@ pub use batch::{
     rotate_aos_matrix, rotate_aos_quat_literal, rotate_aos_quat_optimized, rotate_soa,
     rotate_soa_into, rotate_soa_portable, soa_kernel_name, PointsSoa,
 };
+pub use compare::{representations, rotate_axis_angle, Representation};
 pub use convert::{
     convert, parse_list, parse_number, quote_input, AngleUnit, Conversion, ConvertError,
     EulerTarget, ListError, ListSyntax, NumberError, RotationInput,

@@ -6,6 +6,7 @@
 use crate::lesson::AnyLesson;
 
 pub mod basis_3d;
+pub mod conclusion;
 pub mod converter;
 pub mod cost;
 pub mod errata;
@@ -37,6 +38,7 @@ fn boxed<T: AnyLesson + Default + 'static>() -> Box<dyn AnyLesson> {
 
 const MATRICES: &str = "ROTATION MATRICES (§2)";
 const QUATERNIONS: &str = "QUATERNIONS (§3)";
+const CONCLUSION: &str = "CONCLUSION (§4)";
 const TOOLS: &str = "TOOLS";
 
 /// Every lesson, in the order the lesson list shows them.
@@ -49,6 +51,7 @@ pub const LESSONS: &[Entry] = &[
     entry::<rotating_vectors::RotatingVectors>(QUATERNIONS),
     entry::<cost::Cost>(QUATERNIONS),
     entry::<slerp::Slerp>(QUATERNIONS),
+    entry::<conclusion::Conclusion>(CONCLUSION),
     entry::<converter::Converter>(TOOLS),
     entry::<errata::Errata>(TOOLS),
 ];

@@ -635,6 +635,56 @@ fn cost_break_even() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// §4 the conclusion's table at work. By hand: 3, 9, 4, 4 numbers of 4 or 8 bytes; building the
+// matrix 14 × (Euler, closed form) or 18 × (quaternion); M v 9 ×; composing 27 × (matrices) or
+// 16 × (quaternions).
+
+#[test]
+fn conclusion_memory() {
+    let numbers = [3, 9, 4, 4];
+    each("conclusion", "memory", |ex, p| {
+        let (form, n) = (num(p, "form") as usize, num(p, "n") as u64);
+        let size = if p["precision"] == "f64" { 8 } else { 4 };
+        let right = n * numbers[form] * size;
+        accepted(ex, &[one(right)]);
+        refused(ex, &[one(n * numbers[form])], "That counts numbers");
+        refused(ex, &[one(n * numbers[form] * (12 - size))], "That is in");
+        if form == 0 {
+            refused(ex, &[one(n * 9 * size)], "the matrix's size");
+        }
+    });
+}
+
+#[test]
+fn conclusion_many_points() {
+    each("conclusion", "many points", |ex, p| {
+        let n = num(p, "n") as u64;
+        let build = match p["form"].as_str() {
+            "0" => 14,
+            "3" => 18,
+            other => panic!("unknown form {other}"),
+        };
+        accepted(ex, &[one(build + 9 * n)]);
+        refused(ex, &[one(9 * n)], "leaves out building M");
+        refused(ex, &[one((build + 9) * n)], "builds M for every point");
+    });
+}
+
+#[test]
+fn conclusion_many_turns() {
+    each("conclusion", "many turns", |ex, p| {
+        let turns = num(p, "turns") as u64;
+        let per = match p["form"].as_str() {
+            "1" => 27,
+            "3" => 16,
+            other => panic!("unknown form {other}"),
+        };
+        accepted(ex, &[one((turns - 1) * per)]);
+        refused(ex, &[one(turns * per)], "each joins two into one");
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
 // §3.7 slerp
 
 #[test]

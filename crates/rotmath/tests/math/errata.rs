@@ -492,3 +492,52 @@ fn essay_erratum_3_5_storage_costs_memory_not_computation() {
     assert_eq!(ops, OpCounts::ZERO, "holding a quaternion is no arithmetic");
     assert_eq!(kept.w.0, 0.5);
 }
+
+/// §4: "quaternions are slightly more efficient in terms of storage space as Euler angles …
+/// require a 3×3 matrix to actually be useful". Stored, Euler angles are the smallest.
+#[test]
+fn essay_erratum_4_euler_angles_are_the_smaller_to_store() {
+    let [euler, matrix, axis_angle, quat] = rotmath::representations();
+    // By hand: 3, 9, 3 + 1 and 4 numbers of 4 and 8 bytes.
+    for (r, numbers) in [(&euler, 3), (&matrix, 9), (&axis_angle, 4), (&quat, 4)] {
+        assert_eq!(r.numbers, numbers, "{}", r.name);
+        assert_eq!(r.bytes, [4 * numbers, 8 * numbers], "{}", r.name);
+    }
+    assert!(euler.bytes[0] < quat.bytes[0] && quat.bytes[0] < matrix.bytes[0]);
+    // The matrix Euler angles need is built (a cost), not stored.
+    assert_eq!(
+        (
+            euler.to_matrix.mul,
+            euler.to_matrix.add,
+            euler.to_matrix.trig
+        ),
+        (14, 4, 6)
+    );
+    assert_eq!(matrix.to_matrix, OpCounts::ZERO);
+}
+
+/// §4: "In terms of performance in computing, both are on a similar level". Per operation the
+/// forms differ by up to about eight times, and only the Euler routes call trig.
+#[test]
+fn essay_erratum_4_the_costs_differ_per_operation() {
+    let [euler, matrix, axis_angle, quat] = rotmath::representations();
+    // By hand: M v is 9 ×, 6 +; the Hamilton product 16 ×, 12 +; the optimized rotation
+    // 18 ×, 12 + (docs/errata.md, erratum 13); Euler: its closed-form matrix, then M v.
+    assert_eq!((matrix.rotate_vector.mul, matrix.rotate_vector.add), (9, 6));
+    assert_eq!((quat.compose.mul, quat.compose.add), (16, 12));
+    assert_eq!((quat.rotate_vector.mul, quat.rotate_vector.add), (18, 12));
+    assert_eq!(euler.rotate_vector, euler.to_matrix + matrix.rotate_vector);
+    assert_eq!((matrix.compose.mul, matrix.compose.add), (27, 18));
+    assert!(euler.compose.total() > 8 * quat.compose.total());
+    assert!(euler.rotate_vector.trig > 0 && euler.compose.trig > 0);
+    for r in [&matrix, &quat] {
+        assert_eq!(
+            r.rotate_vector.trig + r.compose.trig + r.to_matrix.trig,
+            0,
+            "{}",
+            r.name
+        );
+    }
+    // Rodrigues on the vector turns it as the quaternion does (the count is of real work).
+    assert!(axis_angle.rotate_vector.trig == 2);
+}

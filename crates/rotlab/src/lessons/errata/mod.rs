@@ -68,6 +68,7 @@ fn operation_counts() -> String {
 #[must_use]
 pub fn errata() -> Vec<Erratum> {
     use super::{basis_3d, quaternions, rotating_vectors, slerp};
+    let claims = super::conclusion::claims();
     let mut slerp_euler = slerp::Slerp::far_apart();
     slerp_euler.show = [true, false, false, true];
     slerp_euler.follow = slerp::Interpolation::EulerLerp;
@@ -318,6 +319,24 @@ pub fn errata() -> Vec<Erratum> {
                       \"Slerp\". The citation names the wrong year or the wrong entry.".into(),
             links: vec![("Open: Euler angles", "euler-angles", None)],
             evidence: Evidence::Source("the essay's bibliography"),
+        },
+        Erratum {
+            number: 20,
+            section: "§4",
+            title: "Euler angles are the smaller to store",
+            essay_says: claims[0].0,
+            in_fact: claims[0].1.clone(),
+            links: vec![("Open the measured table", "conclusion", None)],
+            evidence: Evidence::Test,
+        },
+        Erratum {
+            number: 21,
+            section: "§4",
+            title: "The costs are not on a similar level per operation",
+            essay_says: claims[1].0,
+            in_fact: claims[1].1.clone(),
+            links: vec![("Open the measured table", "conclusion", None)],
+            evidence: Evidence::Test,
         },
     ]
 }
