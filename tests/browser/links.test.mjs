@@ -42,6 +42,11 @@ const server = useServer();
 
 const lessonState = async (page) => JSON.parse((await dataset(page)).lessonState ?? 'null');
 
+/** How many settings the lesson's own controls can change, where it is fewer than two: the
+ * errata page has none; the assignment's are typed text (its own tests type them); the
+ * conclusion's table is measured, and its only setting is its Practice part. */
+const FEWER_SETTINGS = { errata: 0, assignment: 0, conclusion: 1 };
+
 /** The top-level settings whose values differ between two states. */
 const changedKeys = (a, b) => Object.keys(b).filter((k) => JSON.stringify(a[k]) !== JSON.stringify(b[k]));
 
@@ -110,11 +115,10 @@ for (const backend of BACKENDS) {
           console.log(`${backend.name} ${id}: used ${JSON.stringify(used)}`);
           const state = await lessonState(page);
           const changed = changedKeys(start, state);
-          if (id !== 'errata') {
-            assert.ok(changed.length >= 2, `${id}: using ${JSON.stringify(used)} changed ${JSON.stringify(changed)}; want two settings`);
-          }
+          const want = FEWER_SETTINGS[id] ?? 2;
+          assert.ok(changed.length >= want, `${id}: using ${JSON.stringify(used)} changed ${JSON.stringify(changed)}; want ${want} settings`);
           const link = await waitForAddress(page);
-          assert.ok(id === 'errata' ? link.endsWith(`#errata`) : link.includes(`#${id}?v=1&`), `${id}: the address names the state: ${link}`);
+          assert.ok(want === 0 ? link.endsWith(`#${id}`) : link.includes(`#${id}?v=1&`), `${id}: the address names the state: ${link}`);
           const here = await screenshot(page, `${backend.name}/link-${id}-made`);
 
           const other = await openPage(fresh.context, server.url);
@@ -178,11 +182,11 @@ for (const backend of BACKENDS) {
       assert.equal((await lessonState(page)).arc, 'Long');
       await page.focus('#rotlab-canvas');
       await page.keyboard.press('PageDown');
-      await waitForLesson(page, 'converter');
+      await waitForLesson(page, 'conclusion');
       // No fragment: what is stored decides.
       await page.goto(`${server.url}?backend=${backend.query}`);
       await waitUntilRunning(page);
-      assert.equal((await dataset(page)).lesson, 'converter', 'the last lesson');
+      assert.equal((await dataset(page)).lesson, 'conclusion', 'the last lesson');
       await page.focus('#rotlab-canvas');
       await page.keyboard.press('PageUp');
       await waitForLesson(page, 'slerp');

@@ -24,6 +24,10 @@ pub struct LessonContext {
     /// A request from the lesson to open another lesson (by id), optionally in a given state:
     /// the errata page uses it to open the state that demonstrates a mistake.
     pub open_request: Option<(String, Option<Value>)>,
+    /// Practice done, per lesson id (what the app remembers), for pages that show it.
+    pub progress: std::collections::BTreeMap<String, crate::practice::Progress>,
+    /// The exercise a Practice part showed last, in any lesson: (lesson, kind, number).
+    pub last_exercise: Option<(String, usize, u64)>,
 }
 
 /// What the lesson list says about a lesson, and the states of it worth seeing.

@@ -109,6 +109,9 @@ pub struct RotlabApp {
     practised: Vec<practice::Practised>,
     /// The exercise the Practice part showed on the last frame (see [`crate::practice::Shown`]).
     exercise: Option<String>,
+    /// The last exercise any Practice part showed: (lesson, kind, number), for the
+    /// assignment page's "Add".
+    last_exercise: Option<(String, usize, u64)>,
     notice: Option<String>,
     gpu: Option<GpuInfo>,
     show_about: bool,
@@ -163,6 +166,7 @@ impl RotlabApp {
             progress: BTreeMap::new(),
             practised,
             exercise: None,
+            last_exercise: None,
             notice: None,
             gpu,
             show_about: false,

@@ -78,6 +78,8 @@ impl RotlabApp {
                 narrow: narrow || ui.available_width() < LESSON_NARROW_WIDTH,
                 first_frame: self.drawn == Some((self.current, frame)),
                 open_request: None,
+                progress: self.progress.clone(),
+                last_exercise: self.last_exercise.clone(),
             };
             let mut copy_link = false;
             let copied = self
@@ -131,6 +133,9 @@ impl RotlabApp {
             // still shows the last.
             let has_practice = scrolled.inner.is_some();
             let shown = scrolled.inner.unwrap_or_default();
+            if let Some(at) = shown.exercise.as_deref().and_then(exercise_named) {
+                self.last_exercise = Some(at);
+            }
             if shown.exercise.is_some() || !has_practice {
                 self.exercise = shown.exercise;
             }
@@ -373,4 +378,14 @@ fn readable_text(v: &mut egui::Visuals) {
     ] {
         *c = readable_on(readable_on(*c, panel), button);
     }
+}
+
+/// (lesson, kind, number) of a shown exercise, `"<lesson> <kind> <number>: <summary>"`.
+fn exercise_named(shown: &str) -> Option<(String, usize, u64)> {
+    let (head, _) = shown.split_once(':')?;
+    let mut parts = head.split(' ');
+    let lesson = parts.next()?.to_owned();
+    let kind = parts.next()?.parse().ok()?;
+    let number = parts.next()?.parse().ok()?;
+    Some((lesson, kind, number))
 }

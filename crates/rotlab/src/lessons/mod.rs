@@ -5,6 +5,7 @@
 
 use crate::lesson::AnyLesson;
 
+pub mod assignment;
 pub mod basis_3d;
 pub mod conclusion;
 pub mod converter;
@@ -53,6 +54,7 @@ pub const LESSONS: &[Entry] = &[
     entry::<slerp::Slerp>(QUATERNIONS),
     entry::<conclusion::Conclusion>(CONCLUSION),
     entry::<converter::Converter>(TOOLS),
+    entry::<assignment::Assignment>(TOOLS),
     entry::<errata::Errata>(TOOLS),
 ];
 

@@ -1,6 +1,7 @@
 //! What each lesson does beyond what the shared tests check for every lesson: one module per
 //! lesson, named by its id.
 
+mod assignment;
 mod basis_3d;
 mod converter;
 mod cost;

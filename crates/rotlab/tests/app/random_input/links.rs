@@ -358,7 +358,8 @@ fn render_link(fragment: &str, scratch: &mut Scratch) -> Result<(), String> {
         let mut h = app_at(fragment, BASE);
         h.render().map_err(|e| format!("rendering failed: {e}"))?;
         // The notice quotes the link and serde's words about it.
-        let notice = |t: &str| h.state().notice() == Some(t);
+        let typed = typed_shown(&h);
+        let notice = |t: &str| h.state().notice() == Some(t) || typed(t);
         let bad = non_finite_on_screen(&h, &notice);
         if !bad.is_empty() {
             return Err(format!("NaN or ∞ on screen:\n    {}", bad.join("\n    ")));

@@ -225,6 +225,10 @@ fn allowed_text(text: &str) -> bool {
     if text == rotlab::widgets::NOT_A_NUMBER {
         return true;
     }
+    // The assignment page: an item it leaves out, quoted as typed.
+    if text.starts_with("Left out: item ") {
+        return true;
+    }
     // The converter's parse errors, about what was typed: "Quaternion: NaN is not allowed".
     if text.ends_with(": NaN is not allowed") {
         return true;
@@ -310,8 +314,16 @@ fn non_finite_on_screen(h: &H, extra_allowed: &dyn Fn(&str) -> bool) -> Vec<Stri
     found
 }
 
+/// Text the learner typed that a page shows as it is: the assignment's title ("NaN" is a title
+/// like any other).
+pub fn typed_shown(h: &H) -> impl Fn(&str) -> bool {
+    let state = h.state().current_lesson().state();
+    let title = state["title"].as_str().map(|t| t.trim().to_owned());
+    move |text: &str| title.as_deref() == Some(text)
+}
+
 fn check(h: &H, scratch: &mut Scratch) -> Result<(), String> {
-    let bad = non_finite_on_screen(h, &|_| false);
+    let bad = non_finite_on_screen(h, &typed_shown(h));
     if !bad.is_empty() {
         return Err(format!("NaN or ∞ on screen:\n    {}", bad.join("\n    ")));
     }

@@ -1,0 +1,271 @@
+//! An assignment: a teacher's set of exercises, by lesson, kind and number, in order. Its link
+//! (the page's "Copy link") gives a class the same set; each student sees the exercises in
+//! order with their own progress on them, and opens each in its lesson. The teacher builds the
+//! set by adding the exercise last open, or by typing `lesson:kind:number` items.
+
+use std::collections::BTreeMap;
+
+use egui::{RichText, Ui};
+use serde::{Deserialize, Serialize};
+use serde_json::json;
+
+use crate::lesson::{Example, Lesson, LessonContext, LessonInfo};
+use crate::practice::Progress;
+use crate::widgets as w;
+
+/// The most items a set holds: a link stays short enough to send.
+pub const MOST: usize = 40;
+
+/// The page's state: what a link carries.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Assignment {
+    /// A title for the class, e.g. "Homework 3".
+    pub title: String,
+    /// The set: `lesson:kind:number` items (kind numbered from 1, as Practice shows them). A
+    /// link writes them as a list, `items=rotation-2d:1:0,basis-3d:4:2`.
+    pub items: Vec<String>,
+    /// The items field's text as typed (an item may end in a comma for a moment), with the
+    /// items read from it: shown while the items are still those, so a link or "Add" that
+    /// changes them shows their own text.
+    #[serde(skip)]
+    typed: Option<(Vec<String>, String)>,
+}
+
+const EXAMPLES: &[Example] = &[Example::new(
+    "assignment-three-exercises",
+    r#"{"title": "Homework 3", "items": ["rotation-2d:1:0", "basis-3d:4:2", "slerp:1:20"]}"#,
+)];
+
+/// One exercise of the set, read.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Item {
+    pub lesson: &'static str,
+    pub section: &'static str,
+    pub kind_name: &'static str,
+    /// The kind's index (0-based).
+    pub kind: usize,
+    pub number: u64,
+}
+
+/// The items typed in one field: split at commas, semicolons and line ends.
+#[must_use]
+pub fn split(typed: &str) -> Vec<String> {
+    typed
+        .split([',', ';', '\n'])
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .map(str::to_owned)
+        .collect()
+}
+
+/// Reads `items`: the items that name a real exercise, in order, and a message for each that
+/// does not (with its place in the list).
+#[must_use]
+pub fn read(items: &[String]) -> (Vec<Item>, Vec<String>) {
+    let lessons = super::all();
+    let mut good = Vec::new();
+    let mut bad = Vec::new();
+    let list: Vec<&str> = items
+        .iter()
+        .map(|s| s.trim())
+        .filter(|s| !s.is_empty())
+        .collect();
+    for (i, text) in list.iter().enumerate() {
+        let place = i + 1;
+        if good.len() == MOST {
+            bad.push(format!(
+                "a set holds {MOST} exercises: item {place} and after are left out"
+            ));
+            break;
+        }
+        let parts: Vec<&str> = text.split(':').map(str::trim).collect();
+        let [id, kind, number] = parts.as_slice() else {
+            bad.push(format!(
+                "item {place}, '{}': write lesson:kind:number",
+                clip(text)
+            ));
+            continue;
+        };
+        let Some(lesson) = lessons.iter().find(|l| l.id() == *id) else {
+            bad.push(format!(
+                "item {place}: there is no lesson called '{}'",
+                clip(id)
+            ));
+            continue;
+        };
+        let kinds = lesson.kinds();
+        let Some(k) = kind
+            .parse::<usize>()
+            .ok()
+            .filter(|k| (1..=kinds.len()).contains(k))
+        else {
+            bad.push(match kinds.len() {
+                0 => format!("item {place}: '{id}' has no exercises"),
+                n => format!(
+                    "item {place}: '{id}' has kinds 1 to {n}, not '{}'",
+                    clip(kind)
+                ),
+            });
+            continue;
+        };
+        let Some(number) = number.parse::<u64>().ok().filter(|n| *n <= 1_000_000_000) else {
+            bad.push(format!(
+                "item {place}: the exercise number is a whole number, not '{}'",
+                clip(number)
+            ));
+            continue;
+        };
+        good.push(Item {
+            lesson: lesson.id(),
+            section: lesson.section(),
+            kind_name: kinds[k - 1].name,
+            kind: k - 1,
+            number,
+        });
+    }
+    (good, bad)
+}
+
+/// At most 24 characters of what was typed, for a message.
+fn clip(s: &str) -> String {
+    let short: String = s.chars().take(24).collect();
+    if short.len() < s.len() {
+        format!("{short}…")
+    } else {
+        short
+    }
+}
+
+/// Whether the exercise was tried, and right at the first check.
+fn status(progress: &BTreeMap<String, Progress>, item: &Item) -> Option<bool> {
+    progress
+        .get(item.lesson)
+        .and_then(|p| p.tried.get(&format!("{}-{}", item.kind, item.number)))
+        .copied()
+}
+
+/// The state that opens `item` in its lesson.
+fn open(item: &Item) -> (String, Option<serde_json::Value>) {
+    (
+        item.lesson.to_owned(),
+        Some(json!({"practice": {"kind": item.kind, "number": item.number}})),
+    )
+}
+
+impl Lesson for Assignment {
+    fn info(&self) -> LessonInfo {
+        LessonInfo::new("assignment", "Assignment", "tool").examples(EXAMPLES)
+    }
+
+    fn ui(&mut self, ui: &mut Ui, cx: &mut LessonContext) {
+        ui.label(
+            "A set of exercises in order, for a class: \"Copy link\" gives everyone the same set, \
+             and each student sees their own progress on it here (it is kept with the rest of \
+             their practice).",
+        );
+        let (items, problems) = read(&self.items);
+        ui.add_space(6.0);
+        if !self.title.trim().is_empty() {
+            w::heading(ui, RichText::new(self.title.trim()).size(18.0).strong(), 2);
+        }
+        if items.is_empty() {
+            w::note(
+                ui,
+                "No exercises yet. Open a lesson's Practice part, come back, and press \"Add the \
+                 exercise last open\"; or type them below.",
+            );
+        } else {
+            let done: Vec<Option<bool>> = items.iter().map(|i| status(&cx.progress, i)).collect();
+            let tried = done.iter().filter(|s| s.is_some()).count();
+            let first = done.iter().filter(|s| **s == Some(true)).count();
+            ui.label(
+                RichText::new(format!(
+                    "{tried} of {} tried, {first} right the first time.",
+                    items.len()
+                ))
+                .strong(),
+            );
+            if let Some(next) = items.iter().zip(&done).find(|(_, s)| s.is_none()) {
+                if ui.button("Open the next one not tried").clicked() {
+                    cx.open_request = Some(open(next.0));
+                }
+            }
+            for (n, (item, state)) in items.iter().zip(&done).enumerate() {
+                ui.horizontal_wrapped(|ui| {
+                    let mark = match state {
+                        None => "not tried",
+                        Some(true) => "right the first time",
+                        Some(false) => "tried",
+                    };
+                    ui.label(format!(
+                        "{}. {} {}, exercise {}: {mark}",
+                        n + 1,
+                        item.section,
+                        item.kind_name,
+                        item.number + 1
+                    ));
+                    if ui
+                        .small_button(format!("Open {}", n + 1))
+                        .on_hover_text("Open this exercise in its lesson")
+                        .clicked()
+                    {
+                        cx.open_request = Some(open(item));
+                    }
+                });
+            }
+        }
+        for problem in &problems {
+            w::field_message(ui, &Some(format!("Left out: {problem}.")));
+        }
+        ui.add_space(10.0);
+        w::section(ui, "For the teacher: make the set");
+        ui.horizontal_wrapped(|ui| {
+            let label = ui.label("Title:");
+            ui.add(
+                egui::TextEdit::singleline(&mut self.title)
+                    .char_limit(80)
+                    .hint_text("e.g. Homework 3")
+                    .desired_width(240.0),
+            )
+            .labelled_by(label.id);
+        });
+        if let Some((lesson, kind, number)) = &cx.last_exercise {
+            let text = format!("{lesson}:{}:{number}", kind + 1);
+            if items.len() < MOST
+                && ui
+                    .button(format!("Add the exercise last open ({text})"))
+                    .clicked()
+            {
+                self.items.push(text);
+            }
+        }
+        ui.horizontal_wrapped(|ui| {
+            let label = ui.label("Exercises (lesson:kind:number, …):");
+            let mut typed = match &self.typed {
+                Some((items, text)) if *items == self.items => text.clone(),
+                _ => self.items.join(", "),
+            };
+            let field = ui
+                .add(
+                    egui::TextEdit::multiline(&mut typed)
+                        .char_limit(MOST * 40)
+                        .desired_rows(2)
+                        .desired_width(ui.available_width().min(420.0)),
+                )
+                .labelled_by(label.id);
+            if field.changed() {
+                self.items = split(&typed);
+                self.typed = Some((self.items.clone(), typed));
+            }
+        });
+        ui.label(
+            RichText::new(
+                "Kinds are numbered as each Practice part shows them; the exercise number is one \
+                 less than the \"Exercise N\" it shows (the first is 0). Then \"Copy link\" at the \
+                 top gives the set to the class.",
+            )
+            .weak(),
+        );
+    }
+}
