@@ -30,6 +30,9 @@ pub struct Assignment {
     /// changes them shows their own text.
     #[serde(skip)]
     typed: Option<(Vec<String>, String)>,
+    /// What "Add" did, until the page is left.
+    #[serde(skip)]
+    note: Option<String>,
 }
 
 const EXAMPLES: &[Example] = &[Example::new(
@@ -230,15 +233,33 @@ impl Lesson for Assignment {
             )
             .labelled_by(label.id);
         });
-        if let Some((lesson, kind, number)) = &cx.last_exercise {
-            let text = format!("{lesson}:{}:{number}", kind + 1);
-            if items.len() < MOST
-                && ui
-                    .button(format!("Add the exercise last open ({text})"))
-                    .clicked()
-            {
-                self.items.push(text);
-            }
+        // One button whatever was open before: a link shows the same page to everyone.
+        let last = cx
+            .last_exercise
+            .as_ref()
+            .map(|(lesson, kind, number)| format!("{lesson}:{}:{number}", kind + 1));
+        let add = ui.button("Add the exercise last open").on_hover_text(
+            last.as_deref()
+                .map_or("Open a lesson's Practice part first".to_owned(), |l| {
+                    format!("Adds {l}")
+                }),
+        );
+        if add.clicked() {
+            self.note = match last {
+                _ if items.len() >= MOST => Some(format!("A set holds {MOST} exercises.")),
+                Some(text) => {
+                    let note = format!("Added {text}.");
+                    self.items.push(text);
+                    Some(note)
+                }
+                None => Some(
+                    "No exercise has been open yet: open a lesson's Practice part, then come back."
+                        .to_owned(),
+                ),
+            };
+        }
+        if let Some(note) = &self.note {
+            w::note(ui, note);
         }
         ui.horizontal_wrapped(|ui| {
             let label = ui.label("Exercises (lesson:kind:number, …):");

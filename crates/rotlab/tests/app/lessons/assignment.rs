@@ -94,7 +94,8 @@ fn the_teacher_adds_the_exercise_last_open() {
         &h,
         "Left out: item 1: 'cost' has kinds 1 to 3, not '7'."
     ));
-    click(&mut h, "Add the exercise last open (slerp:2:20)");
+    click(&mut h, "Add the exercise last open");
+    assert!(has_label(&h, "Added slerp:2:20."));
     assert_eq!(
         state(&h)["items"],
         serde_json::json!(["cost:7:1", "slerp:2:20"])
@@ -131,4 +132,13 @@ fn the_teacher_types_the_set_comma_by_comma() {
         &h,
         "2. §3.7 short or long, exercise 10: not tried"
     ));
+}
+
+/// With nothing open before, "Add" says what to do and adds nothing.
+#[test]
+fn add_with_no_exercise_open_says_so() {
+    let mut h = app("assignment", DESKTOP, false);
+    click(&mut h, "Add the exercise last open");
+    assert!(has_label_containing(&h, "No exercise has been open yet"));
+    assert_eq!(state(&h)["items"], serde_json::json!([]));
 }
