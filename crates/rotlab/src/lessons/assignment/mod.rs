@@ -22,14 +22,11 @@ pub const MOST: usize = 40;
 pub struct Assignment {
     /// A title for the class, e.g. "Homework 3".
     pub title: String,
-    /// The set: `lesson:kind:number` items (kind numbered from 1, as Practice shows them). A
-    /// link writes them as a list, `items=rotation-2d:1:0,basis-3d:4:2`.
-    pub items: Vec<String>,
-    /// The items field's text as typed (an item may end in a comma for a moment), with the
-    /// items read from it: shown while the items are still those, so a link or "Add" that
-    /// changes them shows their own text.
-    #[serde(skip)]
-    typed: Option<(Vec<String>, String)>,
+    /// The set, as typed: `lesson:kind:number` items (kind numbered from 1, as Practice shows
+    /// them) separated by commas. Kept as the text, so what is typed stays as typed (a comma
+    /// just typed included), and a link writes it as it reads:
+    /// `items=rotation-2d:1:0,basis-3d:4:2`.
+    pub items: String,
     /// What "Add" did, until the page is left.
     #[serde(skip)]
     note: Option<String>,
@@ -37,7 +34,7 @@ pub struct Assignment {
 
 const EXAMPLES: &[Example] = &[Example::new(
     "assignment-three-exercises",
-    r#"{"title": "Homework 3", "items": ["rotation-2d:1:0", "basis-3d:4:2", "slerp:1:20"]}"#,
+    r#"{"title": "Homework 3", "items": "rotation-2d:1:0,basis-3d:4:2,slerp:1:20"}"#,
 )];
 
 /// One exercise of the set, read.
@@ -51,27 +48,16 @@ pub struct Item {
     pub number: u64,
 }
 
-/// The items typed in one field: split at commas, semicolons and line ends.
+/// Reads `items` (split at commas, semicolons and line ends): the items that name a real
+/// exercise, in order, and a message for each that does not (with its place in the list).
 #[must_use]
-pub fn split(typed: &str) -> Vec<String> {
-    typed
-        .split([',', ';', '\n'])
-        .map(str::trim)
-        .filter(|s| !s.is_empty())
-        .map(str::to_owned)
-        .collect()
-}
-
-/// Reads `items`: the items that name a real exercise, in order, and a message for each that
-/// does not (with its place in the list).
-#[must_use]
-pub fn read(items: &[String]) -> (Vec<Item>, Vec<String>) {
+pub fn read(items: &str) -> (Vec<Item>, Vec<String>) {
     let lessons = super::all();
     let mut good = Vec::new();
     let mut bad = Vec::new();
     let list: Vec<&str> = items
-        .iter()
-        .map(|s| s.trim())
+        .split([',', ';', '\n'])
+        .map(str::trim)
         .filter(|s| !s.is_empty())
         .collect();
     for (i, text) in list.iter().enumerate() {
@@ -249,7 +235,12 @@ impl Lesson for Assignment {
                 _ if items.len() >= MOST => Some(format!("A set holds {MOST} exercises.")),
                 Some(text) => {
                     let note = format!("Added {text}.");
-                    self.items.push(text);
+                    let before = self.items.trim_end().trim_end_matches(',');
+                    self.items = if before.trim().is_empty() {
+                        text
+                    } else {
+                        format!("{before},{text}")
+                    };
                     Some(note)
                 }
                 None => Some(
@@ -263,22 +254,13 @@ impl Lesson for Assignment {
         }
         ui.horizontal_wrapped(|ui| {
             let label = ui.label("Exercises (lesson:kind:number, …):");
-            let mut typed = match &self.typed {
-                Some((items, text)) if *items == self.items => text.clone(),
-                _ => self.items.join(", "),
-            };
-            let field = ui
-                .add(
-                    egui::TextEdit::multiline(&mut typed)
-                        .char_limit(MOST * 40)
-                        .desired_rows(2)
-                        .desired_width(ui.available_width().min(420.0)),
-                )
-                .labelled_by(label.id);
-            if field.changed() {
-                self.items = split(&typed);
-                self.typed = Some((self.items.clone(), typed));
-            }
+            ui.add(
+                egui::TextEdit::multiline(&mut self.items)
+                    .char_limit(MOST * 40)
+                    .desired_rows(2)
+                    .desired_width(ui.available_width().min(420.0)),
+            )
+            .labelled_by(label.id);
         });
         ui.label(
             RichText::new(

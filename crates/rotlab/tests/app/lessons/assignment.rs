@@ -3,13 +3,12 @@
 
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
-use rotlab::lessons::assignment::{read, split};
+use rotlab::lessons::assignment::read;
 
 #[test]
 fn a_set_reads_its_items_and_says_what_it_leaves_out() {
-    let (items, bad) = read(&split(
-        "rotation-2d:1:12, nope:1:1; cost:9:1, slerp:2:x\nconverter:1:0, just text,",
-    ));
+    let (items, bad) =
+        read("rotation-2d:1:12, nope:1:1; cost:9:1, slerp:2:x\nconverter:1:0, just text,");
     assert_eq!(items.len(), 1);
     assert_eq!(
         (items[0].lesson, items[0].kind, items[0].number),
@@ -26,7 +25,7 @@ fn a_set_reads_its_items_and_says_what_it_leaves_out() {
             "item 6, 'just text': write lesson:kind:number",
         ]
     );
-    let many = vec!["cost:1:0".to_owned(); 45];
+    let many = vec!["cost:1:0"; 45].join(",");
     let (items, bad) = read(&many);
     assert_eq!(items.len(), rotlab::lessons::assignment::MOST);
     assert_eq!(bad.len(), 1, "{bad:?}");
@@ -96,10 +95,7 @@ fn the_teacher_adds_the_exercise_last_open() {
     ));
     click(&mut h, "Add the exercise last open");
     assert!(has_label(&h, "Added slerp:2:20."));
-    assert_eq!(
-        state(&h)["items"],
-        serde_json::json!(["cost:7:1", "slerp:2:20"])
-    );
+    assert_eq!(state(&h)["items"], "cost:7:1,slerp:2:20");
     assert!(has_label_containing(
         &h,
         "1. §3.7 which method, exercise 21: not tried"
@@ -124,10 +120,7 @@ fn the_teacher_types_the_set_comma_by_comma() {
         use egui_kittest::kittest::NodeT;
         assert_eq!(field(&h).accesskit_node().value().as_deref(), Some(text));
     }
-    assert_eq!(
-        state(&h)["items"],
-        serde_json::json!(["cost:1:4", "slerp:3:9"])
-    );
+    assert_eq!(state(&h)["items"], "cost:1:4, slerp:3:9");
     assert!(has_label_containing(
         &h,
         "2. §3.7 short or long, exercise 10: not tried"
@@ -140,5 +133,5 @@ fn add_with_no_exercise_open_says_so() {
     let mut h = app("assignment", DESKTOP, false);
     click(&mut h, "Add the exercise last open");
     assert!(has_label_containing(&h, "No exercise has been open yet"));
-    assert_eq!(state(&h)["items"], serde_json::json!([]));
+    assert_eq!(state(&h)["items"], "");
 }
