@@ -28,6 +28,9 @@ pub struct LessonContext {
     pub progress: std::collections::BTreeMap<String, crate::practice::Progress>,
     /// The exercise a Practice part showed last, in any lesson: (lesson, kind, number).
     pub last_exercise: Option<(String, usize, u64)>,
+    /// A trial of an experiment the lesson finished this frame, for the app to keep with the
+    /// lesson's progress.
+    pub trial_done: Option<crate::practice::Trial>,
 }
 
 /// What the lesson list says about a lesson, and the states of it worth seeing.

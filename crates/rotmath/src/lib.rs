@@ -44,6 +44,7 @@
 // bad input is rejected without a panic.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod arcball;
 mod axis;
 mod batch;
 mod compare;
@@ -61,6 +62,7 @@ mod quat;
 mod scalar;
 mod vec;
 
+pub use arcball::{arcball_point, arcball_turn};
 pub use axis::Axis;
 pub use batch::{
     rotate_aos_matrix, rotate_aos_quat_literal, rotate_aos_quat_optimized, rotate_soa,

@@ -80,6 +80,7 @@ impl RotlabApp {
                 open_request: None,
                 progress: self.progress.clone(),
                 last_exercise: self.last_exercise.clone(),
+                trial_done: None,
             };
             let mut copy_link = false;
             let copied = self
@@ -138,6 +139,14 @@ impl RotlabApp {
             }
             if shown.exercise.is_some() || !has_practice {
                 self.exercise = shown.exercise;
+            }
+            if let Some(trial) = cx.trial_done.take() {
+                let id = self.lessons[self.current].id();
+                self.progress
+                    .entry(id.to_owned())
+                    .or_default()
+                    .trials
+                    .push(trial);
             }
             if let Some(attempt) = shown.attempt {
                 let clock = practice::clock(&self.progress);

@@ -17,6 +17,7 @@ pub mod quaternions;
 pub mod rotating_vectors;
 pub mod rotation_2d;
 pub mod slerp;
+pub mod usability;
 
 /// One line of the lesson list.
 pub struct Entry {
@@ -51,6 +52,7 @@ pub const LESSONS: &[Entry] = &[
     entry::<quaternions::Quaternions>(QUATERNIONS),
     entry::<rotating_vectors::RotatingVectors>(QUATERNIONS),
     entry::<cost::Cost>(QUATERNIONS),
+    entry::<usability::Usability>(QUATERNIONS),
     entry::<slerp::Slerp>(QUATERNIONS),
     entry::<conclusion::Conclusion>(CONCLUSION),
     entry::<converter::Converter>(TOOLS),

@@ -32,5 +32,7 @@ pub use checking::{
 pub use exact::{exact, exact_list, plain, quat_text, small_quat};
 pub use exercise::{Answer, Check, Exercise, Ghost, Given, Input, Kind, Verdict, PICK_ONE};
 pub use part::{overview, Picked, Practice, Practised, Shown};
-pub use progress::{clock, review, Attempt, KindProgress, Mastery, Progress, MASTERED_AFTER};
+pub use progress::{
+    clock, review, Attempt, KindProgress, Mastery, Progress, Trial, MASTERED_AFTER,
+};
 pub use rng::{Rng, NICE_FIRST};

@@ -16,13 +16,33 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 /// What the learner has done in one lesson's practice.
-#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Progress {
     /// For each exercise tried (`"kind-number"`), whether its first check was right.
     pub tried: BTreeMap<String, bool>,
     /// For each kind tried (by its index among the lesson's kinds): its run and when it is due.
     pub kinds: BTreeMap<usize, KindProgress>,
+    /// The reader's trials of an experiment (§3.6's orientation matching), in order.
+    pub trials: Vec<Trial>,
+}
+
+/// One trial of §3.6's experiment: matching a target orientation with one handle.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Trial {
+    /// The handle's name, as the page shows it.
+    pub handle: String,
+    /// The target's number (the same number is the same target for everyone).
+    pub target: u64,
+    /// Seconds from the start to the match (or to giving up).
+    pub seconds: f64,
+    /// Separate adjustments: each run of changes with a still frame before it.
+    pub adjustments: u32,
+    /// The angle left between the orientation reached and the target, degrees.
+    pub error_deg: f64,
+    /// Whether it came within the tolerance.
+    pub matched: bool,
 }
 
 /// One kind's record, for mastery and review.

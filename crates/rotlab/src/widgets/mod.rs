@@ -2,6 +2,7 @@
 //! charts, colours, text pieces and the 3D figure. The names are flat (`widgets::NumberField`,
 //! `widgets::fmt`); the files are one per kind of widget.
 
+mod ball_pad;
 mod below_the_fold;
 mod chart;
 mod color;
@@ -15,6 +16,7 @@ mod plot2d;
 mod table;
 mod text;
 
+pub use ball_pad::BallPad;
 pub use below_the_fold::below_the_fold;
 pub use chart::{bar_chart, line_chart, Bar, ChartAxes, Series};
 pub use color::{

@@ -848,3 +848,68 @@ fn the_same_lesson_kind_and_number_give_the_same_exercise() {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// §3.6 the handles
+
+#[test]
+fn usability_arcball_angle() {
+    each("usability", "Arcball angle", |ex, p| {
+        let arc = num(p, "arc");
+        match p["ask"].as_str() {
+            "turn" => {
+                accepted(ex, &[numbers(vec![2.0 * arc])]);
+                refused(ex, &[numbers(vec![arc])], "twice the arc");
+            }
+            "arc" => {
+                accepted(ex, &[numbers(vec![arc])]);
+                refused(ex, &[numbers(vec![2.0 * arc])], "twice the arc");
+            }
+            other => panic!("unknown ask {other}"),
+        }
+    });
+}
+
+#[test]
+fn usability_quaternion_slider() {
+    each("usability", "quaternion slider", |ex, p| {
+        let q = nums(&p["q"]);
+        let (moved, asked) = (num(p, "moved") as usize, num(p, "asked") as usize);
+        let value = num(p, "value");
+        // By hand: the other three keep their proportions and share 1 − v².
+        let rest: f64 = (0..4).filter(|&k| k != moved).map(|k| q[k] * q[k]).sum();
+        let want = q[asked] * ((1.0 - value * value) / rest).sqrt();
+        accepted(ex, &[numbers(vec![want])]);
+        if (want - q[asked]).abs() > 0.01 {
+            refused(ex, &[numbers(vec![q[asked]])], "cannot stay as it was");
+        }
+    });
+}
+
+#[test]
+fn usability_one_euler_slider() {
+    let mut seen = [0, 0];
+    each("usability", "one Euler slider?", |ex, p| {
+        let deg = nums(&p["angles"]);
+        let g = glam::DQuat::from_euler(
+            EulerRot::ZYX,
+            deg[0].to_radians(),
+            deg[1].to_radians(),
+            deg[2].to_radians(),
+        );
+        // One slider: the turn's axis is a coordinate axis (glam's), and which one.
+        let (axis, _) = g.to_axis_angle();
+        let coordinate = [DVec3::Z, DVec3::Y, DVec3::X]
+            .iter()
+            .position(|a| axis.cross(*a).length() < 1e-9);
+        let right = match coordinate {
+            Some(0) => "the yaw (about z) slider alone",
+            Some(1) => "the pitch (about y) slider alone",
+            Some(_) => "the roll (about x) slider alone",
+            None => "no single slider: it takes two",
+        };
+        seen[usize::from(coordinate.is_none())] += 1;
+        accepted(ex, &[choice(ex, right)]);
+    });
+    assert!(seen[0] > 0 && seen[1] > 0, "{seen:?}");
+}

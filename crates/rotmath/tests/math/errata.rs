@@ -541,3 +541,28 @@ fn essay_erratum_4_the_costs_differ_per_operation() {
     // Rodrigues on the vector turns it as the quaternion does (the count is of real work).
     assert!(axis_angle.rotate_vector.trig == 2);
 }
+
+/// §3.6: quaternions are "cumbersome to construct by hand, due to the numerous operations
+/// required". From an axis and an angle: 2 trig calls and 4 multiplications, no more.
+#[test]
+fn essay_erratum_3_6_building_q_takes_two_trig_calls_and_four_products() {
+    use rotmath::{count_ops, Counted};
+    let (q, ops) = count_ops(|| {
+        Quat::from_unit_axis_angle(
+            Vec3::new(Counted(0.36), Counted(0.48), Counted(0.8)),
+            Counted(0.9),
+        )
+    });
+    // By hand: θ/2 (1 ×), sin and cos of it (2 trig), û sin(θ/2) (3 ×).
+    assert_eq!(
+        (ops.trig, ops.mul, ops.add, ops.div, ops.sqrt),
+        (2, 4, 0, 0, 0)
+    );
+    let want = glam::DQuat::from_axis_angle(glam::DVec3::new(0.36, 0.48, 0.8), 0.9);
+    for (got, want) in [q.w, q.x, q.y, q.z]
+        .iter()
+        .zip([want.w, want.x, want.y, want.z])
+    {
+        assert!((got.0 - want).abs() < 1e-15);
+    }
+}

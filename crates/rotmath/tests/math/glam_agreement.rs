@@ -313,3 +313,37 @@ fn axis_angle_matches_glam() {
         assert!((ax - Vec3::from(gax)).length() < 1e-14);
     }
 }
+
+/// Arcball's turn of a drag is glam's shortest-arc rotation between the two ball points, done
+/// twice: the object turns by twice the arc dragged (Shoemake 1992).
+#[test]
+fn an_arcball_drag_turns_by_twice_the_arc() {
+    for (a, b) in [
+        ((0.1, 0.2), (0.5, -0.3)),
+        ((-0.7, 0.0), (0.2, 0.6)),
+        ((0.0, 0.0), (0.9, 0.1)),
+    ] {
+        let (p0, p1) = (
+            rotmath::arcball_point(a.0, a.1),
+            rotmath::arcball_point(b.0, b.1),
+        );
+        let (g0, g1) = (
+            glam::DVec3::new(p0.x, p0.y, p0.z),
+            glam::DVec3::new(p1.x, p1.y, p1.z),
+        );
+        assert!((g0.length() - 1.0).abs() < 1e-12 && (g1.length() - 1.0).abs() < 1e-12);
+        let arc = glam::DQuat::from_rotation_arc(g0, g1);
+        let want = arc * arc;
+        let q = rotmath::arcball_turn(p0, p1);
+        let got = glam::DQuat::from_xyzw(q.x, q.y, q.z, q.w);
+        assert!(
+            got.abs_diff_eq(want, 1e-12) || got.abs_diff_eq(-want, 1e-12),
+            "{got:?} {want:?}"
+        );
+        let (_, angle) = got.to_axis_angle();
+        assert!((angle - 2.0 * g0.angle_between(g1)).abs() < 1e-9);
+    }
+    // Outside the rim: on the rim.
+    let p = rotmath::arcball_point(3.0, 4.0);
+    assert!((p.x - 0.6).abs() < 1e-15 && (p.y - 0.8).abs() < 1e-15 && p.z == 0.0);
+}

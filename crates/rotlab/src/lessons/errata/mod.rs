@@ -338,6 +338,18 @@ pub fn errata() -> Vec<Erratum> {
             links: vec![("Open the measured table", "conclusion", None)],
             evidence: Evidence::Test,
         },
+        Erratum {
+            number: 22,
+            section: "§3.6",
+            title: "A quaternion is built from a handle in a few operations",
+            essay_says: "quaternions \"could prove cumbersome to construct by hand, due to the numerous operations \
+                         required to do so\"",
+            in_fact: "No one types the components in a program: a handle builds q. From an axis and an angle it takes \
+                      one sine, one cosine and four multiplications. The §3.6 page times four handles on you."
+                .into(),
+            links: vec![("Open the experiment", "usability", None)],
+            evidence: Evidence::Test,
+        },
     ]
 }
 

@@ -12,3 +12,4 @@ mod quaternions;
 mod rotating_vectors;
 mod rotation_2d;
 mod slerp;
+mod usability;

@@ -1,0 +1,276 @@
+//! Practice for §3.6, the handles: how far an Arcball drag turns the object, what a quaternion
+//! slider does to the other three components, and which single Euler slider reaches a target.
+
+use crate::practice::*;
+use rotmath::{Euler, EulerOrder, Frame};
+
+pub const KINDS: &[Kind] = &[
+    Kind {
+        name: "Arcball angle",
+        generate: arcball_angle,
+    },
+    Kind {
+        name: "quaternion slider",
+        generate: quaternion_slider,
+    },
+    Kind {
+        name: "one Euler slider?",
+        generate: one_slider,
+    },
+];
+
+fn arcball_angle(rng: &mut Rng) -> Exercise {
+    // Ask for the turn from the arc, or the arc for a turn.
+    let from_arc = rng.below(2) == 0;
+    let arc = if rng.nice() {
+        rng.pick(&[10i64, 15, 20, 30, 45, 60])
+    } else {
+        rng.int(1, 89)
+    } as f64;
+    let turn = 2.0 * arc;
+    let (question, want, half, same) = if from_arc {
+        (
+            format!(
+                "With the Arcball, you drag from p₀ to p₁, an arc of {arc}° on the ball. By what \
+                 angle does the object turn?"
+            ),
+            turn,
+            arc / 2.0,
+            arc,
+        )
+    } else {
+        (
+            format!(
+                "With the Arcball, you want the object to turn by {turn}°. Along what arc of the \
+                 ball do you drag?"
+            ),
+            arc,
+            turn * 2.0,
+            turn,
+        )
+    };
+    Exercise {
+        question,
+        given: vec![],
+        inputs: vec![Input::Numbers {
+            label: "degrees",
+            count: 1,
+        }],
+        tolerance: "within 0.5°".to_owned(),
+        hint:
+            "The drag's turn is p₁ p₀*, two unit pure quaternions: its real part is p₀·p₁ = cos φ, \
+               and a unit quaternion with real part cos φ turns by 2φ."
+                .to_owned(),
+        solution: vec![
+            "p₁ p₀* = (p₀·p₁, p₀ × p₁) = cos φ + û sin φ, with φ the arc and û along p₀ × p₁."
+                .to_owned(),
+            "That is q for a turn by 2φ about û (§3.4's half angle, seen from the other side)."
+                .to_owned(),
+            format!("Arc {arc}°, turn {turn}°."),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let g = a[0].numbers()[0];
+            let near = |d: f64| (g - d).abs() <= 0.5;
+            if near(want) {
+                return Verdict::right(format!("An arc of {arc}° turns the object by {turn}°."));
+            }
+            if near(same) {
+                return Verdict::wrong(
+                    "The Arcball turns by twice the arc: p₁ p₀* has real part cos φ, the half \
+                     angle of a turn by 2φ.",
+                );
+            }
+            if near(half) {
+                return Verdict::wrong("The other way round: the turn is twice the arc, not half.");
+            }
+            Verdict::wrong(format!("Not {g}°: the turn is twice the arc."))
+        }),
+        ghost: None,
+        summary: format!("ask={} arc={arc}", if from_arc { "turn" } else { "arc" }),
+    }
+}
+
+fn quaternion_slider(rng: &mut Rng) -> Exercise {
+    // A unit quaternion of hand-sized parts, and a new value for one component.
+    let q0 = if rng.nice() {
+        rng.pick(&[
+            [0.5, 0.5, 0.5, 0.5],
+            [0.6, 0.0, 0.8, 0.0],
+            [0.0, 0.6, 0.0, 0.8],
+        ])
+    } else {
+        loop {
+            let v = [(); 4].map(|()| rng.int(-9, 9) as f64 / 10.0);
+            let n: f64 = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if n > 0.5 {
+                break v.map(|x| (x / n * 1000.0).round() / 1000.0);
+            }
+        }
+    };
+    let i = rng.below(4);
+    let value = if rng.nice() {
+        rng.pick(&[0.0, 0.6, 0.8])
+    } else {
+        rng.int(-9, 9) as f64 / 10.0
+    };
+    let asked = (i + 1 + rng.below(3)) % 4;
+    let names = ["w", "x", "y", "z"];
+    let rest: f64 = (0..4).filter(|&k| k != i).map(|k| q0[k] * q0[k]).sum();
+    let scale = if rest > 1e-12 {
+        ((1.0 - value * value) / rest).sqrt()
+    } else {
+        0.0
+    };
+    let want = super::renormalize_others(q0, i, value)[asked];
+    let unscaled = q0[asked];
+    let squared = q0[asked] * scale * scale;
+    let (moved, other) = (names[i], names[asked]);
+    Exercise {
+        question: format!(
+            "The quaternion sliders hold q = ({}) as w, x, y, z. You move the {moved} slider to \
+             {}; the page scales the other three alike to keep |q| = 1. What does {other} become?",
+            list(&q0),
+            crate::widgets::fmt(value)
+        ),
+        given: vec![],
+        inputs: vec![Input::Numbers {
+            label: other,
+            count: 1,
+        }],
+        tolerance: "within 0.005".to_owned(),
+        hint:
+            "The other three must now hold 1 − (new value)² between them, in the same proportions: \
+               each is multiplied by √((1 − v²)/(their old sum of squares))."
+                .to_owned(),
+        solution: vec![
+            format!(
+                "The other three had {} of |q|² = 1; now they must have 1 − {}² = {}.",
+                list(&[rest]),
+                crate::widgets::fmt(value),
+                list(&[1.0 - value * value])
+            ),
+            format!(
+                "Each is scaled by √({} / {}) = {}.",
+                list(&[1.0 - value * value]),
+                list(&[rest]),
+                list(&[scale])
+            ),
+            format!(
+                "{other} = {} × {} = {}.",
+                list(&[unscaled]),
+                list(&[scale]),
+                list(&[want])
+            ),
+        ],
+        check: Box::new(move |a: &[Answer]| {
+            let g = a[0].numbers()[0];
+            if (g - want).abs() <= 0.005 {
+                return Verdict::right(format!("{other} = {}: |q| stays 1.", list(&[want])));
+            }
+            if (g - unscaled).abs() <= 0.005 && (want - unscaled).abs() > 0.005 {
+                return Verdict::wrong(format!(
+                    "{other} cannot stay as it was: with {moved} moved, |q| would no longer be 1."
+                ));
+            }
+            if (g - squared).abs() <= 0.005 && (want - squared).abs() > 0.005 {
+                return Verdict::wrong(
+                    "That scales by the ratio of the squares; the components scale by its square \
+                     root.",
+                );
+            }
+            Verdict::wrong(format!(
+                "Not {}: scale {other} by {}.",
+                list(&[g]),
+                list(&[scale])
+            ))
+        }),
+        ghost: None,
+        summary: format!(
+            "q={} moved={i} value={} asked={asked}",
+            plain(&q0),
+            crate::widgets::fmt(value).replace('−', "-")
+        ),
+    }
+}
+
+/// The Euler sliders' order (intrinsic Z, Y, X: yaw, pitch, roll), as the lesson has them.
+const SLIDERS: [&str; 3] = ["yaw (about z)", "pitch (about y)", "roll (about x)"];
+
+fn one_slider(rng: &mut Rng) -> Exercise {
+    // A turn about one coordinate axis (one slider reaches it), or about two (none does).
+    let single = rng.below(4) != 0;
+    let angle = |rng: &mut Rng| {
+        if rng.nice() {
+            rng.pick(&[30i64, 45, 60, 90, -30, -60, 120])
+        } else {
+            rng.nonzero(-17, 17) * 10
+        }
+    } as f64;
+    let mut deg = [0.0; 3];
+    let which = rng.below(3);
+    deg[which] = angle(rng);
+    if !single {
+        let second = (which + 1 + rng.below(2)) % 3;
+        deg[second] = angle(rng);
+    }
+    let target = Euler::new(EulerOrder::ZYX, Frame::Intrinsic, deg.map(f64::to_radians)).to_quat();
+    let right = if single { which } else { 3 };
+    let mut options: Vec<String> = SLIDERS
+        .iter()
+        .map(|s| format!("the {s} slider alone"))
+        .collect();
+    options.push("no single slider: it takes two".to_owned());
+    let (axis, turned) = target.to_axis_angle();
+    Exercise {
+        question:
+            "Starting from no turn, with the Euler sliders (yaw about z, then pitch about y, then \
+                   roll about x), can one slider alone reach this target?"
+                .to_owned(),
+        given: vec![Given::Math(format!(
+            "target: a turn by {}° about ({})",
+            list(&[turned.to_degrees()]),
+            list(&axis.to_array())
+        ))],
+        inputs: vec![Input::Choice {
+            label: "it is",
+            options,
+        }],
+        tolerance: "exactly one is right".to_owned(),
+        hint:
+            "One slider turns about one coordinate axis only: is the target's axis one of x, y, z?"
+                .to_owned(),
+        solution: vec![if single {
+            format!(
+                "The axis is a coordinate axis, so the {} slider alone reaches it, at {}°.",
+                SLIDERS[which],
+                crate::widgets::fmt(deg[which])
+            )
+        } else {
+            "The axis is not a coordinate axis: no one slider turns about it; it takes two (or an \
+             axis-and-angle handle, in one move)."
+                .to_owned()
+        }],
+        check: Box::new(move |a: &[Answer]| {
+            let Some(pick) = a[0].choice() else {
+                return Verdict::wrong(PICK_ONE);
+            };
+            if pick == right {
+                return Verdict::right(if single {
+                    format!(
+                        "The {} slider, at {}°.",
+                        SLIDERS[which],
+                        crate::widgets::fmt(deg[which])
+                    )
+                } else {
+                    "No single slider: the axis is no coordinate axis.".to_owned()
+                });
+            }
+            Verdict::wrong(format!(
+                "Look at the axis, ({}): a slider turns about x, y or z only.",
+                list(&axis.to_array())
+            ))
+        }),
+        ghost: None,
+        summary: format!("angles={},{},{}", deg[0], deg[1], deg[2]),
+    }
+}
