@@ -44,8 +44,9 @@ const lessonState = async (page) => JSON.parse((await dataset(page)).lessonState
 
 /** How many settings the lesson's own controls can change, where it is fewer than two: the
  * errata page has none; the assignment's are typed text (its own tests type them); the
- * conclusion's table is measured, and its only setting is its Practice part. */
-const FEWER_SETTINGS = { errata: 0, assignment: 0, conclusion: 1 };
+ * conclusion's table is measured, and its only setting is its Practice part; the usability
+ * experiment's handles appear once a trial is started (its own tests run trials). */
+const FEWER_SETTINGS = { errata: 0, assignment: 0, conclusion: 1, usability: 1 };
 
 /** The top-level settings whose values differ between two states. */
 const changedKeys = (a, b) => Object.keys(b).filter((k) => JSON.stringify(a[k]) !== JSON.stringify(b[k]));

@@ -14,8 +14,9 @@ use serde::{Deserialize, Serialize};
 
 use super::cost::counts_text;
 use super::slerp::{self, Interpolation};
+use super::usability::Handle;
 use crate::lesson::{Example, Lesson, LessonContext, LessonInfo};
-use crate::practice::{Kind, Practice};
+use crate::practice::{Kind, Practice, Trial};
 use crate::widgets as w;
 
 /// The composing run the drift row measures, as the §3.5 lesson starts.
@@ -106,9 +107,34 @@ fn cost_cell(c: &OpCounts) -> String {
     }
 }
 
-/// The table's rows: a label, then one cell per representation.
+/// The reader's §3.6 trials with the handle called `name`: the mean time of those matched.
+fn trials_cell(trials: &[Trial], names: &[&str]) -> String {
+    let parts: Vec<String> = names
+        .iter()
+        .map(|name| {
+            let matched: Vec<f64> = trials
+                .iter()
+                .filter(|t| t.handle == *name && t.matched)
+                .map(|t| t.seconds)
+                .collect();
+            if matched.is_empty() {
+                format!("{name}: not run yet")
+            } else {
+                format!(
+                    "{name}: {} s ({} matched)",
+                    super::usability::mean_spread(&matched),
+                    matched.len()
+                )
+            }
+        })
+        .collect();
+    parts.join("; ")
+}
+
+/// The table's rows: a label, then one cell per representation; the last row is the reader's
+/// own §3.6 result, from `trials`.
 #[must_use]
-pub fn rows() -> Vec<(&'static str, [String; 4])> {
+pub fn rows(trials: &[Trial]) -> Vec<(&'static str, [String; 4])> {
     let m = measured();
     let f = &m.forms;
     let each = |cell: &dyn Fn(&Representation) -> String| {
@@ -179,8 +205,13 @@ pub fn rows() -> Vec<(&'static str, [String; 4])> {
             ],
         ),
         (
-            "your §3.6 result",
-            [(); 4].map(|()| "— (the §3.6 experiment is not in rotlab yet)".to_owned()),
+            "your §3.6 result: time to match",
+            [
+                trials_cell(trials, &[Handle::Euler.name()]),
+                "— (no handle sets a matrix)".to_owned(),
+                trials_cell(trials, &[Handle::AxisAngle.name()]),
+                trials_cell(trials, &[Handle::Quaternion.name(), Handle::Arcball.name()]),
+            ],
         ),
     ]
 }
@@ -205,7 +236,12 @@ impl Lesson for Conclusion {
              acos), the drift from composing in f32, the speeds from the slerp lesson's curve.",
         );
         ui.add_space(6.0);
-        let rows = rows();
+        let trials = cx
+            .progress
+            .get("usability")
+            .map(|p| p.trials.clone())
+            .unwrap_or_default();
+        let rows = rows(&trials);
         let names = columns();
         if cx.narrow {
             for (k, name) in names.iter().enumerate() {

@@ -43,6 +43,11 @@ fn a_trial_matched_with_the_euler_sliders_fills_the_table() {
         csv.trim_end().ends_with(",3,0.00,true") || csv.contains(",3,"),
         "{csv}"
     );
+    // §4's table takes the reader's result into its last row.
+    h.state_mut().open_fragment("#conclusion");
+    h.run();
+    assert!(has_label_containing(&h, "Euler sliders: "));
+    assert!(has_label_containing(&h, "s (1 matched)"));
     h.state_mut().start_over();
     h.run();
     assert!(h
