@@ -53,7 +53,8 @@ pub fn rotate_axis_angle(axis: Vec3<Counted>, angle: Counted, v: Vec3<Counted>) 
 }
 
 /// Euler angles (ZYX intrinsic), the matrix, axis–angle and the unit quaternion, in that order,
-/// each measured on one generic rotation (no zero or unit entries, so no shortcut is taken).
+/// each measured on one generic rotation ([`Counted`] tallies every operation a formula runs,
+/// the checks it makes on its input included).
 #[must_use]
 pub fn representations() -> [Representation; 4] {
     let v = Vec3::new(c(0.3), c(-1.2), c(0.7));

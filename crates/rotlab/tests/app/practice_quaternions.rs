@@ -863,7 +863,11 @@ fn usability_arcball_angle() {
             }
             "arc" => {
                 accepted(ex, &[numbers(vec![arc])]);
-                refused(ex, &[numbers(vec![2.0 * arc])], "twice the arc");
+                // The other way round the ball, 180° − φ: the same rotation (−q), by hand.
+                accepted(ex, &[numbers(vec![180.0 - arc])]);
+                if 2.0 * arc != 180.0 - arc {
+                    refused(ex, &[numbers(vec![2.0 * arc])], "twice the arc");
+                }
             }
             other => panic!("unknown ask {other}"),
         }

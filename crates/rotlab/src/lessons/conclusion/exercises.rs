@@ -100,7 +100,8 @@ fn memory(rng: &mut Rng) -> Exercise {
 
 /// "a unit quaternion", "an axis–angle".
 fn article(name: &str) -> String {
-    let an = name.starts_with(['a', 'e', 'i', 'o', 'u', 'E']);
+    // "an axis–angle", "a unit quaternion" (a "you" sound), "a rotation matrix".
+    let an = name.starts_with(['a', 'e', 'i', 'o', 'E']);
     if name == "Euler angles" {
         "three Euler angles".to_owned()
     } else {
@@ -182,8 +183,9 @@ fn many_turns(rng: &mut Rng) -> Exercise {
     let name = form.name;
     Exercise {
         question: format!(
-            "A game composes {turns} small rotations into one (an orientation updated each \
-             frame), kept as {}. How many multiplications (×) does composing them take?",
+            "{turns} rotations R₁ … R_K (K = {turns}), each kept as {}, are multiplied \
+             together into one product (no starting orientation besides them). How many \
+             multiplications (×) does that take?",
             article(name)
         ),
         given: vec![Given::Math(format!("composing two: {per} ×"))],

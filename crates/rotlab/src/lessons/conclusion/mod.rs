@@ -197,7 +197,8 @@ pub fn rows(trials: &[Trial]) -> Vec<(&'static str, [String; 4])> {
                     w::fmt_dec(m.sigma_off_lock, 3)
                 ),
                 "none".to_owned(),
-                "at θ = 0 any axis will do; (û, θ) and (−û, −θ) are one turn".to_owned(),
+                "at θ = 0 any axis will do; (û, θ) and (−û, −θ) are one turn, and at θ = 180° so are û and −û"
+                    .to_owned(),
                 format!(
                     "none; q and −q are one rotation (their matrices differ by {})",
                     w::fmt_sci(m.double_cover)
@@ -210,7 +211,11 @@ pub fn rows(trials: &[Trial]) -> Vec<(&'static str, [String; 4])> {
                 trials_cell(trials, &[Handle::Euler.name()]),
                 "— (no handle sets a matrix)".to_owned(),
                 trials_cell(trials, &[Handle::AxisAngle.name()]),
-                trials_cell(trials, &[Handle::Quaternion.name(), Handle::Arcball.name()]),
+                format!(
+                    "{}; and the Arcball, which builds a quaternion but shows none: {}",
+                    trials_cell(trials, &[Handle::Quaternion.name()]),
+                    trials_cell(trials, &[Handle::Arcball.name()])
+                ),
             ],
         ),
     ]
@@ -233,7 +238,8 @@ impl Lesson for Conclusion {
              representations side by side, and no cell is typed in: storage comes from the sizes \
              of rotmath's types, every cost from running its formulas once on a number type that \
              counts (× multiplications, + additions and subtractions, ÷, √, trig = sin, cos, atan2, \
-             acos), the drift from composing in f32, the speeds from the slerp lesson's curve.",
+             acos; a count includes the checks a formula makes on its input, such as orthonormalize's test for a \
+             degenerate matrix), the drift from composing in f32, the speeds from the slerp lesson's curve.",
         );
         ui.add_space(6.0);
         let trials = cx
@@ -341,8 +347,10 @@ pub fn claims() -> [(&'static str, String); 2] {
             "§4: \"In terms of performance in computing, both are on a similar level\"",
             format!(
                 "Per operation they are not. Rotating a vector costs {} from Euler angles, {} from a quaternion and {} \
-                 from a matrix; composing two rotations costs {} through Euler angles against {} for quaternions. Each \
-                 trig call costs tens of multiplications, and only the Euler routes need them.",
+                 from a matrix; composing two rotations costs {} through Euler angles against {} for quaternions, more \
+                 than eight times as much. Of the Euler, matrix and quaternion routes only the Euler ones call trig, \
+                 each call tens of multiplications. For many points both end the same way: the matrix is built once, \
+                 then each point costs the same M v.",
                 counts_text(&euler.rotate_vector),
                 counts_text(&quat.rotate_vector),
                 counts_text(&matrix.rotate_vector),

@@ -247,15 +247,17 @@ pub fn errata() -> Vec<Erratum> {
         Erratum {
             number: 14,
             section: "§3.5",
-            title: "\"Preferred\" holds for computing, not for what users edit; Godot keeps a matrix",
+            title: "\"Preferred\" holds for Unity's and Unreal's computing; Godot keeps a matrix",
             essay_says: "quaternions \"are the preferred rotation option in game popular game-making frameworks like the \
                          Unity Game Engine, Unreal Engine and Godot\"",
             in_fact: "The essay says \"preferred\", not \"stored\". Unity stores a Transform's rotation as a Quaternion \
                       and shows Euler angles in the Inspector. Unreal's scene component keeps its world transform \
                       (FTransform) with the rotation as a quaternion; its relative rotation, the one the editor \
-                      shows, is an FRotator (Euler angles). Godot's Node3D stores a Basis (a 3×3 matrix) with Euler \
-                      angles and a quaternion as properties. All three interpolate and compose with quaternions; none \
-                      has users type one, and Godot stores a matrix (sources: docs/sources.md §5)."
+                      shows, is an FRotator (Euler angles). Godot's Node3D stores and composes a Basis (a 3×3 \
+                      matrix), converting to a quaternion to interpolate. All three show Euler angles by default; \
+                      Godot's Inspector can show the quaternion instead (rotation_edit_mode). \"Preferred\" holds for \
+                      Unity's and Unreal's computing, not for what users edit, and not for what Godot keeps \
+                      (sources: docs/sources.md §5)."
                 .into(),
             links: vec![("Open the engine presets", "euler-angles", None)],
             evidence: Evidence::Source("docs/sources.md §5"),
@@ -315,8 +317,9 @@ pub fn errata() -> Vec<Erratum> {
             section: "§2.3.3",
             title: "The citation for the Tait–Bryan order names a 2023 entry",
             essay_says: "\"This is alternatively called the ZYX Tait-Bryan order (Wikipedia Contributors, 2023).\"",
-            in_fact: "The essay's bibliography dates its \"Rotation matrix\" entry 2019; its only 2023 Wikipedia entry is \
-                      \"Slerp\". The citation names the wrong year or the wrong entry.".into(),
+            in_fact: "The essay's bibliography dates its \"Rotation matrix\" entry 2019 (accessed February 2023); its only \
+                      2023 Wikipedia entry is \"Slerp\". The year is the access date, or the citation names the wrong \
+                      entry: either way the text and the list disagree.".into(),
             links: vec![("Open: Euler angles", "euler-angles", None)],
             evidence: Evidence::Source("the essay's bibliography"),
         },
@@ -344,8 +347,9 @@ pub fn errata() -> Vec<Erratum> {
             title: "A quaternion is built from a handle in a few operations",
             essay_says: "quaternions \"could prove cumbersome to construct by hand, due to the numerous operations \
                          required to do so\"",
-            in_fact: "No one types the components in a program: a handle builds q. From an axis and an angle it takes \
-                      one sine, one cosine and four multiplications. The §3.6 page times four handles on you."
+            in_fact: "Every handle but quaternion sliders builds q for you: from a unit axis and an angle that is one \
+                      sine, one cosine and four multiplications (a square root and three divisions more if the axis \
+                      must be made unit). The §3.6 page times four handles on you."
                 .into(),
             links: vec![("Open the experiment", "usability", None)],
             evidence: Evidence::Test,
@@ -384,7 +388,7 @@ impl Lesson for Errata {
         ui.add_space(6.0);
         w::note(
             ui,
-            "Not covered here: the essay's citations and bibliography.",
+            "Of the essay's citations, only the one in erratum 19 is checked here.",
         );
     }
 }

@@ -74,6 +74,16 @@ fn arcball_angle(rng: &mut Rng) -> Exercise {
             if near(want) {
                 return Verdict::right(format!("An arc of {arc}° turns the object by {turn}°."));
             }
+            // Dragged the other way round the ball, 180° − φ, the turn is by 360° − 2φ about
+            // the reversed axis: the same rotation (−q).
+            if !from_arc && near(180.0 - arc) {
+                return Verdict::right(format!(
+                    "An arc of {}° the other way turns by {}° about the reversed axis: the same \
+                     rotation as {turn}° (its quaternion is −q). The short way is {arc}°.",
+                    180.0 - arc,
+                    360.0 - turn
+                ));
+            }
             if near(same) {
                 return Verdict::wrong(
                     "The Arcball turns by twice the arc: p₁ p₀* has real part cos φ, the half \
@@ -102,7 +112,9 @@ fn quaternion_slider(rng: &mut Rng) -> Exercise {
         loop {
             let v = [(); 4].map(|()| rng.int(-9, 9) as f64 / 10.0);
             let n: f64 = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if n > 0.5 {
+            // At least two parts not 0: whichever one moves, the other three have some length
+            // to scale.
+            if n > 0.5 && v.iter().filter(|x| **x != 0.0).count() >= 2 {
                 break v.map(|x| (x / n * 1000.0).round() / 1000.0);
             }
         }
@@ -199,19 +211,22 @@ const SLIDERS: [&str; 3] = ["yaw (about z)", "pitch (about y)", "roll (about x)"
 fn one_slider(rng: &mut Rng) -> Exercise {
     // A turn about one coordinate axis (one slider reaches it), or about two (none does).
     let single = rng.below(4) != 0;
-    let angle = |rng: &mut Rng| {
-        if rng.nice() {
-            rng.pick(&[30i64, 45, 60, 90, -30, -60, 120])
-        } else {
-            rng.nonzero(-17, 17) * 10
+    // The pitch slider (the middle angle) goes from −90° to 90°, as on the page; yaw and roll
+    // go round.
+    let angle = |rng: &mut Rng, k: usize| {
+        match (rng.nice(), k == 1) {
+            (true, false) => rng.pick(&[30i64, 45, 60, 90, -30, -60, 120]),
+            (true, true) => rng.pick(&[30i64, 45, 60, 90, -30, -60]),
+            (false, false) => rng.nonzero(-17, 17) * 10,
+            (false, true) => rng.nonzero(-9, 9) * 10,
         }
     } as f64;
     let mut deg = [0.0; 3];
     let which = rng.below(3);
-    deg[which] = angle(rng);
+    deg[which] = angle(rng, which);
     if !single {
         let second = (which + 1 + rng.below(2)) % 3;
-        deg[second] = angle(rng);
+        deg[second] = angle(rng, second);
     }
     let target = Euler::new(EulerOrder::ZYX, Frame::Intrinsic, deg.map(f64::to_radians)).to_quat();
     let right = if single { which } else { 3 };

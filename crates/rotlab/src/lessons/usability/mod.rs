@@ -389,9 +389,10 @@ impl Lesson for Usability {
         ui.label(
             "The essay says quaternions are \"harder to interpret\" and \"cumbersome to construct by hand\", that Euler \
              angles are \"far easier to understand\", and that software gives users a handle on an axis and an angle \
-             instead. Try it on yourself: match the target orientation with each of four handles, one per trial, as \
-             in Hinckley, Tullio, Pausch, Proffitt and Kassell's study (UIST 1997). A trial ends when yours is within \
-             5° of the target (the angle of the rotation between them).",
+             instead. Try it on yourself: match the target orientation with each of four handles, one per trial, in an \
+             orientation-matching task like the one Hinckley, Tullio, Pausch, Proffitt and Kassell used (UIST 1997, \
+             which compared the Arcball, the Virtual Sphere and two 3D input devices). Here a trial ends when yours \
+             is within 5° of the target (the angle of the rotation between them).",
         );
         let handle = self.handle();
         let now = ui.input(|i| i.time);
@@ -483,10 +484,11 @@ impl Lesson for Usability {
             "§3.6: quaternions \"could prove cumbersome to construct by hand, due to the numerous operations \
              required to do so\"",
             &format!(
-                "No handle above asks for the components by hand: each builds q. From an axis and an angle it takes \
-                 {} trig calls (one sine, one cosine of θ/2) and {} multiplications (the half angle and û sin(θ/2)): \
-                 counted by running rotmath's from_unit_axis_angle. The quaternion sliders, the one handle that does \
-                 expose the components, show the constraint instead: moving one moves the other three.",
+                "Every handle but the quaternion sliders builds q for you. From a unit axis and an angle that takes \
+                 {} trig calls (one sine, one cosine of θ/2) and {} multiplications (the half angle and û sin(θ/2)), \
+                 counted by running rotmath's from_unit_axis_angle; an axis that must first be made unit adds a square \
+                 root and three divisions. The quaternion sliders, the one handle that exposes the components, show \
+                 the constraint instead: moving one moves the other three.",
                 counts.trig, counts.mul
             ),
         );
