@@ -57,4 +57,6 @@ tests=(tests/browser/*.test.mjs)
 # Two files at a time (node's default on 2 cores is one): much of a browser test is waiting on
 # frames and page loads, and the suite took 366 s instead of 421 s (docs/benchmarks.md).
 say "server at $url; running node --test --test-concurrency=2 ${tests[*]}"
-ROTLAB_URL="$url" node --test --test-concurrency=2 "${tests[@]}"
+# --test-force-exit: a file whose tests have all ended exits even if a handle is still open (a
+# browser's pipe closing late once kept one alive and the run never ended, 2026-12-24).
+ROTLAB_URL="$url" node --test --test-concurrency=2 --test-force-exit "${tests[@]}"

@@ -295,14 +295,25 @@ impl Lesson for Conclusion {
         ui.add_space(6.0);
         ui.horizontal_wrapped(|ui| {
             ui.label("Where each is shown:");
-            for (label, id) in [
-                ("the counts and the drift (§3.5)", "cost"),
-                ("the speeds (§3.7)", "slerp"),
-                ("the lock (§2.4)", "gimbal-lock"),
-                ("q and −q (§3.4)", "rotating-vectors"),
-            ] {
+            // Each in the state that shows the row: §3.5 with its renormalized runs drawn, the
+            // gimbal at its lock; §3.7 and §3.4 start on the curve and on −q's matrix.
+            let states = [
+                (
+                    "the counts and the drift (§3.5)",
+                    "cost",
+                    Some(serde_json::json!({"renormalize": true})),
+                ),
+                ("the speeds (§3.7)", "slerp", None),
+                (
+                    "the lock (§2.4)",
+                    "gimbal-lock",
+                    Some(serde_json::json!({"angles_deg": [30.0, 90.0, 20.0]})),
+                ),
+                ("q and −q (§3.4)", "rotating-vectors", None),
+            ];
+            for (label, id, state) in states {
                 if ui.button(label).clicked() {
-                    cx.open_request = Some((id.to_owned(), None));
+                    cx.open_request = Some((id.to_owned(), state));
                 }
             }
         });

@@ -369,8 +369,9 @@ impl EulerAngles {
                 };
                 ui.label(
                     RichText::new(format!(
-                        "Shown in this app's axes as transpose(P)·R·P, P taking the engine's X, Y, Z to this \
-                         app's {}.{mirror} Sources: docs/sources.md.",
+                        "Shown in this app's axes as transpose(P)·R·P, P taking this app's coordinates to the \
+                         engine's (transpose(P) takes the engine's X, Y, Z to this app's {}).{mirror} Sources: \
+                         docs/sources.md.",
                         preset
                             .axes
                             .map(|(a, s)| format!(

@@ -356,7 +356,7 @@ impl GimbalLock {
                 "Try to escape: turn {}° about the lost axis",
                 widgets::fmt(ESCAPE_TURN_DEG)
             ))
-            .on_hover_text("Ask for a small turn in the direction the angles reach least")
+            .on_hover_text("Ask for a small turn about the axis at right angles to the two best-spread turning axes")
             .clicked()
         {
             self.escape = Some(self.escape(analysis));
@@ -366,7 +366,7 @@ impl GimbalLock {
             match escape.rates {
                 Some(rates) => ui.label(format!(
                     "Asked for a turn about ({x:.2}, {y:.2}, {z:.2}). The three angles can make it, \
-                     but only by turning {} times as fast as the turn itself (1/σ_min): near the \
+                     but at up to {} times the turn's own rate (1/σ_min, the worst direction): near the \
                      lock that grows without bound.",
                     if rates < 1e4 {
                         widgets::fmt_dec(rates, 1)
@@ -376,8 +376,9 @@ impl GimbalLock {
                 )),
                 None => ui.label(format!(
                     "Asked for a turn about ({x:.2}, {y:.2}, {z:.2}). The best any small change \
-                     of the three angles can do is {:.1}% of it: the gimbal is locked, and no \
-                     change of the angles produces it.",
+                     of the three angles can do is {:.1}% of it: the gimbal is locked, and no small \
+                     change of the angles produces this turn. A finite one does, once the middle angle \
+                     moves off the lock: \"Do it with a quaternion\" finds those angles.",
                     escape.reachable * 100.0
                 )),
             };

@@ -382,8 +382,8 @@ impl Rotation2d {
 
     fn controls2(&mut self, ui: &mut Ui) {
         ui.label(
-            "Instead of moving each point, turn the axes. A vector keeps its coordinates in the turned axes (x', y'); \
-             read in the original axes, those coordinates give the rotated vector.",
+            "Instead of moving each point, turn the axes. A vector keeps its coordinates (a, b) in the turned axes \
+             (x', y'): the arrow a·x' + b·y', described in the original axes, is the rotated vector R v.",
         );
         widgets::AngleField::new(&mut self.frame_deg, "axes turned by", -180.0..=180.0).show(ui);
         ui.horizontal(|ui| {

@@ -92,8 +92,8 @@ impl Rotation2d {
     pub(super) fn pivot_controls(&mut self, ui: &mut Ui) {
         ui.label(
             "Turning about a centre c other than the origin: move c to the origin, turn, move it back. \
-             Drag (or tap) in the figure to place c. The solid F is turned about c; the faint orange F \
-             is the 2×2 matrix R alone, turned about the origin.",
+             Drag (or tap) in the figure to place c. The thick F is turned about c; the thinner orange F \
+             is the 2×2 matrix R alone, turned about the origin; the faint grey F is the original.",
         );
         widgets::AngleField::new(&mut self.pivot_deg, "turn", -180.0..=180.0).show(ui);
         ui.horizontal(|ui| {

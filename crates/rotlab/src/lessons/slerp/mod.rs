@@ -447,7 +447,8 @@ impl Slerp {
             _ => {
                 "slerp, nlerp and lerp follow the same great circle (q_a·q_b ≥ 0 here): slerp differs from the \
                  other two only in speed (see where their markers sit), and nlerp and lerp are the same rotation \
-                 at every t. The Euler lerp takes another path."
+                 at every t. The Euler lerp usually takes another path (it is slerp's own when only one angle \
+                 changes)."
             }
         };
         ui.label(RichText::new(same_path).weak());
@@ -496,9 +497,9 @@ impl Slerp {
             ui.label("A and B are the same orientation: nothing moves, every speed is 0.");
         } else {
             ui.label(format!(
-                "slerp's speed stays at {}° per unit t (from {} to {}): constant. The others speed up and slow \
-                 down (when q_a·q_b ≥ 0 nlerp and lerp have the same curve, drawn one over the other: normalizing \
-                 changes the length, not the rotation).",
+                "slerp's speed stays at {}° per unit t (from {} to {}): constant. nlerp and lerp speed up and slow \
+                 down (when q_a·q_b ≥ 0 they have the same curve, drawn one over the other: normalizing changes the \
+                 length, not the rotation); the Euler lerp's speed varies too, unless only one angle changes.",
                 fmt(first),
                 fmt(lo),
                 fmt(hi)

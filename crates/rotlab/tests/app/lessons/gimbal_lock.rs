@@ -41,7 +41,7 @@ fn escaping_the_lock_needs_a_quaternion() {
     h.run();
     assert!(has_label_containing(
         &h,
-        "can do is 0.0% of it: the gimbal is locked, and no change of the angles produces it"
+        "can do is 0.0% of it: the gimbal is locked, and no small change of the angles produces this turn"
     ));
     click(&mut h, "Do it with a quaternion");
     assert!(
@@ -78,7 +78,7 @@ fn the_lock_badge_and_the_escape_agree_in_both_frames() {
         h.get_by_label_contains("Try to escape").click_accesskit();
         h.run();
         assert!(
-            has_label_containing(&h, "only by turning 81 times as fast as the turn itself"),
+            has_label_containing(&h, "but at up to 81 times the turn's own rate (1/σ_min"),
             "{frame}: the escape's price"
         );
     }

@@ -3,6 +3,7 @@
 
 mod assignment;
 mod basis_3d;
+mod conclusion;
 mod converter;
 mod cost;
 mod errata;
