@@ -18,6 +18,29 @@ fn num(summary: &str, key: &str) -> f64 {
     param(summary, key).parse().unwrap()
 }
 
+/// Sums, products and a number that starts at its point, each worked by hand (cargo-mutants
+/// found that deleting the reader's '+' or '×' arm, or its leading '.', went unnoticed).
+#[test]
+fn sums_products_and_leading_points_read() {
+    let cases: [(&str, f64); 8] = [
+        ("1/2 + √3/2", 0.5 + 3f64.sqrt() / 2.0),
+        ("+0.5", 0.5),
+        ("2·√3/3", 2.0 * 3f64.sqrt() / 3.0),
+        ("3*sqrt(2)/4", 3.0 * 2f64.sqrt() / 4.0),
+        ("2×√3", 2.0 * 3f64.sqrt()),
+        (".5", 0.5),
+        ("-.25", -0.25),
+        ("1 + 2 × 3", 7.0),
+    ];
+    for (text, want) in cases {
+        let got = parse_exact(text).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+        assert!(
+            (got - want).abs() < 1e-12,
+            "{text:?} read as {got}, not {want}"
+        );
+    }
+}
+
 #[test]
 fn answers_are_read_as_people_write_them_by_hand() {
     let half_root2 = std::f64::consts::SQRT_2 / 2.0;
