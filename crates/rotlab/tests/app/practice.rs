@@ -39,6 +39,24 @@ fn sums_products_and_leading_points_read() {
             "{text:?} read as {got}, not {want}"
         );
     }
+    // Exponents, as a calculator shows them (the other 16 faults the tool found were here).
+    for (text, want) in [
+        ("2e3", 2000.0),
+        ("1e-3", 0.001),
+        ("1E+2", 100.0),
+        ("1.5e1", 15.0),
+        ("-2.5e-1", -0.25),
+        ("1e2 + 1e1", 110.0),
+    ] {
+        let got = parse_exact(text).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+        assert!(
+            (got - want).abs() < 1e-12,
+            "{text:?} read as {got}, not {want}"
+        );
+    }
+    for text in ["2e", "3e-", "1e+", "e3"] {
+        assert!(parse_exact(text).is_err(), "{text:?} is not a number");
+    }
 }
 
 #[test]
