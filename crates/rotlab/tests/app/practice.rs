@@ -54,6 +54,14 @@ fn sums_products_and_leading_points_read() {
             "{text:?} read as {got}, not {want}"
         );
     }
+    // The root of 0 is 0, not a negative root (the one fault of the reader's third quarter).
+    for (text, want) in [("√0", 0.0), ("sqrt(0) + 1", 1.0), ("2√0", 0.0)] {
+        assert_eq!(parse_exact(text).ok(), Some(want), "{text:?}");
+    }
+    assert!(
+        parse_exact("√(-1)").is_err(),
+        "no root of a negative number"
+    );
     for text in ["2e", "3e-", "1e+", "e3"] {
         assert!(parse_exact(text).is_err(), "{text:?} is not a number");
     }
