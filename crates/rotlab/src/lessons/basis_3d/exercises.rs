@@ -454,17 +454,11 @@ fn a_then_b(rng: &mut Rng) -> Exercise {
                 list(&want[6..9])
             ),
         ],
-        check: Box::new(move |ans: &[Answer]| {
-            let g = typed_matrix(ans);
-            if close(&g, &want, TOL) {
-                return Verdict::right("M = B A: the turn made first stands on the right.");
-            }
-            let same = |g: &[f64], m: &[f64]| close(g, m, TOL);
-            if let Some(v) = mistake_made(&g, &mistakes, same, "these angles") {
-                return v;
-            }
-            Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, TOL)))
-        }),
+        check: matrix_check(
+            want,
+            mistakes,
+            "M = B A: the turn made first stands on the right.",
+        ),
         ghost: None,
         summary: format!("a={} alpha={} b={} beta={}", name(a.0), a.1, name(b.0), b.1),
     }
@@ -518,18 +512,28 @@ fn inverse(rng: &mut Rng) -> Exercise {
             ),
             format!("It is also {bn_back}·{an_back}: undoing B after A, backwards."),
         ],
-        check: Box::new(move |ans: &[Answer]| {
-            let g = typed_matrix(ans);
-            if close(&g, &want, TOL) {
-                return Verdict::right("R⁻¹ = R^T: the rows of R⁻¹ are the columns of R.");
-            }
-            let same = |g: &[f64], m: &[f64]| close(g, m, TOL);
-            if let Some(v) = mistake_made(&g, &mistakes, same, "these angles") {
-                return v;
-            }
-            Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, TOL)))
-        }),
+        check: matrix_check(
+            want,
+            mistakes,
+            "R⁻¹ = R^T: the rows of R⁻¹ are the columns of R.",
+        ),
         ghost: None,
         summary: format!("a={} alpha={} b={} beta={}", name(a.0), a.1, name(b.0), b.1),
     }
+}
+
+/// The check of a matrix typed row by row: right within [`TOL`] per entry, else the mistake it
+/// is (both named where two give it), else the entries that are wrong.
+fn matrix_check(want: Vec<f64>, mistakes: Vec<Mistake>, right: &'static str) -> Check {
+    Box::new(move |ans: &[Answer]| {
+        let g = typed_matrix(ans);
+        if close(&g, &want, TOL) {
+            return Verdict::right(right);
+        }
+        let same = |g: &[f64], m: &[f64]| close(g, m, TOL);
+        if let Some(v) = mistake_made(&g, &mistakes, same, "these angles") {
+            return v;
+        }
+        Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, TOL)))
+    })
 }

@@ -232,13 +232,19 @@ fn angle_between(a: [f64; 3], b: [f64; 3]) -> f64 {
         .to_degrees()
 }
 
-fn coupled_pair(rng: &mut Rng) -> Exercise {
+/// Any order, and one of its middle angle's lock values (degrees).
+fn order_and_lock(rng: &mut Rng) -> (EulerOrder, f64) {
     let order = EulerOrder::ALL[rng.below(EulerOrder::ALL.len())];
     let lock = if order.is_proper() {
         rng.pick(&[0i64, 180])
     } else {
         rng.pick(&[90i64, -90])
     } as f64;
+    (order, lock)
+}
+
+fn coupled_pair(rng: &mut Rng) -> Exercise {
+    let (order, lock) = order_and_lock(rng);
     let mut t = [rng.pick(&OUTER) as f64, lock, rng.pick(&OUTER) as f64];
     // Later exercises are not always locked: a third of them have the middle angle off the
     // lock, and then often an outer angle at the other orders' lock (the essay's "any angle at
@@ -479,12 +485,7 @@ fn leave_lock(rng: &mut Rng) -> Exercise {
 /// Read angles back from a matrix at a lock: any triple of the family is right, since every
 /// one of them gives this matrix.
 fn angles_at_lock(rng: &mut Rng) -> Exercise {
-    let order = EulerOrder::ALL[rng.below(EulerOrder::ALL.len())];
-    let lock = if order.is_proper() {
-        rng.pick(&[0i64, 180])
-    } else {
-        rng.pick(&[90i64, -90])
-    } as f64;
+    let (order, lock) = order_and_lock(rng);
     let made = [rng.pick(&OUTER) as f64, lock, rng.pick(&OUTER) as f64];
     let target = euler_quat(order, Frame::Intrinsic, &made);
     let m = target.to_mat3();
