@@ -4,19 +4,79 @@
 use glam::{Mat3, Mat4, Quat, Vec3};
 
 /// sRGB colours shared by the whole app: x red, y green, z blue, everywhere.
+///
+/// Every colour here keeps WCAG's 3:1 for graphical objects (1.4.11) on both themes' scene
+/// backgrounds at full light (the face of an arrow turned to the light, the lightest it is
+/// drawn: on the light scene the worst case). [`Scene::instance`] makes any other colour do the
+/// same through [`visible_on`](colors::visible_on).
 pub mod colors {
     pub const X: [f32; 4] = [0.89, 0.16, 0.17, 1.0];
-    pub const Y: [f32; 4] = [0.16, 0.65, 0.22, 1.0];
+    pub const Y: [f32; 4] = [0.15, 0.62, 0.21, 1.0];
     pub const Z: [f32; 4] = [0.15, 0.38, 0.92, 1.0];
     pub const AXES: [[f32; 4]; 3] = [X, Y, Z];
-    /// Unrotated reference axes: faint versions of the same hues.
-    pub const X_FAINT: [f32; 4] = [0.95, 0.62, 0.62, 1.0];
-    pub const Y_FAINT: [f32; 4] = [0.62, 0.85, 0.64, 1.0];
-    pub const Z_FAINT: [f32; 4] = [0.62, 0.72, 0.97, 1.0];
+    /// Unrotated reference axes: the same hues, greyed (pale ones vanish on the light scene).
+    pub const X_FAINT: [f32; 4] = [0.73, 0.47, 0.47, 1.0];
+    pub const Y_FAINT: [f32; 4] = [0.42, 0.58, 0.43, 1.0];
+    pub const Z_FAINT: [f32; 4] = [0.46, 0.54, 0.73, 1.0];
     pub const AXES_FAINT: [[f32; 4]; 3] = [X_FAINT, Y_FAINT, Z_FAINT];
     /// A vector being transformed (the essay's "point vector").
     pub const VECTOR: [f32; 4] = [0.78, 0.30, 0.85, 1.0];
-    pub const VECTOR_RESULT: [f32; 4] = [0.95, 0.55, 0.10, 1.0];
+    pub const VECTOR_RESULT: [f32; 4] = [0.80, 0.46, 0.08, 1.0];
+
+    /// WCAG 2's relative luminance of an sRGB colour (0 black, 1 white; alpha ignored).
+    #[must_use]
+    pub fn luminance(c: [f32; 4]) -> f32 {
+        let channel = |s: f32| {
+            if s <= 0.04045 {
+                s / 12.92
+            } else {
+                ((s + 0.055) / 1.055).powf(2.4)
+            }
+        };
+        0.2126 * channel(c[0]) + 0.7152 * channel(c[1]) + 0.0722 * channel(c[2])
+    }
+
+    /// WCAG 2's contrast ratio of two opaque colours: (L1 + 0.05) / (L2 + 0.05), 1 to 21.
+    #[must_use]
+    pub fn contrast(a: [f32; 4], b: [f32; 4]) -> f32 {
+        let (la, lb) = (luminance(a), luminance(b));
+        (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+    }
+
+    /// `c` as a mark of a figure on `background`: [`with_contrast`] 3:1, WCAG's ratio for
+    /// graphical objects, with a little to spare.
+    ///
+    /// ```
+    /// use rotrender::colors::{contrast, visible_on, X};
+    /// let white = [1.0; 4];
+    /// let yellow = visible_on([1.0, 0.9, 0.0, 1.0], white);
+    /// assert!(contrast(yellow, white) >= 3.0);
+    /// assert_eq!(visible_on(X, white), X);
+    /// ```
+    #[must_use]
+    pub fn visible_on(c: [f32; 4], background: [f32; 4]) -> [f32; 4] {
+        with_contrast(c, background, 3.1)
+    }
+
+    /// `c` with at least `wanted`:1 on `background`: the same hue, mixed toward black on a light
+    /// background (toward white on a dark one) in 32 steps, stopping at the first that has it.
+    /// A colour that has it already comes back unchanged; alpha is kept, both taken as opaque.
+    #[must_use]
+    pub fn with_contrast(c: [f32; 4], background: [f32; 4], wanted: f32) -> [f32; 4] {
+        let toward = if luminance(background) > 0.18 {
+            0.0
+        } else {
+            1.0
+        };
+        (0..=32)
+            .map(|step| {
+                let t = step as f32 / 32.0;
+                let mix = |v: f32| v + (toward - v) * t;
+                [mix(c[0]), mix(c[1]), mix(c[2]), c[3]]
+            })
+            .find(|&m| contrast(m, background) >= wanted)
+            .unwrap_or([toward, toward, toward, c[3]])
+    }
 }
 
 /// The meshes a scene can instance.
@@ -125,7 +185,16 @@ impl Scene {
         self.background[0] < 0.5
     }
 
+    /// Adds one mesh. An opaque mark (an arrow, a point, a ring, a path) keeps 3:1 on the
+    /// background ([`colors::visible_on`]); translucent fills and the aircraft, whose colours
+    /// are its own, are drawn as given.
     pub fn instance(&mut self, mesh: MeshKind, model: Mat4, color: [f32; 4]) {
+        let mark = color[3] >= 1.0 && !matches!(mesh, MeshKind::Aircraft | MeshKind::Quad);
+        let color = if mark {
+            colors::visible_on(color, self.background)
+        } else {
+            color
+        };
         if model.is_finite() {
             self.instances.push(Instance { mesh, model, color });
         }

@@ -30,19 +30,6 @@ pub fn rgba(c: Color32) -> [f32; 4] {
     c.to_srgba_unmultiplied().map(|v| f32::from(v) / 255.0)
 }
 
-/// WCAG 2's relative luminance of an opaque sRGB colour (0 black, 1 white).
-fn luminance(c: Color32) -> f32 {
-    let channel = |v: u8| {
-        let s = f32::from(v) / 255.0;
-        if s <= 0.04045 {
-            s / 12.92
-        } else {
-            ((s + 0.055) / 1.055).powf(2.4)
-        }
-    };
-    0.2126 * channel(c.r()) + 0.7152 * channel(c.g()) + 0.0722 * channel(c.b())
-}
-
 /// `c` as text on `background`: the same hue, mixed toward black on a light background (toward
 /// white on a dark one) just far enough for WCAG's 4.5:1, with a little to spare for rounding.
 /// A colour that already has it comes back unchanged. Both are taken as opaque.
@@ -61,23 +48,14 @@ pub fn visible_on(c: Color32, background: Color32) -> Color32 {
     contrasting(c, background, 3.1)
 }
 
-/// `c`, mixed toward black or white in 32 steps until it has `wanted`:1 on `background`.
+/// `c` with `wanted`:1 on `background` ([`colors::with_contrast`], the figures' rule too).
 fn contrasting(c: Color32, background: Color32, wanted: f32) -> Color32 {
-    let bg = luminance(background);
-    let contrast = |c: Color32| {
-        let l = luminance(c);
-        (l.max(bg) + 0.05) / (l.min(bg) + 0.05)
-    };
-    let toward = if bg > 0.18 {
-        Color32::BLACK
-    } else {
-        Color32::WHITE
-    };
-    let opaque = Color32::from_rgb(c.r(), c.g(), c.b());
-    (0..=32)
-        .map(|step| opaque.lerp_to_gamma(toward, step as f32 / 32.0))
-        .find(|&c| contrast(c) >= wanted)
-        .unwrap_or(toward)
+    let opaque = |c: Color32| Color32::from_rgb(c.r(), c.g(), c.b());
+    color32(colors::with_contrast(
+        rgba(opaque(c)),
+        rgba(opaque(background)),
+        wanted,
+    ))
 }
 
 /// `c` as text on this ui's panels and buttons ([`readable_on`] both fills of its theme).
