@@ -11,7 +11,8 @@
 //!   inside a lesson replaces the entry, at most every 250 ms;
 //! - memory: eframe's storage (the browser's local storage) keeps the last lesson, every
 //!   lesson's settings and a chosen theme (see `RotlabApp::stored`); a link wins over it;
-//! - the theme follows `prefers-color-scheme` at start;
+//! - the theme follows `prefers-color-scheme` at start, and `prefers-reduced-motion` turns
+//!   egui's animations off;
 //! - a panic: eframe's panic handler records it and stops the app, and the trap reaches
 //!   main.js's `error` listener, which shows [`panic_message`] in the page's error box, never a
 //!   frozen or blank canvas;
@@ -74,6 +75,7 @@ pub async fn start(canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
     let options = StartOptions {
         link: Some(location.hash().unwrap_or_default()).filter(|h| h.len() > 1),
         dark: prefers_dark(&window),
+        reduced_motion: media_matches(&window, "(prefers-reduced-motion: reduce)"),
         stored: None, // from eframe's storage
         // The address without ?backend= (a link should not force the sender's backend).
         link_base: Some(format!(
@@ -127,8 +129,12 @@ fn query_value<'a>(search: &'a str, key: &str) -> Option<&'a str> {
 }
 
 fn prefers_dark(window: &web_sys::Window) -> bool {
+    media_matches(window, "(prefers-color-scheme: dark)")
+}
+
+fn media_matches(window: &web_sys::Window, query: &str) -> bool {
     window
-        .match_media("(prefers-color-scheme: dark)")
+        .match_media(query)
         .ok()
         .flatten()
         .is_some_and(|m| m.matches())

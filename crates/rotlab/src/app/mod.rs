@@ -41,6 +41,9 @@ pub struct StartOptions {
     /// Where the app is served (`https://host/path/`): "Copy link" puts this before the
     /// fragment. Natively there is none, and the link is the fragment for `rotlab --open`.
     pub link_base: Option<String>,
+    /// The system asks for less motion (`prefers-reduced-motion` in a browser): egui's own
+    /// animations (a section opening, a scroll to the focus) happen at once.
+    pub reduced_motion: bool,
 }
 
 /// The GPU the figures are drawn with, as shown in the about box.
@@ -97,6 +100,7 @@ pub struct RotlabApp {
     dark: bool,
     /// The theme the system prefers (where the learner has not chosen one).
     system_dark: bool,
+    reduced_motion: bool,
     /// The learner pressed the theme button: the theme is remembered.
     theme_chosen: bool,
     theme_applied: Option<bool>,
@@ -159,6 +163,7 @@ impl RotlabApp {
             current: 0,
             dark: options.dark,
             system_dark: options.dark,
+            reduced_motion: options.reduced_motion,
             theme_chosen: false,
             theme_applied: None,
             link_base: options.link_base,

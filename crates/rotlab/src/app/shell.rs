@@ -36,6 +36,14 @@ impl RotlabApp {
             s.text_styles
                 .insert(egui::TextStyle::Heading, egui::FontId::proportional(24.0));
             readable_text(&mut s.visuals);
+            visible_controls(&mut s.visuals);
+            // Every button, box, slider and field is at least 24 points high: WCAG's smallest
+            // pointer target (2.5.8); egui's 18 leaves rows of buttons 19 points apart.
+            s.spacing.interact_size.y = 24.0;
+            if self.reduced_motion {
+                s.animation_time = 0.0;
+                s.scroll_animation = egui::style::ScrollAnimation::none();
+            }
         });
         self.theme_applied = Some(self.dark);
     }
@@ -100,14 +108,14 @@ impl RotlabApp {
                         };
                         ui.label(RichText::new(where_).weak());
                         if ui
-                            .small_button("Reset")
+                            .button("Reset")
                             .on_hover_text("Back to the essay's starting figure")
                             .clicked()
                         {
                             lesson.reset();
                         }
                         copy_link = ui
-                            .small_button("Copy link")
+                            .button("Copy link")
                             .on_hover_text("Copy a link to this lesson as it is now")
                             .clicked();
                         if copied {
@@ -387,6 +395,20 @@ fn readable_text(v: &mut egui::Visuals) {
     ] {
         *c = readable_on(readable_on(*c, panel), button);
     }
+}
+
+/// Controls that can be seen (WCAG 1.4.11, 3:1 against the panel): egui's slider rails and
+/// checkbox and radio boxes are 1.2:1 (light) and 1.6:1 (dark), and a text field has no
+/// border until it is hovered. The rails and boxes become a mid grey, every control gets an
+/// outline of it, and the check mark drawn on the box keeps 3:1 on it. Focus is drawn in
+/// `selection.stroke` (text fields, figures, points), 4.5:1 or more in both themes as egui
+/// has it. tests/app/contrast.rs checks each pair.
+fn visible_controls(v: &mut egui::Visuals) {
+    let (grey, mark) = if v.dark_mode { (108, 215) } else { (138, 60) };
+    let w = &mut v.widgets.inactive;
+    w.bg_fill = egui::Color32::from_gray(grey);
+    w.bg_stroke = egui::Stroke::new(1.0, egui::Color32::from_gray(grey));
+    w.fg_stroke.color = egui::Color32::from_gray(mark);
 }
 
 /// (lesson, kind, number) of a shown exercise, `"<lesson> <kind> <number>: <summary>"`.

@@ -120,7 +120,7 @@ impl Practice {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new(format!("Exercise {}", self.number + 1)).strong());
             if ui
-                .small_button("Next exercise")
+                .button("Next exercise")
                 .on_hover_text("Another exercise of this kind")
                 .clicked()
             {
@@ -134,7 +134,7 @@ impl Practice {
             );
             #[cfg(not(target_arch = "wasm32"))]
             if ui
-                .small_button("Worksheet (PDF)")
+                .button("Worksheet (PDF)")
                 .on_hover_text(
                     "Save a printable sheet of this lesson's exercises, with an answer key",
                 )
@@ -387,7 +387,7 @@ pub fn overview(
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new("PRACTICE").weak().small());
         if ui
-            .small_button("Review")
+            .button("Review")
             .on_hover_text(
                 "A new exercise of the kind most due: kinds answered right come back after \
                  longer and longer gaps, a mistake brings one back next",
@@ -407,8 +407,12 @@ pub fn overview(
             p.mastered(lesson.kinds),
             lesson.kinds
         );
+        // A row 24 points high: a pointer target of WCAG's size (2.5.8), not a line of text.
+        let row = egui::Button::new(RichText::new(text).small())
+            .frame(false)
+            .min_size(egui::vec2(0.0, 24.0));
         if ui
-            .add(egui::Label::new(RichText::new(text).small()).sense(egui::Sense::click()))
+            .add(row)
             .on_hover_text("Open this lesson's practice")
             .clicked()
         {

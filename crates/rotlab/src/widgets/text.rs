@@ -198,7 +198,7 @@ pub fn conventions_link(ui: &mut Ui) -> bool {
             )
             .weak(),
         );
-        ui.small_button("Conventions")
+        ui.button("Conventions")
             .on_hover_text(CONVENTIONS)
             .clicked()
     })

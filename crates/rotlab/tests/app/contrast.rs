@@ -291,3 +291,77 @@ fn every_text_keeps_its_contrast_in_both_themes() {
         problems.join("\n")
     );
 }
+
+/// What identifies a control and its state keeps 3:1 (WCAG 1.4.11), from the visuals the app
+/// sets, in both themes: slider rails and the boxes of checkboxes and radio buttons against the
+/// panel, the mark drawn on a box against the box, text fields' outlines, and the focus
+/// indicators (drawn in `selection.stroke`) against everything they are drawn on.
+#[test]
+fn controls_and_focus_keep_three_to_one_in_both_themes() {
+    let mut faint = Vec::new();
+    for dark in [false, true] {
+        let h = app("rotation-2d", [800.0, 600.0], dark);
+        let v = h.ctx.global_style().visuals.clone();
+        let figure = rotlab::widgets::color32(rotrender::Scene::themed(dark).background);
+        let field = v.text_edit_bg_color();
+        let w = &v.widgets;
+        let pairs = [
+            (
+                "a slider's rail and handle, a box",
+                w.inactive.bg_fill,
+                v.panel_fill,
+            ),
+            (
+                "a control's outline",
+                w.inactive.bg_stroke.color,
+                v.panel_fill,
+            ),
+            (
+                "a control's outline, inside",
+                w.inactive.bg_stroke.color,
+                field,
+            ),
+            (
+                "a check mark on its box",
+                w.inactive.fg_stroke.color,
+                w.inactive.bg_fill,
+            ),
+            ("a hovered outline", w.hovered.bg_stroke.color, v.panel_fill),
+            (
+                "a hovered check mark",
+                w.hovered.fg_stroke.color,
+                w.hovered.bg_fill,
+            ),
+            (
+                "a pressed check mark",
+                w.active.fg_stroke.color,
+                w.active.bg_fill,
+            ),
+            (
+                "the focus ring on the panel",
+                v.selection.stroke.color,
+                v.panel_fill,
+            ),
+            ("the focus ring in a field", v.selection.stroke.color, field),
+            (
+                "the focus ring on a figure",
+                v.selection.stroke.color,
+                figure,
+            ),
+        ];
+        for (what, fg, bg) in pairs {
+            let ratio = contrast(fg, bg);
+            if ratio < 3.0 {
+                let theme = if dark { "dark" } else { "light" };
+                faint.push(format!("{theme}: {what}: {fg:?} on {bg:?} is {ratio:.2}:1"));
+            }
+        }
+        // The outline is drawn: a width of 0 would be no outline at all.
+        assert!(
+            w.inactive.bg_stroke.width >= 1.0,
+            "{:?}",
+            w.inactive.bg_stroke
+        );
+    }
+    assert!(faint.is_empty(), "below 3:1:\n{}", faint.join("\n"));
+}

@@ -18,5 +18,6 @@ mod practice_quaternions;
 mod random_input;
 mod readme;
 mod snapshots;
+mod target_size;
 mod ui;
 mod worksheet;

@@ -182,3 +182,31 @@ fn every_tool_and_quaternion_page_draws_on_a_phone_and_in_dark() {
         );
     }
 }
+
+/// `prefers-reduced-motion` (StartOptions::reduced_motion, which the web entry reads from the
+/// browser) turns egui's animations off: a section opens and a scroll reaches the focus at
+/// once. By default they keep egui's times. (On a plain context: kittest turns animations
+/// off for every test.)
+#[test]
+fn reduced_motion_turns_egui_animations_off() {
+    for reduced in [false, true] {
+        let ctx = egui::Context::default();
+        let mut app = rotlab::RotlabApp::new(
+            None,
+            rotlab::StartOptions {
+                reduced_motion: reduced,
+                ..Default::default()
+            },
+        );
+        app.apply_style(&ctx);
+        let style = ctx.global_style();
+        let scroll = style.scroll_animation.duration;
+        if reduced {
+            assert_eq!(style.animation_time, 0.0);
+            assert_eq!((scroll.min, scroll.max), (0.0, 0.0));
+        } else {
+            assert!(style.animation_time > 0.05, "{}", style.animation_time);
+            assert!(scroll.max > 0.0, "{scroll:?}");
+        }
+    }
+}

@@ -195,7 +195,7 @@ impl Lesson for Assignment {
                         item.number + 1
                     ));
                     if ui
-                        .small_button(format!("Open {}", n + 1))
+                        .button(format!("Open {}", n + 1))
                         .on_hover_text("Open this exercise in its lesson")
                         .clicked()
                     {
