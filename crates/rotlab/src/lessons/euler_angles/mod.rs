@@ -55,7 +55,8 @@ pub struct EulerAngles {
     pub other_order: EulerOrder,
     /// Step-through progress, 0 to 3 (one unit per elementary turn).
     pub step: f64,
-    pub playing: bool,
+    #[serde(skip)]
+    playing: bool,
     /// Step-through reading: moving (body) axes, or fixed axes.
     pub reading: Frame,
     /// The three angles for a proper Euler order (ZXZ, …), where an axis repeats and the
