@@ -26,6 +26,43 @@ fn no_text_runs_past_the_window_at_any_width() {
     );
 }
 
+/// Text enlarged to 200% (WCAG 1.4.4): a desktop window of 1280 × 800 pixels at two pixels a
+/// point, as browser zoom or the app's own (Ctrl +) makes it, is 640 × 400 points. Every lesson
+/// laid out whole there keeps its text inside the window.
+#[test]
+fn at_200_percent_no_text_runs_past_the_window() {
+    let mut problems = Vec::new();
+    for id in RotlabApp::lesson_ids() {
+        let link = id.to_owned();
+        let mut h = egui_kittest::Harness::builder()
+            .with_size(egui::vec2(640.0, 400.0))
+            .with_pixels_per_point(2.0)
+            .with_theme(egui::Theme::Light)
+            .wgpu()
+            .build_eframe(move |cc| {
+                RotlabApp::from_creation_context(
+                    cc,
+                    rotlab::StartOptions {
+                        link: Some(link),
+                        ..Default::default()
+                    },
+                )
+            });
+        h.run();
+        assert_eq!(h.ctx.pixels_per_point(), 2.0);
+        show_whole_lesson(&mut h);
+        for problem in labels_past_the_edges(&h, 640.0) {
+            problems.push(format!("{id} at 200%: {problem}"));
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{} labels run past the window's edge:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
+}
+
 /// The app at lesson `id` on egui alone, frame by frame (kittest's harness runs until nothing
 /// changes before a test sees it): set up as the hosts set it up, without a GPU.
 struct EguiOnly {
