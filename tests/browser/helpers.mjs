@@ -260,10 +260,10 @@ export function assertNonBlank(img, what) {
 // rotrender's figure colours (crates/rotrender/src/scene.rs `colors`) in 8-bit sRGB.
 export const FIGURE_COLOURS = {
   x: [227, 41, 43], // colors::X, the x axis
-  y: [41, 166, 56], // colors::Y
+  y: [38, 158, 54], // colors::Y
   z: [38, 97, 235], // colors::Z
   vector: [199, 77, 217], // colors::VECTOR, a vector being transformed
-  result: [242, 140, 26], // colors::VECTOR_RESULT
+  result: [204, 117, 20], // colors::VECTOR_RESULT
 };
 // shaders/scene.wgsl lights a face at 65% (turned away) to 100% (facing the light) of its
 // colour. egui's text and lines in these colours sit at 100% and fade towards the (light)
