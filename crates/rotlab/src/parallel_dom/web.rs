@@ -5,7 +5,7 @@
 //! pressed on a figure (an application region: its arrow keys turn the view) go to egui as
 //! key events, since no element of the page acts on them.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -16,6 +16,13 @@ use wasm_bindgen::JsCast;
 use super::{DomOp, ParallelDom};
 
 const CONTAINER: &str = "a11y";
+
+thread_local! {
+    /// The learner's last input was a key, not a pointer: egui's focus moved by the keyboard
+    /// on the canvas (Tab) takes the page's focus into the mirror, so a screen reader follows
+    /// it; a click on the canvas leaves the page's focus where it is.
+    static BY_KEYBOARD: Cell<bool> = const { Cell::new(false) };
+}
 
 fn element_id(node: NodeId) -> String {
     format!("a11y-{}", node.0)
@@ -80,6 +87,19 @@ pub fn listen(ctx: &egui::Context, queue: &InputQueue) -> Result<Vec<Listener>, 
             }
         });
         container.add_event_listener_with_callback(event, closure.as_ref().unchecked_ref())?;
+        closures.push(closure);
+    }
+    // Which kind of input came last, seen before anything acts on it (the capture phase).
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    for (event, by_keyboard) in [("keydown", true), ("pointerdown", false)] {
+        let closure = Listener::new(move |_: web_sys::Event| BY_KEYBOARD.set(by_keyboard));
+        document.add_event_listener_with_callback_and_bool(
+            event,
+            closure.as_ref().unchecked_ref(),
+            true,
+        )?;
         closures.push(closure);
     }
     Ok(closures)
@@ -234,11 +254,15 @@ fn apply(ops: &[DomOp]) {
                 }
             }
             DomOp::Focus { node } => {
-                // Only while the learner is in the mirror: a mouse user keeps the canvas.
-                let inside = document
-                    .active_element()
-                    .is_some_and(|a| container.contains(Some(&a)));
-                if inside {
+                // While the learner is in the mirror, or tabs on the canvas: a pointer user
+                // keeps the canvas (and a text field its text agent).
+                let active = document.active_element();
+                let inside = active.as_ref().is_some_and(|a| container.contains(Some(a)));
+                let tabbed_on_canvas = BY_KEYBOARD.get()
+                    && active
+                        .as_ref()
+                        .is_some_and(|a| a.tag_name().eq_ignore_ascii_case("canvas"));
+                if inside || tabbed_on_canvas {
                     if let Some(el) =
                         find(&made, *node).and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok())
                     {
