@@ -254,14 +254,16 @@ impl Practice {
             ui.toggle_value(&mut self.solution, "Show solution");
         });
         self.revealed |= self.hint || self.solution;
-        if let Some(v) = &self.verdict {
+        // Said where the learner is (on Check), as a status message: a live region.
+        let verdict = self.verdict.as_ref().map(|v| {
             let (mark, color) = if v.correct {
                 ("Right.", color32_ok(ui))
             } else {
                 ("Not yet.", ui.visuals().error_fg_color)
             };
-            ui.label(RichText::new(format!("{mark} {}", v.message)).color(color));
-        }
+            RichText::new(format!("{mark} {}", v.message)).color(color)
+        });
+        widgets::live_label(ui, ui.scope_id().with("verdict"), verdict);
         if self.hint {
             widgets::note(ui, &format!("Hint: {}", exercise.hint));
         }

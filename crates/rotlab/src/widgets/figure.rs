@@ -1,7 +1,7 @@
 //! The 3D figure as a widget, and the one layout every figure lesson uses: figure beside its
 //! controls on a wide screen, stacked on a phone.
 
-use egui::{Align2, FontId, Rect, Response, Sense, Ui, Vec2};
+use egui::{Align2, FontId, Response, Sense, Ui, Vec2};
 use rotrender::{OrbitCamera, Scene, SceneCallback};
 
 use super::color::color32;
@@ -117,12 +117,7 @@ pub fn describe(ui: &Ui, response: &Response, description: &str) {
         .accesskit_node_builder(response.id, |node| node.set_description(description));
     let live_id = response.id.with("live");
     let said = settled(ui, live_id, description);
-    let at = Rect::from_min_size(response.rect.min, Vec2::ZERO);
-    let live = ui.interact(at, live_id, Sense::hover());
-    live.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &said));
-    ui.ctx().accesskit_node_builder(live_id, |node| {
-        node.set_live(egui::accesskit::Live::Polite);
-    });
+    super::live_region(ui, live_id, response.rect, &said);
 }
 
 /// The description as last announced: `now` once it has stayed the same for [`SETTLE`].

@@ -11,6 +11,7 @@ mod field;
 mod figure;
 mod format;
 mod keys;
+mod live;
 mod matrix;
 mod plot2d;
 mod table;
@@ -35,6 +36,7 @@ pub use format::{
     fmt, fmt_basis, fmt_dec, fmt_fixed, fmt_point, fmt_quat, fmt_quat_with, fmt_sci, fmt_tip,
     fmt_vec,
 };
+pub use live::{live_label, live_region};
 pub use matrix::{matrix, matrix2, matrix3};
 pub use plot2d::{letter_f, letter_f_mapped, Plot2d};
 pub use table::TextTable;

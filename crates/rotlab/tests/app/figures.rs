@@ -33,12 +33,15 @@ fn close(a: f64, b: f64) -> bool {
     (a - b).abs() < 1e-3
 }
 
-/// The text of the figure's live region: what a screen reader was last told.
+/// The text of the figure's live region (the one at the figure's corner; the practice verdict
+/// has its own): what a screen reader was last told.
 fn announced(h: &H) -> String {
+    let figure = h.get_by_role(Role::Figure).rect().min;
     let live = h
         .query_all(By::new().predicate(|n| n.role() == Role::Label && n.live() == Live::Polite))
+        .filter(|n| n.rect().min == figure)
         .collect::<Vec<_>>();
-    assert_eq!(live.len(), 1, "one polite live region on the page");
+    assert_eq!(live.len(), 1, "one polite live region at the figure");
     let node = live[0].accesskit_node();
     node.label().or_else(|| node.value()).unwrap_or_default()
 }

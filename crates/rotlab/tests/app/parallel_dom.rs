@@ -316,10 +316,8 @@ fn a_figure_is_focusable_described_and_announced_in_a_polite_live_region() {
         .values()
         .filter(|(_, a, ..)| a.get("aria-live").map(String::as_str) == Some("polite"))
         .collect();
-    assert_eq!(live.len(), 1, "one live region: {live:?}");
-    assert_eq!(
-        name(&live[0].1, &live[0].2),
-        rz45,
-        "it says the description"
-    );
+    // The figure's, saying its description, and the practice verdict's, silent until Check.
+    let mut said: Vec<String> = live.iter().map(|e| name(&e.1, &e.2)).collect();
+    said.sort();
+    assert_eq!(said, ["", rz45], "two live regions: {live:?}");
 }
