@@ -66,7 +66,14 @@ impl RotlabApp {
             egui::Panel::left("rotlab-lessons")
                 .resizable(false)
                 .exact_size(230.0)
-                .show(ui, |ui| self.lesson_list(ui));
+                .show(ui, |ui| {
+                    // A short window (or text at 200%) scrolls the list: its foot, the practice
+                    // overview, stays reachable, and a control focused there is scrolled to.
+                    egui::ScrollArea::vertical()
+                        .id_salt("rotlab-lesson-list")
+                        .auto_shrink([false, false])
+                        .show(ui, |ui| self.lesson_list(ui));
+                });
         }
         egui::CentralPanel::default().show(ui, |ui| {
             if let Some(notice) = self.notice.clone() {

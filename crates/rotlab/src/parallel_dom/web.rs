@@ -66,11 +66,21 @@ pub fn listen(ctx: &egui::Context, queue: &InputQueue) -> Result<Vec<Listener>, 
     let mut closures = Vec::new();
     for event in ["click", "input", "focusin"] {
         let (ctx, queue) = (ctx.clone(), Rc::clone(queue));
+        let root = container.clone();
         let closure = Listener::new(move |e: web_sys::Event| {
             if let Some(request) = request_for(event, &e) {
-                queue
-                    .borrow_mut()
-                    .push(egui::Event::AccessKitActionRequest(request));
+                let mut queue = queue.borrow_mut();
+                if event == "focusin" {
+                    // A sighted keyboard user sees the focus (WCAG 2.4.11): egui scrolls the
+                    // widget into view, and the mirror, which the browser scrolled to show the
+                    // element, goes back over the canvas, where the next frame places it.
+                    queue.push(egui::Event::AccessKitActionRequest(ActionRequest {
+                        action: Action::ScrollIntoView,
+                        ..request.clone()
+                    }));
+                    unscroll(e.target().and_then(|t| t.dyn_into().ok()), &root);
+                }
+                queue.push(egui::Event::AccessKitActionRequest(request));
                 ctx.request_repaint();
             }
         });
@@ -103,6 +113,20 @@ pub fn listen(ctx: &egui::Context, queue: &InputQueue) -> Result<Vec<Listener>, 
         closures.push(closure);
     }
     Ok(closures)
+}
+
+/// Scrolls `element` and every box around it up to `container` back to the top left: the
+/// browser scrolls them (overflow: hidden still scrolls) to show an element it focuses, and
+/// the mirror must stay where egui's bounds place it.
+fn unscroll(mut element: Option<web_sys::Element>, container: &web_sys::Element) {
+    while let Some(el) = element {
+        el.set_scroll_top(0);
+        el.set_scroll_left(0);
+        if &el == container {
+            break;
+        }
+        element = el.parent_element();
+    }
 }
 
 /// Names eframe's text agent, the hidden `<input>` it appends to `<body>` to receive typed text
@@ -266,7 +290,10 @@ fn apply(ops: &[DomOp]) {
                     if let Some(el) =
                         find(&made, *node).and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok())
                     {
-                        let _ = el.focus();
+                        // egui scrolls its own view; the mirror must not scroll too.
+                        let options = web_sys::FocusOptions::new();
+                        options.set_prevent_scroll(true);
+                        let _ = el.focus_with_options(&options);
                     }
                 }
             }
