@@ -315,11 +315,18 @@ fn non_finite_on_screen(h: &H, extra_allowed: &dyn Fn(&str) -> bool) -> Vec<Stri
 }
 
 /// Text the learner typed that a page shows as it is: the assignment's title ("NaN" is a title
-/// like any other).
+/// like any other), and the link to the page (the About box's), which carries the title and
+/// the items as typed ("items=inf").
 pub fn typed_shown(h: &H) -> impl Fn(&str) -> bool {
     let state = h.state().current_lesson().state();
     let title = state["title"].as_str().map(|t| t.trim().to_owned());
-    move |text: &str| title.as_deref() == Some(text)
+    let typed_list = state["items"]
+        .as_str()
+        .is_some_and(|i| !i.trim().is_empty());
+    move |text: &str| {
+        title.as_deref() == Some(text)
+            || (typed_list && text.starts_with("#assignment?") && text.contains("items="))
+    }
 }
 
 fn check(h: &H, scratch: &mut Scratch) -> Result<(), String> {
