@@ -1,23 +1,36 @@
-//! Writes egui's monospace font, Hack, without the parts an unhinted renderer never reads, for
-//! `src/fonts.rs` to embed.
+//! Writes egui's two text fonts, Ubuntu Light and Hack, without the parts an unhinted renderer
+//! never reads, for `src/fonts.rs` to embed.
 //!
-//! rotlab draws every glyph unhinted (`fonts::install`), so Hack's TrueType hinting, its
-//! instructions in each glyph and the programs and tables they run with (`fpgm`, `prep`, `cvt `,
-//! ttfautohint's `TTFA`), is dead weight: 40 % of the file. Its glyph names (`post`) go too;
-//! nothing in egui looks a glyph up by name. The file shrinks from 309 to 169 kB, and the
-//! browser's gzip download by 59 kB. Outlines, metrics,
-//! character map, kerning and the copyright and licence strings (`name`) are copied unchanged,
-//! which `tests/app/fonts.rs` checks glyph by glyph.
-//! Hack's licence (MIT, and Bitstream Vera's for the glyphs it derives from) allows a modified
-//! copy under a name without "Bitstream" or "Vera"; its name stays "Hack".
+//! rotlab draws every glyph unhinted (`fonts::install`), so the TrueType hinting, the
+//! instructions in each glyph and the programs and tables they run with (`fpgm`, `prep`,
+//! `cvt `, ttfautohint's `TTFA`) and the sizes hinting produced (`hdmx`, `VDMX`, `LTSH`), is
+//! dead weight: 40 % of Hack and 58 % of Ubuntu Light. Their glyph names (`post`) go too;
+//! nothing in egui looks a glyph up by name. Hack shrinks from 309 to 169 kB and Ubuntu Light
+//! from 362 to 153 kB (docs/decisions.md, "Fonts"). Outlines, metrics, character map, kerning
+//! (`GPOS`), substitutions and the copyright and licence strings (`name`) are copied
+//! unchanged, which `tests/app/fonts.rs` checks glyph by glyph. Both licences allow a modified
+//! copy: Hack's (MIT, and Bitstream Vera's for the glyphs it derives from) under a name
+//! without "Bitstream" or "Vera", the Ubuntu Font Licence with the licence kept; the names
+//! stay "Hack" and "Ubuntu".
 
 use std::{env, fs, path::PathBuf};
 
 fn main() {
-    let hack = without_hinting(epaint_default_fonts::HACK_REGULAR)
-        .unwrap_or_else(|why| panic!("egui's Hack-Regular.ttf could not be read: {why}"));
     let out = PathBuf::from(env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
-    fs::write(out.join("Hack-Regular-unhinted.ttf"), hack).expect("OUT_DIR is writable");
+    for (file, font) in [
+        (
+            "Hack-Regular-unhinted.ttf",
+            epaint_default_fonts::HACK_REGULAR,
+        ),
+        (
+            "Ubuntu-Light-unhinted.ttf",
+            epaint_default_fonts::UBUNTU_LIGHT,
+        ),
+    ] {
+        let unhinted = without_hinting(font)
+            .unwrap_or_else(|why| panic!("egui's font for {file} could not be read: {why}"));
+        fs::write(out.join(file), unhinted).expect("OUT_DIR is writable");
+    }
     println!("cargo::rerun-if-changed=build.rs");
 }
 
@@ -26,7 +39,9 @@ type Table = ([u8; 4], Vec<u8>);
 
 /// Tables that only hinting reads, and the digital signature that no longer matches a changed
 /// file.
-const DROPPED_TABLES: [&[u8; 4]; 5] = [b"fpgm", b"prep", b"cvt ", b"TTFA", b"DSIG"];
+const DROPPED_TABLES: [&[u8; 4]; 8] = [
+    b"fpgm", b"prep", b"cvt ", b"TTFA", b"hdmx", b"VDMX", b"LTSH", b"DSIG",
+];
 
 /// A TrueType font file with every simple glyph's instructions removed, the tables in
 /// [`DROPPED_TABLES`] left out, `post` cut to its format-3 header (no glyph names), and the
@@ -99,12 +114,14 @@ fn without_hinting(font: &[u8]) -> Result<Vec<u8>, String> {
     write_font(u32_at(font, 0)?, tables)
 }
 
-/// One glyph's `glyf` record with its instructions left out. An empty glyph (a space) and a
-/// composite glyph (one made of others; Hack has none) are copied as they are: a composite's
-/// instructions, if any, stay valid and unread.
+/// One glyph's `glyf` record with its instructions left out. An empty glyph (a space) is
+/// copied as it is.
 fn glyph_without_instructions(glyph: &[u8]) -> Result<Vec<u8>, String> {
-    if glyph.is_empty() || (u16_at(glyph, 0)? as i16) < 0 {
-        return Ok(glyph.to_vec());
+    if glyph.is_empty() {
+        return Ok(Vec::new());
+    }
+    if (u16_at(glyph, 0)? as i16) < 0 {
+        return composite_without_instructions(glyph);
     }
     let contours = usize::from(u16_at(glyph, 0)?);
     // header (10 bytes), endPtsOfContours, instructionLength, instructions, flags and points
@@ -114,6 +131,44 @@ fn glyph_without_instructions(glyph: &[u8]) -> Result<Vec<u8>, String> {
         .get(at + 2 + length..)
         .ok_or("instructions run past the glyph")?;
     Ok([&glyph[..at], &[0, 0][..], rest].concat())
+}
+
+/// A composite glyph (one made of others: accented letters) without the instructions after
+/// its last component: that component's WE_HAVE_INSTRUCTIONS flag cleared, and the
+/// instruction length and bytes that follow it left out.
+fn composite_without_instructions(glyph: &[u8]) -> Result<Vec<u8>, String> {
+    const ARGS_ARE_WORDS: u16 = 0x0001;
+    const A_SCALE: u16 = 0x0008;
+    const MORE_COMPONENTS: u16 = 0x0020;
+    const AN_X_AND_Y_SCALE: u16 = 0x0040;
+    const A_TWO_BY_TWO: u16 = 0x0080;
+    const WE_HAVE_INSTRUCTIONS: u16 = 0x0100;
+    let mut out = glyph.get(..10).ok_or("a short glyph header")?.to_vec();
+    let mut at = 10;
+    loop {
+        let flags = u16_at(glyph, at)?;
+        let args = if flags & ARGS_ARE_WORDS != 0 { 4 } else { 2 };
+        let transform = if flags & A_SCALE != 0 {
+            2
+        } else if flags & AN_X_AND_Y_SCALE != 0 {
+            4
+        } else if flags & A_TWO_BY_TWO != 0 {
+            8
+        } else {
+            0
+        };
+        // flags, glyph index, arguments, transform
+        let end = at + 4 + args + transform;
+        let component = glyph
+            .get(at..end)
+            .ok_or("a component runs past the glyph")?;
+        out.extend((flags & !WE_HAVE_INSTRUCTIONS).to_be_bytes());
+        out.extend(&component[2..]);
+        at = end;
+        if flags & MORE_COMPONENTS == 0 {
+            return Ok(out);
+        }
+    }
 }
 
 /// The tables of a TrueType file, in directory order, each as its own bytes.

@@ -2,11 +2,11 @@
 //! for the symbols Ubuntu Light lacks, and all of it drawn unhinted.
 //!
 //! rotlab installs them itself rather than through egui's `default_fonts` feature, so that the
-//! Hack it ships is the one `build.rs` writes: egui's file without its TrueType hinting and glyph
-//! names, which nothing here reads (every glyph is drawn unhinted). That is 59 kB less to
-//! download in the browser (docs/decisions.md, "Fonts"); `tests/app/fonts.rs` checks that
-//! every outline, advance and character mapping is egui's, and that the rest matches
-//! `egui::FontDefinitions::default()`.
+//! files it ships are the ones `build.rs` writes: egui's files without their TrueType hinting
+//! and glyph names, which nothing here reads (every glyph is drawn unhinted). That is 59 kB
+//! (Hack) and 108 kB (Ubuntu Light) less to download in the browser (docs/decisions.md,
+//! "Fonts"); `tests/app/fonts.rs` checks that every outline, advance and character mapping is
+//! egui's, and that the rest matches `egui::FontDefinitions::default()`.
 
 use std::sync::Arc;
 
@@ -16,8 +16,12 @@ use egui::{FontData, FontDefinitions, FontFamily, FontTweak};
 pub const HACK_UNHINTED: &[u8] =
     include_bytes!(concat!(env!("OUT_DIR"), "/Hack-Regular-unhinted.ttf"));
 
+/// egui's Ubuntu-Light.ttf with its hinting and glyph names left out (`build.rs`).
+pub const UBUNTU_LIGHT_UNHINTED: &[u8] =
+    include_bytes!(concat!(env!("OUT_DIR"), "/Ubuntu-Light-unhinted.ttf"));
+
 /// egui's default font definitions (epaint's `FontDefinitions::default` with `default_fonts`),
-/// with [`HACK_UNHINTED`] for Hack and Hack added as the proportional family's last fallback:
+/// with [`HACK_UNHINTED`] and [`UBUNTU_LIGHT_UNHINTED`] for egui's files, and Hack added as the proportional family's last fallback:
 /// Ubuntu Light lacks arrows and some super- and subscripts the lessons use (→, ←, ⁻¹, ‖).
 #[must_use]
 pub fn definitions() -> FontDefinitions {
@@ -26,10 +30,9 @@ pub fn definitions() -> FontDefinitions {
     fonts
         .font_data
         .insert("Hack".to_owned(), font(HACK_UNHINTED));
-    fonts.font_data.insert(
-        "Ubuntu-Light".to_owned(),
-        font(epaint_default_fonts::UBUNTU_LIGHT),
-    );
+    fonts
+        .font_data
+        .insert("Ubuntu-Light".to_owned(), font(UBUNTU_LIGHT_UNHINTED));
     // `egui::special_emojis` (the Android, Apple, GitHub and Windows logos), at egui's scale.
     let icons = FontData::from_static(epaint_default_fonts::EGUI_ICONS).tweak(FontTweak {
         scale: 0.90,
