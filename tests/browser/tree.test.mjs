@@ -1,9 +1,10 @@
 // The browser's own accessibility tree, as a screen reader gets it (the devtools protocol's
 // Accessibility.getFullAXTree): built by chromium from the parallel DOM, not from anything the
-// app says of itself. Every lesson: each control has a role and a name, sliders and number
-// fields their value and range, and the lesson its headings; the numbers are there (a matrix
-// read from the tree is R_x(θ) worked out here); and a value set through the tree moves the
-// figure, whose description follows. The tree is the same whatever draws: WebGL2 only.
+// app says of itself. Every lesson: each control has a role and a name, sliders their value
+// and range, the lesson its headings, and the page a title that names the lesson; the numbers
+// are there (a matrix read from the tree is R_x(θ) worked out here); and a value set through
+// the tree moves the figure, whose description follows. The tree is the same whatever draws:
+// WebGL2 only.
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -65,8 +66,12 @@ for (const backend of BACKENDS.slice(0, 1)) {
           }
         }
         const headings = nodes.filter((n) => n.role === 'heading');
-        if (!headings.some((h) => h.properties.level === 1 && h.name.trim())) {
+        const title = headings.find((h) => h.properties.level === 1 && h.name.trim());
+        if (!title) {
           found.push(`${id}: no level-1 heading (headings: ${headings.map((h) => `${h.properties.level} '${h.name}'`).join(', ')})`);
+        } else if (!(await page.title()).includes(title.name)) {
+          // WCAG 2.4.2: the page's title says which lesson it shows.
+          found.push(`${id}: the page is titled '${await page.title()}', not after its lesson '${title.name}'`);
         }
         if (!headings.some((h) => h.properties.level === 2 && h.name === 'Practice') && id !== 'converter' && id !== 'errata' && id !== 'assignment') {
           found.push(`${id}: no 'Practice' heading at level 2`);

@@ -276,6 +276,16 @@ impl WebApp {
             self.seen_lesson = lesson;
             set_data("lesson", lesson);
             set_data("wasmMemoryBytes", &wasm_memory_bytes().to_string());
+            // The tab's title names the lesson: what a screen reader says of the page, and a
+            // bookmark's or the history's name (WCAG 2.4.2).
+            let current = self.inner.current_lesson();
+            if let Some(document) = web_sys::window().and_then(|w| w.document()) {
+                document.set_title(&format!(
+                    "{} {}: rotlab",
+                    current.section(),
+                    current.title()
+                ));
+            }
         }
     }
 }
