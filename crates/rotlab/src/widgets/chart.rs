@@ -1,10 +1,11 @@
 //! Charts drawn with egui's painter: a line chart with labelled axes and ticks (linear or log y),
-//! and horizontal bars. Each has an accessible name.
+//! and horizontal bars. Each has an accessible name, and a description that says its data in
+//! words (a screen reader cannot see the lines).
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Response, Sense, Stroke, Ui, Vec2};
 
 use super::color::visible_on;
-use super::format::fmt_dec;
+use super::format::{fmt, fmt_dec, fmt_sci};
 
 /// One line of a [`line_chart`].
 pub struct Series<'a> {
@@ -66,6 +67,9 @@ pub fn line_chart(
 ) -> Response {
     let (rect, response) = ui.allocate_exact_size(size, Sense::hover());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, description));
+    ui.ctx().accesskit_node_builder(response.id, |node| {
+        node.set_description(describe_lines(series, axes));
+    });
     let painter = ui.painter_at(rect);
     let visuals = ui.visuals();
     let text_color = visuals.text_color();
@@ -285,6 +289,9 @@ pub fn bar_chart(ui: &mut Ui, description: &str, width: f32, bars: &[Bar]) -> Re
     let size = Vec2::new(width, row_h * bars.len().max(1) as f32 + 6.0);
     let (rect, response) = ui.allocate_exact_size(size, Sense::hover());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Figure, true, description));
+    ui.ctx().accesskit_node_builder(response.id, |node| {
+        node.set_description(describe_bars(bars));
+    });
     let painter = ui.painter_at(rect);
     let text_color = ui.visuals().text_color();
     let font = FontId::proportional(13.0);
@@ -333,4 +340,114 @@ pub fn bar_chart(ui: &mut Ui, description: &str, width: f32, bars: &[Bar]) -> Re
         );
     }
     response
+}
+
+/// A line chart's data in words: for each series, where it starts and ends and its lowest and
+/// highest points, in the axes' names. `"step against |q| − 1: f32 from 0 at 0 to 1.2e−7 at
+/// 1000, lowest 0 at 0, highest 1.2e−7 at 1000"`.
+fn describe_lines(series: &[Series<'_>], axes: &ChartAxes<'_>) -> String {
+    let point = |p: &[f64; 2]| format!("{} at {}", fmt_sci(p[1]), fmt(p[0]));
+    let lines: Vec<String> = series
+        .iter()
+        .filter_map(|s| {
+            let finite = || {
+                s.points
+                    .iter()
+                    .filter(|p| p[0].is_finite() && p[1].is_finite())
+            };
+            let first = finite().next()?;
+            let last = finite().next_back()?;
+            let lowest = finite().min_by(|a, b| a[1].total_cmp(&b[1]))?;
+            let highest = finite().max_by(|a, b| a[1].total_cmp(&b[1]))?;
+            Some(format!(
+                "{}: from {} to {}, lowest {}, highest {}",
+                s.name,
+                point(first),
+                point(last),
+                point(lowest),
+                point(highest)
+            ))
+        })
+        .collect();
+    if lines.is_empty() {
+        return "no data yet".to_owned();
+    }
+    format!(
+        "{} against {}. {}",
+        axes.y_label,
+        axes.x_label,
+        lines.join("; ")
+    )
+}
+
+/// A bar chart's data in words, bar by bar as drawn: `"matrix: 1.23 ns; quaternion: 2.5 ns"`.
+fn describe_bars(bars: &[Bar]) -> String {
+    let bars: Vec<String> = bars
+        .iter()
+        .map(|b| format!("{}: {}", b.name, b.value_text))
+        .collect();
+    if bars.is_empty() {
+        return "no data yet".to_owned();
+    }
+    bars.join("; ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_line_chart_says_each_series_ends_and_extremes() {
+        let points = [[0.0, 0.0], [10.0, 3.0], [20.0, -1.0], [30.0, 2.0]];
+        let nan = [[0.0, f64::NAN], [5.0, 1.5]];
+        let series = [
+            Series {
+                name: "a",
+                color: Color32::RED,
+                points: &points,
+                width: 2.0,
+            },
+            Series {
+                name: "b",
+                color: Color32::BLUE,
+                points: &nan,
+                width: 2.0,
+            },
+            Series {
+                name: "empty",
+                color: Color32::BLUE,
+                points: &[],
+                width: 2.0,
+            },
+        ];
+        let axes = ChartAxes {
+            x_label: "step",
+            y_label: "error",
+            log_y: false,
+            x_range: [0.0, 30.0],
+            y_range: None,
+            marker_x: None,
+        };
+        assert_eq!(
+            describe_lines(&series, &axes),
+            "error against step. a: from 0 at 0 to 2 at 30, lowest −1 at 20, highest 3 at 10; \
+             b: from 1.5 at 5 to 1.5 at 5, lowest 1.5 at 5, highest 1.5 at 5"
+        );
+        assert_eq!(describe_lines(&series[2..], &axes), "no data yet");
+    }
+
+    #[test]
+    fn a_bar_chart_says_each_bar() {
+        let bar = |name: &str, text: &str| Bar {
+            name: name.to_owned(),
+            value: 1.0,
+            color: Color32::RED,
+            value_text: text.to_owned(),
+        };
+        assert_eq!(
+            describe_bars(&[bar("matrix", "1.2 ns"), bar("quaternion", "2.5 ns")]),
+            "matrix: 1.2 ns; quaternion: 2.5 ns"
+        );
+        assert_eq!(describe_bars(&[]), "no data yet");
+    }
 }

@@ -6,6 +6,7 @@ use crate::common::{app, set_number, state, DESKTOP, H};
 use egui::accesskit::{Live, Role};
 use egui::{Key, Modifiers};
 use egui_kittest::kittest::{By, NodeT, Queryable};
+use rotlab::RotlabApp;
 
 const BASIS_FIGURE: &str = "3D view of the rotated basis vectors";
 
@@ -295,4 +296,26 @@ fn the_axis_handle_of_section_3_4_turns_the_axis_from_the_keyboard() {
     let axis = crate::common::f64s(&crate::common::state(&h)["axis"]);
     let el = axis[2].asin().to_degrees();
     assert!((el - 40.0).abs() < 0.1, "elevation {el}");
+}
+
+/// Every figure of every lesson says what it shows, in words (the description a screen reader
+/// reads after its name): 3D views and 2D plots their state, charts their data.
+#[test]
+fn every_figure_of_every_lesson_has_a_description() {
+    let mut silent = Vec::new();
+    for id in RotlabApp::lesson_ids() {
+        let mut h = app(id, DESKTOP, false);
+        crate::common::show_whole_lesson(&mut h);
+        for n in h.query_all(By::new().predicate(|n| n.role() == Role::Figure)) {
+            let a = n.accesskit_node();
+            if a.description().is_none_or(|d| d.trim().is_empty()) {
+                silent.push(format!("{id}: {:?}", a.label().unwrap_or_default()));
+            }
+        }
+    }
+    assert!(
+        silent.is_empty(),
+        "figures with no description:\n{}",
+        silent.join("\n")
+    );
 }
