@@ -1,7 +1,7 @@
 // axe-core (the accessibility checker of Deque, pinned in scripts/package.json) on every
 // lesson, in the page as it runs: the canvas with its parallel DOM. Every rule tagged for WCAG
-// 2.0, 2.1 and 2.2, levels A and AA, must pass. The rules read the DOM, which is the same
-// whatever draws, so this runs in WebGL2 only.
+// 2.0, 2.1 and 2.2, levels A and AA, must pass, in both backends (the DOM should be the same
+// whatever draws; this shows it is).
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -28,7 +28,7 @@ async function violations(page) {
   }, WCAG_AA);
 }
 
-for (const backend of BACKENDS.slice(0, 1)) {
+for (const backend of BACKENDS) {
   describe(`${backend.name}: accessibility`, () => {
     const browser = useBrowser(backend.flags);
 

@@ -18,7 +18,7 @@
 // exercises.rs) and the committed list (exercises.txt); the test checks first that the page
 // shows the exercise the answer was worked for. The app is never asked for an answer.
 //
-// The parallel DOM is the same whatever draws: the first backend is enough.
+// Both backends: the keys go through the same parallel DOM, but the figures and frames differ.
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -360,7 +360,7 @@ async function walk(page, plan) {
 
 const server = useServer();
 
-for (const backend of BACKENDS.slice(0, 1)) {
+for (const backend of BACKENDS) {
   describe(`${backend.name}: keyboard only, every lesson`, () => {
     const browser = useBrowser(backend.flags);
 

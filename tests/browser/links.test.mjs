@@ -87,6 +87,12 @@ async function changeTwoSettings(page, id, start) {
     if (changedKeys(start, await lessonState(page)).length >= 2) break;
   }
   await page.mouse.click(...SHORT_PARK);
+  // Focus in the mirror scrolls egui to the control (WCAG 2.4.11); a fresh page opens at the
+  // top, so this one goes back there before the two are compared.
+  await page.mouse.move(600, 200);
+  await page.mouse.wheel(0, -100_000);
+  await page.waitForTimeout(600); // egui's scroll animation
+  await page.mouse.move(...SHORT_PARK);
   await settle(page, 3);
   return used.map((u) => u.name);
 }

@@ -3,8 +3,7 @@
 // app says of itself. Every lesson: each control has a role and a name, sliders their value
 // and range, the lesson its headings, and the page a title that names the lesson; the numbers
 // are there (a matrix read from the tree is R_x(θ) worked out here); and a value set through
-// the tree moves the figure, whose description follows. The tree is the same whatever draws:
-// WebGL2 only.
+// the tree moves the figure, whose description follows. Both backends.
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -36,7 +35,7 @@ async function tree(cdp) {
 /** The numbers in a text, read as a person would (a minus sign or a hyphen). */
 const numbers = (text) => [...text.replaceAll('−', '-').matchAll(/-?\d+(\.\d+)?/g)].map((m) => Number(m[0]));
 
-for (const backend of BACKENDS.slice(0, 1)) {
+for (const backend of BACKENDS) {
   describe(`${backend.name}: the accessibility tree`, () => {
     const browser = useBrowser(backend.flags);
 
