@@ -3,7 +3,8 @@
 // the page itself (the focus on <body>), Tab walks the whole page once round, and on the way,
 // as a keyboard user would:
 // - the lesson's figure is turned with an arrow key (its state says it turned), or in §2.1, a
-//   movable point is moved (its description says where it went);
+//   movable point is moved (its description says where it went, worked by hand); every other
+//   point or handle a pointer drags is moved by an arrow key too (its description changes);
 // - one exercise of the Practice part (opened by a link, as a teacher's class link opens it) is
 //   answered and checked, until the page says "Right.".
 // Then every control of the parallel DOM present at the end must have been reached, and no Tab
@@ -211,7 +212,7 @@ const tabbable = (page) =>
       .map((el) => {
         const name = el.getAttribute('aria-label') ?? el.textContent.trim();
         const role = el.getAttribute('aria-roledescription') ?? el.getAttribute('role') ?? el.tagName.toLowerCase();
-        return { key: `node ${el.dataset.node}`, what: `${role} "${name.slice(0, 70)}"` };
+        return { key: `node ${el.dataset.node}`, what: `${role} "${name.slice(0, 70)}"`, kind: el.getAttribute('aria-roledescription') };
       }),
   );
 
@@ -247,6 +248,24 @@ async function turn(page, plan, at) {
     })
     .then(() => true, () => false);
   return moved ? null : `${t.key} on the ${t.kind} "${t.name}" left it ${JSON.stringify(await description())}, not ${JSON.stringify(to)}`;
+}
+
+/** What a pointer drags on a figure, made a control of its own (widgets::keys::movable). */
+const MOVABLE = new Set(['movable point', 'movable direction']);
+
+/** An arrow key on the movable thing that has the focus: → (or ↑, where → is at a limit) must
+ * move it, which its description says; a problem, or null. */
+async function nudge(page, at) {
+  const description = () => page.evaluate((node) => document.getElementById(`a11y-${node}`)?.getAttribute('aria-description'), at.node);
+  const before = await description();
+  for (const key of ['ArrowRight', 'ArrowUp']) {
+    await page.keyboard.press(key);
+    const moved = await page
+      .waitForFunction(({ node, was }) => document.getElementById(`a11y-${node}`)?.getAttribute('aria-description') !== was, { node: at.node, was: before }, { timeout: 2_000, polling: 50 })
+      .then(() => true, () => false);
+    if (moved) return null;
+  }
+  return `→ and ↑ on the ${at.kind} "${at.name}" left it ${JSON.stringify(before)}`;
 }
 
 /** One answer step on the control that has the focus; a problem, or null. */
@@ -287,7 +306,7 @@ async function walk(page, plan) {
   const problems = [];
   const stops = [];
   const seen = new Set();
-  const done = { turned: !plan.turn, answered: 0, verdict: null };
+  const done = { turned: !plan.turn, answered: 0, verdict: null, moved: new Set() };
   // The page itself: eframe focuses the canvas at start. blur() (the one call that is not a
   // key) leaves <body> focused; Chrome keeps its starting point, so Tab goes on from the canvas:
   // to eframe's text agent just after it, then the mirror; or, if eframe takes the focus back
@@ -330,6 +349,11 @@ async function walk(page, plan) {
       const problem = await turn(page, plan, at);
       if (problem) problems.push(problem);
       done.turned = true;
+      done.moved.add(at.key);
+    } else if (at.inMirror && MOVABLE.has(at.kind)) {
+      const problem = await nudge(page, at);
+      if (problem) problems.push(problem);
+      done.moved.add(at.key);
     }
     if (!at.inPractice) continue;
     const step = plan.answer[done.answered];
@@ -394,6 +418,10 @@ for (const backend of BACKENDS) {
             problems.push(`${missed.length} of ${present.length} controls never reached by Tab: ${missed.map((c) => c.what).join('; ')}`);
           }
           if (!done.turned) problems.push(`Tab never reached the ${plan.turn.kind} "${plan.turn.name}"`);
+          // Every point and handle a pointer drags was moved from the keyboard too.
+          const unmoved = present.filter((c) => MOVABLE.has(c.kind) && !done.moved.has(c.key));
+          if (unmoved.length > 0) problems.push(`never moved from the keyboard: ${unmoved.map((c) => c.what).join('; ')}`);
+          console.log(`${backend.name} ${plan.lesson}: ${done.moved.size} turned or moved by the keys`);
           if (done.answered < plan.answer.length) {
             const step = plan.answer[done.answered];
             problems.push(`Tab never reached, in the Practice part, ${step.field !== undefined ? `the field "${step.field}"` : `the choice "${step.choose}"`}`);
