@@ -5,10 +5,11 @@ use glam::{Mat3, Mat4, Quat, Vec3};
 
 /// sRGB colours shared by the whole app: x red, y green, z blue, everywhere.
 ///
-/// Every colour here keeps WCAG's 3:1 for graphical objects (1.4.11) on both themes' scene
-/// backgrounds at full light (the face of an arrow turned to the light, the lightest it is
-/// drawn: on the light scene the worst case). [`Scene::instance`] makes any other colour do the
-/// same through [`visible_on`](colors::visible_on).
+/// Every colour here keeps WCAG's 3:1 for graphical objects (1.4.11) on the light scene at full
+/// light (the face of an arrow turned to the light, the lightest it is drawn). On the dark
+/// scene the worst face is the one turned away, drawn [`DARKEST_SHADE`](colors::DARKEST_SHADE)
+/// as bright: [`Scene::instance`] draws every opaque mark lighter there, just enough
+/// ([`visible_on`](colors::visible_on)), as dark themes do.
 pub mod colors {
     pub const X: [f32; 4] = [0.89, 0.16, 0.17, 1.0];
     pub const Y: [f32; 4] = [0.15, 0.62, 0.21, 1.0];
@@ -43,8 +44,13 @@ pub mod colors {
         (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
     }
 
+    /// How bright the face of a mesh turned away from the light is drawn, at the least, as a
+    /// fraction of its colour (shaders/scene.wgsl: `0.65 + 0.4 × max(n·l, 0)`, at most 1).
+    pub const DARKEST_SHADE: f32 = 0.65;
+
     /// `c` as a mark of a figure on `background`: [`with_contrast`] 3:1, WCAG's ratio for
-    /// graphical objects, with a little to spare.
+    /// graphical objects, with a little to spare, on its worst-lit face: fully lit on a light
+    /// background, at [`DARKEST_SHADE`] on a dark one.
     ///
     /// ```
     /// use rotrender::colors::{contrast, visible_on, X};
@@ -55,7 +61,12 @@ pub mod colors {
     /// ```
     #[must_use]
     pub fn visible_on(c: [f32; 4], background: [f32; 4]) -> [f32; 4] {
-        with_contrast(c, background, 3.1)
+        let shade = if luminance(background) > 0.18 {
+            1.0
+        } else {
+            DARKEST_SHADE
+        };
+        shaded_with_contrast(c, background, 3.1, shade)
     }
 
     /// `c` with at least `wanted`:1 on `background`: the same hue, mixed toward black on a light
@@ -63,6 +74,16 @@ pub mod colors {
     /// A colour that has it already comes back unchanged; alpha is kept, both taken as opaque.
     #[must_use]
     pub fn with_contrast(c: [f32; 4], background: [f32; 4], wanted: f32) -> [f32; 4] {
+        shaded_with_contrast(c, background, wanted, 1.0)
+    }
+
+    /// [`with_contrast`], where the colour is drawn `shade` as bright (a lit face's fraction).
+    fn shaded_with_contrast(
+        c: [f32; 4],
+        background: [f32; 4],
+        wanted: f32,
+        shade: f32,
+    ) -> [f32; 4] {
         let toward = if luminance(background) > 0.18 {
             0.0
         } else {
@@ -74,7 +95,7 @@ pub mod colors {
                 let mix = |v: f32| v + (toward - v) * t;
                 [mix(c[0]), mix(c[1]), mix(c[2]), c[3]]
             })
-            .find(|&m| contrast(m, background) >= wanted)
+            .find(|&m| contrast(m.map(|v| v * shade), background) >= wanted)
             .unwrap_or([toward, toward, toward, c[3]])
     }
 }

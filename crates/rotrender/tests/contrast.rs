@@ -1,14 +1,37 @@
 //! The 3D figures' marks keep WCAG's 3:1 for graphical objects (1.4.11) on both themes' scene
-//! backgrounds: the palette as written, and any colour a lesson passes, through
-//! `Scene::instance`. Colours are measured at full light, the lightest a face is drawn
-//! (shaders/scene.wgsl darkens faces turned away by up to 35%, which only helps on the light
-//! scene).
+//! backgrounds, each on its worst-lit face: fully lit on the light scene, turned from the
+//! light (drawn `DARKEST_SHADE` as bright, shaders/scene.wgsl) on the dark one. The palette as
+//! written keeps it on the light scene; any colour a lesson passes, through
+//! `Scene::instance`, keeps it on both.
 
 use glam::{Mat4, Quat, Vec3};
-use rotrender::colors::{self, contrast};
+use rotrender::colors::{self, contrast, DARKEST_SHADE};
 use rotrender::{MeshKind, Scene};
 
 const THEMES: [(&str, bool); 2] = [("light", false), ("dark", true)];
+
+/// A colour as its worst-lit face is drawn on the scene of that theme.
+fn worst_face(c: [f32; 4], dark: bool) -> [f32; 4] {
+    let shade = if dark { DARKEST_SHADE } else { 1.0 };
+    c.map(|v| v * shade)
+}
+
+#[test]
+fn the_darkest_shade_is_the_shaders() {
+    // shade = min(A + B × max(n·l, 0), 1): a face turned away (n·l ≤ 0) is drawn A as bright.
+    let shader = include_str!("../../../shaders/scene.wgsl");
+    let formula = shader
+        .lines()
+        .find(|l| l.contains("let shade = min("))
+        .expect("scene.wgsl computes the shade");
+    let a: f32 = formula
+        .split("min(")
+        .nth(1)
+        .and_then(|rest| rest.split('+').next())
+        .and_then(|a| a.trim().parse().ok())
+        .unwrap_or_else(|| panic!("no constant term in {formula:?}"));
+    assert_eq!(a, DARKEST_SHADE, "{formula}");
+}
 
 #[test]
 fn the_contrast_ratio_is_wcags() {
@@ -32,11 +55,17 @@ fn every_palette_colour_keeps_three_to_one_on_both_scenes() {
         ("VECTOR", colors::VECTOR),
         ("VECTOR_RESULT", colors::VECTOR_RESULT),
     ];
+    let model = Mat4::IDENTITY;
     let mut faint = Vec::new();
     for (theme, dark) in THEMES {
-        let background = Scene::themed(dark).background;
         for (name, c) in palette {
-            let ratio = contrast(c, background);
+            let mut scene = Scene::themed(dark);
+            scene.instance(MeshKind::Cylinder, model, c);
+            let drawn = scene.instances[0].color;
+            if !dark {
+                assert_eq!(drawn, c, "{name} is drawn as written on the light scene");
+            }
+            let ratio = contrast(worst_face(drawn, dark), scene.background);
             if ratio < 3.0 {
                 faint.push(format!("{name} on the {theme} scene: {ratio:.2}:1"));
             }
@@ -85,7 +114,7 @@ fn every_opaque_mark_a_scene_draws_keeps_three_to_one() {
             }
             scene.arrow(Vec3::ZERO, Vec3::Y, 0.02, colour);
             for drawn in &scene.instances {
-                let ratio = contrast(drawn.color, scene.background);
+                let ratio = contrast(worst_face(drawn.color, dark), scene.background);
                 if ratio < 3.0 {
                     faint.push(format!(
                         "{colour:?} on the {theme} scene drawn {:?}: {ratio:.2}:1",
@@ -126,7 +155,10 @@ fn a_mark_keeps_its_hue_and_a_colour_that_has_contrast_is_unchanged() {
             "{lighter:?}"
         );
     }
-    assert!(contrast(lighter, dark) >= 3.0);
+    assert!(contrast(lighter.map(|v| v * DARKEST_SHADE), dark) >= 3.0);
+    // The pure blue of z is lit enough at full light, not on its dark side: a tint of it.
+    let z = colors::visible_on(colors::Z, dark);
+    assert!(z[0] > colors::Z[0] && z[2] >= colors::Z[2], "{z:?}");
     assert_eq!(colors::visible_on(colors::X, white), colors::X);
 }
 

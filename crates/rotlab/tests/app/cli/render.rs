@@ -26,18 +26,21 @@ fn temp_png(name: &str) -> PathBuf {
 /// Pixels of a strong colour (the figures' red, green and blue rings, arrows and axes): egui's
 /// own widgets and text are greys, so these come only from the 3D figure.
 fn saturated_pixels(img: &image::RgbaImage, rows: std::ops::Range<u32>) -> usize {
-    saturated_pixels_in(img, 0..img.width(), rows)
+    saturated_pixels_in(img, 0..img.width(), rows, 96)
 }
 
+/// Pixels whose strongest and weakest channels differ by more than `chroma` (of 255): colour,
+/// not the greys of text and panels.
 fn saturated_pixels_in(
     img: &image::RgbaImage,
     cols: std::ops::Range<u32>,
     rows: std::ops::Range<u32>,
+    chroma: u8,
 ) -> usize {
     rows.flat_map(|y| cols.clone().map(move |x| (x, y)))
         .filter(|&(x, y)| {
             let [r, g, b, _] = img.get_pixel(x, y).0;
-            r.max(g).max(b) - r.min(g).min(b) > 96
+            r.max(g).max(b) - r.min(g).min(b) > chroma
         })
         .count()
 }
@@ -93,7 +96,8 @@ fn render_writes_a_png_of_the_requested_size_with_the_figure_drawn() {
         r.max(g).max(b) < 100,
         "dark theme: a dark background, got {r},{g},{b}"
     );
-    let figure = saturated_pixels_in(&img, 240..750, 130..515);
+    // On the dark scene the rings are tints, lighter for 3:1 on their dark side: less chroma.
+    let figure = saturated_pixels_in(&img, 240..750, 130..515, 48);
     let area = 510 * 385;
     assert!(
         figure > area / 20,
