@@ -181,9 +181,10 @@ fn show_figure(
 
     let painter = ui.painter_at(rect);
     // The keyboard's focus, drawn last so it stays on top: a focused figure must look focused.
+    let ring_color = ui.visuals().selection.stroke.color;
     let focus_ring = |painter: &egui::Painter| {
         if focused {
-            let stroke = egui::Stroke::new(2.0, ui.visuals().selection.stroke.color);
+            let stroke = egui::Stroke::new(2.0, ring_color);
             painter.rect_stroke(rect.shrink(1.0), 6.0, stroke, egui::StrokeKind::Inside);
         }
     };
@@ -239,8 +240,50 @@ fn show_figure(
             }
         }
     }
+    view_buttons(ui, rect, camera);
     focus_ring(&painter);
     response
+}
+
+/// Buttons over the figure's lower right corner that turn and zoom the view a step at a time:
+/// what a drag, a pinch or the arrow keys do, for a pointer that cannot drag or pinch (WCAG
+/// 2.5.7 and 2.5.1: a tap each, 24 points square).
+fn view_buttons(ui: &mut Ui, rect: egui::Rect, camera: &mut OrbitCamera) {
+    const SIDE: f32 = 24.0;
+    const BUTTONS: [(&str, &str); 6] = [
+        ("←", "Turn the view left"),
+        ("→", "Turn the view right"),
+        ("↑", "Raise the eye"),
+        ("↓", "Lower the eye"),
+        ("+", "Zoom in"),
+        ("−", "Zoom out"),
+    ];
+    // One row where it fits, two of three on a narrow figure.
+    let per_row = if rect.width() >= 7.0 * SIDE { 6 } else { 3 };
+    let rows = BUTTONS.len().div_ceil(per_row);
+    let origin =
+        rect.right_bottom() - Vec2::new(per_row as f32 * SIDE + 6.0, rows as f32 * SIDE + 6.0);
+    for (i, (text, name)) in BUTTONS.iter().enumerate() {
+        let at = origin + Vec2::new((i % per_row) as f32 * SIDE, (i / per_row) as f32 * SIDE);
+        let button = egui::Button::new(*text).min_size(Vec2::splat(SIDE));
+        let pressed = ui
+            .put(egui::Rect::from_min_size(at, Vec2::splat(SIDE)), button)
+            .on_hover_text(*name)
+            .accessible_name(*name)
+            .clicked();
+        if pressed {
+            // As the keys step: ← and → as a drag would turn it, 15° a press.
+            match i {
+                0 => camera.step(1, 0, 15.0),
+                1 => camera.step(-1, 0, 15.0),
+                2 => camera.step(0, 1, 15.0),
+                3 => camera.step(0, -1, 15.0),
+                4 => camera.zoom(1.25),
+                _ => camera.zoom(1.0 / 1.25),
+            }
+            ui.ctx().request_repaint();
+        }
+    }
 }
 
 /// Where a label whose natural place is `want` goes so that it covers none of the labels

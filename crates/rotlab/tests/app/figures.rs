@@ -319,3 +319,37 @@ fn every_figure_of_every_lesson_has_a_description() {
         silent.join("\n")
     );
 }
+
+/// The buttons over a figure do what a drag, a pinch or the keys do, a tap each (WCAG 2.5.7,
+/// 2.5.1): values worked by hand from the default view (yaw −62°, pitch 24°, distance 4.2).
+#[test]
+fn the_view_buttons_turn_and_zoom_without_a_drag() {
+    let mut h = app("basis-3d", DESKTOP, false);
+    let press = |h: &mut H, name: &str| {
+        h.get_by_role_and_label(Role::Button, name).click();
+        h.run();
+    };
+    // ← as a drag to the left: −62° snaps to −60°, one step on, −45°, kept as 315°.
+    press(&mut h, "Turn the view left");
+    let (yaw, pitch, distance) = camera(&h);
+    assert!(close(yaw, 315.0) && close(pitch, 24.0), "{yaw} {pitch}");
+    // → twice: 300°, 285°.
+    press(&mut h, "Turn the view right");
+    press(&mut h, "Turn the view right");
+    assert!(close(camera(&h).0, 285.0), "{:?}", camera(&h));
+    // ↑: 24° snaps to the nearest multiple of 15°, 30°, and goes one step on, 45°; ↓: 30°.
+    press(&mut h, "Raise the eye");
+    let raised = camera(&h).1;
+    press(&mut h, "Lower the eye");
+    assert!(
+        close(raised, 45.0) && close(camera(&h).1, 30.0),
+        "{raised} {:?}",
+        camera(&h)
+    );
+    press(&mut h, "Zoom in");
+    assert!(close(camera(&h).2, distance / 1.25), "{:?}", camera(&h));
+    press(&mut h, "Zoom out");
+    press(&mut h, "Zoom out");
+    assert!(close(camera(&h).2, distance * 1.25), "{:?}", camera(&h));
+    assert_eq!(h.state().current_lesson().id(), "basis-3d");
+}
