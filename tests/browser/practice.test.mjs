@@ -5,9 +5,12 @@
 
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readdir, readFile } from 'node:fs/promises';
+import { execFile } from 'node:child_process';
+import { mkdtemp, readdir, readFile, rm, writeFile } from 'node:fs/promises';
+import os from 'node:os';
 import path from 'node:path';
-import { BACKENDS, REPO, SHORT_HEIGHT, assertNoProblems, dataset, openPage, settle, useBrowser, useServer, waitUntilRunning } from './helpers.mjs';
+import { promisify } from 'node:util';
+import { BACKENDS, REPO, SHORT, SHORT_HEIGHT, activate, assertNoProblems, control, dataset, openPage, settle, useBrowser, useServer, waitUntilRunning } from './helpers.mjs';
 
 const server = useServer();
 
@@ -51,6 +54,61 @@ for (const backend of BACKENDS.slice(0, 1)) {
       }
       await settle(page, 2);
       assertNoProblems(problems, `${backend.name} practice`);
+      await page.close();
+    });
+
+    // The app's worksheet in the browser: the same sheet as `rotlab worksheet` (every kind
+    // twice, seed 0), printed from the page; on paper only the sheet. Read back from the PDF
+    // the browser prints (pdftotext, which scripts/test.sh installs).
+    test('"Worksheet (print)" prints the exercises, then the answer key, and nothing else', async () => {
+      const { page, problems } = await openPage(browser.context, server.url);
+      await page.setViewportSize(SHORT);
+      await page.goto(`${server.url}?backend=${backend.query}#rotation-2d`);
+      await waitUntilRunning(page);
+      // The print dialog would wait for a person: count the calls instead.
+      await page.evaluate(() => {
+        globalThis.printed = 0;
+        globalThis.print = () => {
+          globalThis.printed += 1;
+        };
+      });
+      // The kinds as the Practice part names them ("1. read the angle", …).
+      const kinds = await page.evaluate(() =>
+        [...document.querySelectorAll('#a11y button')].map((b) => b.textContent).filter((t) => /^\d+\. /.test(t)),
+      );
+      assert.ok(kinds.length >= 5, `the kinds of §2.1: ${kinds}`);
+      await activate(page, control(page, 'button', 'Worksheet (print)'));
+      await page.waitForFunction(() => globalThis.printed === 1, null, { timeout: 10_000 });
+      assert.equal(await page.evaluate(() => getComputedStyle(document.getElementById('print')).display), 'none', 'not on screen');
+      await page.emulateMedia({ media: 'print' });
+      assert.equal(await page.evaluate(() => getComputedStyle(document.getElementById('rotlab-canvas')).display), 'none', 'on paper, not the app');
+      const dir = await mkdtemp(path.join(os.tmpdir(), 'rotlab-print-'));
+      try {
+        await writeFile(path.join(dir, 'sheet.pdf'), await page.pdf({ format: 'A4' }));
+        const { stdout } = await promisify(execFile)('pdftotext', ['-layout', path.join(dir, 'sheet.pdf'), '-']);
+        const text = stdout.replace(/[ \t]+/g, ' ');
+        const sheetAt = text.indexOf('rotlab worksheet: §2.1 Rotation in two dimensions');
+        const keyAt = text.indexOf('Answer key: §2.1 Rotation in two dimensions');
+        assert.ok(sheetAt >= 0 && keyAt > sheetAt, `the sheet, then its key:\n${text.slice(0, 600)}`);
+        assert.match(text, new RegExp(`${2 * kinds.length} exercises, seed 0`));
+        // Every kind twice, taken in turn, numbered, on the sheet and again in the key.
+        for (const part of [text.slice(sheetAt, keyAt), text.slice(keyAt)]) {
+          let at = 0;
+          for (let i = 0; i < 2 * kinds.length; i++) {
+            const heading = `${i + 1}. ${kinds[i % kinds.length].replace(/^\d+\. /, '')}`;
+            const found = part.indexOf(heading, at);
+            assert.ok(found >= at, `'${heading}' in order`);
+            at = found + heading.length;
+          }
+        }
+        // Exercise 1 is number 0 of "read the angle", θ = 90° (exercises.txt): its link, and
+        // its key's answer.
+        assert.ok(text.includes('In rotlab: #rotation-2d?v=1&practice.kind=0&practice.number=0'));
+        assert.match(text.slice(keyAt), /= 90°/);
+      } finally {
+        await rm(dir, { recursive: true, force: true });
+      }
+      assertNoProblems(problems, `${backend.name} worksheet`);
       await page.close();
     });
   });

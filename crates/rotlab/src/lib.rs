@@ -19,7 +19,6 @@ pub mod widgets;
 pub mod headless;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod worksheet;
 
 pub use app::{RotlabApp, StartOptions};

@@ -52,7 +52,8 @@ pub struct Practice {
     /// first check then is not right the first time.
     #[serde(skip)]
     revealed: bool,
-    /// Where the last worksheet was saved, or why it was not (native only).
+    /// Where the last worksheet was saved, or why it was not (or, in the browser, why it could
+    /// not be printed).
     #[serde(skip)]
     worksheet_saved: Option<String>,
 }
@@ -148,6 +149,18 @@ impl Practice {
                     ),
                     Err(why) => format!("The worksheet could not be saved: {why}."),
                 });
+            }
+            #[cfg(target_arch = "wasm32")]
+            if ui
+                .button("Worksheet (print)")
+                .on_hover_text(
+                    "Print this lesson's exercises with an answer key, or save them as a PDF",
+                )
+                .clicked()
+            {
+                self.worksheet_saved = crate::worksheet::print(lesson)
+                    .err()
+                    .map(|why| format!("The worksheet could not be printed: {why}."));
             }
         });
         if let Some(saved) = &self.worksheet_saved {

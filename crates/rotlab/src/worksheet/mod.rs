@@ -9,15 +9,70 @@
 //!
 //! Seed 0 gives each kind's first exercises, the ones with values worked by hand; another seed
 //! starts further on (exercise 1000 × seed), where the grids are finer.
+//!
+//! The sheet is laid out once, as [`Block`]s, and written two ways: natively as a PDF
+//! (`page.rs`, krilla), in the browser as a page to print (`html.rs`: the browser's print
+//! dialog saves it as a PDF too).
 
+#[cfg(target_arch = "wasm32")]
+mod html;
+#[cfg(not(target_arch = "wasm32"))]
 mod page;
 
+#[cfg(not(target_arch = "wasm32"))]
 use std::path::{Path, PathBuf};
+
+#[cfg(target_arch = "wasm32")]
+pub use html::print;
 
 use crate::lessons;
 use crate::practice::{Exercise, Given, Input, Kind};
 use crate::widgets::fmt_fixed;
-use page::{Face, Sheet, BODY, HEADING, SMALL, TITLE};
+
+/// How a line of the sheet is set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    Title,
+    Heading,
+    Body,
+    /// Grey body text: the line for a name and a date.
+    Note,
+    /// The math font: a quaternion, a vector.
+    Math,
+    /// Small grey text: how an answer is counted, the link that opens it.
+    Small,
+}
+
+/// The worksheet's content, in order, for a writer to set.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Block {
+    /// A paragraph, `indent` steps in (0, 1 or 2).
+    Text {
+        text: String,
+        style: Style,
+        indent: u8,
+    },
+    /// A matrix's entries, row by row, as a bracketed grid.
+    Matrix { cells: Vec<Vec<String>>, indent: u8 },
+    /// "label: ______" with room to write.
+    AnswerLine { label: String, indent: u8 },
+    /// A thin rule across the page.
+    Rule,
+    /// Vertical space, in points.
+    Space(f32),
+    /// What follows starts a new page.
+    NewPage,
+    /// Blocks kept on one page.
+    Together(Vec<Block>),
+}
+
+fn text(text: impl Into<String>, style: Style, indent: u8) -> Block {
+    Block::Text {
+        text: text.into(),
+        style,
+        indent,
+    }
+}
 
 /// The most exercises one worksheet holds.
 pub const MOST: usize = 40;
@@ -38,6 +93,7 @@ pub struct Worksheet {
 /// The folder the app saves worksheets in: `$ROTLAB_WORKSHEET_DIR` if set, else the
 /// downloads folder (`$XDG_DOWNLOAD_DIR`, or `~/Downloads` where it exists), else the home
 /// folder, else the current one.
+#[cfg(not(target_arch = "wasm32"))]
 #[must_use]
 pub fn default_folder() -> PathBuf {
     let from = |var: &str| std::env::var_os(var).map(PathBuf::from);
@@ -55,13 +111,9 @@ pub fn default_folder() -> PathBuf {
 /// Saves the app's worksheet of `lesson` (every kind twice, seed 0, as `rotlab worksheet
 /// --lesson LESSON` with `--count` twice the kinds) in `folder`, written whole or not at all.
 /// Returns the file's path.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn save(lesson: &str, folder: &Path) -> Result<PathBuf, String> {
-    let kinds = lessons::all()
-        .iter()
-        .find(|l| l.id() == lesson)
-        .map_or(0, |l| l.kinds().len());
-    let sheet = Worksheet::new(lesson, None, (2 * kinds).clamp(1, MOST), 0)?;
-    let pdf = sheet.to_pdf()?;
+    let pdf = Worksheet::of_the_app(lesson)?.to_pdf()?;
     let path = folder.join(format!("rotlab-worksheet-{lesson}.pdf"));
     crate::cli::write_atomically(&path, &pdf).map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(path)
@@ -76,6 +128,16 @@ pub struct Item {
 }
 
 impl Worksheet {
+    /// The app's worksheet of `lesson`: every kind twice, seed 0 (`rotlab worksheet --lesson
+    /// LESSON --count` twice the kinds).
+    pub fn of_the_app(lesson: &str) -> Result<Self, String> {
+        let kinds = lessons::all()
+            .iter()
+            .find(|l| l.id() == lesson)
+            .map_or(0, |l| l.kinds().len());
+        Self::new(lesson, None, (2 * kinds).clamp(1, MOST), 0)
+    }
+
     /// A worksheet of `count` exercises of `lesson`, taking the kinds in turn (`kinds` numbered
     /// from 1 as in the app; all of them when `None`). Errors name what is wrong.
     pub fn new(
@@ -174,102 +236,109 @@ impl Worksheet {
         )
     }
 
-    /// The worksheet as a PDF: the exercises, then the answer key from a new page.
-    pub fn to_pdf(&self) -> Result<Vec<u8>, String> {
-        let title = format!("rotlab worksheet: {}", self.heading);
-        let mut sheet = Sheet::new(&title)?;
+    /// The worksheet's title: "rotlab worksheet: §2.1 Rotation in two dimensions".
+    #[must_use]
+    pub fn title(&self) -> String {
+        format!("rotlab worksheet: {}", self.heading)
+    }
+
+    /// The sheet: its title, the exercises, then the answer key from a new page.
+    #[must_use]
+    pub fn blocks(&self) -> Vec<Block> {
         let items = self.items();
-        sheet.paragraph(&title, Face::Text, TITLE, 0.0, 0);
-        sheet.paragraph(
-            &format!(
-                "{} exercises, seed {}. Name: ______________________   Date: ____________",
-                items.len(),
-                self.seed
+        let mut out = vec![
+            text(self.title(), Style::Title, 0),
+            text(
+                format!(
+                    "{} exercises, seed {}. Name: ______________________   Date: ____________",
+                    items.len(),
+                    self.seed
+                ),
+                Style::Note,
+                0,
             ),
-            Face::Text,
-            BODY,
-            0.0,
-            60,
-        );
-        sheet.rule();
+            Block::Rule,
+        ];
         for (i, item) in items.iter().enumerate() {
-            sheet.together(|s| exercise(s, i + 1, item, &self.link(item)));
+            out.push(Block::Together(exercise(i + 1, item, &self.link(item))));
         }
-        sheet.new_page();
-        sheet.paragraph(
-            &format!("Answer key: {}", self.heading),
-            Face::Text,
-            TITLE,
-            0.0,
+        out.push(Block::NewPage);
+        out.push(text(
+            format!("Answer key: {}", self.heading),
+            Style::Title,
             0,
-        );
-        sheet.rule();
+        ));
+        out.push(Block::Rule);
         for (i, item) in items.iter().enumerate() {
-            sheet.together(|s| {
-                s.space(4.0);
-                s.paragraph(
-                    &format!("{}. {}", i + 1, item.kind_name),
-                    Face::Text,
-                    HEADING,
-                    0.0,
-                    0,
-                );
-                for step in &item.exercise.solution {
-                    s.paragraph(step, Face::Text, BODY, 14.0, 0);
-                }
-                s.paragraph(
-                    &format!("Counted right: {}.", item.exercise.tolerance),
-                    Face::Text,
-                    SMALL,
-                    14.0,
-                    90,
-                );
-            });
+            let mut key = vec![
+                Block::Space(4.0),
+                text(format!("{}. {}", i + 1, item.kind_name), Style::Heading, 0),
+            ];
+            key.extend(
+                item.exercise
+                    .solution
+                    .iter()
+                    .map(|step| text(step.clone(), Style::Body, 1)),
+            );
+            key.push(text(
+                format!("Counted right: {}.", item.exercise.tolerance),
+                Style::Small,
+                1,
+            ));
+            out.push(Block::Together(key));
         }
-        sheet.finish()
+        out
+    }
+
+    /// The worksheet as a PDF.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn to_pdf(&self) -> Result<Vec<u8>, String> {
+        page::write(&self.title(), &self.blocks())
     }
 }
 
 /// One exercise on the sheet: its number and kind, the question, what is given, where to
 /// answer, and the link that opens it in the app.
-fn exercise(sheet: &mut Sheet, n: usize, item: &Item, link: &str) {
+fn exercise(n: usize, item: &Item, link: &str) -> Vec<Block> {
     let ex = &item.exercise;
-    sheet.space(6.0);
-    sheet.paragraph(
-        &format!("{n}. {}", item.kind_name),
-        Face::Text,
-        HEADING,
-        0.0,
-        0,
-    );
-    sheet.paragraph(&ex.question, Face::Text, BODY, 14.0, 0);
+    let mut out = vec![
+        Block::Space(6.0),
+        text(format!("{n}. {}", item.kind_name), Style::Heading, 0),
+        text(ex.question.clone(), Style::Body, 1),
+    ];
     for given in &ex.given {
-        match given {
-            Given::Math(text) => sheet.paragraph(text, Face::Math, BODY, 14.0, 0),
-            Given::Matrix2(m) => sheet.matrix(&cells(2, |r, c| m.get(r, c)), 14.0),
-            Given::Matrix3(m) => sheet.matrix(&cells(3, |r, c| m.get(r, c)), 14.0),
-        }
+        out.push(match given {
+            Given::Math(t) => text(t.clone(), Style::Math, 1),
+            Given::Matrix2(m) => Block::Matrix {
+                cells: cells(2, |r, c| m.get(r, c)),
+                indent: 1,
+            },
+            Given::Matrix3(m) => Block::Matrix {
+                cells: cells(3, |r, c| m.get(r, c)),
+                indent: 1,
+            },
+        });
     }
     for input in &ex.inputs {
         match input {
-            Input::Numbers { label, .. } | Input::Tips { label } => {
-                sheet.answer_line(&format!("{label}:"), 14.0);
-            }
+            Input::Numbers { label, .. } | Input::Tips { label } => out.push(Block::AnswerLine {
+                label: format!("{label}:"),
+                indent: 1,
+            }),
             Input::Choice { label, options } => {
-                sheet.paragraph(&format!("{label} (tick one):"), Face::Text, BODY, 14.0, 0);
+                out.push(text(format!("{label} (tick one):"), Style::Body, 1));
                 for option in options {
-                    sheet.paragraph(&format!("( )  {option}"), Face::Text, BODY, 28.0, 0);
+                    out.push(text(format!("( )  {option}"), Style::Body, 2));
                 }
             }
         }
     }
-    sheet.paragraph(
-        &format!("Counted right: {}. In rotlab: {link}", ex.tolerance),
-        Face::Text,
-        SMALL,
-        14.0,
-        90,
-    );
+    out.push(text(
+        format!("Counted right: {}. In rotlab: {link}", ex.tolerance),
+        Style::Small,
+        1,
+    ));
+    out
 }
 
 /// A matrix's entries as the app prints them (three decimals, a real minus sign).

@@ -20,10 +20,10 @@ use skrifa::MetadataProvider;
 const PAGE: (f32, f32) = (595.0, 842.0);
 const MARGIN: f32 = 56.0;
 /// Text and math sizes, in points.
-pub const BODY: f32 = 10.5;
-pub const SMALL: f32 = 8.0;
-pub const TITLE: f32 = 16.0;
-pub const HEADING: f32 = 12.5;
+const BODY: f32 = 10.5;
+const SMALL: f32 = 8.0;
+const TITLE: f32 = 16.0;
+const HEADING: f32 = 12.5;
 const LINE: f32 = 1.38;
 
 /// Which of the two fonts a run of text is set in.
@@ -432,5 +432,52 @@ impl Sheet {
         document
             .finish()
             .map_err(|e| format!("the PDF could not be written: {e:?}"))
+    }
+}
+
+/// How far in one indent step sets a line, in points.
+const INDENT: f32 = 14.0;
+
+/// The PDF of `blocks`, called `title`.
+pub fn write(title: &str, blocks: &[super::Block]) -> Result<Vec<u8>, String> {
+    let mut sheet = Sheet::new(title)?;
+    for block in blocks {
+        set(&mut sheet, block);
+    }
+    sheet.finish()
+}
+
+/// Sets one block on the sheet.
+fn set(sheet: &mut Sheet, block: &super::Block) {
+    use super::{Block, Style};
+    let indent = |steps: &u8| f32::from(*steps) * INDENT;
+    match block {
+        Block::Text {
+            text,
+            style,
+            indent: steps,
+        } => {
+            let (face, size, gray) = match style {
+                Style::Title => (Face::Text, TITLE, 0),
+                Style::Heading => (Face::Text, HEADING, 0),
+                Style::Body => (Face::Text, BODY, 0),
+                Style::Note => (Face::Text, BODY, 60),
+                Style::Math => (Face::Math, BODY, 0),
+                Style::Small => (Face::Text, SMALL, 90),
+            };
+            sheet.paragraph(text, face, size, indent(steps), gray);
+        }
+        Block::Matrix {
+            cells,
+            indent: steps,
+        } => sheet.matrix(cells, indent(steps)),
+        Block::AnswerLine {
+            label,
+            indent: steps,
+        } => sheet.answer_line(label, indent(steps)),
+        Block::Rule => sheet.rule(),
+        Block::Space(points) => sheet.space(*points),
+        Block::NewPage => sheet.new_page(),
+        Block::Together(blocks) => sheet.together(|s| blocks.iter().for_each(|b| set(s, b))),
     }
 }
