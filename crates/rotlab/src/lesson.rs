@@ -31,6 +31,8 @@ pub struct LessonContext {
     /// A trial of an experiment the lesson finished this frame, for the app to keep with the
     /// lesson's progress.
     pub trial_done: Option<crate::practice::Trial>,
+    /// The assignment page opened an item of its set: the student now works through it.
+    pub walk: Option<crate::lessons::assignment::Walk>,
 }
 
 /// What the lesson list says about a lesson, and the states of it worth seeing.

@@ -101,6 +101,8 @@ pub struct RotlabApp {
     /// The theme the system prefers (where the learner has not chosen one).
     system_dark: bool,
     reduced_motion: bool,
+    /// The assignment a student is working through, if any (not remembered between runs).
+    walk: Option<crate::lessons::assignment::Walk>,
     /// The learner pressed the theme button: the theme is remembered.
     theme_chosen: bool,
     theme_applied: Option<bool>,
@@ -164,6 +166,7 @@ impl RotlabApp {
             dark: options.dark,
             system_dark: options.dark,
             reduced_motion: options.reduced_motion,
+            walk: None,
             theme_chosen: false,
             theme_applied: None,
             link_base: options.link_base,

@@ -5,7 +5,7 @@ use egui::{RichText, Ui};
 
 use super::{RotlabApp, LESSON_NARROW_WIDTH, NARROW_WIDTH};
 use crate::lesson::LessonContext;
-use crate::lessons::LESSONS;
+use crate::lessons::{assignment, LESSONS};
 use crate::practice;
 use crate::widgets;
 
@@ -96,6 +96,7 @@ impl RotlabApp {
                 progress: self.progress.clone(),
                 last_exercise: self.last_exercise.clone(),
                 trial_done: None,
+                walk: None,
             };
             let mut copy_link = false;
             let copied = self
@@ -132,12 +133,19 @@ impl RotlabApp {
                     ui.add_space(6.0);
                     lesson.ui(ui, &mut cx);
                     let id = lesson.id();
+                    // A student working through an assignment, in one of its lessons.
+                    let walk_step = self
+                        .walk
+                        .as_mut()
+                        .filter(|w| w.items.iter().any(|i| i.lesson == id))
+                        .and_then(|walk| assignment::walk_bar(ui, walk, &self.progress));
                     let shown = lesson.practice().map(|(part, kinds)| {
                         part.show(ui, cx.first_frame, id, kinds, self.progress.get(id))
                     });
                     ui.add_space(24.0);
-                    shown
+                    (shown, walk_step)
                 });
+            let (shown, walk_step) = scrolled.inner;
             self.overflow = (scrolled.content_size.y - scrolled.inner_rect.height()).max(0.0);
             if copy_link {
                 ui.ctx().copy_text(self.share_link());
@@ -147,8 +155,8 @@ impl RotlabApp {
             }
             // A lesson without practice shows no exercise; one whose part waited a frame
             // still shows the last.
-            let has_practice = scrolled.inner.is_some();
-            let shown = scrolled.inner.unwrap_or_default();
+            let has_practice = shown.is_some();
+            let shown = shown.unwrap_or_default();
             if let Some(at) = shown.exercise.as_deref().and_then(exercise_named) {
                 self.last_exercise = Some(at);
             }
@@ -169,6 +177,14 @@ impl RotlabApp {
                     .entry(attempt.lesson.to_owned())
                     .or_default()
                     .record(&attempt, clock);
+            }
+            if let Some(walk) = cx.walk.take() {
+                self.walk = Some(walk);
+            }
+            match walk_step {
+                Some(assignment::WalkStep::Open(id, state)) => cx.open_request = Some((id, state)),
+                Some(assignment::WalkStep::Leave) => self.walk = None,
+                None => {}
             }
             if let Some((id, state)) = cx.open_request.take() {
                 if self.select(&id).is_ok() {

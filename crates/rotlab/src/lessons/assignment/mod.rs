@@ -134,6 +134,73 @@ fn status(progress: &BTreeMap<String, Progress>, item: &Item) -> Option<bool> {
         .copied()
 }
 
+/// A student working through a set: the set, and the item they opened last. The app keeps it
+/// while they are in the set's lessons, and shows [`walk_bar`] above the Practice part.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Walk {
+    pub title: String,
+    pub items: Vec<Item>,
+    pub at: usize,
+}
+
+/// What the learner asked of the [`walk_bar`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum WalkStep {
+    /// Open this state (lesson id, its state): the next item of the set, or the set's page.
+    Open(String, Option<serde_json::Value>),
+    /// Leave the set: the bar goes.
+    Leave,
+}
+
+/// The bar a student working through a set sees above a lesson's Practice part: where they are
+/// in the set, their progress on it, and the way to the next item and back to the set.
+pub fn walk_bar(
+    ui: &mut Ui,
+    walk: &mut Walk,
+    progress: &BTreeMap<String, Progress>,
+) -> Option<WalkStep> {
+    let mut step = None;
+    let done: Vec<Option<bool>> = walk.items.iter().map(|i| status(progress, i)).collect();
+    let tried = done.iter().filter(|s| s.is_some()).count();
+    let first = done.iter().filter(|s| **s == Some(true)).count();
+    let title = if walk.title.trim().is_empty() {
+        "the set".to_owned()
+    } else {
+        format!("\"{}\"", walk.title.trim())
+    };
+    egui::Frame::group(ui.style()).show(ui, |ui| {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(
+                RichText::new(format!(
+                    "Assignment {title}: exercise {} of {}; {tried} tried, {first} right the \
+                     first time.",
+                    walk.at + 1,
+                    walk.items.len()
+                ))
+                .strong(),
+            );
+            if let Some(next) = walk.items.get(walk.at + 1) {
+                if ui
+                    .button(format!("Next in the set ({})", walk.at + 2))
+                    .clicked()
+                {
+                    let (id, state) = open(next);
+                    walk.at += 1;
+                    step = Some(WalkStep::Open(id, state));
+                }
+            }
+            if ui.button("Back to the set").clicked() {
+                step = Some(WalkStep::Open("assignment".to_owned(), None));
+            }
+            if ui.button("Leave the set").clicked() {
+                step = Some(WalkStep::Leave);
+            }
+        });
+    });
+    ui.add_space(6.0);
+    step
+}
+
 /// The state that opens `item` in its lesson.
 fn open(item: &Item) -> (String, Option<serde_json::Value>) {
     (
@@ -175,9 +242,15 @@ impl Lesson for Assignment {
                 ))
                 .strong(),
             );
-            if let Some(next) = items.iter().zip(&done).find(|(_, s)| s.is_none()) {
+            let walk = |at: usize| Walk {
+                title: self.title.clone(),
+                items: items.clone(),
+                at,
+            };
+            if let Some(next) = done.iter().position(Option::is_none) {
                 if ui.button("Open the next one not tried").clicked() {
-                    cx.open_request = Some(open(next.0));
+                    cx.open_request = Some(open(&items[next]));
+                    cx.walk = Some(walk(next));
                 }
             }
             for (n, (item, state)) in items.iter().zip(&done).enumerate() {
@@ -200,6 +273,7 @@ impl Lesson for Assignment {
                         .clicked()
                     {
                         cx.open_request = Some(open(item));
+                        cx.walk = Some(walk(n));
                     }
                 });
             }

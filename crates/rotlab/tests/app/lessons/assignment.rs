@@ -135,3 +135,39 @@ fn add_with_no_exercise_open_says_so() {
     assert!(has_label_containing(&h, "No exercise has been open yet"));
     assert_eq!(state(&h)["items"], "");
 }
+
+/// A student works through a set inside the lessons: a bar above the Practice part says where
+/// they are and their progress, and takes them to the next item and back to the set.
+#[test]
+fn a_student_walks_through_the_set_from_lesson_to_lesson() {
+    let link = "#assignment?v=1&title=Homework%203&items=rotation-2d:1:0,basis-3d:4:2";
+    let mut h = app(link, DESKTOP, false);
+    let bar = |n: usize| {
+        format!("Assignment \"Homework 3\": exercise {n} of 2; 0 tried, 0 right the first time.")
+    };
+    click(&mut h, "Open 1");
+    assert_eq!(h.state().current_lesson().id(), "rotation-2d");
+    assert!(has_label(&h, &bar(1)), "the bar says where the student is");
+    click(&mut h, "Next in the set (2)");
+    assert_eq!(h.state().current_lesson().id(), "basis-3d");
+    assert_eq!(state(&h)["practice"]["kind"], 3);
+    assert_eq!(state(&h)["practice"]["number"], 2);
+    assert!(has_label(&h, &bar(2)));
+    assert!(
+        !has_label_containing(&h, "Next in the set"),
+        "the last item has no next"
+    );
+    // Elsewhere (a lesson not in the set) the bar is not shown; back in the set it is.
+    h.state_mut().open_fragment("#slerp");
+    h.run();
+    assert!(!has_label_containing(&h, "Assignment \"Homework 3\""));
+    h.state_mut().open_fragment("#basis-3d");
+    h.run();
+    assert!(has_label(&h, &bar(2)));
+    click(&mut h, "Back to the set");
+    assert_eq!(h.state().current_lesson().id(), "assignment");
+    click(&mut h, "Open 2");
+    click(&mut h, "Leave the set");
+    assert!(!has_label_containing(&h, "Assignment \"Homework 3\""));
+    assert_eq!(h.state().current_lesson().id(), "basis-3d");
+}
