@@ -4,7 +4,7 @@
 
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
-use rotlab::practice::{parse_exact, parse_numbers, Answer};
+use rotlab::practice::{parse_exact, parse_numbers, read_answers, Answer, Input};
 
 /// `key=value` from an exercise's summary.
 fn param<'a>(summary: &'a str, key: &str) -> &'a str {
@@ -16,6 +16,58 @@ fn param<'a>(summary: &'a str, key: &str) -> &'a str {
 
 fn num(summary: &str, key: &str) -> f64 {
     param(summary, key).parse().unwrap()
+}
+
+/// Brackets that group a list are not brackets of a number, and the other way round, each
+/// worked by hand (cargo-mutants found every test passing with the rule that tells them
+/// apart changed).
+#[test]
+fn list_brackets_and_number_brackets_are_told_apart() {
+    let cases: [(&str, usize, Vec<f64>); 7] = [
+        // A number's own brackets, in a list by commas: −(1 − 1/2) is −1/2, not −1 − 1/2.
+        ("-(1 - 1/2), 0, 1", 3, vec![-0.5, 0.0, 1.0]),
+        // (1+1)/2 is 1, not 1 + 1/2.
+        ("(1+1)/2, 0", 2, vec![1.0, 0.0]),
+        // Rows in brackets, by commas: the brackets hold lists.
+        ("(1, 0), (0, 1)", 4, vec![1.0, 0.0, 0.0, 1.0]),
+        // Rows by semicolons alone: a list all the same.
+        ("(1 - 1/2; 2); 3", 3, vec![0.5, 2.0, 3.0]),
+        // By spaces, no commas anywhere: a bracket with spaces inside is a row.
+        ("(1 0) (0 1)", 4, vec![1.0, 0.0, 0.0, 1.0]),
+        // A root's bracket stays, with spaces in it too.
+        ("sqrt(1 + 3), 0", 2, vec![2.0, 0.0]),
+        ("√(2 + 2) (1)", 2, vec![2.0, 1.0]),
+    ];
+    for (text, count, want) in cases {
+        let got = parse_numbers(text, count).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+        assert!(
+            got.len() == want.len() && got.iter().zip(&want).all(|(g, w)| (g - w).abs() < 1e-12),
+            "{text:?} read as {got:?}, not {want:?}"
+        );
+    }
+}
+
+/// A choice reads as the index of an option that exists: 0 to n − 1 of n, nothing past it.
+#[test]
+fn a_choice_reads_only_an_option_that_exists() {
+    let inputs = [Input::Choice {
+        label: "which",
+        options: vec!["a".to_owned(), "b".to_owned(), "c".to_owned()],
+    }];
+    let read = |t: &str| read_answers(&inputs, &[t.to_owned()]);
+    for (text, want) in [("0", 0), ("2", 2)] {
+        match read(text).as_deref() {
+            Ok([Answer::Choice(c)]) => assert_eq!(*c, want, "{text}"),
+            other => panic!("{text}: {other:?}"),
+        }
+    }
+    for text in ["3", "4", "", "x"] {
+        assert_eq!(
+            read(text).err().as_deref(),
+            Some("which: pick one"),
+            "{text:?}"
+        );
+    }
 }
 
 /// Sums, products and a number that starts at its point, each worked by hand (cargo-mutants

@@ -320,29 +320,49 @@ fn multiply(rng: &mut Rng) -> Exercise {
             if close(g, &want, tol) {
                 return Verdict::right(format!("q1 q2 = {}.", quat_text(want)));
             }
-            if close(g, &reversed, tol) {
-                return Verdict::wrong(
-                    "That is q2 q1: the wrong order, which is the same as taking the cross-product \
-                     term v1×v2 with the wrong sign. Quaternions do not commute: q1 q2 − q2 q1 = \
-                     2 v1×v2.",
-                );
-            }
-            if close(g, &no_cross_q, tol) {
-                return Verdict::wrong(
-                    "The cross-product term v1×v2 is missing from the vector part: ij = k, not 0.",
-                );
-            }
-            if close(g, &plus_dot, tol) {
-                return Verdict::wrong(
-                    "The real part is w1 w2 − v1·v2: the dot product counts negatively, because \
-                     i² = j² = k² = −1.",
-                );
-            }
-            if close(g, &by_component, tol) {
-                return Verdict::wrong(
-                    "Multiplying component by component is not the Hamilton product: every part \
-                     of q1 meets every part of q2 (16 products).",
-                );
+            // What each known slip gives for these two: where two give the same numbers, the
+            // verdict names both.
+            let mistakes = [
+                Mistake {
+                    name: "the wrong order",
+                    answer: reversed.to_vec(),
+                    message: "That is q2 q1: the wrong order, which is the same as taking the \
+                              cross-product term v1×v2 with the wrong sign. Quaternions do not \
+                              commute: q1 q2 − q2 q1 = 2 v1×v2."
+                        .to_owned(),
+                },
+                Mistake {
+                    name: "leaving out v1×v2",
+                    answer: no_cross_q.to_vec(),
+                    message: "The cross-product term v1×v2 is missing from the vector part: \
+                              ij = k, not 0."
+                        .to_owned(),
+                },
+                Mistake {
+                    name: "adding the dot product",
+                    answer: plus_dot.to_vec(),
+                    message: "The real part is w1 w2 − v1·v2: the dot product counts \
+                              negatively, because i² = j² = k² = −1."
+                        .to_owned(),
+                },
+                Mistake {
+                    name: "multiplying part by part",
+                    answer: by_component.to_vec(),
+                    message: "Multiplying component by component is not the Hamilton product: \
+                              every part of q1 meets every part of q2 (16 products)."
+                        .to_owned(),
+                },
+                Mistake {
+                    name: "writing x, y, z, w",
+                    answer: vec![want[1], want[2], want[3], want[0]],
+                    message: "Those are the right numbers in the order x, y, z, w: the answer \
+                              is asked as w, x, y, z, the real part first."
+                        .to_owned(),
+                },
+            ];
+            let same = |g: &[f64], m: &[f64]| close(g, m, tol);
+            if let Some(v) = mistake_made(g, &mistakes, same, "these two") {
+                return v;
             }
             Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, tol)))
         }),
