@@ -457,80 +457,105 @@ fn conjugate_norm_inverse(rng: &mut Rng) -> Exercise {
         solution,
         check: Box::new(move |ans: &[Answer]| {
             let g = ans[0].numbers();
-            match ask {
-                0 => {
-                    if close(g, &conj, tol) {
-                        return Verdict::right(format!("q* = {}.", quat_text(conj)));
-                    }
-                    if close(g, &neg, tol) {
-                        return Verdict::wrong(
+            let slip = |name, answer: &[f64], message: String| Mistake {
+                name,
+                answer: answer.to_vec(),
+                message,
+            };
+            let (want, right, mistakes) = match ask {
+                0 => (
+                    conj.to_vec(),
+                    format!("q* = {}.", quat_text(conj)),
+                    vec![
+                        slip(
+                            "negating every part",
+                            &neg,
                             "That is −q: the conjugate keeps the real part and negates only the \
-                             i, j and k parts.",
-                        );
-                    }
-                    if close(g, &q, tol) {
-                        return Verdict::wrong(
-                            "That is q itself: the conjugate negates the i, j and k parts.",
-                        );
-                    }
-                    let only_real = [-q[0], q[1], q[2], q[3]];
-                    if close(g, &only_real, tol) {
-                        return Verdict::wrong(
+                             i, j and k parts."
+                                .to_owned(),
+                        ),
+                        slip(
+                            "leaving q as it is",
+                            &q,
+                            "That is q itself: the conjugate negates the i, j and k parts."
+                                .to_owned(),
+                        ),
+                        slip(
+                            "negating the real part",
+                            &[-q[0], q[1], q[2], q[3]],
                             "The other way round: the conjugate keeps the real part and negates \
-                             the i, j and k parts.",
-                        );
-                    }
-                    Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &conj, tol)))
-                }
+                             the i, j and k parts."
+                                .to_owned(),
+                        ),
+                    ],
+                ),
                 1 => {
-                    let v = g[0];
-                    if (v - norm).abs() <= tol {
-                        return Verdict::right(format!("|q| = {norm_text} = {}.", list(&[norm])));
+                    let sum_message = "|q| is the square root of the sum of the squares of the \
+                                       components, not their sum."
+                        .to_owned();
+                    let (sum_abs, sum): (f64, f64) =
+                        (q.iter().map(|x| x.abs()).sum(), q.iter().sum());
+                    let mut slips = vec![
+                        slip(
+                            "leaving out the root",
+                            &[n2],
+                            format!("That is |q|² = {n2}: |q| is its square root, √{n2}."),
+                        ),
+                        slip("adding the sizes", &[sum_abs], sum_message.clone()),
+                    ];
+                    // With no negative part the two sums are one slip.
+                    if sum != sum_abs {
+                        slips.push(slip("adding the parts", &[sum], sum_message));
                     }
-                    if (v - n2).abs() <= tol {
-                        return Verdict::wrong(format!(
-                            "That is |q|² = {n2}: |q| is its square root, √{n2}."
-                        ));
-                    }
-                    let sum_abs: f64 = q.iter().map(|x| x.abs()).sum();
-                    let sum: f64 = q.iter().sum();
-                    if (v - sum_abs).abs() <= tol || (v - sum).abs() <= tol {
-                        return Verdict::wrong(
-                            "|q| is the square root of the sum of the squares of the components, \
-                             not their sum.",
-                        );
-                    }
-                    Verdict::wrong(format!(
-                        "{} is {} away from |q|.",
-                        list(&[v]),
-                        list(&[(v - norm).abs()])
-                    ))
+                    (
+                        vec![norm],
+                        format!("|q| = {norm_text} = {}.", list(&[norm])),
+                        slips,
+                    )
                 }
-                _ => {
-                    if close(g, &inverse, tol) {
-                        return Verdict::right(format!("q⁻¹ = q*/{n2}: q q⁻¹ = 1."));
-                    }
-                    if close(g, &conj, tol) {
-                        return Verdict::wrong(format!(
-                            "That is the conjugate q*: you forgot to divide by |q|² = {n2} \
-                             (q⁻¹ = q*/|q|²)."
-                        ));
-                    }
-                    let by_norm = qq.conjugate().scale(1.0 / norm).to_array();
-                    if close(g, &by_norm, tol) {
-                        return Verdict::wrong(format!(
-                            "That is q*/|q|: divide by the square, |q|² = {n2}."
-                        ));
-                    }
-                    let no_conj = qq.scale(1.0 / n2).to_array();
-                    if close(g, &no_conj, tol) {
-                        return Verdict::wrong(
-                            "That is q/|q|²: take the conjugate too (negate the i, j and k parts).",
-                        );
-                    }
-                    Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &inverse, tol)))
-                }
+                _ => (
+                    inverse.to_vec(),
+                    format!("q⁻¹ = q*/{n2}: q q⁻¹ = 1."),
+                    vec![
+                        slip(
+                            "leaving out the division",
+                            &conj,
+                            format!(
+                                "That is the conjugate q*: you forgot to divide by |q|² = {n2} \
+                                 (q⁻¹ = q*/|q|²)."
+                            ),
+                        ),
+                        slip(
+                            "dividing by |q|",
+                            &qq.conjugate().scale(1.0 / norm).to_array(),
+                            format!("That is q*/|q|: divide by the square, |q|² = {n2}."),
+                        ),
+                        slip(
+                            "leaving out the conjugate",
+                            &qq.scale(1.0 / n2).to_array(),
+                            "That is q/|q|²: take the conjugate too (negate the i, j and k \
+                             parts)."
+                                .to_owned(),
+                        ),
+                    ],
+                ),
+            };
+            if close(g, &want, tol) {
+                return Verdict::right(right);
             }
+            let same = |g: &[f64], m: &[f64]| close(g, m, tol);
+            if let Some(v) = mistake_made(g, &mistakes, same, "this q") {
+                return v;
+            }
+            if ask == 1 {
+                let v = g.first().copied().unwrap_or(f64::NAN);
+                return Verdict::wrong(format!(
+                    "{} is {} away from |q|.",
+                    list(&[v]),
+                    list(&[(v - norm).abs()])
+                ));
+            }
+            Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, tol)))
         }),
         ghost: None,
         summary: format!("ask={summary_ask} q={}", plain(&q)),
