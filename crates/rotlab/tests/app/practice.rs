@@ -4,7 +4,9 @@
 
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
-use rotlab::practice::{parse_exact, parse_numbers, read_answers, Answer, Input};
+use rotlab::practice::{
+    parse_exact, parse_numbers, read_answers, wrap_deg, wrong_cells, wrong_entries, Answer, Input,
+};
 
 /// `key=value` from an exercise's summary.
 fn param<'a>(summary: &'a str, key: &str) -> &'a str {
@@ -45,6 +47,46 @@ fn list_brackets_and_number_brackets_are_told_apart() {
             "{text:?} read as {got:?}, not {want:?}"
         );
     }
+}
+
+/// The checkers' helpers on hand-worked values (cargo-mutants found 7 faults in them that no
+/// test caught): an angle difference wrapped into (−180°, 180°], and the entries named wrong,
+/// an entry exactly at the tolerance counted right.
+#[test]
+fn the_checkers_wrap_angles_and_name_wrong_entries() {
+    for (d, want) in [
+        (0.0, 0.0),
+        (190.0, -170.0),
+        (-190.0, 170.0),
+        (359.0, -1.0),
+        (180.0, 180.0),
+        (-180.0, 180.0),
+        (540.0, 180.0),
+    ] {
+        assert_eq!(wrap_deg(d), want, "wrap_deg({d})");
+    }
+    // 2.5 − 2 is 0.5 exactly: at the tolerance, right.
+    assert_eq!(wrong_entries(&[1.0, 2.5], &[1.0, 2.0], 0.5), "none");
+    assert_eq!(wrong_entries(&[1.0, 2.0], &[1.0, 2.0], 0.001), "none");
+    assert_eq!(wrong_entries(&[1.0, 3.0], &[1.0, 2.0], 0.5), "entry 2");
+    assert_eq!(
+        wrong_entries(&[0.0, 2.0, 5.0], &[1.0, 2.0, 3.0], 0.5),
+        "entries 1, 3"
+    );
+    let want = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let mut typed = want;
+    assert_eq!(wrong_cells(&typed, &want, 0.001), "none");
+    typed[5] = 0.5;
+    assert_eq!(wrong_cells(&typed, &want, 0.5), "none", "at the tolerance");
+    assert_eq!(
+        wrong_cells(&typed, &want, 0.25),
+        "the entry in row 2, column 3"
+    );
+    typed[0] = 3.0;
+    assert_eq!(
+        wrong_cells(&typed, &want, 0.25),
+        "the entries at (1, 1), (2, 3)"
+    );
 }
 
 /// A choice reads as the index of an option that exists: 0 to n − 1 of n, nothing past it.
