@@ -39,6 +39,16 @@ for (const backend of BACKENDS) {
   describe(`${backend.name}: the accessibility tree`, () => {
     const browser = useBrowser(backend.flags);
 
+    /** §2.2 at R_x(40°), in a short window, with a devtools session to read its tree. */
+    const openRx40 = async () => {
+      const { page, problems } = await openPage(browser.context, server.url);
+      await page.setViewportSize(SHORT);
+      await page.goto(`${server.url}?backend=${backend.query}#basis-3d?v=1&axis=X&theta_deg=40`);
+      await waitUntilRunning(page);
+      await waitForLesson(page, 'basis-3d');
+      return { page, problems, cdp: await browser.context.newCDPSession(page) };
+    };
+
     test('every lesson: every control has a role and a name, sliders their value and range, and the lesson its headings', async () => {
       const { page, problems } = await openPage(browser.context, server.url);
       await page.setViewportSize(SHORT);
@@ -82,12 +92,7 @@ for (const backend of BACKENDS) {
     });
 
     test("the tree holds the lesson's numbers: R_x(40°) read from it, entry by entry", async () => {
-      const { page, problems } = await openPage(browser.context, server.url);
-      await page.setViewportSize(SHORT);
-      await page.goto(`${server.url}?backend=${backend.query}#basis-3d?v=1&axis=X&theta_deg=40`);
-      await waitUntilRunning(page);
-      await waitForLesson(page, 'basis-3d');
-      const cdp = await browser.context.newCDPSession(page);
+      const { page, problems, cdp } = await openRx40();
       const matrices = (await tree(cdp)).filter((n) => n.name.startsWith('matrix: '));
       // R_x(θ) = [1 0 0; 0 cos θ −sin θ; 0 sin θ cos θ], by hand, in the three decimals shown.
       const t = (40 * Math.PI) / 180;
@@ -100,12 +105,7 @@ for (const backend of BACKENDS) {
     });
 
     test('a value set through the tree moves the figure, and its description follows', async () => {
-      const { page, problems } = await openPage(browser.context, server.url);
-      await page.setViewportSize(SHORT);
-      await page.goto(`${server.url}?backend=${backend.query}#basis-3d?v=1&axis=X&theta_deg=40`);
-      await waitUntilRunning(page);
-      await waitForLesson(page, 'basis-3d');
-      const cdp = await browser.context.newCDPSession(page);
+      const { page, problems, cdp } = await openRx40();
       const figureOf = (nodes) => nodes.find((n) => n.properties.roledescription === 'figure' || n.description.startsWith('Rx('));
       const before = await tree(cdp);
       assert.match(figureOf(before)?.description ?? '', /^Rx\(40°\)/, 'the figure says what it shows');
