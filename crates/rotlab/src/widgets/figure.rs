@@ -250,20 +250,23 @@ fn show_figure(
 /// 2.5.7 and 2.5.1: a tap each, 24 points square).
 fn view_buttons(ui: &mut Ui, rect: egui::Rect, camera: &mut OrbitCamera) {
     const SIDE: f32 = 24.0;
-    const BUTTONS: [(&str, &str); 6] = [
-        ("←", "Turn the view left"),
-        ("→", "Turn the view right"),
-        ("↑", "Raise the eye"),
-        ("↓", "Lower the eye"),
-        ("+", "Zoom in"),
-        ("−", "Zoom out"),
+    // As the keys step: ← and → as a drag would turn the view, 15° a press; zoom by 1.25.
+    /// A button's face, its name, and what it does to the view.
+    type ViewButton = (&'static str, &'static str, fn(&mut OrbitCamera));
+    const BUTTONS: [ViewButton; 6] = [
+        ("←", "Turn the view left", |c| c.step(1, 0, 15.0)),
+        ("→", "Turn the view right", |c| c.step(-1, 0, 15.0)),
+        ("↑", "Raise the eye", |c| c.step(0, 1, 15.0)),
+        ("↓", "Lower the eye", |c| c.step(0, -1, 15.0)),
+        ("+", "Zoom in", |c| c.zoom(1.25)),
+        ("−", "Zoom out", |c| c.zoom(1.0 / 1.25)),
     ];
     // One row where it fits, two of three on a narrow figure.
     let per_row = if rect.width() >= 7.0 * SIDE { 6 } else { 3 };
     let rows = BUTTONS.len().div_ceil(per_row);
     let origin =
         rect.right_bottom() - Vec2::new(per_row as f32 * SIDE + 6.0, rows as f32 * SIDE + 6.0);
-    for (i, (text, name)) in BUTTONS.iter().enumerate() {
+    for (i, (text, name, turn)) in BUTTONS.iter().enumerate() {
         let at = origin + Vec2::new((i % per_row) as f32 * SIDE, (i / per_row) as f32 * SIDE);
         let button = egui::Button::new(*text).min_size(Vec2::splat(SIDE));
         let pressed = ui
@@ -272,15 +275,7 @@ fn view_buttons(ui: &mut Ui, rect: egui::Rect, camera: &mut OrbitCamera) {
             .accessible_name(*name)
             .clicked();
         if pressed {
-            // As the keys step: ← and → as a drag would turn it, 15° a press.
-            match i {
-                0 => camera.step(1, 0, 15.0),
-                1 => camera.step(-1, 0, 15.0),
-                2 => camera.step(0, 1, 15.0),
-                3 => camera.step(0, -1, 15.0),
-                4 => camera.zoom(1.25),
-                _ => camera.zoom(1.0 / 1.25),
-            }
+            turn(camera);
             ui.ctx().request_repaint();
         }
     }
