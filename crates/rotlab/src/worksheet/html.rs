@@ -83,7 +83,14 @@ fn element(document: &Document, block: &Block) -> Result<Element, String> {
             p
         }
         Block::Rule => make("hr", "")?,
-        Block::Space(_) => make("div", "space")?,
+        Block::Space(points) => {
+            // Through the CSSOM, which the page's CSP allows (a style attribute it would not).
+            let div = make("div", "space")?;
+            if let Some(div) = wasm_bindgen::JsCast::dyn_ref::<web_sys::HtmlElement>(&div) {
+                let _ = div.style().set_property("height", &format!("{points}pt"));
+            }
+            div
+        }
         Block::NewPage => make("div", "new-page")?,
         Block::Together(blocks) => {
             let div = make("div", "together")?;
