@@ -9,7 +9,7 @@ import { createRequire } from 'node:module';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { lessonIds } from './lessons.mjs';
-import { BACKENDS, BASE_FLAGS, FIRST_FRAME_TIMEOUT_MS, NO_GPU_FLAGS, REPO, SHORT, activate, assertNoProblems, control, openPage, useBrowser, useServer, waitForLesson, waitUntilRunning, withBrowser } from './helpers.mjs';
+import { BACKENDS, BASE_FLAGS, FIRST_FRAME_TIMEOUT_MS, NO_GPU_FLAGS, REPO, SHORT, activate, assertNoProblems, control, openPage, showLesson, useBrowser, useServer, waitForLesson, waitUntilRunning, withBrowser } from './helpers.mjs';
 
 const server = useServer();
 const requireFromScripts = createRequire(path.join(REPO, 'scripts', 'package.json'));
@@ -40,10 +40,7 @@ for (const backend of BACKENDS) {
       await waitUntilRunning(page);
       const found = [];
       for (const id of await lessonIds(page)) {
-        await page.evaluate((h) => {
-          location.hash = h;
-        }, `#${id}`);
-        await waitForLesson(page, id);
+        await showLesson(page, id);
         found.push(...(await violations(page)).map((v) => `${id}: ${v}`));
       }
       assert.deepEqual(found, [], `axe-core's violations:\n${found.join('\n')}`);

@@ -211,6 +211,15 @@ export async function waitForLesson(page, id, timeout = 10_000) {
   await settle(page);
 }
 
+/** Opens lesson `id` in the running page as a link does (the fragment changed: `#basis-3d` or
+ * `#basis-3d?v=1&…`), and waits until it shows. */
+export async function showLesson(page, id, fragment = `#${id}`) {
+  await page.evaluate((h) => {
+    location.hash = h;
+  }, fragment);
+  await waitForLesson(page, id);
+}
+
 /** A screenshot of the viewport, saved as RESULTS/NAME.png, decoded to RGBA. */
 export async function screenshot(page, name) {
   const png = await page.screenshot({ type: 'png' });

@@ -181,27 +181,34 @@ const focused = (page) =>
 
 /** Where the focused element of the mirror is placed, as [left, top, width, height] in the
  * window: egui's bounds of its control, as the mirror's offsets give them (they leave out any
- * scrolling the browser did to the invisible mirror itself to show the element). In the page. */
-function focusPlaced() {
+ * scrolling the browser did to the invisible mirror itself to show the element). With
+ * `inSightOnly`, null while that is outside the window (a function the page waits on; the
+ * page's CSP refuses a string to evaluate). In the page. */
+function focusPlaced(inSightOnly) {
   const el = document.activeElement;
   let [left, top] = [0, 0];
   for (let e = el; e && e.id !== 'a11y'; e = e.offsetParent) {
     left += e.offsetLeft;
     top += e.offsetTop;
   }
-  return [left, top, el.offsetWidth, el.offsetHeight];
+  const [width, height] = [el.offsetWidth, el.offsetHeight];
+  const inSight = top + height > 0 && top < innerHeight && left + width > 0 && left < innerWidth;
+  return inSightOnly && !inSight ? null : [left, top, width, height];
 }
 
-/** Whether the focused control is drawn inside the window. In the page. */
-function focusInSight() {
-  const el = document.activeElement;
-  let [left, top] = [0, 0];
-  for (let e = el; e && e.id !== 'a11y'; e = e.offsetParent) {
-    left += e.offsetLeft;
-    top += e.offsetTop;
-  }
-  return top + el.offsetHeight > 0 && top < innerHeight && left + el.offsetWidth > 0 && left < innerWidth;
-}
+/** The description (aria-description) of the mirror's element for egui node `node`. */
+const descriptionOf = (page, node) => page.evaluate((n) => document.getElementById(`a11y-${n}`)?.getAttribute('aria-description'), node);
+
+/** Waits up to `timeout` ms for the description of `node` to be (`same`) or stop being (not
+ * `same`) `text`; whether it did. */
+const descriptionBecomes = (page, node, text, same, timeout) =>
+  page
+    .waitForFunction(
+      ({ n, text, same }) => (document.getElementById(`a11y-${n}`)?.getAttribute('aria-description') === text) === same,
+      { n: node, text, same },
+      { timeout, polling: 50 },
+    )
+    .then(() => true, () => false);
 
 /** What Tab can reach in the parallel DOM now, as the browser decides it: controls and elements
  * with a tabindex of 0 or more, not disabled, rendered. */
@@ -237,17 +244,11 @@ async function turn(page, plan, at) {
     return turned ? null : `${t.key} on the figure turned the view from yaw ${from}° to ${await yaw(page)}°, not to ${to}°`;
   }
   const [from, to] = t.description;
-  const description = () => page.evaluate((node) => document.getElementById(`a11y-${node}`)?.getAttribute('aria-description'), at.node);
-  const start = await description();
+  const start = await descriptionOf(page, at.node);
   if (start !== from) return `the ${t.kind} "${t.name}" started ${JSON.stringify(start)}, not ${JSON.stringify(from)}`;
   await page.keyboard.press(t.key);
-  const moved = await page
-    .waitForFunction(({ node, want }) => document.getElementById(`a11y-${node}`)?.getAttribute('aria-description') === want, { node: at.node, want: to }, {
-      timeout: 5_000,
-      polling: 50,
-    })
-    .then(() => true, () => false);
-  return moved ? null : `${t.key} on the ${t.kind} "${t.name}" left it ${JSON.stringify(await description())}, not ${JSON.stringify(to)}`;
+  const moved = await descriptionBecomes(page, at.node, to, true, 5_000);
+  return moved ? null : `${t.key} on the ${t.kind} "${t.name}" left it ${JSON.stringify(await descriptionOf(page, at.node))}, not ${JSON.stringify(to)}`;
 }
 
 /** What a pointer drags on a figure, made a control of its own (widgets::keys::movable). */
@@ -256,14 +257,10 @@ const MOVABLE = new Set(['movable point', 'movable direction']);
 /** An arrow key on the movable thing that has the focus: → (or ↑, where → is at a limit) must
  * move it, which its description says; a problem, or null. */
 async function nudge(page, at) {
-  const description = () => page.evaluate((node) => document.getElementById(`a11y-${node}`)?.getAttribute('aria-description'), at.node);
-  const before = await description();
+  const before = await descriptionOf(page, at.node);
   for (const key of ['ArrowRight', 'ArrowUp']) {
     await page.keyboard.press(key);
-    const moved = await page
-      .waitForFunction(({ node, was }) => document.getElementById(`a11y-${node}`)?.getAttribute('aria-description') !== was, { node: at.node, was: before }, { timeout: 2_000, polling: 50 })
-      .then(() => true, () => false);
-    if (moved) return null;
+    if (await descriptionBecomes(page, at.node, before, false, 2_000)) return null;
   }
   return `→ and ↑ on the ${at.kind} "${at.name}" left it ${JSON.stringify(before)}`;
 }
@@ -342,8 +339,8 @@ async function walk(page, plan) {
     // take a few frames). Where egui draws it is where the mirror placed its element: the
     // offsets, which leave out any scrolling the browser did to the (invisible) mirror itself.
     if (at.inMirror) {
-      const shown = await page.waitForFunction(focusInSight, null, { timeout: 3_000, polling: 50 }).then(() => true, () => false);
-      if (!shown) problems.push(`Tab number ${n} focused ${at.what} out of sight, at ${await page.evaluate(focusPlaced)}`);
+      const shown = await page.waitForFunction(focusPlaced, true, { timeout: 3_000, polling: 50 }).then(() => true, () => false);
+      if (!shown) problems.push(`Tab number ${n} focused ${at.what} out of sight, at ${await page.evaluate(focusPlaced, false)}`);
     }
     if (!done.turned && at.inMirror && !at.inPractice && at.name === plan.turn.name && at.kind === plan.turn.kind) {
       const problem = await turn(page, plan, at);

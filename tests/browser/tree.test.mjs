@@ -8,7 +8,7 @@
 import { describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { lessonIds } from './lessons.mjs';
-import { BACKENDS, SHORT, assertNoProblems, differingFraction, openPage, screenshot, settle, useBrowser, useServer, waitForLesson, waitUntilRunning } from './helpers.mjs';
+import { BACKENDS, SHORT, assertNoProblems, differingFraction, openPage, screenshot, settle, showLesson, useBrowser, useServer, waitForLesson, waitUntilRunning } from './helpers.mjs';
 
 const server = useServer();
 
@@ -57,10 +57,7 @@ for (const backend of BACKENDS) {
       const cdp = await browser.context.newCDPSession(page);
       const found = [];
       for (const id of await lessonIds(page)) {
-        await page.evaluate((h) => {
-          location.hash = h;
-        }, `#${id}`);
-        await waitForLesson(page, id);
+        await showLesson(page, id);
         const nodes = await tree(cdp);
         const controls = nodes.filter((n) => INTERACTIVE.has(n.role));
         if (controls.length < 5) found.push(`${id}: only ${controls.length} controls in the tree`);
