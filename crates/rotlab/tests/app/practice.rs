@@ -5,7 +5,8 @@
 use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotlab::practice::{
-    parse_exact, parse_numbers, read_answers, wrap_deg, wrong_cells, wrong_entries, Answer, Input,
+    euler_slip_made, parse_exact, parse_numbers, read_answers, wrap_deg, wrong_angles, wrong_cells,
+    wrong_entries, Answer, EulerSlip, Input,
 };
 
 /// `key=value` from an exercise's summary.
@@ -87,6 +88,115 @@ fn the_checkers_wrap_angles_and_name_wrong_entries() {
         wrong_cells(&typed, &want, 0.25),
         "the entries at (1, 1), (2, 3)"
     );
+}
+
+/// Each Euler-angle slip reads the typed angles as a hand-built product of glam's turns; where
+/// two slips explain one answer, both are named; the angles that are off are named by hand.
+#[test]
+fn euler_slips_read_as_worked_by_hand_and_coinciding_ones_are_named() {
+    use glam::DQuat;
+    use rotmath::{EulerOrder, Quat};
+    let deg = f64::to_radians;
+    let (z, y, x) = (
+        DQuat::from_rotation_z(deg(40.0)),
+        DQuat::from_rotation_y(deg(-25.0)),
+        DQuat::from_rotation_x(deg(70.0)),
+    );
+    let g = [40.0, -25.0, 70.0];
+    let flipped = |i: usize| {
+        let mut t = g;
+        t[i] = -t[i];
+        [
+            DQuat::from_rotation_z(deg(t[0])),
+            DQuat::from_rotation_y(deg(t[1])),
+            DQuat::from_rotation_x(deg(t[2])),
+        ]
+    };
+    let [f0, ..] = flipped(0);
+    let [_, f1, _] = flipped(1);
+    let [.., f2] = flipped(2);
+    let branch = DQuat::from_rotation_z(deg(40.0))
+        * DQuat::from_rotation_y(deg(205.0))
+        * DQuat::from_rotation_x(deg(70.0));
+    let as_radians =
+        DQuat::from_rotation_z(40.0) * DQuat::from_rotation_y(-25.0) * DQuat::from_rotation_x(70.0);
+    let swapped = DQuat::from_rotation_z(deg(70.0))
+        * DQuat::from_rotation_y(deg(-25.0))
+        * DQuat::from_rotation_x(deg(40.0));
+    for (slip, want) in [
+        (EulerSlip::FixedAxes, x * y * z),
+        (EulerSlip::OuterSwapped, swapped),
+        (EulerSlip::Radians, as_radians),
+        (EulerSlip::Sign(0), f0 * y * x),
+        (EulerSlip::Sign(1), z * f1 * x),
+        (EulerSlip::Sign(2), z * y * f2),
+        (EulerSlip::OtherAsinBranch, branch),
+        (EulerSlip::Transposed, (z * y * x).conjugate()),
+    ] {
+        let meant = DQuat::from(slip.meant(EulerOrder::ZYX, &g));
+        assert!(
+            meant.abs_diff_eq(want, 1e-12) || meant.abs_diff_eq(-want, 1e-12),
+            "{slip:?}: {meant} is not {want}"
+        );
+    }
+    // A turn about one axis: its sign turned round is its transpose too.
+    let target = Quat::from(DQuat::from_rotation_z(deg(40.0)));
+    let names = ["t1", "t2", "t3"];
+    let both = [EulerSlip::Sign(0), EulerSlip::Transposed];
+    let v = euler_slip_made(
+        EulerOrder::ZYX,
+        target,
+        &[-40.0, 0.0, 0.0],
+        0.5,
+        &both,
+        names,
+    )
+    .expect("a slip");
+    assert!(!v.correct);
+    assert!(
+        v.message.starts_with("The sign of t1 is turned round")
+            && v.message.contains(
+                "At this target reading the transpose gives the same answer, so it may be that \
+                 instead."
+            ),
+        "{}",
+        v.message
+    );
+    // Only the sign: named alone.
+    let v = euler_slip_made(
+        EulerOrder::ZYX,
+        target,
+        &[-40.0, 0.0, 0.0],
+        0.5,
+        &both[..1],
+        names,
+    )
+    .expect("a slip");
+    assert!(!v.message.contains("may be"), "{}", v.message);
+    // An answer no slip explains.
+    assert!(euler_slip_made(
+        EulerOrder::ZYX,
+        target,
+        &[10.0, 0.0, 0.0],
+        0.5,
+        &both,
+        names
+    )
+    .is_none());
+
+    let right = [[30.0, 20.0, 10.0], [210.0, 160.0, 190.0]];
+    for (typed, want) in [
+        ([30.0, 20.0, 70.0], "t3 is off; t1 and t2 are right"),
+        ([31.0, 25.0, 70.0], "t2 and t3 are off; t1 is right"),
+        ([209.0, 100.0, 190.0], "t2 is off; t1 and t3 are right"),
+        ([0.0, 0.0, 100.0], "all three angles are off"),
+        (
+            [390.0, 22.0, 10.0],
+            "each angle is close, yet together they miss",
+        ),
+    ] {
+        assert_eq!(wrong_angles(&typed, &right, 2.0, names), want, "{typed:?}");
+    }
 }
 
 /// A choice reads as the index of an option that exists: 0 to n − 1 of n, nothing past it.

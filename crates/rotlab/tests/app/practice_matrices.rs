@@ -338,11 +338,128 @@ fn basis_axis_and_angle() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The slips of an Euler-angle answer, modelled here with glam alone
+
+/// The known slips in giving Euler angles: the fixed axes for the turned ones, the outer angles
+/// swapped, radians, one angle's sign (0, 1, 2), asin's other branch (180° − t2, the outer
+/// angles left), the transpose's angles.
+#[derive(Clone, Copy, Debug)]
+enum Slip {
+    FixedAxes,
+    Swapped,
+    Radians,
+    Sign(usize),
+    OtherBranch,
+    Transposed,
+}
+
+const TAIT_BRYAN_SLIPS: [Slip; 7] = [
+    Slip::FixedAxes,
+    Slip::Swapped,
+    Slip::Radians,
+    Slip::Sign(0),
+    Slip::Sign(1),
+    Slip::Sign(2),
+    Slip::OtherBranch,
+];
+
+impl Slip {
+    /// What a learner with this slip means by the angles `g` of intrinsic `order`.
+    fn reading(self, order: &str, g: [f64; 3]) -> DQuat {
+        match self {
+            Slip::FixedAxes => glam_quat(order, false, &g),
+            Slip::Swapped => glam_quat(order, true, &[g[2], g[1], g[0]]),
+            Slip::Radians => glam_quat(order, true, &g.map(f64::to_degrees)),
+            Slip::Sign(i) => {
+                let mut t = g;
+                t[i] = -t[i];
+                glam_quat(order, true, &t)
+            }
+            Slip::OtherBranch => glam_quat(order, true, &[g[0], 180.0 - g[1], g[2]]),
+            Slip::Transposed => glam_quat(order, true, &g).conjugate(),
+        }
+    }
+
+    /// The triple such a learner types for the rotation `q`: glam's angles, slipped by hand.
+    fn answer(self, order: &str, q: DQuat) -> [f64; 3] {
+        let r = glam_angles(q, order, true);
+        match self {
+            Slip::FixedAxes => glam_angles(q, order, false),
+            Slip::Swapped => [r[2], r[1], r[0]],
+            Slip::Radians => r.map(f64::to_radians),
+            Slip::Sign(i) => {
+                let mut t = r;
+                t[i] = -t[i];
+                t
+            }
+            Slip::OtherBranch => [r[0], 180.0 - r[1], r[2]],
+            Slip::Transposed => glam_angles(q.conjugate(), order, true),
+        }
+    }
+
+    /// A phrase the verdict has when it names this slip (`names`: the three angles').
+    fn phrase(self, names: [&str; 3]) -> String {
+        match self {
+            Slip::FixedAxes => "fixed axes".to_owned(),
+            Slip::Swapped => "swap".to_owned(),
+            Slip::Radians => "radians".to_owned(),
+            Slip::Sign(i) => format!("sign of {}", names[i]),
+            Slip::OtherBranch => "other branch".to_owned(),
+            Slip::Transposed => "transpose".to_owned(),
+        }
+    }
+}
+
+/// For each of the kind's `slips`: the answer it gives for the target `q` is refused, and the
+/// verdict names exactly the slips under which that answer reaches `q` within `tol` degrees
+/// (each is named; none other; "may be" only when there are two or more). Returns how many
+/// slips gave a wrong answer (an answer one slip gives may be right, as a sign of 0°).
+fn assert_slips_named(
+    ex: &Exercise,
+    order: &str,
+    q: DQuat,
+    tol: f64,
+    slips: &[Slip],
+    names: [&str; 3],
+) -> usize {
+    let mut wrong = 0;
+    for slip in slips {
+        let g = slip.answer(order, q);
+        if off_deg(glam_quat(order, true, &g), q) <= tol {
+            continue;
+        }
+        wrong += 1;
+        let (ok, msg) = check(ex, &[numbers(&g)]);
+        assert!(!ok, "[{}] {slip:?} {g:?} accepted: {msg}", ex.summary);
+        let lower = msg.to_lowercase();
+        let mut named = 0;
+        for other in slips {
+            let explains = off_deg(other.reading(order, g), q) <= tol;
+            let says = lower.contains(&other.phrase(names));
+            assert_eq!(
+                explains, says,
+                "[{}] {slip:?} {g:?}: {other:?} explains it: {explains}, named: {says}: {msg}",
+                ex.summary
+            );
+            named += usize::from(explains);
+        }
+        assert_eq!(
+            named > 1,
+            msg.contains("may be"),
+            "[{}] {slip:?}: {named} slips explain {g:?}: {msg}",
+            ex.summary
+        );
+    }
+    wrong
+}
+
+// ---------------------------------------------------------------------------------------------
 // §2.3 Euler angles
 
 #[test]
 fn euler_match_the_ghost() {
     let mut extrinsic_seen = 0;
+    let mut slips_wrong = 0;
     for ex in each("euler-angles", 0) {
         let p = params(&ex);
         assert_eq!(p["order"], "ZYX");
@@ -362,6 +479,11 @@ fn euler_match_the_ghost() {
         assert_right(&ex, &[numbers(&near)]);
         near[0] += 1.5;
         assert_refused(&ex, &[numbers(&near)], "away from the target");
+        let msg = check(&ex, &[numbers(&near)]).1;
+        assert!(
+            msg.contains("yaw is off; roll and pitch are right"),
+            "{msg}"
+        );
         // Radians typed for degrees.
         assert_refused(&ex, &[numbers(&mine.map(f64::to_radians))], "radians");
         // Angles that work about the fixed axes.
@@ -370,6 +492,14 @@ fn euler_match_the_ghost() {
             assert_refused(&ex, &[numbers(&fixed)], "fixed axes");
             extrinsic_seen += 1;
         }
+        slips_wrong += assert_slips_named(
+            &ex,
+            "ZYX",
+            q,
+            2.0,
+            &TAIT_BRYAN_SLIPS,
+            ["yaw", "roll", "pitch"],
+        );
         // The figure shows the target and the answer's rotation.
         let ghost = ex.ghost.as_ref().expect("a figure");
         let (target, yours) = ghost(&[numbers(&mine)]);
@@ -381,11 +511,16 @@ fn euler_match_the_ghost() {
         extrinsic_seen >= 15,
         "only {extrinsic_seen} extrinsic mistakes"
     );
+    assert!(
+        slips_wrong >= 5 * NUMBERS as usize,
+        "{slips_wrong} slips tried"
+    );
 }
 
 #[test]
 fn euler_matrix_to_angles() {
     let mut extrinsic_seen = 0;
+    let mut slips_wrong = 0;
     let mut orders = std::collections::BTreeSet::new();
     for ex in each("euler-angles", 1) {
         let p = params(&ex);
@@ -408,16 +543,24 @@ fn euler_matrix_to_angles() {
         let mut near = mine;
         near[2] += 1.0;
         assert_refused(&ex, &[numbers(&near)], "away from M");
+        let msg = check(&ex, &[numbers(&near)]).1;
+        assert!(msg.contains("t3 is off; t1 and t2 are right"), "{msg}");
         assert_refused(&ex, &[numbers(&mine.map(f64::to_radians))], "radians");
         let fixed = glam_angles(q, &order, false);
         if off_deg(glam_quat(&order, true, &fixed), q) > 1.0 {
             assert_refused(&ex, &[numbers(&fixed)], "fixed axes");
             extrinsic_seen += 1;
         }
+        let slips = [&TAIT_BRYAN_SLIPS[..], &[Slip::Transposed]].concat();
+        slips_wrong += assert_slips_named(&ex, &order, q, 0.5, &slips, ["t1", "t2", "t3"]);
     }
     assert!(
         extrinsic_seen >= 15,
         "only {extrinsic_seen} extrinsic mistakes"
+    );
+    assert!(
+        slips_wrong >= 6 * NUMBERS as usize,
+        "{slips_wrong} slips tried"
     );
     assert!(orders.len() >= 3, "orders used: {orders:?}");
 }
@@ -558,10 +701,20 @@ fn gimbal_leave_the_lock() {
         let mut near = mine;
         near[0] += 3.0;
         assert_refused(&ex, &[numbers(&near)], "away from the target");
+        let msg = check(&ex, &[numbers(&near)]).1;
+        assert!(msg.contains("t1 is off; t2 and t3 are right"), "{msg}");
         let fixed = glam_angles(q, &order, false);
         if off_deg(glam_quat(&order, true, &fixed), q) > 2.5 {
             assert_refused(&ex, &[numbers(&fixed)], "fixed axes");
         }
+        // A proper order's middle angle is an acos: its other branch is its sign.
+        let proper = order[..1] == order[2..];
+        let slips = [
+            &TAIT_BRYAN_SLIPS[..if proper { 6 } else { 7 }],
+            &[Slip::Transposed],
+        ]
+        .concat();
+        assert_slips_named(&ex, &order, q, 2.0, &slips, ["t1", "t2", "t3"]);
         let ghost = ex.ghost.as_ref().expect("a figure");
         let (t, yours) = ghost(&[numbers(&mine)]);
         assert!(off_deg(DQuat::from(t), q) < 1e-9);
@@ -677,13 +830,28 @@ fn gimbal_angles_at_a_lock() {
         for shift in [0.0, 25.0, -70.0] {
             assert_right(&ex, &[numbers(&[t[0] + shift, t[1], t[2] + s * shift])]);
         }
-        // The same t2, but the coupled angle 10° off.
-        assert_refused(&ex, &[numbers(&[t[0] + 10.0, t[1], t[2]])], "only");
+        // The same t2, but the coupled angle 10° off: unless that is the transpose (a
+        // coupled angle of ±5°), told that only the sum or difference shows.
+        let shifted = [t[0] + 10.0, t[1], t[2]];
+        let transposed = off_deg(glam_quat(&order, true, &shifted), q.conjugate()) < 0.5;
+        assert_refused(
+            &ex,
+            &[numbers(&shifted)],
+            if transposed { "transpose" } else { "only" },
+        );
         // Off the lock altogether.
         assert_refused(
             &ex,
             &[numbers(&[t[0], t[1] + 30.0, t[2]])],
             "not a lock value",
+        );
+        assert_slips_named(
+            &ex,
+            &order,
+            q,
+            0.5,
+            &[Slip::Radians, Slip::Transposed, Slip::FixedAxes],
+            ["t1", "t2", "t3"],
         );
     }
 }

@@ -45,6 +45,20 @@ fn matrix(order: EulerOrder, frame: Frame, deg: &[f64]) -> Mat3<f64> {
     Euler::new(order, frame, t).to_mat3()
 }
 
+/// The slips these kinds name, as the angles typed are read by someone who made them (every
+/// order here is Tait–Bryan: its middle angle is an asin, with another branch).
+const SLIPS: [EulerSlip; 7] = [
+    EulerSlip::FixedAxes,
+    EulerSlip::OuterSwapped,
+    EulerSlip::Radians,
+    EulerSlip::Sign(0),
+    EulerSlip::Sign(1),
+    EulerSlip::Sign(2),
+    EulerSlip::OtherAsinBranch,
+];
+const YAW_ROLL_PITCH: [&str; 3] = ["yaw", "roll", "pitch"];
+const T1_T2_T3: [&str; 3] = ["t1", "t2", "t3"];
+
 /// The same three angles, each to `tol` degrees (whole turns aside).
 fn same_triple(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| wrap_deg(x - y).abs() <= tol)
@@ -121,25 +135,12 @@ fn match_ghost(rng: &mut Rng) -> Exercise {
                     degrees(&want)
                 ));
             }
-            if off_deg(target, euler_quat(order, Frame::Extrinsic, g)) <= 2.0 {
-                return Verdict::wrong(
-                    "Those angles reach the target if every turn is about the fixed axes \
-                     (extrinsic, Rx(pitch)·Ry(roll)·Rz(yaw)). Here each turn is about the \
-                     aircraft's own, already-turned axes: Rz(yaw)·Ry(roll)·Rx(pitch).",
-                );
-            }
-            let swapped = [g[2], g[1], g[0]];
-            if off_deg(target, euler_quat(order, Frame::Intrinsic, &swapped)) <= 2.0 {
-                return Verdict::wrong(
-                    "Yaw and pitch are swapped: the first number turns about z (yaw), the last \
-                     about x (pitch).",
-                );
-            }
-            if let Some(v) = radians_typed(order, target, g, 2.0) {
+            if let Some(v) = euler_slip_made(order, target, g, 2.0, &SLIPS, YAW_ROLL_PITCH) {
                 return v;
             }
             Verdict::wrong(format!(
-                "Your angles give an orientation {off:.1}° away from the target."
+                "Your angles give an orientation {off:.1}° away from the target: {}.",
+                wrong_angles(g, &euler_triples(order, want), 2.0, YAW_ROLL_PITCH)
             ))
         }),
         ghost: Some(euler_ghost(order, target)),
@@ -216,18 +217,13 @@ fn matrix_to_angles(rng: &mut Rng) -> Exercise {
                     degrees(&want)
                 ));
             }
-            if off_deg(target, euler_quat(order, Frame::Extrinsic, g)) <= 0.5 {
-                return Verdict::wrong(format!(
-                    "Those angles give M about the fixed axes (extrinsic {order}, \
-                     R_{l2}(t3)·R_{l1}(t2)·R_{l0}(t1)): the turns applied in reverse. Intrinsic \
-                     {order} multiplies in the letters' order, R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3)."
-                ));
-            }
-            if let Some(v) = radians_typed(order, target, g, 0.5) {
+            let slips = [&SLIPS[..], &[EulerSlip::Transposed]].concat();
+            if let Some(v) = euler_slip_made(order, target, g, 0.5, &slips, T1_T2_T3) {
                 return v;
             }
             Verdict::wrong(format!(
-                "Your angles give a rotation {off:.1}° away from M."
+                "Your angles give a rotation {off:.1}° away from M: {}.",
+                wrong_angles(g, &euler_triples(order, want), 0.5, T1_T2_T3)
             ))
         }),
         ghost: Some(euler_ghost(order, target)),

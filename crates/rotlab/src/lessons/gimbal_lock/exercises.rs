@@ -25,6 +25,20 @@ pub const KINDS: &[Kind] = &[
     },
 ];
 
+/// The slips named when a triple misses a target off the lock, as someone who made them reads
+/// the angles typed (the last, asin's other branch, for Tait–Bryan orders only).
+const SLIPS: [EulerSlip; 8] = [
+    EulerSlip::FixedAxes,
+    EulerSlip::OuterSwapped,
+    EulerSlip::Radians,
+    EulerSlip::Transposed,
+    EulerSlip::Sign(0),
+    EulerSlip::Sign(1),
+    EulerSlip::Sign(2),
+    EulerSlip::OtherAsinBranch,
+];
+const T1_T2_T3: [&str; 3] = ["t1", "t2", "t3"];
+
 /// Outer angles.
 const OUTER: [i64; 12] = [0, 10, 20, 30, 40, 45, 60, -10, -20, -30, -45, -60];
 
@@ -460,18 +474,19 @@ fn leave_lock(rng: &mut Rng) -> Exercise {
                     fmt(g[1])
                 ));
             }
-            if off_deg(target, euler_quat(order, Frame::Extrinsic, g)) <= 2.0 {
-                return Verdict::wrong(format!(
-                    "Those angles reach the target about the fixed axes (extrinsic {order}, \
-                     R_{l2}(t3)·R_{l1}(t2)·R_{l0}(t1)). Intrinsic multiplies in the letters' \
-                     order: R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3)."
-                ));
-            }
-            if let Some(v) = radians_typed(order, target, g, 2.0) {
+            // asin's other branch is a Tait–Bryan slip; a proper order's middle angle is an
+            // acos, whose other branch is its sign.
+            let slips: &[EulerSlip] = if order.is_proper() {
+                &SLIPS[..SLIPS.len() - 1]
+            } else {
+                &SLIPS
+            };
+            if let Some(v) = euler_slip_made(order, target, g, 2.0, slips, T1_T2_T3) {
                 return v;
             }
             Verdict::wrong(format!(
-                "Your triple gives an orientation {off:.1}° away from the target."
+                "Your triple gives an orientation {off:.1}° away from the target: {}.",
+                wrong_angles(g, &euler_triples(order, want), 2.0, T1_T2_T3)
             ))
         }),
         ghost: Some(euler_ghost(order, target)),
@@ -539,6 +554,16 @@ fn angles_at_lock(rng: &mut Rng) -> Exercise {
                      shows.",
                     fmt(wrap_deg(coupled))
                 ));
+            }
+            // Off the lock a triple has its own slips; at it, t1 and t3 only count through
+            // their sum or difference, so the other slips are the op's, named below.
+            let slips = [
+                EulerSlip::Radians,
+                EulerSlip::Transposed,
+                EulerSlip::FixedAxes,
+            ];
+            if let Some(v) = euler_slip_made(order, target, g, 0.5, &slips, T1_T2_T3) {
+                return v;
             }
             if lock_margin(order, g[1]) >= 0.5 {
                 return Verdict::wrong(format!(
