@@ -119,6 +119,19 @@ fn refused(ex: &Exercise, answers: &[Answer], phrase: &str) {
     );
 }
 
+/// Refused as the mistake whose message has `phrase`, or as one that gives the same answer as
+/// another, named `name` in the verdict's "… give the same answer" sentence.
+fn refused_as(ex: &Exercise, answers: &[Answer], phrase: &str, name: &str) {
+    let v = check(ex, answers);
+    assert!(!v.correct, "{}: {answers:?} accepted", ex.summary);
+    assert!(
+        v.message.contains(phrase) || v.message.contains(name),
+        "{}: {answers:?}: {:?} lacks {phrase:?} and {name:?}",
+        ex.summary,
+        v.message
+    );
+}
+
 /// Every exercise of a kind for the numbers 0..20.
 fn each(lesson: &str, name: &str, mut f: impl FnMut(&Exercise, &HashMap<String, String>)) {
     let (index, k) = kind(lesson, name);
@@ -567,10 +580,15 @@ fn cost_count_per_point() {
                 let with_conversion =
                     (MATRIX_VECTOR.0 + TO_MATRIX.0, MATRIX_VECTOR.1 + TO_MATRIX.1);
                 refused(ex, &[pair(with_conversion)], "counts building M");
+                // A row dotted with v counted as three additions.
+                refused(ex, &[pair((9, 9))], "2 additions, not 3");
             }
             "literal" => {
                 accepted(ex, &[pair(LITERAL)]);
                 refused(ex, &[pair((16, 12))], "one Hamilton product");
+                // q p with p's zero part skipped: 4 parts of 3 products and 2 sums, then a
+                // whole product.
+                refused(ex, &[pair((12 + 16, 8 + 12))], "zero real part");
             }
             "optimized" => {
                 accepted(ex, &[pair(OPTIMIZED)]);
@@ -601,6 +619,29 @@ fn cost_n_points() {
             &[one(a), one(n * MATRIX_VECTOR.0)],
             "leaves out building M",
         );
+        if a != b {
+            refused(ex, &[one(b), one(a)], "swapped");
+        }
+        refused(ex, &[one(n * LITERAL.0), one(b)], "done literally");
+        refused(ex, &[one(OPTIMIZED.0), one(b)], "(a) is one point");
+        refused(
+            ex,
+            &[one(a), one(n * (MATRIX_VECTOR.0 + TO_MATRIX.0))],
+            "builds M for every point",
+        );
+        refused_as(
+            ex,
+            &[one(a), one(TO_MATRIX.0 + MATRIX_VECTOR.0)],
+            "(b) is one point",
+            "one point",
+        );
+        // Each part is judged on its own.
+        let v = check(ex, &[one(a), one(b + 1)]);
+        assert!(
+            v.message.starts_with("(a) is right. (b) is off by 1."),
+            "{}",
+            v.message
+        );
     });
 }
 
@@ -621,7 +662,8 @@ fn cost_break_even() {
         };
         let (k, m, q) = (of(conv), of(MATRIX_VECTOR), of(OPTIMIZED));
         // By counting up: the first N at which the matrix route is strictly cheaper.
-        let n = (1..).find(|n| k + n * m < n * q).unwrap_or(0);
+        let first = |k: u64, m: u64, q: u64| (1..10_000).find(|n| k + n * m < n * q).unwrap();
+        let n = first(k, m, q);
         accepted(ex, &[one(n)]);
         if n > 1 {
             let tie = k + (n - 1) * m == (n - 1) * q;
@@ -630,6 +672,39 @@ fn cost_break_even() {
                 &[one(n - 1)],
                 if tie { "cost the same" } else { "round up" },
             );
+        }
+        // Each slip's N, counted up the same way; a slip that gives the right N is no slip.
+        let mut slips = vec![
+            (first(k, 0, q), "M v", "leaving out M v"),
+            (1, "were free", "building M for free"),
+        ];
+        let other = if conv == TO_MATRIX {
+            TO_MATRIX_FACTORED
+        } else {
+            TO_MATRIX
+        };
+        slips.push((
+            first(of(other), m, q),
+            "That builds M",
+            "the other conversion",
+        ));
+        let by = |(wm, wa): (u64, u64), (m, a): (u64, u64)| wm * m + wa * a;
+        let asked = match p["measure"].as_str() {
+            "both" => (1, 1),
+            "mul" => (1, 0),
+            "add" => (0, 1),
+            _ => (num(p, "mul") as u64, num(p, "add") as u64),
+        };
+        for w in [(1, 1), (1, 0), (0, 1)] {
+            if w != asked {
+                let n = first(by(w, conv), by(w, MATRIX_VECTOR), by(w, OPTIMIZED));
+                slips.push((n, "That counts", "counting"));
+            }
+        }
+        for (slip, phrase, name) in slips {
+            if slip != n {
+                refused_as(ex, &[one(slip)], phrase, name);
+            }
         }
     });
 }
@@ -652,6 +727,12 @@ fn conclusion_memory() {
         if form == 0 {
             refused(ex, &[one(n * 9 * size)], "the matrix's size");
         }
+        refused_as(
+            ex,
+            &[one(numbers[form] * size)],
+            "That is one orientation",
+            "one orientation",
+        );
     });
 }
 
@@ -667,6 +748,7 @@ fn conclusion_many_points() {
         accepted(ex, &[one(build + 9 * n)]);
         refused(ex, &[one(9 * n)], "leaves out building M");
         refused(ex, &[one((build + 9) * n)], "builds M for every point");
+        refused_as(ex, &[one(build + 9)], "That is one point", "one point");
     });
 }
 
@@ -681,6 +763,9 @@ fn conclusion_many_turns() {
         };
         accepted(ex, &[one((turns - 1) * per)]);
         refused(ex, &[one(turns * per)], "each joins two into one");
+        if turns > 2 {
+            refused(ex, &[one(per)], "That is one product");
+        }
     });
 }
 
@@ -710,6 +795,12 @@ fn slerp_midpoint() {
                 "what is left",
             );
         }
+        refused(
+            ex,
+            &[numbers(vec![-angle.to_degrees()])],
+            "the other way round",
+        );
+        refused(ex, &[numbers(vec![angle])], "in degrees");
     });
 }
 
@@ -860,6 +951,11 @@ fn usability_arcball_angle() {
             "turn" => {
                 accepted(ex, &[numbers(vec![2.0 * arc])]);
                 refused(ex, &[numbers(vec![arc])], "twice the arc");
+                refused(ex, &[numbers(vec![arc / 2.0])], "not half");
+                // At an arc of 1° radians (0.035) is within 0.5 of half the arc too.
+                if ((2.0 * arc).to_radians() - arc / 2.0).abs() > 0.5 {
+                    refused(ex, &[numbers(vec![(2.0 * arc).to_radians()])], "radians");
+                }
             }
             "arc" => {
                 accepted(ex, &[numbers(vec![arc])]);
@@ -886,6 +982,19 @@ fn usability_quaternion_slider() {
         accepted(ex, &[numbers(vec![want])]);
         if (want - q[asked]).abs() > 0.01 {
             refused(ex, &[numbers(vec![q[asked]])], "cannot stay as it was");
+        }
+        // All four divided by their new length, the moved one too.
+        let mut all = q.clone();
+        all[moved] = value;
+        let len = all.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let normalized = all[asked] / len;
+        if (want - normalized).abs() > 0.01 {
+            refused_as(
+                ex,
+                &[numbers(vec![normalized])],
+                "divides all four",
+                "normalizing all four",
+            );
         }
     });
 }

@@ -29,6 +29,20 @@ fn is(g: f64, want: u64) -> bool {
     (g - want as f64).abs() < 0.01
 }
 
+/// A typed count and a mistake's count are the same whole number.
+fn same_count(g: &[f64], m: &[f64]) -> bool {
+    g.len() == 1 && m.len() == 1 && is(g[0], m[0] as u64)
+}
+
+/// A known mistake, the count it gives, and what to say.
+fn slip(name: &'static str, count: u64, message: impl Into<String>) -> Mistake {
+    Mistake {
+        name,
+        answer: vec![count as f64],
+        message: message.into(),
+    }
+}
+
 fn memory(rng: &mut Rng) -> Exercise {
     let k = rng.below(4);
     let f64s = rng.below(2) == 1;
@@ -44,6 +58,36 @@ fn memory(rng: &mut Rng) -> Exercise {
     let want = n * bytes;
     let numbers = n * form.numbers as u64;
     let name = form.name;
+    // What each known slip gives: where two give the same count, both are named.
+    let per_number = if f64s { 8 } else { 4 };
+    let mut mistakes = vec![
+        slip(
+            "counting numbers",
+            numbers,
+            format!(
+                "That counts numbers ({n} × {}); each is {per_number} bytes.",
+                form.numbers
+            ),
+        ),
+        slip(
+            "the other precision",
+            n * other,
+            format!("That is in {other_precision}; these are {precision}."),
+        ),
+        slip(
+            "one orientation",
+            bytes,
+            format!("That is one orientation: there are {n}."),
+        ),
+    ];
+    if k == 0 {
+        mistakes.push(slip(
+            "the matrix's size",
+            n * forms()[1].bytes[usize::from(f64s)] as u64,
+            "That is the matrix's size: Euler angles keep three numbers, and their matrix is \
+             built when it is needed, not kept.",
+        ));
+    }
     Exercise {
         question: format!(
             "An animation keeps {n} orientations, each as {} in {precision} (a {precision} is {} \
@@ -73,25 +117,13 @@ fn memory(rng: &mut Rng) -> Exercise {
             if is(g, want) {
                 return Verdict::right(format!("{n} × {bytes} = {want} bytes."));
             }
-            if is(g, numbers) {
-                return Verdict::wrong(format!(
-                    "That counts numbers ({n} × {}); each is {} bytes.",
-                    numbers / n,
-                    bytes / (numbers / n)
-                ));
+            if let Some(v) = mistake_made(&[g], &mistakes, same_count, &format!("n = {n}")) {
+                return v;
             }
-            if is(g, n * other) {
-                return Verdict::wrong(format!(
-                    "That is in {other_precision}; these are {precision}."
-                ));
-            }
-            if k == 0 && is(g, n * forms()[1].bytes[usize::from(f64s)] as u64) {
-                return Verdict::wrong(
-                    "That is the matrix's size: Euler angles keep three numbers, and their matrix \
-                     is built when it is needed, not kept.",
-                );
-            }
-            Verdict::wrong(format!("Not {}: {n} orientations of {bytes} bytes.", g))
+            Verdict::wrong(format!(
+                "Not {}: {n} orientations of {bytes} bytes.",
+                crate::widgets::fmt(g)
+            ))
         }),
         ghost: None,
         summary: format!("form={k} n={n} precision={precision}"),
@@ -129,6 +161,23 @@ fn many_points(rng: &mut Rng) -> Exercise {
     let per = forms()[1].rotate_vector.mul;
     let want = build + n * per;
     let name = form.name;
+    let mistakes = [
+        slip(
+            "leaving out building M",
+            n * per,
+            format!("That leaves out building M once: + {build} ×."),
+        ),
+        slip(
+            "building M for every point",
+            n * (build + per),
+            "That builds M for every point: it is built once.",
+        ),
+        slip(
+            "one point",
+            build + per,
+            format!("That is one point: there are {n}."),
+        ),
+    ];
     Exercise {
         question: format!(
             "{n} points are turned by one rotation kept as {}. Its matrix M is built once, then \
@@ -151,17 +200,12 @@ fn many_points(rng: &mut Rng) -> Exercise {
             if is(g, want) {
                 return Verdict::right(format!("{build} + {n} × {per} = {want} ×."));
             }
-            if is(g, n * per) {
-                return Verdict::wrong(format!("That leaves out building M once: + {build} ×."));
-            }
-            if is(g, n * (build + per)) {
-                return Verdict::wrong("That builds M for every point: it is built once.");
-            }
-            if is(g, build + per) {
-                return Verdict::wrong(format!("That is one point: there are {n}."));
+            if let Some(v) = mistake_made(&[g], &mistakes, same_count, &format!("n = {n}")) {
+                return v;
             }
             Verdict::wrong(format!(
-                "Not {g}: once {build}, then {per} for each of {n} points."
+                "Not {}: once {build}, then {per} for each of {n} points.",
+                crate::widgets::fmt(g)
             ))
         }),
         ghost: None,
@@ -181,6 +225,22 @@ fn many_turns(rng: &mut Rng) -> Exercise {
     let per = form.compose.mul;
     let want = (turns - 1) * per;
     let name = form.name;
+    let mut mistakes = vec![slip(
+        "K products",
+        turns * per,
+        format!(
+            "That is {turns} products: {turns} rotations take {} (each joins two into one).",
+            turns - 1
+        ),
+    )];
+    // At K = 2 one product is the answer, not a slip.
+    if turns > 2 {
+        mistakes.push(slip(
+            "one product",
+            per,
+            format!("That is one product: {turns} rotations take {}.", turns - 1),
+        ));
+    }
     Exercise {
         question: format!(
             "{turns} rotations R₁ … R_K (K = {turns}), each kept as {}, are multiplied \
@@ -204,13 +264,14 @@ fn many_turns(rng: &mut Rng) -> Exercise {
             if is(g, want) {
                 return Verdict::right(format!("{} × {per} = {want} ×.", turns - 1));
             }
-            if is(g, turns * per) {
-                return Verdict::wrong(format!(
-                    "That is {turns} products: {turns} rotations take {} (each joins two into one).",
-                    turns - 1
-                ));
+            if let Some(v) = mistake_made(&[g], &mistakes, same_count, &format!("K = {turns}")) {
+                return v;
             }
-            Verdict::wrong(format!("Not {g}: {} products of {per} ×.", turns - 1))
+            Verdict::wrong(format!(
+                "Not {}: {} products of {per} ×.",
+                crate::widgets::fmt(g),
+                turns - 1
+            ))
         }),
         ghost: None,
         summary: format!("form={k} turns={turns}"),

@@ -50,6 +50,31 @@ fn is_pair(g: &[f64], mul: u64, add: u64) -> bool {
     g.len() == 2 && is(g[0], mul) && is(g[1], add)
 }
 
+/// Typed counts and a mistake's counts are the same: whole numbers, entry by entry.
+fn same_counts(g: &[f64], m: &[f64]) -> bool {
+    g.len() == m.len() && g.iter().zip(m).all(|(x, y)| (x - y).abs() < 0.01)
+}
+
+/// A mistake whose answer is a count of × and +.
+fn slip(name: &'static str, (mul, add): (u64, u64), message: impl Into<String>) -> Mistake {
+    Mistake {
+        name,
+        answer: vec![mul as f64, add as f64],
+        message: message.into(),
+    }
+}
+
+/// A mistake whose answer is one whole number.
+fn slip_one(name: &'static str, n: u64, message: impl Into<String>) -> Mistake {
+    Mistake {
+        name,
+        answer: vec![n as f64],
+        message: message.into(),
+    }
+}
+
+const SWAPPED: &str = "The two counts are swapped: × first, then +.";
+
 // ---------------------------------------------------------------------------------------------
 // 1. Count per point
 
@@ -111,6 +136,52 @@ fn per_point(rng: &mut Rng) -> Exercise {
             "optimized",
         ),
     };
+    // What each known slip counts for this method: where two count the same, both are named.
+    let mut mistakes = vec![slip("swapping the counts", (c.add, c.mul), SWAPPED)];
+    match method {
+        0 => mistakes.extend([
+            slip(
+                "counting building M",
+                (mv.mul + to_m.mul, mv.add + to_m.add),
+                format!(
+                    "That counts building M from q too ({} ×, {} +): it is paid once for all the \
+                     points, so it is not part of rotating one more point.",
+                    to_m.mul, to_m.add
+                ),
+            ),
+            slip(
+                "three additions a row",
+                (mv.mul, mv.mul),
+                "A row of M dotted with v adds three products: that is 2 additions, not 3.",
+            ),
+        ]),
+        1 => mistakes.extend([
+            slip(
+                "one Hamilton product",
+                (hamilton.mul, hamilton.add),
+                "That is one Hamilton product: q p q* takes two, (q p) then (q p) q*.",
+            ),
+            slip(
+                "p's zero part left out",
+                (hamilton.mul + 12, hamilton.add + 8),
+                "That leaves out p's zero real part in q p; the question counts it like any \
+                 other part: two full Hamilton products.",
+            ),
+        ]),
+        _ => mistakes.extend([
+            slip(
+                "q p q* done literally",
+                (lit.mul, lit.add),
+                "That is q p q* done literally, two Hamilton products: the optimized formula \
+                 is cheaper.",
+            ),
+            slip(
+                "the doubling left out",
+                (c.mul.saturating_sub(3), c.add),
+                "Doubling u×v is 3 more multiplications (one per entry).",
+            ),
+        ]),
+    }
     Exercise {
         question: question.to_owned(),
         given: vec![],
@@ -142,34 +213,8 @@ fn per_point(rng: &mut Rng) -> Exercise {
                     c.add
                 ));
             }
-            if is_pair(g, c.add, c.mul) {
-                return Verdict::wrong("The two counts are swapped: × first, then +.");
-            }
-            match method {
-                0 if is_pair(g, mv.mul + to_m.mul, mv.add + to_m.add) => {
-                    return Verdict::wrong(format!(
-                        "That counts building M from q too ({} ×, {} +): it is paid once for all \
-                         the points, so it is not part of rotating one more point.",
-                        to_m.mul, to_m.add
-                    ));
-                }
-                1 if is_pair(g, hamilton.mul, hamilton.add) => {
-                    return Verdict::wrong(
-                        "That is one Hamilton product: q p q* takes two, (q p) then (q p) q*.",
-                    );
-                }
-                2 if is_pair(g, lit.mul, lit.add) => {
-                    return Verdict::wrong(
-                        "That is q p q* done literally, two Hamilton products: the optimized \
-                         formula is cheaper.",
-                    );
-                }
-                2 if is_pair(g, c.mul.saturating_sub(3), c.add) => {
-                    return Verdict::wrong(
-                        "Doubling u×v is 3 more multiplications (one per entry).",
-                    );
-                }
-                _ => {}
+            if let Some(v) = mistake_made(g, &mistakes, same_counts, "this count") {
+                return v;
             }
             let off = |what: &str, got: f64, want: u64| {
                 if is(got, want) {
@@ -277,34 +322,39 @@ fn through_a_chain(rng: &mut Rng) -> Exercise {
         MatricesComposed => (mm, mv),
         _ => (qq, opt),
     };
-    let mistakes: Vec<((u64, u64), String)> = if composed {
-        vec![
-            (
+    let mut mistakes = vec![slip("swapping the counts", (right.1, right.0), SWAPPED)];
+    if composed {
+        mistakes.extend([
+            slip(
+                "k products",
                 plus(times(product, k), times(apply, 1)),
                 format!(
                     "That counts k = {k} products: k rotations need k − 1 = {} to compose.",
                     k - 1
                 ),
             ),
-            (
+            slip(
+                "leaving the point out",
                 times(product, k - 1),
-                "That composes the chain but does not apply it to the point: one more \
-                 rotation of v."
-                    .to_owned(),
+                "That composes the chain but does not apply it to the point: one more rotation \
+                 of v.",
             ),
-        ]
+        ]);
     } else {
         let per = match chain {
             MatricesInTurn => mv,
             LiteralInTurn => lit,
             _ => opt,
         };
-        let mut m = vec![(
+        mistakes.push(slip(
+            "one rotation",
             times(per, 1),
             format!("That is one rotation: the point goes through k = {k}."),
-        )];
+        ));
+        // At k = 2, k − 1 rotations is one rotation: the same slip, said once.
         if k > 2 {
-            m.push((
+            mistakes.push(slip(
+                "k − 1 rotations",
                 times(per, k - 1),
                 format!(
                     "That is k − 1 = {} rotations: each of the k = {k} is applied.",
@@ -312,8 +362,7 @@ fn through_a_chain(rng: &mut Rng) -> Exercise {
                 ),
             ));
         }
-        m
-    };
+    }
     Exercise {
         question: format!(
             "One point v goes through k = {k} rotations, one after the other, kept {how}. How \
@@ -340,13 +389,8 @@ fn through_a_chain(rng: &mut Rng) -> Exercise {
                     doubled_by_adding.0, doubled_by_adding.1
                 ));
             }
-            if is_pair(g, right.1, right.0) {
-                return Verdict::wrong("The two counts are swapped: × first, then +.");
-            }
-            for ((mul, add), why) in &mistakes {
-                if is_pair(g, *mul, *add) {
-                    return Verdict::wrong(why.clone());
-                }
+            if let Some(v) = mistake_made(g, &mistakes, same_counts, &format!("k = {k}")) {
+                return v;
             }
             Verdict::wrong(format!(
                 "Not {}: count one step of each sort, then how many the chain needs.",
@@ -383,6 +427,35 @@ fn n_points(rng: &mut Rng) -> Exercise {
     let to_m = counts(TO_MATRIX);
     let a = n * opt.mul;
     let b = to_m.mul + n * mv.mul;
+    // What each known slip gives in each part; where two give the same number, both are named.
+    let quaternion_slips = [
+        slip_one(
+            "q p q* done literally",
+            n * lit.mul,
+            format!(
+                "(a) is q p q* done literally ({} × per point); the optimized formula takes {}.",
+                lit.mul, opt.mul
+            ),
+        ),
+        slip_one("one point", opt.mul, "(a) is one point: multiply by N."),
+    ];
+    let matrix_slips = [
+        slip_one(
+            "leaving out building M",
+            n * mv.mul,
+            format!("(b) leaves out building M once: + {} ×.", to_m.mul),
+        ),
+        slip_one(
+            "building M for every point",
+            n * (mv.mul + to_m.mul),
+            "(b) builds M for every point: it is built once.",
+        ),
+        slip_one(
+            "one point",
+            to_m.mul + mv.mul,
+            "(b) is one point: M is built once, then M v for each of the N.",
+        ),
+    ];
     Exercise {
         question: format!(
             "Rotate N = {n} points by the same rotation, kept as a unit quaternion q. How many \
@@ -427,29 +500,27 @@ fn n_points(rng: &mut Rng) -> Exercise {
                     a.saturating_sub(b)
                 ));
             }
-            let mut why = Vec::new();
-            if is(ga, a) {
-                why.push("(a) is right".to_owned());
-            } else if is(ga, n * lit.mul) {
-                why.push(format!(
-                    "(a) is q p q* done literally ({} × per point); the optimized formula takes {}",
-                    lit.mul, opt.mul
-                ));
-            } else if is(ga, opt.mul) {
-                why.push("(a) is one point: multiply by N".to_owned());
-            } else {
-                why.push(format!("(a) is off by {}", (ga - a as f64).abs()));
+            if is(ga, b) && is(gb, a) {
+                return Verdict::wrong("(a) and (b) are swapped: (a) is the quaternion route.");
             }
-            if is(gb, b) {
-                why.push("(b) is right".to_owned());
-            } else if is(gb, n * mv.mul) {
-                why.push(format!("(b) leaves out building M once: + {} ×", to_m.mul));
-            } else if is(gb, n * (mv.mul + to_m.mul)) {
-                why.push("(b) builds M for every point: it is built once".to_owned());
-            } else {
-                why.push(format!("(b) is off by {}", (gb - b as f64).abs()));
-            }
-            Verdict::wrong(format!("{}.", why.join("; ")))
+            let at = format!("N = {n}");
+            let part = |g: f64, want: u64, mistakes: &[Mistake], name: &str| {
+                if is(g, want) {
+                    format!("{name} is right.")
+                } else if let Some(v) = mistake_made(&[g], mistakes, same_counts, &at) {
+                    v.message
+                } else {
+                    format!(
+                        "{name} is off by {}.",
+                        crate::widgets::fmt((g - want as f64).abs())
+                    )
+                }
+            };
+            let why = [
+                part(ga, a, &quaternion_slips, "(a)"),
+                part(gb, b, &matrix_slips, "(b)"),
+            ];
+            Verdict::wrong(why.join(" "))
         }),
         ghost: None,
         summary: format!("n={n}"),
@@ -471,12 +542,15 @@ fn break_even(rng: &mut Rng) -> Exercise {
     } else {
         TO_MATRIX
     });
-    let of = |c: OpCounts| match (prices, measure) {
-        (Some((w, a)), _) => w * c.mul + a * c.add,
-        (None, 0) => c.mul + c.add,
-        (None, 1) => c.mul,
-        (None, _) => c.add,
+    // What an operation costs: w per multiplication, a per addition.
+    let weights = match (prices, measure) {
+        (Some(wa), _) => wa,
+        (None, 0) => (1, 1),
+        (None, 1) => (1, 0),
+        (None, _) => (0, 1),
     };
+    let priced = |c: OpCounts, (w, a): (u64, u64)| w * c.mul + a * c.add;
+    let of = |c: OpCounts| priced(c, weights);
     let (q, m, k) = (of(opt), of(mv), of(conv));
     let (measure_text, measure_name) = match (prices, measure) {
         (Some((w, a)), _) => (
@@ -500,6 +574,90 @@ fn break_even(rng: &mut Rng) -> Exercise {
     let answer = k / gain + 1;
     let ties = k % gain == 0;
     let cost_of = |counts: OpCounts| format!("{} ×, {} +", counts.mul, counts.add);
+    // The smallest N for conversion k, quaternion q and matrix m per point (none if the matrix
+    // route never pays).
+    let smallest = |k: u64, q: u64, m: u64| (q > m).then(|| k / (q - m) + 1);
+    // What each known slip gives: where two give the same N, both are named.
+    let mut mistakes = Vec::new();
+    let mut push = |name, n: Option<u64>, message: String| {
+        if let Some(n) = n {
+            mistakes.push(slip_one(name, n, message));
+        }
+    };
+    push(
+        if ties { "the tie" } else { "rounding down" },
+        answer.checked_sub(1).filter(|n| *n > 0),
+        if ties {
+            format!(
+                "At N = {} the two routes cost the same ({}): fewer needs one more point.",
+                answer - 1,
+                (answer - 1) * q
+            )
+        } else {
+            format!(
+                "N must be a whole number above {k}/{} = {}: round up.",
+                q.saturating_sub(m),
+                crate::widgets::fmt(k as f64 / gain as f64)
+            )
+        },
+    );
+    push(
+        "building M for free",
+        Some(1),
+        format!("N = 1 would be right if building M were free; it costs {k} once."),
+    );
+    push(
+        "leaving out M v",
+        smallest(k, q, 0),
+        format!(
+            "That weighs building M against the quaternion route alone: the matrix route pays M v \
+             ({m}) for every point as well."
+        ),
+    );
+    let other_conv = counts(if factored {
+        TO_MATRIX
+    } else {
+        TO_MATRIX_FACTORED
+    });
+    push(
+        "the other conversion",
+        smallest(of(other_conv), q, m),
+        format!(
+            "That builds M {} ({}); here it is built {conv_text} ({}).",
+            if factored {
+                "in the §3.4 unit form"
+            } else {
+                "in the factored form, 2x, 2y, 2z first"
+            },
+            cost_of(other_conv),
+            cost_of(conv)
+        ),
+    );
+    let measures: [((u64, u64), &str, &'static str); 3] = [
+        ((1, 1), "every operation as one", "counting both"),
+        ((1, 0), "multiplications only", "counting × only"),
+        ((0, 1), "additions only", "counting + only"),
+    ];
+    for (w, text, name) in measures.into_iter().filter(|(w, ..)| *w != weights) {
+        push(
+            name,
+            smallest(priced(conv, w), priced(opt, w), priced(mv, w)),
+            format!("That counts {text}; the question counts {measure_text}."),
+        );
+    }
+    if let Some((w, a)) = prices.filter(|(w, a)| w != a) {
+        push(
+            "swapping the prices",
+            smallest(
+                priced(conv, (a, w)),
+                priced(opt, (a, w)),
+                priced(mv, (a, w)),
+            ),
+            format!(
+                "That prices a multiplication at {a} and an addition at {w}: the other way round."
+            ),
+        );
+    }
     Exercise {
         question: format!(
             "N points, one rotation kept as a unit quaternion: rotate each with the optimized \
@@ -552,25 +710,8 @@ fn break_even(rng: &mut Rng) -> Exercise {
             if (g - g.round()).abs() > 0.01 || g < 0.5 {
                 return Verdict::wrong("N is a whole number of points, at least 1.");
             }
-            if is(g, answer - 1) && answer > 1 {
-                let n = answer - 1;
-                return Verdict::wrong(if ties {
-                    format!(
-                        "At N = {n} the two routes cost the same ({}): fewer needs one more point.",
-                        quat_route(n)
-                    )
-                } else {
-                    format!(
-                        "N must be a whole number above {k}/{} = {}: round up.",
-                        q.saturating_sub(m),
-                        crate::widgets::fmt(k as f64 / gain as f64)
-                    )
-                });
-            }
-            if is(g, 1) {
-                return Verdict::wrong(format!(
-                    "N = 1 would be right if building M were free; it costs {k} once."
-                ));
+            if let Some(v) = mistake_made(&[g], &mistakes, same_counts, "these counts") {
+                return v;
             }
             let n = g.round() as u64;
             if n < answer {

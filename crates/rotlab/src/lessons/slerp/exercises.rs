@@ -53,6 +53,42 @@ fn midpoint(rng: &mut Rng) -> Exercise {
     let mid = slerp(Quat::IDENTITY, qb, t, Arc::Shortest);
     let want = t * theta;
     let tol = 0.5;
+    // What each slip gives, by hand; where two give the same angle, both are named.
+    let slip = |name, answer: f64, message: String| Mistake {
+        name,
+        answer: vec![answer],
+        message,
+    };
+    let mistakes = [
+        slip(
+            "q_b's whole turn",
+            theta,
+            format!(
+                "That is q_b's whole turn θ = {theta}°: at t = {t_text} slerp has gone t of the \
+                 way."
+            ),
+        ),
+        slip(
+            "the half angle",
+            want / 2.0,
+            format!(
+                "That is t·θ/2: acos(w) = {} is already half of q_b's turn, so θ = 2 acos(w) = \
+                 {theta}°.",
+                deg(theta / 2.0)
+            ),
+        ),
+        slip(
+            "what is left to turn",
+            (1.0 - t) * theta,
+            "That is (1 − t)·θ, what is left to turn: slerp at t = 0 is q_a, at t = 1 q_b."
+                .to_owned(),
+        ),
+        slip(
+            "the other way round",
+            -want,
+            "The right size, but the other way round: slerp turns towards q_b.".to_owned(),
+        ),
+    ];
     Exercise {
         question: format!(
             "q_a = 1 (no turn) and q_b below, a turn about one axis. slerp(q_a, q_b, t) at \
@@ -95,44 +131,11 @@ fn midpoint(rng: &mut Rng) -> Exercise {
                     deg(want)
                 ));
             }
-            // What each slip gives, by hand; where two give the same angle, both are named.
-            let mistakes = [
-                (
-                    theta,
-                    format!(
-                        "that is q_b's whole turn θ = {theta}°: at t = {t_text} slerp has gone \
-                         t of the way"
-                    ),
-                ),
-                (
-                    want / 2.0,
-                    format!(
-                        "that is t·θ/2: acos(w) = {} is already half of q_b's turn, so θ = \
-                         2 acos(w) = {theta}°",
-                        deg(theta / 2.0)
-                    ),
-                ),
-                (
-                    (1.0 - t) * theta,
-                    "that is (1 − t)·θ, what is left to turn: slerp at t = 0 is q_a, at t = 1 \
-                     q_b"
-                    .to_owned(),
-                ),
-                (
-                    -want,
-                    "the right size, but the other way round: slerp turns towards q_b".to_owned(),
-                ),
-            ];
-            let named: Vec<&str> = mistakes
-                .iter()
-                .filter(|(angle, _)| near(*angle) && wrap_deg(angle - want).abs() > tol)
-                .map(|(_, why)| why.as_str())
-                .collect();
-            if !named.is_empty() {
-                let mut text = named.join("; or ");
-                text[..1].make_ascii_uppercase();
-                return Verdict::wrong(format!("{text}."));
+            let same = |a: &[f64], b: &[f64]| wrap_deg(a[0] - b[0]).abs() <= tol;
+            if let Some(v) = mistake_made(&[g], &mistakes, same, &format!("θ = {theta}°")) {
+                return v;
             }
+            // Radians are checked as degrees: 0.5 in radians would be 29°.
             if wrap_deg(g.to_degrees() - want).abs() <= tol {
                 return Verdict::wrong(format!(
                     "{} rad is {}: the answer is in degrees.",

@@ -49,6 +49,21 @@ fn arcball_angle(rng: &mut Rng) -> Exercise {
             turn,
         )
     };
+    // What each known slip gives: where two give the same angle, both are named.
+    let mistakes = [
+        Mistake {
+            name: "the turn as the arc",
+            answer: vec![same],
+            message: "The Arcball turns by twice the arc: p₁ p₀* has real part cos φ, the half \
+                      angle of a turn by 2φ."
+                .to_owned(),
+        },
+        Mistake {
+            name: "halving for doubling",
+            answer: vec![half],
+            message: "The other way round: the turn is twice the arc, not half.".to_owned(),
+        },
+    ];
     Exercise {
         question,
         given: vec![],
@@ -84,20 +99,35 @@ fn arcball_angle(rng: &mut Rng) -> Exercise {
                     360.0 - turn
                 ));
             }
-            if near(same) {
-                return Verdict::wrong(
-                    "The Arcball turns by twice the arc: p₁ p₀* has real part cos φ, the half \
-                     angle of a turn by 2φ.",
-                );
+            if let Some(v) = mistake_made(&[g], &mistakes, same_angle, &format!("an arc of {arc}°"))
+            {
+                return v;
             }
-            if near(half) {
-                return Verdict::wrong("The other way round: the turn is twice the arc, not half.");
+            // Radians are checked as degrees: 0.5 in radians would be 29°.
+            if (g.to_degrees() - want).abs() <= 0.5 {
+                return Verdict::wrong(format!(
+                    "That is {}° in radians: the answer is in degrees.",
+                    crate::widgets::fmt(want)
+                ));
             }
-            Verdict::wrong(format!("Not {g}°: the turn is twice the arc."))
+            Verdict::wrong(format!(
+                "Not {}°: the turn is twice the arc.",
+                crate::widgets::fmt(g)
+            ))
         }),
         ghost: None,
         summary: format!("ask={} arc={arc}", if from_arc { "turn" } else { "arc" }),
     }
+}
+
+/// A typed angle and a mistake's angle agree to 0.5°.
+fn same_angle(g: &[f64], m: &[f64]) -> bool {
+    g.len() == 1 && m.len() == 1 && (g[0] - m[0]).abs() <= 0.5
+}
+
+/// A typed part and a mistake's part agree to 0.005.
+fn same_part(g: &[f64], m: &[f64]) -> bool {
+    g.len() == 1 && m.len() == 1 && (g[0] - m[0]).abs() <= 0.005
 }
 
 fn quaternion_slider(rng: &mut Rng) -> Exercise {
@@ -137,6 +167,37 @@ fn quaternion_slider(rng: &mut Rng) -> Exercise {
     let unscaled = q0[asked];
     let squared = q0[asked] * scale * scale;
     let (moved, other) = (names[i], names[asked]);
+    // All four divided by the new length, the moved one too: it no longer has its value.
+    let mut all_four = q0;
+    all_four[i] = value;
+    let len = all_four.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let normalized = all_four[asked] / len;
+    let mistakes = [
+        Mistake {
+            name: "leaving it as it was",
+            answer: vec![unscaled],
+            message: format!(
+                "{other} cannot stay as it was: with {moved} moved, |q| would no longer be 1."
+            ),
+        },
+        Mistake {
+            name: "scaling by the ratio of the squares",
+            answer: vec![squared],
+            message: "That scales by the ratio of the squares; the components scale by its \
+                      square root."
+                .to_owned(),
+        },
+        Mistake {
+            name: "normalizing all four",
+            answer: vec![normalized],
+            message: format!(
+                "That divides all four by the new length, {moved} too, and {moved} would then \
+                 no longer be {}: the page keeps {moved} where you put it and scales only the \
+                 other three.",
+                crate::widgets::fmt(value)
+            ),
+        },
+    ];
     Exercise {
         question: format!(
             "The quaternion sliders hold q = ({}) as w, x, y, z. You move the {moved} slider to \
@@ -179,16 +240,8 @@ fn quaternion_slider(rng: &mut Rng) -> Exercise {
             if (g - want).abs() <= 0.005 {
                 return Verdict::right(format!("{other} = {}: |q| stays 1.", list(&[want])));
             }
-            if (g - unscaled).abs() <= 0.005 && (want - unscaled).abs() > 0.005 {
-                return Verdict::wrong(format!(
-                    "{other} cannot stay as it was: with {moved} moved, |q| would no longer be 1."
-                ));
-            }
-            if (g - squared).abs() <= 0.005 && (want - squared).abs() > 0.005 {
-                return Verdict::wrong(
-                    "That scales by the ratio of the squares; the components scale by its square \
-                     root.",
-                );
+            if let Some(v) = mistake_made(&[g], &mistakes, same_part, "these values") {
+                return v;
             }
             Verdict::wrong(format!(
                 "Not {}: scale {other} by {}.",
