@@ -6,7 +6,7 @@ use crate::common::*;
 use egui_kittest::kittest::Queryable;
 use rotlab::practice::{
     euler_slip_made, parse_exact, parse_numbers, read_answers, wrap_deg, wrong_angles, wrong_cells,
-    wrong_entries, Answer, EulerSlip, Input,
+    wrong_entries, Answer, EulerSlip, Given, Input,
 };
 
 /// `key=value` from an exercise's summary.
@@ -197,6 +197,68 @@ fn euler_slips_read_as_worked_by_hand_and_coinciding_ones_are_named() {
     ] {
         assert_eq!(wrong_angles(&typed, &right, 2.0, names), want, "{typed:?}");
     }
+}
+
+/// A matrix the solution calls "the mirror in the line at φ°" keeps that line's direction
+/// (cos φ, sin φ) and turns its normal round, worked with glam's own products.
+#[test]
+fn a_mirror_in_the_line_at_phi_is_that_mirror() {
+    let k = kinds("rotation-2d");
+    let mut seen = [0; 4];
+    let mut shears = std::collections::BTreeSet::new();
+    for (kind, n) in [1, 3]
+        .into_iter()
+        .flat_map(|kind| (0..200).map(move |n| (kind, n)))
+    {
+        let ex = k[kind].exercise("rotation-2d", kind, n);
+        let said = ex.solution.join(" ");
+        // The drag kind's later exercises shear along either axis, by any quarter.
+        if kind == 1 && n >= 20 {
+            if let Some(at) = said.split("a shear along ").nth(1) {
+                // The solution's last sentence: "That M is a shear along y by −0.75."
+                let at = at.trim_end_matches('.');
+                let by: f64 = at[5..].replace('−', "-").parse().unwrap();
+                assert!(
+                    by != 0.0 && by.abs() <= 1.0 && (by * 4.0).fract() == 0.0,
+                    "{}: a shear by {by}, not a quarter in −1..1",
+                    ex.summary
+                );
+                shears.insert(at.to_owned());
+            }
+        }
+        let Some(at) = said.split("the mirror in the line at ").nth(1) else {
+            continue;
+        };
+        let phi: f64 = at.split('°').next().unwrap().parse().unwrap();
+        // The drag kind's mirrors lie at multiples of 15° (its tips snap to 0.05).
+        assert!(
+            kind != 1 || (phi % 15.0 == 0.0 && (0.0..180.0).contains(&phi)),
+            "{}: a mirror at {phi}°",
+            ex.summary
+        );
+        let Some(Given::Matrix2(m)) = ex.given.first() else {
+            panic!("{}: shows no matrix", ex.summary)
+        };
+        let m = glam::DMat2::from_cols_array(&[m.get(0, 0), m.get(1, 0), m.get(0, 1), m.get(1, 1)]);
+        let (s, c) = phi.to_radians().sin_cos();
+        let (along, normal) = (glam::DVec2::new(c, s), glam::DVec2::new(-s, c));
+        assert!(
+            (m * along).abs_diff_eq(along, 1e-12) && (m * normal).abs_diff_eq(-normal, 1e-12),
+            "{}: {m} is not the mirror in the line at {phi}°",
+            ex.summary
+        );
+        seen[kind] += 1;
+    }
+    assert!(
+        seen[1] >= 10 && seen[3] >= 10,
+        "mirrors in a line: {seen:?}"
+    );
+    assert!(
+        shears.iter().any(|s| s.starts_with("x by"))
+            && shears.iter().any(|s| s.starts_with("y by"))
+            && shears.len() >= 8,
+        "later shears: {shears:?}"
+    );
 }
 
 /// A choice reads as the index of an option that exists: 0 to n − 1 of n, nothing past it.
@@ -405,6 +467,19 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
         let snapped =
             glam::DMat2::from_cols_array(&[snap(m[0]), snap(m[1]), snap(m[2]), snap(m[3])]);
         assert!((ex.check)(&[dragged(snapped)]).correct, "{}", ex.summary);
+        // One tip right is not both: each half alone is refused, and named.
+        let off = glam::DVec2::new(0.3, -0.2);
+        let half_x = glam::DMat2::from_cols(snapped.x_axis, snapped.y_axis + off);
+        let half_y = glam::DMat2::from_cols(snapped.x_axis + off, snapped.y_axis);
+        for (half, says) in [(half_x, "x is right"), (half_y, "y is right")] {
+            let v = (ex.check)(&[dragged(half)]);
+            assert!(
+                !v.correct && v.message.contains(says),
+                "{}: {}",
+                ex.summary,
+                v.message
+            );
+        }
         if (cols - cols.transpose()).abs_diff_eq(glam::DMat2::ZERO, 0.1) {
             // symmetric: rows and columns agree
         } else {
@@ -420,6 +495,9 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
             "{}",
             ex.summary
         );
+        let wrong = m.y_axis + glam::DVec2::new(0.5, 0.5);
+        let v = (ex.check)(&[col(m.x_axis), col(wrong)]);
+        assert!(!v.correct, "{}: half a matrix accepted", ex.summary);
         let t = m.transpose();
         if (m.x_axis - t.x_axis).length() > 0.01 {
             let rows = (ex.check)(&[col(t.x_axis), col(t.y_axis)]);
@@ -445,13 +523,24 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
         "only {} different angles in 60",
         angles.len()
     );
+    let mut nice_seen = std::collections::BTreeSet::new();
     for n in 0..20 {
         let theta = num(&k[0].exercise("rotation-2d", 0, n).summary, "theta") as i64;
         assert!(
             nice.contains(&theta),
             "exercise {n} turns by {theta}°, not a nice angle"
         );
+        // The kinds that turn by one angle draw every hand-worked one among their first.
+        for kind in [0, 2, 4, 5] {
+            nice_seen
+                .insert(num(&k[kind].exercise("rotation-2d", kind, n).summary, "theta") as i64);
+        }
     }
+    assert_eq!(
+        nice_seen,
+        nice.into_iter().collect(),
+        "the first exercises' angles"
+    );
     // rotation, reflection or shear: the kind generated is the choice that is right
     for n in 0..30 {
         let ex = k[3].exercise("rotation-2d", 3, n);
