@@ -251,3 +251,29 @@ pub fn kinds(id: &str) -> &'static [rotlab::practice::Kind] {
         .unwrap_or_else(|| panic!("no lesson called {id}"))
         .kinds()
 }
+
+/// A quaternion as the page writes it, `w + xi − yj + (√2/2)k`, read back term by term.
+pub fn quat_from_text(text: &str) -> glam::DQuat {
+    let mut q = [0.0; 4];
+    let spaced = text.replace(" − ", " + −");
+    for term in spaced.split(" + ") {
+        let term = term.trim();
+        let (slot, number) = match term.chars().last() {
+            Some('i') => (1, &term[..term.len() - 1]),
+            Some('j') => (2, &term[..term.len() - 1]),
+            Some('k') => (3, &term[..term.len() - 1]),
+            _ => (0, term),
+        };
+        let (sign, number) = match number.strip_prefix('−') {
+            Some(rest) => (-1.0, rest),
+            None => (1.0, number),
+        };
+        let number = number.trim_start_matches('(').trim_end_matches(')');
+        q[slot] = sign
+            * match number {
+                "" => 1.0,
+                n => rotlab::practice::parse_exact(n).unwrap_or_else(|e| panic!("{text}: {e}")),
+            };
+    }
+    glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0])
+}

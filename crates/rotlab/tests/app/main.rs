@@ -15,6 +15,7 @@ mod parallel_dom;
 mod practice;
 mod practice_matrices;
 mod practice_quaternions;
+mod practice_shown;
 mod random_input;
 mod readme;
 mod snapshots;

@@ -120,7 +120,7 @@ fn assert_refused(ex: &Exercise, answers: &[Answer], phrase: &str) {
 // ---------------------------------------------------------------------------------------------
 // glam, on its own
 
-fn unit(letter: char) -> DVec3 {
+pub(crate) fn unit(letter: char) -> DVec3 {
     match letter {
         'x' | 'X' => DVec3::X,
         'y' | 'Y' => DVec3::Y,
@@ -128,7 +128,7 @@ fn unit(letter: char) -> DVec3 {
     }
 }
 
-fn glam_rot_axis(letter: char, deg: f64) -> DMat3 {
+pub(crate) fn glam_rot_axis(letter: char, deg: f64) -> DMat3 {
     let t = deg.to_radians();
     match letter {
         'x' | 'X' => DMat3::from_rotation_x(t),
@@ -169,20 +169,20 @@ fn euler_rot(order: &str, intrinsic: bool) -> EulerRot {
     }
 }
 
-fn glam_quat(order: &str, intrinsic: bool, deg: &[f64]) -> DQuat {
+pub(crate) fn glam_quat(order: &str, intrinsic: bool, deg: &[f64]) -> DQuat {
     let [a, b, c] = [deg[0], deg[1], deg[2]].map(f64::to_radians);
     DQuat::from_euler(euler_rot(order, intrinsic), a, b, c)
 }
 
 /// The angles (degrees) glam reads from `q` for an order.
-fn glam_angles(q: DQuat, order: &str, intrinsic: bool) -> [f64; 3] {
+pub(crate) fn glam_angles(q: DQuat, order: &str, intrinsic: bool) -> [f64; 3] {
     let (a, b, c) = q.to_euler(euler_rot(order, intrinsic));
     [a, b, c].map(f64::to_degrees)
 }
 
 /// The angle between two rotations in degrees: that of a^-1 b, by atan2 (acos loses the
 /// small angles).
-fn off_deg(a: DQuat, b: DQuat) -> f64 {
+pub(crate) fn off_deg(a: DQuat, b: DQuat) -> f64 {
     let r = a.conjugate() * b;
     (2.0 * r.xyz().length().atan2(r.w.abs())).to_degrees()
 }

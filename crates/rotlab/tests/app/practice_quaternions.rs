@@ -5,7 +5,7 @@
 
 use std::collections::HashMap;
 
-use crate::common::kinds;
+use crate::common::{kinds, quat_from_text};
 use glam::{DQuat, DVec3, EulerRot};
 use rotlab::practice::{Answer, Exercise, Input, Kind, Verdict};
 
@@ -59,32 +59,6 @@ fn check(ex: &Exercise, answers: &[Answer]) -> Verdict {
 
 fn numbers(v: Vec<f64>) -> Answer {
     Answer::Numbers(v)
-}
-
-/// A quaternion as the page writes it, `w + xi − yj + (√2/2)k`, read back term by term.
-fn quat_from_text(text: &str) -> DQuat {
-    let mut q = [0.0; 4];
-    let spaced = text.replace(" − ", " + −");
-    for term in spaced.split(" + ") {
-        let term = term.trim();
-        let (slot, number) = match term.chars().last() {
-            Some('i') => (1, &term[..term.len() - 1]),
-            Some('j') => (2, &term[..term.len() - 1]),
-            Some('k') => (3, &term[..term.len() - 1]),
-            _ => (0, term),
-        };
-        let (sign, number) = match number.strip_prefix('−') {
-            Some(rest) => (-1.0, rest),
-            None => (1.0, number),
-        };
-        let number = number.trim_start_matches('(').trim_end_matches(')');
-        q[slot] = sign
-            * match number {
-                "" => 1.0,
-                n => rotlab::practice::parse_exact(n).unwrap_or_else(|e| panic!("{text}: {e}")),
-            };
-    }
-    DQuat::from_xyzw(q[1], q[2], q[3], q[0])
 }
 
 /// The index of the choice whose text is `text`.
@@ -867,9 +841,17 @@ fn slerp_which_method() {
 #[test]
 fn slerp_short_or_long() {
     each("slerp", "short or long", |ex, p| {
+        // What is shown, not the summary: a q_b shown as q_b* would change the sign.
         let (qa, qb) = (
-            quat(&nums(&p["qa"])).normalize(),
-            quat(&nums(&p["qb"])).normalize(),
+            shown_quat(ex, "q_a").normalize(),
+            shown_quat(ex, "q_b").normalize(),
+        );
+        let summary = (quat(&nums(&p["qa"])), quat(&nums(&p["qb"])));
+        assert!(
+            summary.0.normalize().abs_diff_eq(qa, 1e-9)
+                && summary.1.normalize().abs_diff_eq(qb, 1e-9),
+            "{}: shows its q_a and q_b",
+            ex.summary
         );
         let negative = qa.dot(qb) < 0.0;
         // The edges, worked by glam: at right angles, or the same rotation (|cos φ| = 1).

@@ -192,7 +192,7 @@ fn lock_it(rng: &mut Rng) -> Exercise {
                 return Verdict::wrong(format!(
                     "t2 = {} reads as radians: in degrees it is {}°, which does lock, but the \
                      answer is in degrees.",
-                    g[1],
+                    fmt(g[1]),
                     fmt(g[1].to_degrees())
                 ));
             }

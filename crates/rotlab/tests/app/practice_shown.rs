@@ -1,0 +1,763 @@
+//! What an exercise shows is what its check marks right. For every kind and the numbers
+//! 0..200, the answer is worked out here from what a student sees and nothing else — the
+//! question's text, the matrices, quaternions and counts it shows, the figure's target — with
+//! glam or by hand, and the check must accept it. The other practice tests read an exercise's
+//! parameters from its summary; these do not, so a question that shows Rᵀ for R, q₂ as q₁,
+//! q_b* for q_b, a wrong count, or names the wrong axis or angle fails here.
+
+use glam::{DMat2, DMat3, DQuat, DVec2, DVec3};
+use rotlab::practice::{parse_exact, Answer, Exercise, Given, Input};
+
+use crate::common::{kinds, quat_from_text};
+use crate::practice_matrices::{glam_angles, glam_quat, glam_rot_axis, off_deg, unit};
+
+const NUMBERS: u64 = 200;
+
+// ---------------------------------------------------------------------------------------------
+// Reading what is shown
+
+/// The question and every line of math shown under it.
+fn shown_text(ex: &Exercise) -> String {
+    let mut text = ex.question.clone();
+    for g in &ex.given {
+        if let Given::Math(line) = g {
+            text.push('\n');
+            text.push_str(line);
+        }
+    }
+    text
+}
+
+/// The text between `start` and the next `end` after it.
+fn between<'a>(text: &'a str, start: &str, end: &str) -> &'a str {
+    let from = text
+        .find(start)
+        .unwrap_or_else(|| panic!("no {start:?} in {text:?}"))
+        + start.len();
+    let rest = &text[from..];
+    &rest[..rest
+        .find(end)
+        .unwrap_or_else(|| panic!("no {end:?} after {start:?} in {text:?}"))]
+}
+
+/// A number as the page prints it: `−0.5`, `√2/2`, `1/2`, `45°`.
+fn number(text: &str) -> f64 {
+    let text = text.trim().trim_end_matches('°');
+    parse_exact(text).unwrap_or_else(|e| panic!("{text:?}: {e}"))
+}
+
+/// Numbers printed with commas between them: `1, −1, 0` or `1,-1,0`.
+fn numbers_in(text: &str) -> Vec<f64> {
+    text.split(',').map(number).collect()
+}
+
+fn vec3(v: &[f64]) -> DVec3 {
+    DVec3::new(v[0], v[1], v[2])
+}
+
+/// The `n`-th 3×3 matrix shown, as glam.
+fn matrix3(ex: &Exercise, n: usize) -> DMat3 {
+    let m = ex
+        .given
+        .iter()
+        .filter_map(|g| match g {
+            Given::Matrix3(m) => Some(*m),
+            _ => None,
+        })
+        .nth(n)
+        .unwrap_or_else(|| panic!("{}: no matrix {n} shown", ex.summary));
+    DMat3::from(m)
+}
+
+/// The 2×2 matrix shown, as glam.
+fn matrix2(ex: &Exercise) -> DMat2 {
+    let Some(Given::Matrix2(m)) = ex.given.iter().find(|g| matches!(g, Given::Matrix2(_))) else {
+        panic!("{}: no 2×2 matrix shown", ex.summary)
+    };
+    DMat2::from_cols_array(&[m.get(0, 0), m.get(1, 0), m.get(0, 1), m.get(1, 1)])
+}
+
+/// The `n`-th matrix printed as three lines of math, `[ 0.500  −0.866   0.000 ]`, with `?`
+/// for an entry left out (read as NaN).
+fn printed_rows(ex: &Exercise, n: usize) -> [[f64; 3]; 3] {
+    let rows: Vec<Vec<f64>> = ex
+        .given
+        .iter()
+        .filter_map(|g| match g {
+            Given::Math(t) if t.starts_with('[') => Some(
+                t.trim_matches(['[', ']'])
+                    .split_whitespace()
+                    .map(|x| if x == "?" { f64::NAN } else { number(x) })
+                    .collect(),
+            ),
+            _ => None,
+        })
+        .skip(3 * n)
+        .take(3)
+        .collect();
+    assert_eq!(rows.len(), 3, "{}: prints matrix {n}", ex.summary);
+    [0, 1, 2].map(|r| [rows[r][0], rows[r][1], rows[r][2]])
+}
+
+/// The quaternion shown as `name = …`.
+fn shown_quat(ex: &Exercise, name: &str) -> DQuat {
+    let prefix = format!("{name} = ");
+    let text = ex
+        .given
+        .iter()
+        .find_map(|g| match g {
+            Given::Math(m) => m.strip_prefix(&prefix),
+            _ => None,
+        })
+        .unwrap_or_else(|| panic!("{}: no {name} shown", ex.summary));
+    quat_from_text(text)
+}
+
+/// A turn named as the page names it, `R_x(30°)`: glam's matrix.
+fn named_turn(name: &str) -> DMat3 {
+    let letter = name.chars().nth(2).expect("R_x(…)");
+    glam_rot_axis(letter, number(between(name, "(", ")")))
+}
+
+/// The order named after "ntrinsic " (intrinsic or Intrinsic): `ZYX`.
+fn order_in(text: &str) -> String {
+    let at = text.find("ntrinsic ").expect("an intrinsic order") + "ntrinsic ".len();
+    text[at..at + 3].to_owned()
+}
+
+fn wxyz(q: DQuat) -> Answer {
+    Answer::Numbers(vec![q.w, q.x, q.y, q.z])
+}
+
+fn numbers(v: &[f64]) -> Answer {
+    Answer::Numbers(v.to_vec())
+}
+
+fn rows(m: DMat3) -> Vec<Answer> {
+    (0..3).map(|r| numbers(&m.row(r).to_array())).collect()
+}
+
+/// The choice whose text is `text`.
+fn pick(ex: &Exercise, text: &str) -> Answer {
+    let Input::Choice { options, .. } = &ex.inputs[0] else {
+        panic!("{}: not a choice", ex.summary)
+    };
+    let at = options
+        .iter()
+        .position(|o| o == text)
+        .unwrap_or_else(|| panic!("{}: no option {text:?} in {options:?}", ex.summary));
+    Answer::Choice(at)
+}
+
+/// Every exercise 0..200 of the kind `name` of `lesson`: the answer `work` makes from what is
+/// shown is marked right.
+fn each(lesson: &str, name: &str, mut work: impl FnMut(&Exercise, &str) -> Vec<Answer>) {
+    let (index, kind) = kinds(lesson)
+        .iter()
+        .enumerate()
+        .find(|(_, k)| k.name == name)
+        .unwrap_or_else(|| panic!("{lesson} has no kind {name:?}"));
+    for n in 0..NUMBERS {
+        let ex = kind.exercise(lesson, index, n);
+        let answers = work(&ex, &shown_text(&ex));
+        let v = (ex.check)(&answers);
+        assert!(
+            v.correct,
+            "{lesson} {name} {n} [{}]: the answer worked from what is shown, {answers:?}, is \
+             marked wrong: {}",
+            ex.summary, v.message
+        );
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// §2.1
+
+#[test]
+fn rotation_2d_marks_what_it_shows() {
+    let l = "rotation-2d";
+    each(l, "read the angle", |ex, _| {
+        let m = matrix2(ex);
+        assert!(
+            (m.transpose() * m).abs_diff_eq(DMat2::IDENTITY, 1e-9) && m.determinant() > 0.0,
+            "{}: shows a rotation",
+            ex.summary
+        );
+        vec![numbers(&[m.x_axis.y.atan2(m.x_axis.x).to_degrees()])]
+    });
+    each(l, "drag the basis to M", |ex, _| {
+        let m = matrix2(ex);
+        vec![numbers(&[m.x_axis.x, m.x_axis.y, m.y_axis.x, m.y_axis.y])]
+    });
+    each(l, "build the matrix", |_, q| {
+        let r = DMat2::from_angle(number(between(q, "Build R(", "°)")).to_radians());
+        vec![numbers(&r.x_axis.to_array()), numbers(&r.y_axis.to_array())]
+    });
+    each(l, "rotation, reflection or shear?", |ex, _| {
+        let m = matrix2(ex);
+        let orthonormal = (m.transpose() * m).abs_diff_eq(DMat2::IDENTITY, 1e-9);
+        let it = match (orthonormal, m.determinant() > 0.0) {
+            (true, true) => "a rotation",
+            (true, false) => "a reflection",
+            (false, _) => "a shear",
+        };
+        vec![pick(ex, it)]
+    });
+    each(l, "rotate a vector", |_, q| {
+        let v = numbers_in(between(q, "v = (", ")"));
+        let theta = number(between(q, "anticlockwise by ", "°"));
+        let r = DMat2::from_angle(theta.to_radians()) * DVec2::new(v[0], v[1]);
+        vec![numbers(&r.to_array())]
+    });
+    each(l, "coordinates in turned axes", |_, q| {
+        let w = numbers_in(between(q, "w = (", ")"));
+        let theta = number(between(q, "anticlockwise by ", "°"));
+        // The arrow stays; seen in axes turned by θ it has turned by −θ.
+        let r = DMat2::from_angle(-theta.to_radians()) * DVec2::new(w[0], w[1]);
+        vec![numbers(&r.to_array())]
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// §2.2
+
+#[test]
+fn basis_3d_marks_what_it_shows() {
+    let l = "basis-3d";
+    each(l, "type the missing column", |ex, q| {
+        let r = named_turn(between(q, "This is ", " with"));
+        let k = number(between(q, "column ", " missing")) as usize - 1;
+        // The columns shown are the named turn's, to the three places printed.
+        let printed = printed_rows(ex, 0);
+        for (row, line) in printed.iter().enumerate() {
+            for (col, entry) in line.iter().enumerate() {
+                if col == k {
+                    assert!(entry.is_nan(), "{}: column {k} shown", ex.summary);
+                } else {
+                    assert!(
+                        (entry - r.col(col)[row]).abs() < 6e-4,
+                        "{}: entry ({row}, {col}) shows {entry}, not {}",
+                        ex.summary,
+                        r.col(col)[row]
+                    );
+                }
+            }
+        }
+        vec![numbers(&r.col(k).to_array())]
+    });
+    each(l, "where does M send v?", |ex, q| {
+        let r = named_turn(between(q, "M = ", " is below"));
+        assert!(
+            matrix3(ex, 0).abs_diff_eq(r, 1e-12),
+            "{}: shows M",
+            ex.summary
+        );
+        let v = vec3(&numbers_in(between(q, "v = (", ")")));
+        vec![numbers(&(r * v).to_array())]
+    });
+    each(l, "which axis and angle?", |ex, _| {
+        let (axis, angle) = DQuat::from_mat3(&matrix3(ex, 0)).to_axis_angle();
+        let (i, _) = axis
+            .to_array()
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .unwrap();
+        let sign = axis[i].signum();
+        vec![
+            pick(ex, ["x", "y", "z"][i]),
+            numbers(&[sign * angle.to_degrees()]),
+        ]
+    });
+    each(l, "A then B", |ex, q| {
+        let (a, b) = (
+            named_turn(between(q, "A = ", " and B")),
+            named_turn(between(q, "B = ", " are below")),
+        );
+        assert!(
+            matrix3(ex, 0).abs_diff_eq(a, 1e-12) && matrix3(ex, 1).abs_diff_eq(b, 1e-12),
+            "{}: shows A and B as named",
+            ex.summary
+        );
+        rows(b * a)
+    });
+    each(l, "the inverse", |ex, q| {
+        let named = between(q, "R = ", " is below");
+        let (an, bn) = named.split_once('·').expect("R = A·B");
+        let r = named_turn(an) * named_turn(bn);
+        let shown = matrix3(ex, 0);
+        assert!(shown.abs_diff_eq(r, 1e-12), "{}: shows R", ex.summary);
+        rows(shown.inverse())
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// §2.3 and §2.4
+
+/// Rows of a matrix printed to three places, as glam.
+fn from_rows(r: [[f64; 3]; 3]) -> DMat3 {
+    DMat3::from_cols_array_2d(&[
+        [r[0][0], r[1][0], r[2][0]],
+        [r[0][1], r[1][1], r[2][1]],
+        [r[0][2], r[1][2], r[2][2]],
+    ])
+}
+
+#[test]
+fn euler_angles_mark_what_they_show() {
+    let l = "euler-angles";
+    each(l, "match the ghost", |ex, q| {
+        assert!(q.contains("intrinsic ZYX, R = Rz(yaw)·Ry(roll)·Rx(pitch)"));
+        let ghost = ex.ghost.as_ref().expect("a figure");
+        let target = DQuat::from(ghost(&[]).0);
+        vec![numbers(&glam_angles(target, "ZYX", true))]
+    });
+    each(l, "matrix to angles", |ex, q| {
+        let order = order_in(q);
+        let target = DQuat::from_mat3(&matrix3(ex, 0));
+        vec![numbers(&glam_angles(target, &order, true))]
+    });
+    each(l, "which order is which?", |ex, q| {
+        let turns = between(q, "turns, ", ", applied");
+        let z = number(between(turns, "z by ", "°"));
+        let y = number(between(turns, "y by ", "°"));
+        let x = number(between(turns, "x by ", "°"));
+        let zyx = glam_rot_axis('z', z) * glam_rot_axis('y', y) * glam_rot_axis('x', x);
+        let xyz = glam_rot_axis('x', x) * glam_rot_axis('y', y) * glam_rot_axis('z', z);
+        let (a, b) = (
+            from_rows(printed_rows(ex, 0)),
+            from_rows(printed_rows(ex, 1)),
+        );
+        let a_is_zyx = a.abs_diff_eq(zyx, 6e-4) && b.abs_diff_eq(xyz, 6e-4);
+        let b_is_zyx = b.abs_diff_eq(zyx, 6e-4) && a.abs_diff_eq(xyz, 6e-4);
+        assert!(
+            a_is_zyx != b_is_zyx,
+            "{}: A and B are the two orders",
+            ex.summary
+        );
+        vec![pick(
+            ex,
+            if a_is_zyx {
+                "A is ZYX, B is XYZ"
+            } else {
+                "A is XYZ, B is ZYX"
+            },
+        )]
+    });
+}
+
+#[test]
+fn gimbal_lock_marks_what_it_shows() {
+    let l = "gimbal-lock";
+    let proper = |order: &str| order[..1] == order[2..];
+    each(l, "lock it", |_, q| {
+        let order = order_in(q);
+        // The middle angle at its lock, by hand: 90° for Tait–Bryan, 0° for proper Euler.
+        let lock = if proper(&order) { 0.0 } else { 90.0 };
+        let (t1, t3) = if q.contains("Keep t1") {
+            (
+                number(between(q, "Keep t1 = ", "°")),
+                number(between(q, "and t3 = ", "°")),
+            )
+        } else {
+            (25.0, -35.0)
+        };
+        vec![numbers(&[t1, lock, t3])]
+    });
+    each(l, "which angles couple?", |ex, q| {
+        let order: Vec<char> = order_in(q).chars().collect();
+        let t = numbers_in(between(q, "t = (", ")"));
+        // t1 turns about the fixed first axis; t3 about the third, carried by the first two.
+        let u0 = unit(order[0]);
+        let u2 = glam_rot_axis(order[0], t[0]) * glam_rot_axis(order[1], t[1]) * unit(order[2]);
+        let it = if u0.cross(u2).length() > 1e-9 {
+            "none: it is not locked"
+        } else if u0.dot(u2) > 0.0 {
+            "1st and 3rd, by their sum"
+        } else {
+            "1st and 3rd, by their difference"
+        };
+        vec![pick(ex, it)]
+    });
+    each(l, "leave the lock", |ex, q| {
+        let order = order_in(q);
+        let target = DQuat::from_mat3(&matrix3(ex, 0));
+        let ghost = ex.ghost.as_ref().expect("a figure");
+        assert!(
+            off_deg(DQuat::from(ghost(&[]).0), target) < 1e-9,
+            "{}: the figure's target is the matrix's",
+            ex.summary
+        );
+        vec![numbers(&glam_angles(target, &order, true))]
+    });
+    each(l, "angles at a lock", |ex, q| {
+        let order = order_in(q);
+        let target = DQuat::from_mat3(&matrix3(ex, 0));
+        let t = glam_angles(target, &order, true);
+        assert!(off_deg(glam_quat(&order, true, &t), target) < 1e-6);
+        vec![numbers(&t)]
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// §3.1–3.3 and §3.4
+
+/// ±1, ±i, ±j, ±k by name (`−j` or `(−j)`), as glam's quaternions.
+fn named_unit(name: &str) -> DQuat {
+    let name = name.trim().trim_start_matches('(').trim_end_matches(')');
+    let (sign, u) = match name.strip_prefix('−') {
+        Some(u) => (-1.0, u),
+        None => (1.0, name),
+    };
+    let q = match u {
+        "1" => DQuat::IDENTITY,
+        "i" => DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0),
+        "j" => DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0),
+        "k" => DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0),
+        other => panic!("not a unit: {other}"),
+    };
+    q * sign
+}
+
+/// The name of a product of units: ±1, ±i, ±j or ±k.
+fn unit_name(q: DQuat) -> String {
+    ["1", "i", "j", "k"]
+        .into_iter()
+        .find_map(|n| {
+            let d = q.dot(named_unit(n));
+            (d.abs() > 0.5).then(|| {
+                if d > 0.0 {
+                    n.to_owned()
+                } else {
+                    format!("−{n}")
+                }
+            })
+        })
+        .expect("a unit")
+}
+
+#[test]
+fn quaternions_mark_what_they_show() {
+    let l = "quaternions";
+    each(l, "fill the table", |ex, q| {
+        if q.contains("Work out the product ") {
+            let written = between(q, "Work out the product ", " with");
+            let product = written
+                .split('·')
+                .map(named_unit)
+                .fold(DQuat::IDENTITY, |p, u| p * u);
+            return vec![pick(ex, &unit_name(product))];
+        }
+        // Every cell the table shows is Hamilton's product, row × column.
+        let lines: Vec<&str> = q.lines().skip(2).collect();
+        for (row, line) in ["i", "j", "k"].iter().zip(&lines) {
+            let cells: Vec<&str> = line.split('|').nth(1).unwrap().split_whitespace().collect();
+            for (col, cell) in ["i", "j", "k"].iter().zip(cells) {
+                if cell != "?" && cell != "…" {
+                    assert_eq!(
+                        cell,
+                        unit_name(named_unit(row) * named_unit(col)),
+                        "{}: cell {row}·{col}",
+                        ex.summary
+                    );
+                }
+            }
+        }
+        let (a, b) = between(q, "what is ", "?").split_once('·').unwrap();
+        vec![pick(ex, &unit_name(named_unit(a) * named_unit(b)))]
+    });
+    each(l, "multiply", |ex, _| {
+        vec![wxyz(shown_quat(ex, "q1") * shown_quat(ex, "q2"))]
+    });
+    each(l, "conjugate, norm, inverse", |ex, q| {
+        let shown = shown_quat(ex, "q");
+        if q.contains("conjugate q*") {
+            vec![wxyz(shown.conjugate())]
+        } else if q.contains("norm |q|") {
+            vec![numbers(&[shown.length()])]
+        } else {
+            assert!(q.contains("inverse q⁻¹"), "{q}");
+            // glam's inverse is the conjugate (it assumes a unit q): divide by |q|² by hand.
+            vec![wxyz(shown.conjugate() / shown.length_squared())]
+        }
+    });
+}
+
+/// A turn as the question names it, `a turn by 90° about (0, 0, 1)`.
+fn named_quat_turn(text: &str) -> DQuat {
+    let deg = number(between(text, "a turn by ", "°"));
+    let axis = vec3(&numbers_in(between(text, "about (", ")")));
+    DQuat::from_axis_angle(axis.normalize(), deg.to_radians())
+}
+
+fn same_rotation(a: DQuat, b: DQuat) -> bool {
+    a.abs_diff_eq(b, 1e-3) || a.abs_diff_eq(-b, 1e-3)
+}
+
+#[test]
+fn rotating_vectors_mark_what_they_show() {
+    let l = "rotating-vectors";
+    each(l, "build q", |_, q| {
+        let theta = number(between(q, "θ = ", "°"));
+        let axis = vec3(&numbers_in(between(q, "axis a = (", ")")));
+        vec![wxyz(DQuat::from_axis_angle(
+            axis.normalize(),
+            theta.to_radians(),
+        ))]
+    });
+    each(l, "predict q p q*", |ex, q| {
+        let v = vec3(&numbers_in(between(q, "v = (", ")")));
+        vec![numbers(&(shown_quat(ex, "q") * v).to_array())]
+    });
+    each(l, "axis and angle of q", |ex, _| {
+        let (axis, angle) = shown_quat(ex, "q").to_axis_angle();
+        vec![numbers(&axis.to_array()), numbers(&[angle.to_degrees()])]
+    });
+    each(l, "q₁ then q₂", |ex, q| {
+        let (q1, q2) = (shown_quat(ex, "q₁"), shown_quat(ex, "q₂"));
+        assert!(
+            same_rotation(q1, named_quat_turn(between(q, "q₁ is ", " and q₂")))
+                && same_rotation(q2, named_quat_turn(between(q, "q₂ is ", " (both"))),
+            "{}: shows q₁ and q₂ as named",
+            ex.summary
+        );
+        vec![wxyz(q2 * q1)]
+    });
+    each(l, "q ↔ matrix", |ex, _| {
+        if ex.given.iter().any(|g| matches!(g, Given::Matrix3(_))) {
+            vec![wxyz(DQuat::from_mat3(&matrix3(ex, 0)))]
+        } else {
+            rows(DMat3::from_quat(shown_quat(ex, "q")))
+        }
+    });
+    each(l, "axis–angle → matrix", |_, q| {
+        let deg = number(between(q, "θ = ", "°"));
+        let u = vec3(&numbers_in(between(q, "û = (", ")")));
+        rows(DMat3::from_axis_angle(u.normalize(), deg.to_radians()))
+    });
+    each(l, "q p, then (q p) q*", |ex, q| {
+        let v = vec3(&numbers_in(between(q, "Rotate v = (", ")")));
+        let rot = quat_from_text(between(q, "by q = ", " (a turn"));
+        assert!(
+            same_rotation(rot, named_quat_turn(&q[q.find("(a turn by ").unwrap()..])),
+            "{}: q is the turn named",
+            ex.summary
+        );
+        let p = DQuat::from_xyzw(v.x, v.y, v.z, 0.0);
+        vec![wxyz(rot * p), wxyz(rot * p * rot.conjugate())]
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// §3.5 and §4: counts shown, checked against the counts written out by hand
+
+/// The counts by hand (docs/errata.md §13): (×, +).
+const MATRIX_VECTOR: (u64, u64) = (9, 6);
+const LITERAL: (u64, u64) = (32, 24);
+const OPTIMIZED: (u64, u64) = (18, 12);
+const TO_MATRIX: (u64, u64) = (18, 12);
+const TO_MATRIX_FACTORED: (u64, u64) = (9, 15);
+const MAT_MAT: (u64, u64) = (27, 18);
+const HAMILTON: (u64, u64) = (16, 12);
+
+fn counts(a: Answer) -> Vec<Answer> {
+    vec![a]
+}
+
+fn whole(n: u64) -> Answer {
+    Answer::Numbers(vec![n as f64])
+}
+
+fn pair((m, a): (u64, u64)) -> Answer {
+    Answer::Numbers(vec![m as f64, a as f64])
+}
+
+/// The line shown that starts with `start`, as (×, +): `M v: 9 ×, 6 + per point`.
+fn shown_counts(ex: &Exercise, start: &str) -> (u64, u64) {
+    let line = shown_text(ex)
+        .lines()
+        .find(|l| l.starts_with(start))
+        .unwrap_or_else(|| panic!("{}: no {start:?} shown", ex.summary))
+        .to_owned();
+    let mul = between(&line, ": ", " ×").trim().parse().unwrap();
+    let add = line
+        .split_once("×, ")
+        .and_then(|(_, rest)| rest.split(" +").next())
+        .map_or(0, |n| n.trim().parse().unwrap_or(0));
+    (mul, add)
+}
+
+#[test]
+fn cost_marks_what_it_shows() {
+    let l = "cost";
+    each(l, "count per point", |_, q| {
+        if q.contains("goes through k = ") {
+            let k: u64 = between(q, "k = ", " rotations").parse().unwrap();
+            let times = |(m, a): (u64, u64), n: u64| (m * n, a * n);
+            let plus = |x: (u64, u64), y: (u64, u64)| (x.0 + y.0, x.1 + y.1);
+            let total = if q.contains("as k matrices, each applied") {
+                times(MATRIX_VECTOR, k)
+            } else if q.contains("each applied in turn literally") {
+                times(LITERAL, k)
+            } else if q.contains("each applied in turn with the optimized formula") {
+                times(OPTIMIZED, k)
+            } else if q.contains("as k matrices multiplied together first") {
+                plus(times(MAT_MAT, k - 1), MATRIX_VECTOR)
+            } else {
+                assert!(
+                    q.contains("as k unit quaternions multiplied together first"),
+                    "{q}"
+                );
+                plus(times(HAMILTON, k - 1), OPTIMIZED)
+            };
+            return counts(pair(total));
+        }
+        counts(pair(if q.contains("is then M v") {
+            MATRIX_VECTOR
+        } else if q.contains("literally, r = q p q*") {
+            LITERAL
+        } else {
+            assert!(q.contains("the optimized quaternion formula"), "{q}");
+            OPTIMIZED
+        }))
+    });
+    each(l, "N points", |ex, q| {
+        let n: u64 = between(q, "N = ", " points").parse().unwrap();
+        assert_eq!(shown_counts(ex, "optimized q:").0, OPTIMIZED.0);
+        assert_eq!(shown_counts(ex, "M v:").0, MATRIX_VECTOR.0);
+        assert_eq!(shown_counts(ex, "q → M:").0, TO_MATRIX.0);
+        vec![
+            whole(n * OPTIMIZED.0),
+            whole(TO_MATRIX.0 + n * MATRIX_VECTOR.0),
+        ]
+    });
+    each(l, "break-even", |ex, q| {
+        let conv = if q.contains("factored form") {
+            TO_MATRIX_FACTORED
+        } else {
+            assert!(q.contains("the §3.4 unit form"), "{q}");
+            TO_MATRIX
+        };
+        assert_eq!(shown_counts(ex, "optimized q:"), OPTIMIZED);
+        assert_eq!(shown_counts(ex, "M v:"), MATRIX_VECTOR);
+        assert_eq!(shown_counts(ex, "q → M:"), conv);
+        let (w, a) = if q.contains("multiplications and additions together") {
+            (1, 1)
+        } else if q.contains("multiplications only") {
+            (1, 0)
+        } else if q.contains("additions only") {
+            (0, 1)
+        } else {
+            (
+                between(q, "a multiplication as ", " cycles")
+                    .parse()
+                    .unwrap(),
+                between(q, "an addition as ", ",").parse().unwrap(),
+            )
+        };
+        let of = |(m, add): (u64, u64)| w * m + a * add;
+        let (k, m, qq) = (of(conv), of(MATRIX_VECTOR), of(OPTIMIZED));
+        // Counted up: the first N at which the matrix route costs fewer.
+        let n = (1..10_000).find(|n| k + n * m < n * qq).unwrap();
+        vec![whole(n)]
+    });
+}
+
+/// The numbers one orientation keeps and the counts of §4's table, by hand.
+fn numbers_kept(form: &str) -> u64 {
+    if form.contains("Euler") {
+        3
+    } else if form.contains("matrix") {
+        9
+    } else {
+        assert!(
+            form.contains("axis") || form.contains("quaternion"),
+            "{form}"
+        );
+        4
+    }
+}
+
+#[test]
+fn conclusion_marks_what_it_shows() {
+    let l = "conclusion";
+    each(l, "memory", |_, q| {
+        let n: u64 = between(q, "keeps ", " orientations").parse().unwrap();
+        let form = between(q, "each as ", " in f");
+        let bytes = if q.contains("in f64") { 8 } else { 4 };
+        vec![whole(n * numbers_kept(form) * bytes)]
+    });
+    each(l, "many points", |ex, q| {
+        let n: u64 = between(q, "", " points are turned").parse().unwrap();
+        let form = between(q, "kept as ", ". Its matrix");
+        // Building M: 14 × from three angles (closed form), 18 × from a quaternion.
+        let build = if form.contains("Euler") { 14 } else { 18 };
+        assert!(
+            shown_text(ex).contains(&format!("building M: {build} ×;  M v: 9 × per point")),
+            "{}",
+            ex.summary
+        );
+        vec![whole(build + 9 * n)]
+    });
+    each(l, "many turns", |ex, q| {
+        let turns: u64 = between(q, "(K = ", ")").parse().unwrap();
+        let form = between(q, "each kept as ", ", are");
+        let per = if form.contains("matrix") { 27 } else { 16 };
+        assert!(
+            shown_text(ex).contains(&format!("composing two: {per} ×")),
+            "{}",
+            ex.summary
+        );
+        vec![whole((turns - 1) * per)]
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
+// §3.6 and §3.7
+
+#[test]
+fn usability_and_slerp_mark_what_they_show() {
+    each("usability", "Arcball angle", |_, q| {
+        // The turn is twice the arc.
+        vec![numbers(&[if q.contains("an arc of ") {
+            2.0 * number(between(q, "an arc of ", "°"))
+        } else {
+            number(between(q, "turn by ", "°")) / 2.0
+        }])]
+    });
+    each("usability", "quaternion slider", |_, q| {
+        let parts = numbers_in(between(q, "q = (", ")"));
+        let names = ["w", "x", "y", "z"];
+        let at = |name: &str| names.iter().position(|n| *n == name).unwrap();
+        let moved = at(between(q, "move the ", " slider"));
+        let value = number(between(q, "slider to ", ";"));
+        let asked = at(between(q, "What does ", " become"));
+        // The other three keep their proportions and share 1 − v².
+        let rest: f64 = (0..4)
+            .filter(|&k| k != moved)
+            .map(|k| parts[k].powi(2))
+            .sum();
+        vec![numbers(&[
+            parts[asked] * ((1.0 - value * value) / rest).sqrt()
+        ])]
+    });
+    each("usability", "one Euler slider?", |ex, q| {
+        let axis = vec3(&numbers_in(between(q, "about (", ")")));
+        let sliders = [
+            (DVec3::Z, "the yaw (about z) slider alone"),
+            (DVec3::Y, "the pitch (about y) slider alone"),
+            (DVec3::X, "the roll (about x) slider alone"),
+        ];
+        let it = sliders
+            .iter()
+            .find(|(a, _)| axis.normalize().dot(*a).abs() > 0.9999)
+            .map_or("no single slider: it takes two", |(_, s)| s);
+        vec![pick(ex, it)]
+    });
+    each("slerp", "the midpoint", |ex, q| {
+        let t = number(between(q, "at t = ", " is"));
+        let qb = shown_quat(ex, "q_b");
+        let (_, angle) = DQuat::IDENTITY.slerp(qb, t).to_axis_angle();
+        vec![numbers(&[angle.to_degrees()])]
+    });
+}
