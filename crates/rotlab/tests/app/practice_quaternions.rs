@@ -737,6 +737,8 @@ fn conclusion_many_turns() {
         };
         accepted(ex, &[one((turns - 1) * per)]);
         refused(ex, &[one(turns * per)], "each joins two into one");
+        // No slip's: told how far off.
+        refused(ex, &[one((turns - 1) * per + 1)], "1 too many");
         if turns > 2 {
             refused(ex, &[one(per)], "That is one product");
         }

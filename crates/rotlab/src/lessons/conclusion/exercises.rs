@@ -29,6 +29,16 @@ fn is(g: f64, want: u64) -> bool {
     (g - want as f64).abs() < 0.01
 }
 
+/// How far a typed count is from `want`: "400 too many", "3 too few".
+fn how_far(g: f64, want: u64) -> String {
+    let by = crate::widgets::fmt((g - want as f64).abs());
+    if g > want as f64 {
+        format!("{by} too many")
+    } else {
+        format!("{by} too few")
+    }
+}
+
 /// A typed count and a mistake's count are the same whole number.
 fn same_count(g: &[f64], m: &[f64]) -> bool {
     g.len() == 1 && m.len() == 1 && is(g[0], m[0] as u64)
@@ -121,8 +131,9 @@ fn memory(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: {n} orientations of {bytes} bytes.",
-                crate::widgets::fmt(g)
+                "Not {}: {}. Count one orientation's numbers, then its bytes.",
+                crate::widgets::fmt(g),
+                how_far(g, want)
             ))
         }),
         ghost: None,
@@ -204,8 +215,9 @@ fn many_points(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: once {build}, then {per} for each of {n} points.",
-                crate::widgets::fmt(g)
+                "Not {}: {}. M is built once, then M v for each point.",
+                crate::widgets::fmt(g),
+                how_far(g, want)
             ))
         }),
         ghost: None,
@@ -268,9 +280,9 @@ fn many_turns(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: {} products of {per} ×.",
+                "Not {}: {}. Each product joins two rotations into one.",
                 crate::widgets::fmt(g),
-                turns - 1
+                how_far(g, want)
             ))
         }),
         ghost: None,

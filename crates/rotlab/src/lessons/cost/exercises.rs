@@ -50,6 +50,18 @@ fn is_pair(g: &[f64], mul: u64, add: u64) -> bool {
     g.len() == 2 && is(g[0], mul) && is(g[1], add)
 }
 
+/// One count of a pair, and how far off it is: "× right", "+ 3 too few".
+fn count_off(what: &str, got: f64, want: u64) -> String {
+    let by = crate::widgets::fmt((got - want as f64).abs());
+    if is(got, want) {
+        format!("{what} right")
+    } else if got < want as f64 {
+        format!("{what} {by} too few")
+    } else {
+        format!("{what} {by} too many")
+    }
+}
+
 /// Typed counts and a mistake's counts are the same: whole numbers, entry by entry.
 fn same_counts(g: &[f64], m: &[f64]) -> bool {
     g.len() == m.len() && g.iter().zip(m).all(|(x, y)| (x - y).abs() < 0.01)
@@ -216,19 +228,10 @@ fn per_point(rng: &mut Rng) -> Exercise {
             if let Some(v) = mistake_made(g, &mistakes, same_counts, "this count") {
                 return v;
             }
-            let off = |what: &str, got: f64, want: u64| {
-                if is(got, want) {
-                    format!("{what} right")
-                } else if got < want as f64 {
-                    format!("{what} too few")
-                } else {
-                    format!("{what} too many")
-                }
-            };
             Verdict::wrong(format!(
                 "{}; {}.",
-                off("×", g[0], c.mul),
-                off("+", g[1], c.add)
+                count_off("×", g[0], c.mul),
+                count_off("+", g[1], c.add)
             ))
         }),
         ghost: None,
@@ -393,8 +396,9 @@ fn through_a_chain(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: count one step of each sort, then how many the chain needs.",
-                list(g)
+                "{}; {}: count one step of each sort, then how many the chain needs.",
+                count_off("×", g[0], right.0),
+                count_off("+", g[1], right.1)
             ))
         }),
         ghost: None,

@@ -244,9 +244,10 @@ fn quaternion_slider(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: scale {other} by {}.",
+                "Not {}: {} off. The other three are each multiplied by one factor, so that \
+                 |q|² stays 1.",
                 list(&[g]),
-                list(&[scale])
+                list(&[(g - want).abs()])
             ))
         }),
         ghost: None,
