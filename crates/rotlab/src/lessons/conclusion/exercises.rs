@@ -131,8 +131,7 @@ fn memory(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: {}. Count one orientation's numbers, then its bytes.",
-                crate::widgets::fmt(g),
+                "That is {}. Count one orientation's numbers, then its bytes.",
                 how_far(g, want)
             ))
         }),
@@ -215,8 +214,7 @@ fn many_points(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: {}. M is built once, then M v for each point.",
-                crate::widgets::fmt(g),
+                "That is {}. M is built once, then M v for each point.",
                 how_far(g, want)
             ))
         }),
@@ -280,8 +278,7 @@ fn many_turns(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: {}. Each product joins two rotations into one.",
-                crate::widgets::fmt(g),
+                "That is {}. Each product joins two rotations into one.",
                 how_far(g, want)
             ))
         }),

@@ -111,7 +111,7 @@ fn arcball_angle(rng: &mut Rng) -> Exercise {
                 ));
             }
             Verdict::wrong(format!(
-                "Not {}°: the turn is twice the arc.",
+                "{}° is not it: the turn is twice the arc.",
                 crate::widgets::fmt(g)
             ))
         }),
@@ -244,7 +244,7 @@ fn quaternion_slider(rng: &mut Rng) -> Exercise {
                 return v;
             }
             Verdict::wrong(format!(
-                "Not {}: {} off. The other three are each multiplied by one factor, so that \
+                "{} is {} off. The other three are each multiplied by one factor, so that \
                  |q|² stays 1.",
                 list(&[g]),
                 list(&[(g - want).abs()])
