@@ -225,7 +225,7 @@ fn per_point(rng: &mut Rng) -> Exercise {
                     c.add
                 ));
             }
-            if let Some(v) = mistake_made(g, &mistakes, same_counts, "this count") {
+            if let Some(v) = mistake_made(g, &mistakes, same_counts, "these counts") {
                 return v;
             }
             Verdict::wrong(format!(
