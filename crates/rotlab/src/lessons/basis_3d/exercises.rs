@@ -50,16 +50,6 @@ fn angle(rng: &mut Rng) -> f64 {
 /// What `check` allows per entry.
 const TOL: f64 = 0.005;
 
-/// `d` brought into (−180°, 180°].
-fn wrap_deg(d: f64) -> f64 {
-    let r = (d + 180.0).rem_euclid(360.0) - 180.0;
-    if r <= -180.0 {
-        r + 360.0
-    } else {
-        r
-    }
-}
-
 fn name(axis: Axis) -> char {
     axis.letter().to_ascii_lowercase()
 }
