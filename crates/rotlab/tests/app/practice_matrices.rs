@@ -537,6 +537,9 @@ fn euler_matrix_to_angles() {
         let q = DQuat::from_mat3(&m);
         let mine = glam_angles(q, &order, true);
         assert_right(&ex, &[numbers(&mine)]);
+        // The triple it was made from is named as that, not as another.
+        let msg = assert_right(&ex, &[numbers(&t)]);
+        assert!(!msg.contains("different triple"), "{msg}");
         let other = [mine[0] + 180.0, 180.0 - mine[1], mine[2] + 180.0];
         let msg = assert_right(&ex, &[numbers(&other)]);
         assert!(msg.contains("different triple"), "{msg}");

@@ -540,14 +540,33 @@ fn cost_count_per_point() {
             refused(ex, &[pair((right.1, right.0))], "swapped");
             if chain.ends_with("in-turn") {
                 refused(ex, &[pair(times(one_step, 1))], "That is one rotation");
+                if k > 2 {
+                    refused(ex, &[pair(times(one_step, k - 1))], "That is k − 1 =");
+                } else {
+                    // At k = 2 the k − 1 slip is the one-rotation slip, said once.
+                    let v = check(ex, &[pair(times(one_step, 1))]);
+                    assert!(!v.message.contains("may be"), "{}", v.message);
+                }
             } else {
                 refused(ex, &[pair(plus(right, one_step))], "need k − 1");
+                refused(
+                    ex,
+                    &[pair(times(one_step, k - 1))],
+                    "does not apply it to the point",
+                );
             }
             if chain == "optimized-in-turn" {
                 accepted(ex, &[pair((right.0 - 3 * k, right.1 + 3 * k))]);
             }
             return;
         }
+        // The hint is the first step of this method's count.
+        let hint = match p["method"].as_str() {
+            "matrix" => "a row of M dotted with v",
+            "literal" => "one Hamilton product",
+            _ => "the two cross products",
+        };
+        assert!(ex.hint.contains(hint), "{}: {}", ex.summary, ex.hint);
         match p["method"].as_str() {
             "matrix" => {
                 accepted(ex, &[pair(MATRIX_VECTOR)]);
@@ -595,6 +614,13 @@ fn cost_n_points() {
         );
         if a != b {
             refused(ex, &[one(b), one(a)], "swapped");
+            // One part's number in the other part is not the two swapped.
+            let v = check(ex, &[one(b), one(b)]);
+            assert!(
+                !v.correct && !v.message.contains("swapped"),
+                "{}",
+                v.message
+            );
         }
         refused(ex, &[one(n * LITERAL.0), one(b)], "done literally");
         refused(ex, &[one(OPTIMIZED.0), one(b)], "(a) is one point");
@@ -675,11 +701,35 @@ fn cost_break_even() {
                 slips.push((n, "That counts", "counting"));
             }
         }
-        for (slip, phrase, name) in slips {
-            if slip != n {
-                refused_as(ex, &[one(slip)], phrase, name);
+        if p["measure"] == "cycles" && num(p, "mul") != num(p, "add") {
+            let swapped = (asked.1, asked.0);
+            let n_swapped = first(
+                by(swapped, conv),
+                by(swapped, MATRIX_VECTOR),
+                by(swapped, OPTIMIZED),
+            );
+            slips.push((n_swapped, "the other way round", "swapping the prices"));
+        }
+        for (slip, phrase, name) in &slips {
+            if *slip != n {
+                refused_as(ex, &[one(*slip)], phrase, name);
             }
         }
+        refused(ex, &[numbers(vec![n as f64 + 0.5])], "a whole number");
+        refused(ex, &[one(0)], "a whole number");
+        // No slip's N: the two routes' costs there, worked by hand.
+        let is_slip = |g: u64| g == n || slips.iter().any(|(s, ..)| *s == g) || g + 1 == n;
+        if let Some(below) = (1..n).rev().find(|g| !is_slip(*g)) {
+            let said = format!("({} against {})", below * q, k + below * m);
+            refused(ex, &[one(below)], &said);
+            refused(ex, &[one(below)], "still cheaper");
+        }
+        let above = (n + 1..).find(|g| !is_slip(*g)).unwrap();
+        refused(
+            ex,
+            &[one(above)],
+            &format!("({} against {})", k + above * m, above * q),
+        );
     });
 }
 

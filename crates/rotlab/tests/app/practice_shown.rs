@@ -243,6 +243,32 @@ fn basis_3d_marks_what_it_shows() {
                 }
             }
         }
+        // The basis vector named is the one the missing column is the image of.
+        let (name, value) = (between(q, "the image of ", " = "), between(q, " = (", ")."));
+        assert_eq!(
+            (name, vec3(&numbers_in(value))),
+            (["x0", "y0", "z0"][k], DVec3::AXES[k]),
+            "{}",
+            ex.summary
+        );
+        // The other column that turns, typed for this one, is named as that column.
+        let axis = (0..3)
+            .find(|&c| r.col(c).abs_diff_eq(DVec3::AXES[c], 1e-12))
+            .unwrap();
+        let other = 3 - axis - k;
+        let v = (ex.check)(&[numbers(&r.col(other).to_array())]);
+        let said = format!(
+            "That is column {}, the image of {}",
+            other + 1,
+            ["x0", "y0", "z0"][other]
+        );
+        // At ±45° that column is also the row: then the row is named first, and it as well.
+        assert!(
+            v.message.contains(&said) || v.message.contains("the other column that turns gives"),
+            "{}: {}",
+            ex.summary,
+            v.message
+        );
         vec![numbers(&r.col(k).to_array())]
     });
     each(l, "where does M send v?", |ex, q| {
@@ -264,6 +290,28 @@ fn basis_3d_marks_what_it_shows() {
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
             .unwrap();
         let sign = axis[i].signum();
+        // The solution reads cos θ and sin θ from the column of the next basis vector round,
+        // and −θ is told where sin θ is: both as the matrix shown has them.
+        let m = matrix3(ex, 0);
+        let (next, last) = ((i + 1) % 3, (i + 2) % 3);
+        let said = ex.solution.join(" ");
+        let column = number(between(&said, "its image (column ", ")")) as usize - 1;
+        let (c, s) = (
+            number(between(&said, "has cos θ = ", " and")),
+            number(between(&said, "sin θ = ", ". ")),
+        );
+        assert_eq!(column, next, "{}: {said}", ex.summary);
+        assert!(
+            (m.col(next)[next] - c).abs() < 6e-4 && (m.col(next)[last] - s).abs() < 6e-4,
+            "{}: {said}",
+            ex.summary
+        );
+        let back = (ex.check)(&[
+            pick(ex, ["x", "y", "z"][i]),
+            numbers(&[-sign * angle.to_degrees()]),
+        ]);
+        let entry = number(between(&back.message, "its entry ", " is")) as usize - 1;
+        assert_eq!(entry, last, "{}: {}", ex.summary, back.message);
         vec![
             pick(ex, ["x", "y", "z"][i]),
             numbers(&[sign * angle.to_degrees()]),
@@ -287,6 +335,28 @@ fn basis_3d_marks_what_it_shows() {
         let r = named_turn(an) * named_turn(bn);
         let shown = matrix3(ex, 0);
         assert!(shown.abs_diff_eq(r, 1e-12), "{}: shows R", ex.summary);
+        // The turns the solution and the same-order slip's verdict name undo R, backwards.
+        let product = |names: &str| {
+            let (x, y) = names.split_once('·').expect("X·Y");
+            named_turn(x) * named_turn(y)
+        };
+        let said = ex.solution.join(" ");
+        let undo = product(between(&said, "It is also ", ":"));
+        assert!(
+            undo.abs_diff_eq(shown.inverse(), 1e-12),
+            "{}: {said}",
+            ex.summary
+        );
+        let (x, y) = (named_turn(an), named_turn(bn));
+        let same_order = x.transpose() * y.transpose();
+        let v = (ex.check)(&rows(same_order));
+        assert!(
+            product(between(&v.message, "That is ", ":")).abs_diff_eq(same_order, 1e-12)
+                && product(between(&v.message, "B⁻¹ A⁻¹ = ", ".")).abs_diff_eq(undo, 1e-12),
+            "{}: {}",
+            ex.summary,
+            v.message
+        );
         rows(shown.inverse())
     });
 }
@@ -314,7 +384,40 @@ fn euler_angles_mark_what_they_show() {
     });
     each(l, "matrix to angles", |ex, q| {
         let order = order_in(q);
-        let target = DQuat::from_mat3(&matrix3(ex, 0));
+        // The field says which angle goes where: about Z, Y, X for ZYX.
+        let Input::Numbers { label, .. } = &ex.inputs[0] else {
+            panic!("{}: three numbers", ex.summary)
+        };
+        let letters: Vec<String> = order.chars().map(String::from).collect();
+        assert!(
+            label.contains(&format!("about {}", letters.join(", "))),
+            "{}: {label}",
+            ex.summary
+        );
+        let m = matrix3(ex, 0);
+        let target = DQuat::from_mat3(&m);
+        // The solution's first step: row l0, column l2 of M is ±sin t2, as M has it.
+        let said = ex.solution.join(" ");
+        let (entry, t2) = (
+            number(between(&said, "sin t2 = ", ":")),
+            number(between(&said, ": t2 = ", "°")),
+        );
+        let axis = |c: char| "XYZ".find(c).unwrap();
+        let (row, col) = (
+            axis(letters[0].chars().next().unwrap()),
+            axis(letters[2].chars().next().unwrap()),
+        );
+        let sign = if said.contains("is −sin t2") {
+            -1.0
+        } else {
+            1.0
+        };
+        assert!(
+            (m.col(col)[row] - entry).abs() < 6e-4
+                && (sign * t2.to_radians().sin() - entry).abs() < 6e-4,
+            "{}: {said}",
+            ex.summary
+        );
         vec![numbers(&glam_angles(target, &order, true))]
     });
     each(l, "which order is which?", |ex, q| {
@@ -333,6 +436,12 @@ fn euler_angles_mark_what_they_show() {
         assert!(
             a_is_zyx != b_is_zyx,
             "{}: A and B are the two orders",
+            ex.summary
+        );
+        // The solution tells them apart by their third rows: those differ.
+        assert!(
+            (zyx.row(2) - xyz.row(2)).abs().max_element() > 0.05,
+            "{}: the third rows are alike",
             ex.summary
         );
         vec![pick(

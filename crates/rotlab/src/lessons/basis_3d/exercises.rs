@@ -114,6 +114,31 @@ fn missing_column(rng: &mut Rng) -> Exercise {
             Given::Math(format!("[{} ]", cells.join(" ")))
         })
         .collect();
+    // What each known slip gives: at 45° the row is the other column, and both are named.
+    let mistakes = vec![
+        Mistake {
+            name: "a row for the column",
+            answer: as_row.to_vec(),
+            message: format!(
+                "That is row {} of R_{a}({th}°), not column {}: it is also column {} of R^T = \
+                 R_{a}({}°), so the sign of sin θ came out wrong. A column is the image of a \
+                 basis vector.",
+                k + 1,
+                k + 1,
+                k + 1,
+                fmt(-theta)
+            ),
+        },
+        Mistake {
+            name: "the other column that turns",
+            answer: other_col.to_vec(),
+            message: format!(
+                "That is column {}, the image of {}: the other basis vector that turns.",
+                other + 1,
+                basis(other).0
+            ),
+        },
+    ];
     Exercise {
         question: format!(
             "This is R_{a}({th}°) with column {} missing. Type that column: the image of \
@@ -151,23 +176,9 @@ fn missing_column(rng: &mut Rng) -> Exercise {
                     list(&want)
                 ));
             }
-            if close(g, &as_row, TOL) {
-                return Verdict::wrong(format!(
-                    "That is row {} of R_{a}({th}°), not column {}: it is also column {} of \
-                     R^T = R_{a}({}°), so the sign of sin θ came out wrong. A column is the image \
-                     of a basis vector.",
-                    k + 1,
-                    k + 1,
-                    k + 1,
-                    fmt(-theta)
-                ));
-            }
-            if close(g, &other_col, TOL) {
-                return Verdict::wrong(format!(
-                    "That is column {}, the image of {}: the other basis vector that turns.",
-                    other + 1,
-                    basis(other).0
-                ));
+            let same = |g: &[f64], m: &[f64]| close(g, m, TOL);
+            if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {th}°")) {
+                return v;
             }
             Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, TOL)))
         }),
