@@ -2,6 +2,7 @@
 
 use egui_kittest::kittest::Queryable;
 use egui_kittest::{Harness, SnapshotOptions};
+use rotlab::practice::Exercise;
 use rotlab::{RotlabApp, StartOptions};
 use rotmath::Mat3;
 use serde_json::Value;
@@ -276,4 +277,44 @@ pub fn quat_from_text(text: &str) -> glam::DQuat {
             };
     }
     glam::DQuat::from_xyzw(q[1], q[2], q[3], q[0])
+}
+
+/// The `n`-th 3×3 matrix shown, as glam.
+pub fn given_matrix(ex: &Exercise, n: usize) -> glam::DMat3 {
+    let m = ex
+        .given
+        .iter()
+        .filter_map(|g| match g {
+            rotlab::practice::Given::Matrix3(m) => Some(*m),
+            _ => None,
+        })
+        .nth(n)
+        .unwrap_or_else(|| panic!("{}: no matrix {n} shown", ex.summary));
+    glam::DMat3::from(m)
+}
+
+/// The quaternion shown as `name = …`.
+pub fn shown_quat(ex: &Exercise, name: &str) -> glam::DQuat {
+    let prefix = format!("{name} = ");
+    let text = ex
+        .given
+        .iter()
+        .find_map(|g| match g {
+            rotlab::practice::Given::Math(m) => m.strip_prefix(&prefix),
+            _ => None,
+        })
+        .unwrap_or_else(|| panic!("{}: no {name} shown", ex.summary));
+    quat_from_text(text)
+}
+
+/// The choice whose text is `text`.
+pub fn choice(ex: &Exercise, text: &str) -> rotlab::practice::Answer {
+    let rotlab::practice::Input::Choice { options, .. } = &ex.inputs[0] else {
+        panic!("{}: not a choice", ex.summary)
+    };
+    let at = options
+        .iter()
+        .position(|o| o == text)
+        .unwrap_or_else(|| panic!("{}: no option {text:?} in {options:?}", ex.summary));
+    rotlab::practice::Answer::Choice(at)
 }

@@ -10,7 +10,7 @@
 
 use std::collections::HashMap;
 
-use crate::common::kinds;
+use crate::common::{given_matrix, kinds};
 use egui_kittest::kittest::Queryable;
 use glam::{DMat3, DQuat, DVec3, EulerRot};
 use rotlab::practice::{Answer, Exercise, Given};
@@ -40,20 +40,6 @@ fn nums(p: &HashMap<String, String>, key: &str) -> Vec<f64> {
         .split(',')
         .map(|s| s.parse().expect("a number"))
         .collect()
-}
-
-/// The `n`-th matrix the exercise shows, as glam.
-fn given_matrix(ex: &Exercise, n: usize) -> DMat3 {
-    let m = ex
-        .given
-        .iter()
-        .filter_map(|g| match g {
-            Given::Matrix3(m) => Some(*m),
-            _ => None,
-        })
-        .nth(n)
-        .expect("the exercise shows a matrix");
-    DMat3::from(m)
 }
 
 /// The `n`-th matrix the exercise prints as three `[ a b c ]` lines of math, as glam (to the

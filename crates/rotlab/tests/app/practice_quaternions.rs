@@ -5,9 +5,9 @@
 
 use std::collections::HashMap;
 
-use crate::common::{kinds, quat_from_text};
+use crate::common::{choice, kinds, quat_from_text, shown_quat};
 use glam::{DQuat, DVec3, EulerRot};
-use rotlab::practice::{Answer, Exercise, Input, Kind, Verdict};
+use rotlab::practice::{Answer, Exercise, Kind, Verdict};
 
 /// The first exercises (nice parameters) and many later ones (finer grids).
 const NUMBERS: std::ops::Range<u64> = 0..200;
@@ -59,18 +59,6 @@ fn check(ex: &Exercise, answers: &[Answer]) -> Verdict {
 
 fn numbers(v: Vec<f64>) -> Answer {
     Answer::Numbers(v)
-}
-
-/// The index of the choice whose text is `text`.
-fn choice(ex: &Exercise, text: &str) -> Answer {
-    let Input::Choice { options, .. } = &ex.inputs[0] else {
-        panic!("{}: not a choice", ex.summary)
-    };
-    let at = options
-        .iter()
-        .position(|o| o == text)
-        .unwrap_or_else(|| panic!("{}: no option {text:?} in {options:?}", ex.summary));
-    Answer::Choice(at)
 }
 
 fn accepted(ex: &Exercise, answers: &[Answer]) {
@@ -344,20 +332,6 @@ fn rotating_vectors_axis_and_angle() {
         }
         refused(ex, &[a(axis), deg(theta / 2.0)], "That is θ/2");
     });
-}
-
-/// The quaternions shown as `name = …`, read back.
-fn shown_quat(ex: &Exercise, name: &str) -> DQuat {
-    let prefix = format!("{name} = ");
-    let text = ex
-        .given
-        .iter()
-        .find_map(|g| match g {
-            rotlab::practice::Given::Math(m) => m.strip_prefix(&prefix).map(str::to_owned),
-            _ => None,
-        })
-        .unwrap_or_else(|| panic!("{}: no {name} shown", ex.summary));
-    quat_from_text(&text)
 }
 
 /// A matrix typed row by row, as three answers.

@@ -8,7 +8,7 @@
 use glam::{DMat2, DMat3, DQuat, DVec2, DVec3};
 use rotlab::practice::{parse_exact, Answer, Exercise, Given, Input};
 
-use crate::common::{kinds, quat_from_text};
+use crate::common::{choice, given_matrix, kinds, quat_from_text, shown_quat};
 use crate::practice_matrices::{glam_angles, glam_quat, glam_rot_axis, off_deg, unit};
 
 const NUMBERS: u64 = 200;
@@ -55,20 +55,6 @@ fn vec3(v: &[f64]) -> DVec3 {
     DVec3::new(v[0], v[1], v[2])
 }
 
-/// The `n`-th 3×3 matrix shown, as glam.
-fn matrix3(ex: &Exercise, n: usize) -> DMat3 {
-    let m = ex
-        .given
-        .iter()
-        .filter_map(|g| match g {
-            Given::Matrix3(m) => Some(*m),
-            _ => None,
-        })
-        .nth(n)
-        .unwrap_or_else(|| panic!("{}: no matrix {n} shown", ex.summary));
-    DMat3::from(m)
-}
-
 /// The 2×2 matrix shown, as glam.
 fn matrix2(ex: &Exercise) -> DMat2 {
     let Some(Given::Matrix2(m)) = ex.given.iter().find(|g| matches!(g, Given::Matrix2(_))) else {
@@ -99,20 +85,6 @@ fn printed_rows(ex: &Exercise, n: usize) -> [[f64; 3]; 3] {
     [0, 1, 2].map(|r| [rows[r][0], rows[r][1], rows[r][2]])
 }
 
-/// The quaternion shown as `name = …`.
-fn shown_quat(ex: &Exercise, name: &str) -> DQuat {
-    let prefix = format!("{name} = ");
-    let text = ex
-        .given
-        .iter()
-        .find_map(|g| match g {
-            Given::Math(m) => m.strip_prefix(&prefix),
-            _ => None,
-        })
-        .unwrap_or_else(|| panic!("{}: no {name} shown", ex.summary));
-    quat_from_text(text)
-}
-
 /// A turn named as the page names it, `R_x(30°)`: glam's matrix.
 fn named_turn(name: &str) -> DMat3 {
     let letter = name.chars().nth(2).expect("R_x(…)");
@@ -135,18 +107,6 @@ fn numbers(v: &[f64]) -> Answer {
 
 fn rows(m: DMat3) -> Vec<Answer> {
     (0..3).map(|r| numbers(&m.row(r).to_array())).collect()
-}
-
-/// The choice whose text is `text`.
-fn pick(ex: &Exercise, text: &str) -> Answer {
-    let Input::Choice { options, .. } = &ex.inputs[0] else {
-        panic!("{}: not a choice", ex.summary)
-    };
-    let at = options
-        .iter()
-        .position(|o| o == text)
-        .unwrap_or_else(|| panic!("{}: no option {text:?} in {options:?}", ex.summary));
-    Answer::Choice(at)
 }
 
 /// Every exercise 0..200 of the kind `name` of `lesson`: the answer `work` makes from what is
@@ -201,7 +161,7 @@ fn rotation_2d_marks_what_it_shows() {
             (true, false) => "a reflection",
             (false, _) => "a shear",
         };
-        vec![pick(ex, it)]
+        vec![choice(ex, it)]
     });
     each(l, "rotate a vector", |_, q| {
         let v = numbers_in(between(q, "v = (", ")"));
@@ -274,7 +234,7 @@ fn basis_3d_marks_what_it_shows() {
     each(l, "where does M send v?", |ex, q| {
         let r = named_turn(between(q, "M = ", " is below"));
         assert!(
-            matrix3(ex, 0).abs_diff_eq(r, 1e-12),
+            given_matrix(ex, 0).abs_diff_eq(r, 1e-12),
             "{}: shows M",
             ex.summary
         );
@@ -282,7 +242,7 @@ fn basis_3d_marks_what_it_shows() {
         vec![numbers(&(r * v).to_array())]
     });
     each(l, "which axis and angle?", |ex, _| {
-        let (axis, angle) = DQuat::from_mat3(&matrix3(ex, 0)).to_axis_angle();
+        let (axis, angle) = DQuat::from_mat3(&given_matrix(ex, 0)).to_axis_angle();
         let (i, _) = axis
             .to_array()
             .iter()
@@ -292,7 +252,7 @@ fn basis_3d_marks_what_it_shows() {
         let sign = axis[i].signum();
         // The solution reads cos θ and sin θ from the column of the next basis vector round,
         // and −θ is told where sin θ is: both as the matrix shown has them.
-        let m = matrix3(ex, 0);
+        let m = given_matrix(ex, 0);
         let (next, last) = ((i + 1) % 3, (i + 2) % 3);
         let said = ex.solution.join(" ");
         let column = number(between(&said, "its image (column ", ")")) as usize - 1;
@@ -307,13 +267,13 @@ fn basis_3d_marks_what_it_shows() {
             ex.summary
         );
         let back = (ex.check)(&[
-            pick(ex, ["x", "y", "z"][i]),
+            choice(ex, ["x", "y", "z"][i]),
             numbers(&[-sign * angle.to_degrees()]),
         ]);
         let entry = number(between(&back.message, "its entry ", " is")) as usize - 1;
         assert_eq!(entry, last, "{}: {}", ex.summary, back.message);
         vec![
-            pick(ex, ["x", "y", "z"][i]),
+            choice(ex, ["x", "y", "z"][i]),
             numbers(&[sign * angle.to_degrees()]),
         ]
     });
@@ -323,7 +283,7 @@ fn basis_3d_marks_what_it_shows() {
             named_turn(between(q, "B = ", " are below")),
         );
         assert!(
-            matrix3(ex, 0).abs_diff_eq(a, 1e-12) && matrix3(ex, 1).abs_diff_eq(b, 1e-12),
+            given_matrix(ex, 0).abs_diff_eq(a, 1e-12) && given_matrix(ex, 1).abs_diff_eq(b, 1e-12),
             "{}: shows A and B as named",
             ex.summary
         );
@@ -333,7 +293,7 @@ fn basis_3d_marks_what_it_shows() {
         let named = between(q, "R = ", " is below");
         let (an, bn) = named.split_once('·').expect("R = A·B");
         let r = named_turn(an) * named_turn(bn);
-        let shown = matrix3(ex, 0);
+        let shown = given_matrix(ex, 0);
         assert!(shown.abs_diff_eq(r, 1e-12), "{}: shows R", ex.summary);
         // The turns the solution and the same-order slip's verdict name undo R, backwards.
         let product = |names: &str| {
@@ -394,7 +354,7 @@ fn euler_angles_mark_what_they_show() {
             "{}: {label}",
             ex.summary
         );
-        let m = matrix3(ex, 0);
+        let m = given_matrix(ex, 0);
         let target = DQuat::from_mat3(&m);
         // The solution's first step: row l0, column l2 of M is ±sin t2, as M has it.
         let said = ex.solution.join(" ");
@@ -444,7 +404,7 @@ fn euler_angles_mark_what_they_show() {
             "{}: the third rows are alike",
             ex.summary
         );
-        vec![pick(
+        vec![choice(
             ex,
             if a_is_zyx {
                 "A is ZYX, B is XYZ"
@@ -486,11 +446,11 @@ fn gimbal_lock_marks_what_it_shows() {
         } else {
             "1st and 3rd, by their difference"
         };
-        vec![pick(ex, it)]
+        vec![choice(ex, it)]
     });
     each(l, "leave the lock", |ex, q| {
         let order = order_in(q);
-        let target = DQuat::from_mat3(&matrix3(ex, 0));
+        let target = DQuat::from_mat3(&given_matrix(ex, 0));
         let ghost = ex.ghost.as_ref().expect("a figure");
         assert!(
             off_deg(DQuat::from(ghost(&[]).0), target) < 1e-9,
@@ -501,7 +461,7 @@ fn gimbal_lock_marks_what_it_shows() {
     });
     each(l, "angles at a lock", |ex, q| {
         let order = order_in(q);
-        let target = DQuat::from_mat3(&matrix3(ex, 0));
+        let target = DQuat::from_mat3(&given_matrix(ex, 0));
         let t = glam_angles(target, &order, true);
         assert!(off_deg(glam_quat(&order, true, &t), target) < 1e-6);
         vec![numbers(&t)]
@@ -555,7 +515,7 @@ fn quaternions_mark_what_they_show() {
                 .split('·')
                 .map(named_unit)
                 .fold(DQuat::IDENTITY, |p, u| p * u);
-            return vec![pick(ex, &unit_name(product))];
+            return vec![choice(ex, &unit_name(product))];
         }
         // Every cell the table shows is Hamilton's product, row × column.
         let lines: Vec<&str> = q.lines().skip(2).collect();
@@ -573,7 +533,7 @@ fn quaternions_mark_what_they_show() {
             }
         }
         let (a, b) = between(q, "what is ", "?").split_once('·').unwrap();
-        vec![pick(ex, &unit_name(named_unit(a) * named_unit(b)))]
+        vec![choice(ex, &unit_name(named_unit(a) * named_unit(b)))]
     });
     each(l, "multiply", |ex, _| {
         vec![wxyz(shown_quat(ex, "q1") * shown_quat(ex, "q2"))]
@@ -634,7 +594,7 @@ fn rotating_vectors_mark_what_they_show() {
     });
     each(l, "q ↔ matrix", |ex, _| {
         if ex.given.iter().any(|g| matches!(g, Given::Matrix3(_))) {
-            vec![wxyz(DQuat::from_mat3(&matrix3(ex, 0)))]
+            vec![wxyz(DQuat::from_mat3(&given_matrix(ex, 0)))]
         } else {
             rows(DMat3::from_quat(shown_quat(ex, "q")))
         }
@@ -861,7 +821,7 @@ fn usability_and_slerp_mark_what_they_show() {
             .iter()
             .find(|(a, _)| axis.normalize().dot(*a).abs() > 0.9999)
             .map_or("no single slider: it takes two", |(_, s)| s);
-        vec![pick(ex, it)]
+        vec![choice(ex, it)]
     });
     each("slerp", "the midpoint", |ex, q| {
         let t = number(between(q, "at t = ", " is"));
