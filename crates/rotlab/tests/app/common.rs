@@ -318,3 +318,31 @@ pub fn choice(ex: &Exercise, text: &str) -> rotlab::practice::Answer {
         .unwrap_or_else(|| panic!("{}: no option {text:?} in {options:?}", ex.summary));
     rotlab::practice::Answer::Choice(at)
 }
+
+/// The `n`-th matrix printed as three lines of math, `[ 0.500  −0.866   0.000 ]`, with `?`
+/// for an entry left out (read as NaN).
+pub fn printed_rows(ex: &Exercise, n: usize) -> [[f64; 3]; 3] {
+    let rows: Vec<Vec<f64>> = ex
+        .given
+        .iter()
+        .filter_map(|g| match g {
+            rotlab::practice::Given::Math(t) if t.starts_with('[') => Some(
+                t.trim_matches(['[', ']'])
+                    .split_whitespace()
+                    .map(|x| if x == "?" { f64::NAN } else { parse_shown(x) })
+                    .collect(),
+            ),
+            _ => None,
+        })
+        .skip(3 * n)
+        .take(3)
+        .collect();
+    assert_eq!(rows.len(), 3, "{}: prints matrix {n}", ex.summary);
+    [0, 1, 2].map(|r| [rows[r][0], rows[r][1], rows[r][2]])
+}
+
+/// A number as the page prints it: `−0.5`, `√2/2`, `1/2`, `45°`.
+pub fn parse_shown(text: &str) -> f64 {
+    let text = text.trim().trim_end_matches('°');
+    rotlab::practice::parse_exact(text).unwrap_or_else(|e| panic!("{text:?}: {e}"))
+}

@@ -10,10 +10,10 @@
 
 use std::collections::HashMap;
 
-use crate::common::{given_matrix, kinds};
+use crate::common::{given_matrix, kinds, printed_rows};
 use egui_kittest::kittest::Queryable;
 use glam::{DMat3, DQuat, DVec3, EulerRot};
-use rotlab::practice::{Answer, Exercise, Given};
+use rotlab::practice::{Answer, Exercise};
 
 const NUMBERS: u64 = 200;
 
@@ -44,27 +44,12 @@ fn nums(p: &HashMap<String, String>, key: &str) -> Vec<f64> {
 
 /// The `n`-th matrix the exercise prints as three `[ a b c ]` lines of math, as glam (to the
 /// three decimals printed).
-fn printed_matrix(ex: &Exercise, n: usize) -> DMat3 {
-    let rows: Vec<Vec<f64>> = ex
-        .given
-        .iter()
-        .filter_map(|g| match g {
-            Given::Math(t) if t.starts_with('[') => Some(
-                t.trim_matches(['[', ']'])
-                    .split_whitespace()
-                    .map(|x| x.replace('−', "-").parse().expect("a number"))
-                    .collect(),
-            ),
-            _ => None,
-        })
-        .skip(3 * n)
-        .take(3)
-        .collect();
-    assert_eq!(rows.len(), 3, "[{}] prints matrix {n}", ex.summary);
+pub(crate) fn printed_matrix(ex: &Exercise, n: usize) -> DMat3 {
+    let r = printed_rows(ex, n);
     DMat3::from_cols_array_2d(&[
-        [rows[0][0], rows[1][0], rows[2][0]],
-        [rows[0][1], rows[1][1], rows[2][1]],
-        [rows[0][2], rows[1][2], rows[2][2]],
+        [r[0][0], r[1][0], r[2][0]],
+        [r[0][1], r[1][1], r[2][1]],
+        [r[0][2], r[1][2], r[2][2]],
     ])
 }
 

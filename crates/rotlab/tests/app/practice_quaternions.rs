@@ -470,13 +470,13 @@ fn rotating_vectors_two_steps() {
 // §3.5 cost. The counts written out by hand, as docs/errata.md §13 tabulates them (the factored
 // matrix is counted by hand in rotmath's count.rs: 3 doublings, 9 products, 15 additions).
 
-const MATRIX_VECTOR: (u64, u64) = (9, 6);
-const LITERAL: (u64, u64) = (32, 24);
-const OPTIMIZED: (u64, u64) = (18, 12);
-const TO_MATRIX: (u64, u64) = (18, 12);
-const TO_MATRIX_FACTORED: (u64, u64) = (9, 15);
-const MAT_MAT: (u64, u64) = (27, 18);
-const HAMILTON: (u64, u64) = (16, 12);
+pub(crate) const MATRIX_VECTOR: (u64, u64) = (9, 6);
+pub(crate) const LITERAL: (u64, u64) = (32, 24);
+pub(crate) const OPTIMIZED: (u64, u64) = (18, 12);
+pub(crate) const TO_MATRIX: (u64, u64) = (18, 12);
+pub(crate) const TO_MATRIX_FACTORED: (u64, u64) = (9, 15);
+pub(crate) const MAT_MAT: (u64, u64) = (27, 18);
+pub(crate) const HAMILTON: (u64, u64) = (16, 12);
 
 fn times((m, a): (u64, u64), k: u64) -> (u64, u64) {
     (m * k, a * k)
@@ -486,11 +486,11 @@ fn plus(x: (u64, u64), y: (u64, u64)) -> (u64, u64) {
     (x.0 + y.0, x.1 + y.1)
 }
 
-fn pair((m, a): (u64, u64)) -> Answer {
+pub(crate) fn pair((m, a): (u64, u64)) -> Answer {
     Answer::Numbers(vec![m as f64, a as f64])
 }
 
-fn one(n: u64) -> Answer {
+pub(crate) fn one(n: u64) -> Answer {
     Answer::Numbers(vec![n as f64])
 }
 

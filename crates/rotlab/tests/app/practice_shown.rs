@@ -6,10 +6,17 @@
 //! q_b* for q_b, a wrong count, or names the wrong axis or angle fails here.
 
 use glam::{DMat2, DMat3, DQuat, DVec2, DVec3};
-use rotlab::practice::{parse_exact, Answer, Exercise, Given, Input};
+use rotlab::practice::{Answer, Exercise, Given, Input};
 
-use crate::common::{choice, given_matrix, kinds, quat_from_text, shown_quat};
-use crate::practice_matrices::{glam_angles, glam_quat, glam_rot_axis, off_deg, unit};
+use crate::common::{
+    choice, given_matrix, kinds, parse_shown, printed_rows, quat_from_text, shown_quat,
+};
+use crate::practice_matrices::{
+    glam_angles, glam_quat, glam_rot_axis, off_deg, printed_matrix, unit,
+};
+use crate::practice_quaternions::{
+    one, pair, HAMILTON, LITERAL, MATRIX_VECTOR, MAT_MAT, OPTIMIZED, TO_MATRIX, TO_MATRIX_FACTORED,
+};
 
 const NUMBERS: u64 = 200;
 
@@ -40,15 +47,9 @@ fn between<'a>(text: &'a str, start: &str, end: &str) -> &'a str {
         .unwrap_or_else(|| panic!("no {end:?} after {start:?} in {text:?}"))]
 }
 
-/// A number as the page prints it: `−0.5`, `√2/2`, `1/2`, `45°`.
-fn number(text: &str) -> f64 {
-    let text = text.trim().trim_end_matches('°');
-    parse_exact(text).unwrap_or_else(|e| panic!("{text:?}: {e}"))
-}
-
 /// Numbers printed with commas between them: `1, −1, 0` or `1,-1,0`.
 fn numbers_in(text: &str) -> Vec<f64> {
-    text.split(',').map(number).collect()
+    text.split(',').map(parse_shown).collect()
 }
 
 fn vec3(v: &[f64]) -> DVec3 {
@@ -63,32 +64,10 @@ fn matrix2(ex: &Exercise) -> DMat2 {
     DMat2::from_cols_array(&[m.get(0, 0), m.get(1, 0), m.get(0, 1), m.get(1, 1)])
 }
 
-/// The `n`-th matrix printed as three lines of math, `[ 0.500  −0.866   0.000 ]`, with `?`
-/// for an entry left out (read as NaN).
-fn printed_rows(ex: &Exercise, n: usize) -> [[f64; 3]; 3] {
-    let rows: Vec<Vec<f64>> = ex
-        .given
-        .iter()
-        .filter_map(|g| match g {
-            Given::Math(t) if t.starts_with('[') => Some(
-                t.trim_matches(['[', ']'])
-                    .split_whitespace()
-                    .map(|x| if x == "?" { f64::NAN } else { number(x) })
-                    .collect(),
-            ),
-            _ => None,
-        })
-        .skip(3 * n)
-        .take(3)
-        .collect();
-    assert_eq!(rows.len(), 3, "{}: prints matrix {n}", ex.summary);
-    [0, 1, 2].map(|r| [rows[r][0], rows[r][1], rows[r][2]])
-}
-
 /// A turn named as the page names it, `R_x(30°)`: glam's matrix.
 fn named_turn(name: &str) -> DMat3 {
     let letter = name.chars().nth(2).expect("R_x(…)");
-    glam_rot_axis(letter, number(between(name, "(", ")")))
+    glam_rot_axis(letter, parse_shown(between(name, "(", ")")))
 }
 
 /// The order named after "ntrinsic " (intrinsic or Intrinsic): `ZYX`.
@@ -150,7 +129,7 @@ fn rotation_2d_marks_what_it_shows() {
         vec![numbers(&[m.x_axis.x, m.x_axis.y, m.y_axis.x, m.y_axis.y])]
     });
     each(l, "build the matrix", |_, q| {
-        let r = DMat2::from_angle(number(between(q, "Build R(", "°)")).to_radians());
+        let r = DMat2::from_angle(parse_shown(between(q, "Build R(", "°)")).to_radians());
         vec![numbers(&r.x_axis.to_array()), numbers(&r.y_axis.to_array())]
     });
     each(l, "rotation, reflection or shear?", |ex, _| {
@@ -165,13 +144,13 @@ fn rotation_2d_marks_what_it_shows() {
     });
     each(l, "rotate a vector", |_, q| {
         let v = numbers_in(between(q, "v = (", ")"));
-        let theta = number(between(q, "anticlockwise by ", "°"));
+        let theta = parse_shown(between(q, "anticlockwise by ", "°"));
         let r = DMat2::from_angle(theta.to_radians()) * DVec2::new(v[0], v[1]);
         vec![numbers(&r.to_array())]
     });
     each(l, "coordinates in turned axes", |_, q| {
         let w = numbers_in(between(q, "w = (", ")"));
-        let theta = number(between(q, "anticlockwise by ", "°"));
+        let theta = parse_shown(between(q, "anticlockwise by ", "°"));
         // The arrow stays; seen in axes turned by θ it has turned by −θ.
         let r = DMat2::from_angle(-theta.to_radians()) * DVec2::new(w[0], w[1]);
         vec![numbers(&r.to_array())]
@@ -186,7 +165,7 @@ fn basis_3d_marks_what_it_shows() {
     let l = "basis-3d";
     each(l, "type the missing column", |ex, q| {
         let r = named_turn(between(q, "This is ", " with"));
-        let k = number(between(q, "column ", " missing")) as usize - 1;
+        let k = parse_shown(between(q, "column ", " missing")) as usize - 1;
         // The columns shown are the named turn's, to the three places printed.
         let printed = printed_rows(ex, 0);
         for (row, line) in printed.iter().enumerate() {
@@ -255,10 +234,10 @@ fn basis_3d_marks_what_it_shows() {
         let m = given_matrix(ex, 0);
         let (next, last) = ((i + 1) % 3, (i + 2) % 3);
         let said = ex.solution.join(" ");
-        let column = number(between(&said, "its image (column ", ")")) as usize - 1;
+        let column = parse_shown(between(&said, "its image (column ", ")")) as usize - 1;
         let (c, s) = (
-            number(between(&said, "has cos θ = ", " and")),
-            number(between(&said, "sin θ = ", ". ")),
+            parse_shown(between(&said, "has cos θ = ", " and")),
+            parse_shown(between(&said, "sin θ = ", ". ")),
         );
         assert_eq!(column, next, "{}: {said}", ex.summary);
         assert!(
@@ -270,7 +249,7 @@ fn basis_3d_marks_what_it_shows() {
             choice(ex, ["x", "y", "z"][i]),
             numbers(&[-sign * angle.to_degrees()]),
         ]);
-        let entry = number(between(&back.message, "its entry ", " is")) as usize - 1;
+        let entry = parse_shown(between(&back.message, "its entry ", " is")) as usize - 1;
         assert_eq!(entry, last, "{}: {}", ex.summary, back.message);
         vec![
             choice(ex, ["x", "y", "z"][i]),
@@ -324,15 +303,6 @@ fn basis_3d_marks_what_it_shows() {
 // ---------------------------------------------------------------------------------------------
 // §2.3 and §2.4
 
-/// Rows of a matrix printed to three places, as glam.
-fn from_rows(r: [[f64; 3]; 3]) -> DMat3 {
-    DMat3::from_cols_array_2d(&[
-        [r[0][0], r[1][0], r[2][0]],
-        [r[0][1], r[1][1], r[2][1]],
-        [r[0][2], r[1][2], r[2][2]],
-    ])
-}
-
 #[test]
 fn euler_angles_mark_what_they_show() {
     let l = "euler-angles";
@@ -359,8 +329,8 @@ fn euler_angles_mark_what_they_show() {
         // The solution's first step: row l0, column l2 of M is ±sin t2, as M has it.
         let said = ex.solution.join(" ");
         let (entry, t2) = (
-            number(between(&said, "sin t2 = ", ":")),
-            number(between(&said, ": t2 = ", "°")),
+            parse_shown(between(&said, "sin t2 = ", ":")),
+            parse_shown(between(&said, ": t2 = ", "°")),
         );
         let axis = |c: char| "XYZ".find(c).unwrap();
         let (row, col) = (
@@ -382,15 +352,12 @@ fn euler_angles_mark_what_they_show() {
     });
     each(l, "which order is which?", |ex, q| {
         let turns = between(q, "turns, ", ", applied");
-        let z = number(between(turns, "z by ", "°"));
-        let y = number(between(turns, "y by ", "°"));
-        let x = number(between(turns, "x by ", "°"));
+        let z = parse_shown(between(turns, "z by ", "°"));
+        let y = parse_shown(between(turns, "y by ", "°"));
+        let x = parse_shown(between(turns, "x by ", "°"));
         let zyx = glam_rot_axis('z', z) * glam_rot_axis('y', y) * glam_rot_axis('x', x);
         let xyz = glam_rot_axis('x', x) * glam_rot_axis('y', y) * glam_rot_axis('z', z);
-        let (a, b) = (
-            from_rows(printed_rows(ex, 0)),
-            from_rows(printed_rows(ex, 1)),
-        );
+        let (a, b) = (printed_matrix(ex, 0), printed_matrix(ex, 1));
         let a_is_zyx = a.abs_diff_eq(zyx, 6e-4) && b.abs_diff_eq(xyz, 6e-4);
         let b_is_zyx = b.abs_diff_eq(zyx, 6e-4) && a.abs_diff_eq(xyz, 6e-4);
         assert!(
@@ -425,8 +392,8 @@ fn gimbal_lock_marks_what_it_shows() {
         let lock = if proper(&order) { 0.0 } else { 90.0 };
         let (t1, t3) = if q.contains("Keep t1") {
             (
-                number(between(q, "Keep t1 = ", "°")),
-                number(between(q, "and t3 = ", "°")),
+                parse_shown(between(q, "Keep t1 = ", "°")),
+                parse_shown(between(q, "and t3 = ", "°")),
             )
         } else {
             (25.0, -35.0)
@@ -554,7 +521,7 @@ fn quaternions_mark_what_they_show() {
 
 /// A turn as the question names it, `a turn by 90° about (0, 0, 1)`.
 fn named_quat_turn(text: &str) -> DQuat {
-    let deg = number(between(text, "a turn by ", "°"));
+    let deg = parse_shown(between(text, "a turn by ", "°"));
     let axis = vec3(&numbers_in(between(text, "about (", ")")));
     DQuat::from_axis_angle(axis.normalize(), deg.to_radians())
 }
@@ -567,7 +534,7 @@ fn same_rotation(a: DQuat, b: DQuat) -> bool {
 fn rotating_vectors_mark_what_they_show() {
     let l = "rotating-vectors";
     each(l, "build q", |_, q| {
-        let theta = number(between(q, "θ = ", "°"));
+        let theta = parse_shown(between(q, "θ = ", "°"));
         let axis = vec3(&numbers_in(between(q, "axis a = (", ")")));
         vec![wxyz(DQuat::from_axis_angle(
             axis.normalize(),
@@ -600,7 +567,7 @@ fn rotating_vectors_mark_what_they_show() {
         }
     });
     each(l, "axis–angle → matrix", |_, q| {
-        let deg = number(between(q, "θ = ", "°"));
+        let deg = parse_shown(between(q, "θ = ", "°"));
         let u = vec3(&numbers_in(between(q, "û = (", ")")));
         rows(DMat3::from_axis_angle(u.normalize(), deg.to_radians()))
     });
@@ -620,25 +587,8 @@ fn rotating_vectors_mark_what_they_show() {
 // ---------------------------------------------------------------------------------------------
 // §3.5 and §4: counts shown, checked against the counts written out by hand
 
-/// The counts by hand (docs/errata.md §13): (×, +).
-const MATRIX_VECTOR: (u64, u64) = (9, 6);
-const LITERAL: (u64, u64) = (32, 24);
-const OPTIMIZED: (u64, u64) = (18, 12);
-const TO_MATRIX: (u64, u64) = (18, 12);
-const TO_MATRIX_FACTORED: (u64, u64) = (9, 15);
-const MAT_MAT: (u64, u64) = (27, 18);
-const HAMILTON: (u64, u64) = (16, 12);
-
 fn counts(a: Answer) -> Vec<Answer> {
     vec![a]
-}
-
-fn whole(n: u64) -> Answer {
-    Answer::Numbers(vec![n as f64])
-}
-
-fn pair((m, a): (u64, u64)) -> Answer {
-    Answer::Numbers(vec![m as f64, a as f64])
 }
 
 /// The line shown that starts with `start`, as (×, +): `M v: 9 ×, 6 + per point`.
@@ -695,10 +645,7 @@ fn cost_marks_what_it_shows() {
         assert_eq!(shown_counts(ex, "optimized q:").0, OPTIMIZED.0);
         assert_eq!(shown_counts(ex, "M v:").0, MATRIX_VECTOR.0);
         assert_eq!(shown_counts(ex, "q → M:").0, TO_MATRIX.0);
-        vec![
-            whole(n * OPTIMIZED.0),
-            whole(TO_MATRIX.0 + n * MATRIX_VECTOR.0),
-        ]
+        vec![one(n * OPTIMIZED.0), one(TO_MATRIX.0 + n * MATRIX_VECTOR.0)]
     });
     each(l, "break-even", |ex, q| {
         let conv = if q.contains("factored form") {
@@ -728,7 +675,7 @@ fn cost_marks_what_it_shows() {
         let (k, m, qq) = (of(conv), of(MATRIX_VECTOR), of(OPTIMIZED));
         // Counted up: the first N at which the matrix route costs fewer.
         let n = (1..10_000).find(|n| k + n * m < n * qq).unwrap();
-        vec![whole(n)]
+        vec![one(n)]
     });
 }
 
@@ -754,7 +701,7 @@ fn conclusion_marks_what_it_shows() {
         let n: u64 = between(q, "keeps ", " orientations").parse().unwrap();
         let form = between(q, "each as ", " in f");
         let bytes = if q.contains("in f64") { 8 } else { 4 };
-        vec![whole(n * numbers_kept(form) * bytes)]
+        vec![one(n * numbers_kept(form) * bytes)]
     });
     each(l, "many points", |ex, q| {
         let n: u64 = between(q, "", " points are turned").parse().unwrap();
@@ -766,7 +713,7 @@ fn conclusion_marks_what_it_shows() {
             "{}",
             ex.summary
         );
-        vec![whole(build + 9 * n)]
+        vec![one(build + 9 * n)]
     });
     each(l, "many turns", |ex, q| {
         let turns: u64 = between(q, "(K = ", ")").parse().unwrap();
@@ -777,7 +724,7 @@ fn conclusion_marks_what_it_shows() {
             "{}",
             ex.summary
         );
-        vec![whole((turns - 1) * per)]
+        vec![one((turns - 1) * per)]
     });
 }
 
@@ -789,9 +736,9 @@ fn usability_and_slerp_mark_what_they_show() {
     each("usability", "Arcball angle", |_, q| {
         // The turn is twice the arc.
         vec![numbers(&[if q.contains("an arc of ") {
-            2.0 * number(between(q, "an arc of ", "°"))
+            2.0 * parse_shown(between(q, "an arc of ", "°"))
         } else {
-            number(between(q, "turn by ", "°")) / 2.0
+            parse_shown(between(q, "turn by ", "°")) / 2.0
         }])]
     });
     each("usability", "quaternion slider", |_, q| {
@@ -799,7 +746,7 @@ fn usability_and_slerp_mark_what_they_show() {
         let names = ["w", "x", "y", "z"];
         let at = |name: &str| names.iter().position(|n| *n == name).unwrap();
         let moved = at(between(q, "move the ", " slider"));
-        let value = number(between(q, "slider to ", ";"));
+        let value = parse_shown(between(q, "slider to ", ";"));
         let asked = at(between(q, "What does ", " become"));
         // The other three keep their proportions and share 1 − v².
         let rest: f64 = (0..4)
@@ -824,7 +771,7 @@ fn usability_and_slerp_mark_what_they_show() {
         vec![choice(ex, it)]
     });
     each("slerp", "the midpoint", |ex, q| {
-        let t = number(between(q, "at t = ", " is"));
+        let t = parse_shown(between(q, "at t = ", " is"));
         let qb = shown_quat(ex, "q_b");
         let (_, angle) = DQuat::IDENTITY.slerp(qb, t).to_axis_angle();
         vec![numbers(&[angle.to_degrees()])]
