@@ -146,7 +146,26 @@ pub enum EulerSlip {
     Transposed,
 }
 
+/// The three angles as the lessons name them in a verdict.
+pub const T1_T2_T3: [&str; 3] = ["t1", "t2", "t3"];
+
 impl EulerSlip {
+    /// The slips an answer of angles for intrinsic `order` can show: asin's other branch only
+    /// for a Tait–Bryan order (a proper order's middle angle is an acos, whose other branch is
+    /// its sign), the transpose only where a matrix is shown.
+    #[must_use]
+    pub fn for_answer(order: rotmath::EulerOrder, matrix_shown: bool) -> Vec<Self> {
+        let mut slips = vec![Self::FixedAxes, Self::OuterSwapped, Self::Radians];
+        if matrix_shown {
+            slips.push(Self::Transposed);
+        }
+        slips.extend([Self::Sign(0), Self::Sign(1), Self::Sign(2)]);
+        if !order.is_proper() {
+            slips.push(Self::OtherAsinBranch);
+        }
+        slips
+    }
+
     /// The rotation a learner with this slip means by the angles `g` (degrees) of intrinsic
     /// `order`.
     #[must_use]

@@ -45,19 +45,8 @@ fn matrix(order: EulerOrder, frame: Frame, deg: &[f64]) -> Mat3<f64> {
     Euler::new(order, frame, t).to_mat3()
 }
 
-/// The slips these kinds name, as the angles typed are read by someone who made them (every
-/// order here is Tait–Bryan: its middle angle is an asin, with another branch).
-const SLIPS: [EulerSlip; 7] = [
-    EulerSlip::FixedAxes,
-    EulerSlip::OuterSwapped,
-    EulerSlip::Radians,
-    EulerSlip::Sign(0),
-    EulerSlip::Sign(1),
-    EulerSlip::Sign(2),
-    EulerSlip::OtherAsinBranch,
-];
+/// The angles of the first kind, named as the aircraft turns.
 const YAW_ROLL_PITCH: [&str; 3] = ["yaw", "roll", "pitch"];
-const T1_T2_T3: [&str; 3] = ["t1", "t2", "t3"];
 
 /// The same three angles, each to `tol` degrees (whole turns aside).
 fn same_triple(a: &[f64], b: &[f64], tol: f64) -> bool {
@@ -83,6 +72,8 @@ fn match_ghost(rng: &mut Rng) -> Exercise {
     let target = euler_quat(order, Frame::Intrinsic, &want);
     let m = target.to_mat3();
     let (nose, wing) = (m.col(1).to_array(), m.col(0).to_array());
+    // No matrix is shown: the transpose is no slip here.
+    let slips = EulerSlip::for_answer(order, false);
     Exercise {
         question: "The figure's left frame is the target: the aircraft after yaw (about z, up), \
                    then roll (about its own y, the nose), then pitch (about its own x, the wing): \
@@ -135,7 +126,7 @@ fn match_ghost(rng: &mut Rng) -> Exercise {
                     degrees(&want)
                 ));
             }
-            if let Some(v) = euler_slip_made(order, target, g, 2.0, &SLIPS, YAW_ROLL_PITCH) {
+            if let Some(v) = euler_slip_made(order, target, g, 2.0, &slips, YAW_ROLL_PITCH) {
                 return v;
             }
             Verdict::wrong(format!(
@@ -165,6 +156,7 @@ fn matrix_to_angles(rng: &mut Rng) -> Exercise {
     let even = a1.index() == (i + 1) % 3;
     let sign = if even { "" } else { "−" };
     let (l0, l1, l2) = (a0.letter(), a1.letter(), a2.letter());
+    let slips = EulerSlip::for_answer(order, true);
     Exercise {
         question: format!(
             "This matrix is intrinsic {order}: R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3). Find t1, t2, t3 \
@@ -217,7 +209,6 @@ fn matrix_to_angles(rng: &mut Rng) -> Exercise {
                     degrees(&want)
                 ));
             }
-            let slips = [&SLIPS[..], &[EulerSlip::Transposed]].concat();
             if let Some(v) = euler_slip_made(order, target, g, 0.5, &slips, T1_T2_T3) {
                 return v;
             }

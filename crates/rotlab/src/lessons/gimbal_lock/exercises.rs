@@ -25,20 +25,6 @@ pub const KINDS: &[Kind] = &[
     },
 ];
 
-/// The slips named when a triple misses a target off the lock, as someone who made them reads
-/// the angles typed (the last, asin's other branch, for Tait–Bryan orders only).
-const SLIPS: [EulerSlip; 8] = [
-    EulerSlip::FixedAxes,
-    EulerSlip::OuterSwapped,
-    EulerSlip::Radians,
-    EulerSlip::Transposed,
-    EulerSlip::Sign(0),
-    EulerSlip::Sign(1),
-    EulerSlip::Sign(2),
-    EulerSlip::OtherAsinBranch,
-];
-const T1_T2_T3: [&str; 3] = ["t1", "t2", "t3"];
-
 /// Outer angles.
 const OUTER: [i64; 12] = [0, 10, 20, 30, 40, 45, 60, -10, -20, -30, -45, -60];
 
@@ -411,6 +397,7 @@ fn leave_lock(rng: &mut Rng) -> Exercise {
     };
     let start_middle = fmt(start[1]);
     let read_middle_cap = format!("R{}", &read_middle[1..]);
+    let slips = EulerSlip::for_answer(order, true);
     Exercise {
         question: format!(
             "Intrinsic {order}, R_{l0}(t1)·R_{l1}(t2)·R_{l2}(t3), starts locked at the first triple \
@@ -474,14 +461,7 @@ fn leave_lock(rng: &mut Rng) -> Exercise {
                     fmt(g[1])
                 ));
             }
-            // asin's other branch is a Tait–Bryan slip; a proper order's middle angle is an
-            // acos, whose other branch is its sign.
-            let slips: &[EulerSlip] = if order.is_proper() {
-                &SLIPS[..SLIPS.len() - 1]
-            } else {
-                &SLIPS
-            };
-            if let Some(v) = euler_slip_made(order, target, g, 2.0, slips, T1_T2_T3) {
+            if let Some(v) = euler_slip_made(order, target, g, 2.0, &slips, T1_T2_T3) {
                 return v;
             }
             Verdict::wrong(format!(
