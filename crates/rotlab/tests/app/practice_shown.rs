@@ -587,10 +587,6 @@ fn rotating_vectors_mark_what_they_show() {
 // ---------------------------------------------------------------------------------------------
 // §3.5 and §4: counts shown, checked against the counts written out by hand
 
-fn counts(a: Answer) -> Vec<Answer> {
-    vec![a]
-}
-
 /// The line shown that starts with `start`, as (×, +): `M v: 9 ×, 6 + per point`.
 fn shown_counts(ex: &Exercise, start: &str) -> (u64, u64) {
     let line = shown_text(ex)
@@ -629,16 +625,16 @@ fn cost_marks_what_it_shows() {
                 );
                 plus(times(HAMILTON, k - 1), OPTIMIZED)
             };
-            return counts(pair(total));
+            return vec![pair(total)];
         }
-        counts(pair(if q.contains("is then M v") {
+        vec![pair(if q.contains("is then M v") {
             MATRIX_VECTOR
         } else if q.contains("literally, r = q p q*") {
             LITERAL
         } else {
             assert!(q.contains("the optimized quaternion formula"), "{q}");
             OPTIMIZED
-        }))
+        })]
     });
     each(l, "N points", |ex, q| {
         let n: u64 = between(q, "N = ", " points").parse().unwrap();
