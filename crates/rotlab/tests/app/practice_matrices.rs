@@ -13,7 +13,7 @@ use std::collections::HashMap;
 use crate::common::{given_matrix, kinds, printed_rows};
 use egui_kittest::kittest::Queryable;
 use glam::{DMat3, DQuat, DVec3, EulerRot};
-use rotlab::practice::{Answer, Exercise};
+use rotlab::practice::{Answer, Exercise, NICE_FIRST};
 
 const NUMBERS: u64 = 200;
 
@@ -589,16 +589,46 @@ fn gimbal_lock_it() {
         let (u0, u2) = outer_axes(&order, &t);
         assert!(u0.cross(u2).length() < 1e-12, "glam: locked at {t:?}");
         let msg = assert_right(&ex, &[numbers(&t)]);
-        assert!(msg.contains("family"), "{msg}");
-        // Within 0.5° counts.
-        assert_right(&ex, &[numbers(&[t[0], t[1] + 0.4, t[2]])]);
+        assert!(
+            msg.starts_with("Locked:") && msg.contains("family"),
+            "{msg}"
+        );
+        // Within 0.5° of either lock value counts, and is told which lock it is near, how far
+        // the outer axes still are apart there (glam's angle), and the family at the lock.
+        let locks = if proper { [0.0, 180.0] } else { [90.0, -90.0] };
+        for lock in locks {
+            for near in [lock + 0.4, lock - 0.4] {
+                let at = [t[0], near, t[2]];
+                let msg = assert_right(&ex, &[numbers(&at)]);
+                let (u0, u2) = outer_axes(&order, &at);
+                // Apart from lying along one line, pointing either way.
+                let angle = u0.angle_between(u2).to_degrees();
+                let apart = angle.min(180.0 - angle);
+                let (u0, u2) = outer_axes(&order, &[t[0], lock, t[2]]);
+                let family = if u0.dot(u2) > 0.0 {
+                    "(t1 + s, t2, t3 − s)"
+                } else {
+                    "(t1 + s, t2, t3 + s)"
+                };
+                for said in [
+                    "Counted as locked".to_owned(),
+                    format!("lock at {}°", format!("{lock}").replace('-', "−")),
+                    format!("still {apart:.2}° apart"),
+                    family.to_owned(),
+                ] {
+                    assert!(msg.contains(&said), "[{}] t2 = {near}: {msg}", ex.summary);
+                }
+            }
+        }
         let (u0, u2) = outer_axes(&order, &[t[0], t[1] + 1.0, t[2]]);
         assert!(u0.cross(u2).length() > 0.01);
         assert_refused(&ex, &[numbers(&[t[0], t[1] + 1.0, t[2]])], "from the lock");
         assert_refused(&ex, &[numbers(&[t[0], t[1].to_radians(), t[2]])], "radians");
         if p.contains_key("t1") {
-            // Given outer angles must stay: the lock at other ones is refused.
+            // Given outer angles must stay, each of them, within 0.5°.
             assert_refused(&ex, &[numbers(&[t1 + 5.0, t[1], t3])], "Keep t1");
+            assert_refused(&ex, &[numbers(&[t1, t[1], t3 - 5.0])], "Keep t1");
+            assert_right(&ex, &[numbers(&[t1 + 0.5, t[1], t3 - 0.5])]);
         } else if proper {
             assert_refused(&ex, &[numbers(&[10.0, 90.0, 20.0])], "Tait–Bryan orders");
         } else {
@@ -612,12 +642,21 @@ fn gimbal_lock_it() {
 fn gimbal_coupled_pair() {
     // Sum, difference, not locked.
     let mut seen = [0, 0, 0];
-    for ex in each("gimbal-lock", 1) {
+    // Of the later exercises, about a third are not locked, and of those about half have an
+    // outer angle at the other orders' lock, +90° or −90°.
+    let (mut later_unlocked, mut outer_at) = (0, [0u64, 0]);
+    for (number, ex) in (0..).zip(each("gimbal-lock", 1)) {
         let p = params(&ex);
         let order = p["order"].clone();
         let t = nums(&p, "angles");
         let (u0, u2) = outer_axes(&order, &t);
         if u0.cross(u2).length() > 1e-9 {
+            if number >= NICE_FIRST {
+                later_unlocked += 1;
+                for side in [0, 1] {
+                    outer_at[side] += u64::from([t[0], t[2]].contains(&[90.0, -90.0][side]));
+                }
+            }
             // Not locked: the outer axes, worked by glam, are far from parallel.
             assert!(
                 u0.cross(u2).length() > 0.3,
@@ -625,6 +664,9 @@ fn gimbal_coupled_pair() {
                 ex.summary
             );
             seen[2] += 1;
+            // The solution says how far apart the outer axes are: glam's angle.
+            let said = format!("They are {:.1}° apart", u0.angle_between(u2).to_degrees());
+            assert!(ex.solution[0].contains(&said), "[{}] {said}", ex.summary);
             assert_right(&ex, &[Answer::Choice(2)]);
             assert_refused(&ex, &[Answer::Choice(0)], "not locked");
             assert_refused(&ex, &[Answer::Choice(1)], "not locked");
@@ -644,6 +686,15 @@ fn gimbal_coupled_pair() {
     assert!(
         seen.iter().all(|&n| n > 0),
         "sums, differences, not locked: {seen:?}"
+    );
+    let later = NUMBERS - NICE_FIRST;
+    assert!(
+        (later / 5..later / 2).contains(&later_unlocked),
+        "{later_unlocked} of {later} later exercises not locked"
+    );
+    assert!(
+        outer_at.iter().all(|&n| n >= later_unlocked / 8),
+        "outer angles at +90°, −90°: {outer_at:?} of {later_unlocked}"
     );
 }
 
