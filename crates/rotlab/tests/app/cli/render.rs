@@ -190,8 +190,12 @@ fn figures_take_the_msaa_path_of_their_adapter() {
 
 #[test]
 fn a_write_that_fails_part_way_leaves_the_old_png_and_exits_1() {
-    let out = temp_png("kept");
-    let dir = out.parent().unwrap().to_owned();
+    // A folder of its own: the other tests write their PNGs, through temporary files, beside
+    // each other in parallel, and one of theirs must not read as left by this write.
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("a-write-that-fails");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a folder for the test");
+    let out = dir.join("kept.png");
     let good = render("errata", &["--size", "320x240"], "kept-first");
     good.save(&out).expect("a good PNG to keep");
     let before = std::fs::read(&out).unwrap();
