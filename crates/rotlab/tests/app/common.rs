@@ -341,6 +341,18 @@ pub fn printed_rows(ex: &Exercise, n: usize) -> [[f64; 3]; 3] {
     [0, 1, 2].map(|r| [rows[r][0], rows[r][1], rows[r][2]])
 }
 
+/// The text between `start` and the next `end` after it.
+pub fn between<'a>(text: &'a str, start: &str, end: &str) -> &'a str {
+    let from = text
+        .find(start)
+        .unwrap_or_else(|| panic!("no {start:?} in {text:?}"))
+        + start.len();
+    let rest = &text[from..];
+    &rest[..rest
+        .find(end)
+        .unwrap_or_else(|| panic!("no {end:?} after {start:?} in {text:?}"))]
+}
+
 /// A number as the page prints it: `−0.5`, `√2/2`, `1/2`, `45°`.
 pub fn parse_shown(text: &str) -> f64 {
     let text = text.trim().trim_end_matches('°');

@@ -10,7 +10,7 @@
 
 use std::collections::HashMap;
 
-use crate::common::{given_matrix, kinds, printed_rows};
+use crate::common::{between, given_matrix, kinds, parse_shown, printed_rows};
 use egui_kittest::kittest::Queryable;
 use glam::{DMat3, DQuat, DVec3, EulerRot};
 use rotlab::practice::{Answer, Exercise, NICE_FIRST};
@@ -74,7 +74,7 @@ fn assert_right(ex: &Exercise, answers: &[Answer]) -> String {
 }
 
 /// Asserts the answer is refused with a message containing `phrase`.
-fn assert_refused(ex: &Exercise, answers: &[Answer], phrase: &str) {
+fn assert_refused(ex: &Exercise, answers: &[Answer], phrase: &str) -> String {
     let (ok, msg) = check(ex, answers);
     assert!(
         !ok,
@@ -86,6 +86,7 @@ fn assert_refused(ex: &Exercise, answers: &[Answer], phrase: &str) {
         "[{}] {answers:?}: the message should say \"{phrase}\": {msg}",
         ex.summary
     );
+    msg
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -719,6 +720,24 @@ fn gimbal_leave_the_lock() {
         let mine = glam_angles(q, &order, true);
         let msg = assert_right(&ex, &[numbers(&mine)]);
         assert!(msg.contains("changing the middle angle"), "{msg}");
+        // The triple it was made from is not "a different triple"; the other triple of the
+        // same rotation (t1 + 180°, 180° − t2 or −t2, t3 + 180°) is, and is told the made one.
+        let msg = assert_right(&ex, &[numbers(&target)]);
+        assert!(!msg.contains("different triple"), "[{}] {msg}", ex.summary);
+        let proper = order[..1] == order[2..];
+        let middle = if proper {
+            -target[1]
+        } else {
+            180.0 - target[1]
+        };
+        let other = [target[0] + 180.0, middle, target[2] + 180.0];
+        assert!(off_deg(glam_quat(&order, true, &other), q) < 1e-9);
+        let msg = assert_right(&ex, &[numbers(&other)]);
+        let told: Vec<f64> = between(&msg, "the same rotation: (", ") gives it too")
+            .split(',')
+            .map(parse_shown)
+            .collect();
+        assert_eq!(told, target, "[{}] {msg}", ex.summary);
         // Only the outer angles moved: still locked.
         let stuck = [mine[0], start[1], mine[2]];
         assert_refused(&ex, &[numbers(&stuck)], "still");
@@ -855,15 +874,40 @@ fn gimbal_angles_at_a_lock() {
         for shift in [0.0, 25.0, -70.0] {
             assert_right(&ex, &[numbers(&[t[0] + shift, t[1], t[2] + s * shift])]);
         }
+        // Only the sum or the difference shows: the verdict and the solution give its value,
+        // by hand from the angles made, and the solution's triple (t3 = 0) makes the matrix.
+        let (op, coupled) = if s < 0.0 {
+            ("t1 + t3", t[0] + t[2])
+        } else {
+            ("t1 − t3", t[0] - t[2])
+        };
+        let same_angle = |said: f64, want: f64| (said - want).rem_euclid(360.0) < 1e-9;
+        let msg = assert_right(&ex, &[numbers(&t)]);
+        let said = parse_shown(between(&msg, &format!("only {op} = "), "°"));
+        assert!(same_angle(said, coupled), "[{}] {msg}", ex.summary);
+        let t1 = parse_shown(between(&ex.solution[1], "with t3 = 0, t1 = ", "°"));
+        assert!(
+            same_angle(t1, coupled),
+            "[{}] {:?}",
+            ex.summary,
+            ex.solution
+        );
+        assert!(off_deg(glam_quat(&order, true, &[t1, t[1], 0.0]), q) < 1e-9);
         // The same t2, but the coupled angle 10° off: unless that is the transpose (a
-        // coupled angle of ±5°), told that only the sum or difference shows.
+        // coupled angle of ±5°), told that only the sum or difference shows, and both values.
         let shifted = [t[0] + 10.0, t[1], t[2]];
         let transposed = off_deg(glam_quat(&order, true, &shifted), q.conjugate()) < 0.5;
-        assert_refused(
+        let msg = assert_refused(
             &ex,
             &[numbers(&shifted)],
             if transposed { "transpose" } else { "only" },
         );
+        if !transposed {
+            let yours = parse_shown(between(&msg, &format!("but {op} = "), "° in yours"));
+            let theirs = parse_shown(between(&msg, "in yours and ", "° in the matrix"));
+            assert!(same_angle(yours, coupled + 10.0), "[{}] {msg}", ex.summary);
+            assert!(same_angle(theirs, coupled), "[{}] {msg}", ex.summary);
+        }
         // Off the lock altogether.
         assert_refused(
             &ex,

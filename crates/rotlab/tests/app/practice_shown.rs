@@ -9,7 +9,7 @@ use glam::{DMat2, DMat3, DQuat, DVec2, DVec3};
 use rotlab::practice::{Answer, Exercise, Given, Input};
 
 use crate::common::{
-    choice, given_matrix, kinds, parse_shown, printed_rows, quat_from_text, shown_quat,
+    between, choice, given_matrix, kinds, parse_shown, printed_rows, quat_from_text, shown_quat,
 };
 use crate::practice_matrices::{
     glam_angles, glam_quat, glam_rot_axis, off_deg, printed_matrix, unit,
@@ -33,18 +33,6 @@ fn shown_text(ex: &Exercise) -> String {
         }
     }
     text
-}
-
-/// The text between `start` and the next `end` after it.
-fn between<'a>(text: &'a str, start: &str, end: &str) -> &'a str {
-    let from = text
-        .find(start)
-        .unwrap_or_else(|| panic!("no {start:?} in {text:?}"))
-        + start.len();
-    let rest = &text[from..];
-    &rest[..rest
-        .find(end)
-        .unwrap_or_else(|| panic!("no {end:?} after {start:?} in {text:?}"))]
 }
 
 /// Numbers printed with commas between them: `1, −1, 0` or `1,-1,0`.
