@@ -177,6 +177,9 @@ fn quaternions_fill_the_table() {
                 &[choice(ex, table[&(c, r)])],
                 "the table is read row × column and quaternions do not commute",
             );
+            // Other wrong picks are not called the reverse order: a real number, or a factor.
+            refused(ex, &[choice(ex, "−1")], "never real");
+            refused(ex, &[choice(ex, r)], &format!("not {r} or {c}"));
         }
     });
     assert!(seen.1 > 0, "no off-diagonal cell among the exercises");

@@ -488,7 +488,40 @@ fn quaternions_mark_what_they_show() {
             }
         }
         let (a, b) = between(q, "what is ", "?").split_once('·').unwrap();
-        vec![choice(ex, &unit_name(named_unit(a) * named_unit(b)))]
+        // The ? is in row a, column b; hidden as "…" is exactly what gives it away: the mirror
+        // cell b·a, or for a square the other two squares. Everything else is shown.
+        let units = ["i", "j", "k"];
+        for (row, line) in units.iter().zip(&lines) {
+            let cells: Vec<&str> = line.split('|').nth(1).unwrap().split_whitespace().collect();
+            for (col, cell) in units.iter().zip(cells) {
+                let want = if (*row, *col) == (a, b) {
+                    "?"
+                } else if (*row, *col) == (b, a) || (a == b && row == col) {
+                    "…"
+                } else {
+                    cell
+                };
+                assert_eq!(cell, want, "{}: cell {row}·{col}", ex.summary);
+            }
+        }
+        let right = unit_name(named_unit(a) * named_unit(b));
+        // The solution's rule, by hand: forwards round i → j → k → i gives +, backwards −.
+        let forwards = ["ij", "jk", "ki"].contains(&format!("{a}{b}").as_str());
+        let rule = if a == b {
+            "squared is −1"
+        } else if forwards {
+            "is forwards round the cycle"
+        } else {
+            "is backwards round the cycle"
+        };
+        assert!(
+            ex.solution[0].contains(rule),
+            "{}: {:?}",
+            ex.summary,
+            ex.solution
+        );
+        assert_eq!(ex.solution[1], format!("So {a}·{b} = {right}."));
+        vec![choice(ex, &right)]
     });
     each(l, "multiply", |ex, _| {
         vec![wxyz(shown_quat(ex, "q1") * shown_quat(ex, "q2"))]
