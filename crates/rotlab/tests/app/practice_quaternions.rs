@@ -170,6 +170,11 @@ fn quaternions_fill_the_table() {
         if r == c {
             seen.0 += 1;
             refused(ex, &[choice(ex, "1")], "each unit squared is −1");
+            refused(
+                ex,
+                &[choice(ex, "−k")],
+                "A unit times itself is a real number",
+            );
         } else {
             seen.1 += 1;
             refused(
@@ -178,10 +183,13 @@ fn quaternions_fill_the_table() {
                 "the table is read row × column and quaternions do not commute",
             );
             // Other wrong picks are not called the reverse order: a real number, or a factor.
-            refused(ex, &[choice(ex, "−1")], "never real");
+            for real in ["1", "−1"] {
+                refused(ex, &[choice(ex, real)], "never real");
+            }
             refused(ex, &[choice(ex, r)], &format!("not {r} or {c}"));
         }
     });
+    assert!(seen.0 > 0, "no square among the exercises");
     assert!(seen.1 > 0, "no off-diagonal cell among the exercises");
     assert!(seen.2 > 100, "only {} products of three units", seen.2);
 }
