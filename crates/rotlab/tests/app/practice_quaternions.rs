@@ -7,7 +7,7 @@ use std::collections::HashMap;
 
 use crate::common::{choice, kinds, quat_from_text, shown_quat};
 use glam::{DQuat, DVec3, EulerRot};
-use rotlab::practice::{Answer, Exercise, Kind, Verdict};
+use rotlab::practice::{Answer, Exercise, Input, Kind, Verdict};
 
 /// The first exercises (nice parameters) and many later ones (finer grids).
 const NUMBERS: std::ops::Range<u64> = 0..200;
@@ -163,9 +163,28 @@ fn quaternions_fill_the_table() {
             if backwards != right {
                 refused(ex, &[choice(ex, &backwards)], "reverse order");
             }
+            // The minus signs left out: the product of the bare units, by glam.
+            let minuses = product.matches('−').count();
+            let bare: Vec<DQuat> = product
+                .split(',')
+                .map(|u| unit(u.trim_start_matches('−')))
+                .collect();
+            let signless = name_of(bare[0] * bare[1] * bare[2]);
+            if signless != right {
+                let plural = if minuses == 1 { "" } else { "s" };
+                refused(
+                    ex,
+                    &[choice(ex, &signless)],
+                    &format!("leaves out the {minuses} minus sign{plural}"),
+                );
+            }
             return;
         }
         let (r, c) = (p["row"].as_str(), p["col"].as_str());
+        let Input::Choice { label, .. } = &ex.inputs[0] else {
+            panic!("{}: a choice", ex.summary)
+        };
+        assert_eq!(*label, format!("{r}·{c} ="), "{}", ex.summary);
         accepted(ex, &[choice(ex, table[&(r, c)])]);
         if r == c {
             seen.0 += 1;
