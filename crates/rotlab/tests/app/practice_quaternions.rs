@@ -228,6 +228,8 @@ fn quaternions_multiply() {
                 "the dot product counts negatively",
             );
         }
+        let by_part = [q1.w * q2.w, q1.x * q2.x, q1.y * q2.y, q1.z * q2.z];
+        refused(ex, &[numbers(by_part.to_vec())], "component by component");
     });
 }
 
@@ -247,7 +249,50 @@ fn quaternions_conjugate_norm_inverse() {
             }
             "norm" => {
                 accepted(ex, &[numbers(vec![q.length()])]);
-                refused(ex, &[numbers(vec![q.length_squared()])], "That is |q|²");
+                let n2 = q.length_squared();
+                refused(ex, &[numbers(vec![n2])], "That is |q|²");
+                // The solution: the squares written out, a negative part in brackets, and the
+                // root whole where |q|² is a square.
+                let squares: Vec<String> = wxyz(q)
+                    .iter()
+                    .map(|&v| {
+                        if v < 0.0 {
+                            format!("(−{})²", -v)
+                        } else {
+                            format!("{v}²")
+                        }
+                    })
+                    .collect();
+                assert_eq!(
+                    ex.solution[0],
+                    format!("|q|² = q q* = {} = {n2}.", squares.join(" + "))
+                );
+                let root = n2.sqrt();
+                if root == root.round() {
+                    assert_eq!(ex.solution[1], format!("|q| = √{n2} = {root}."));
+                } else {
+                    assert!(ex.solution[1].starts_with(&format!("|q| = √{n2}, about ")));
+                }
+                // Sums in place of the root of the squares.
+                let parts = wxyz(q);
+                let sizes: f64 = parts.iter().map(|v| v.abs()).sum();
+                let sum: f64 = parts.iter().sum();
+                // With no negative part the two sums are one slip, named once.
+                let parts_name = if sum == sizes {
+                    "adding the sizes"
+                } else {
+                    "adding the parts"
+                };
+                for (slip, name) in [(sizes, "adding the sizes"), (sum, parts_name)] {
+                    if (slip - root).abs() > 0.01 {
+                        refused_as(ex, &[numbers(vec![slip])], "not their sum", name);
+                    }
+                }
+                // Anything else is told how far it is from |q|.
+                let off = root + 0.5;
+                if [n2, sizes, sum].iter().all(|s| (s - off).abs() > 0.01) {
+                    refused(ex, &[numbers(vec![off])], "is 0.500 away from |q|");
+                }
             }
             "inverse" => {
                 // glam's inverse assumes a unit quaternion (it is the conjugate): divide by |q|².
