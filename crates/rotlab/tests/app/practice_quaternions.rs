@@ -5,7 +5,7 @@
 
 use std::collections::HashMap;
 
-use crate::common::{choice, kinds, quat_from_text, shown_quat};
+use crate::common::{between, choice, kinds, parse_shown, quat_from_text, shown_quat};
 use glam::{DQuat, DVec3, EulerRot};
 use rotlab::practice::{Answer, Exercise, Input, Kind, Verdict};
 
@@ -233,6 +233,15 @@ fn quaternions_multiply() {
     });
 }
 
+/// Euclid's greatest common divisor.
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
 #[test]
 fn quaternions_conjugate_norm_inverse() {
     let mut asked = HashMap::new();
@@ -296,7 +305,23 @@ fn quaternions_conjugate_norm_inverse() {
             }
             "inverse" => {
                 // glam's inverse assumes a unit quaternion (it is the conjugate): divide by |q|².
-                accepted(ex, &[numbers(wxyz(q.conjugate() / q.length_squared()))]);
+                let inverse = q.conjugate() / q.length_squared();
+                accepted(ex, &[numbers(wxyz(inverse))]);
+                // The solution ends on q⁻¹'s parts as fractions in lowest terms.
+                let listed = between(&ex.solution[2], "= [", "]");
+                let parts: Vec<&str> = listed.split(", ").collect();
+                assert_eq!(parts.len(), 4, "{}: {listed}", ex.summary);
+                for (text, want) in parts.iter().zip(wxyz(inverse)) {
+                    assert!(
+                        (parse_shown(text) - want).abs() < 1e-12,
+                        "{}: {listed}",
+                        ex.summary
+                    );
+                    if let Some((n, d)) = text.trim_start_matches('−').split_once('/') {
+                        let (n, d): (u64, u64) = (n.parse().unwrap(), d.parse().unwrap());
+                        assert!(d > 1 && gcd(n, d) == 1, "{}: {text}", ex.summary);
+                    }
+                }
                 refused(
                     ex,
                     &[numbers(wxyz(q.conjugate()))],
