@@ -339,11 +339,36 @@ fn quaternions_conjugate_norm_inverse() {
 
 #[test]
 fn rotating_vectors_build_q() {
+    // Later angles: multiples of 10° from 30° to 180° in size, either way round; some axes
+    // are a coordinate axis of length 2, to be normalised.
+    let (mut signs, mut long_axes, mut number) = ([0, 0], 0, NUMBERS.start);
     each("rotating-vectors", "build q", |ex, p| {
         let axis = vec3(&nums(&p["axis"]));
         let theta = num(p, "angle");
+        number += 1;
+        if number > rotlab::practice::NICE_FIRST {
+            assert!(
+                theta % 10.0 == 0.0 && (30.0..=180.0).contains(&theta.abs()),
+                "{}",
+                ex.summary
+            );
+            signs[usize::from(theta < 0.0)] += 1;
+        }
+        if axis.length() == 2.0 && axis.abs().max_element() == 2.0 {
+            long_axes += 1;
+        }
         let q = DQuat::from_axis_angle(axis.normalize(), theta.to_radians());
         accepted(ex, &[numbers(wxyz(q))]);
+        // The solution normalises the axis only where it has to.
+        let unit_line = &ex.solution[0];
+        if axis.length() == 1.0 {
+            assert!(unit_line.contains("already a unit vector"), "{unit_line}");
+        } else {
+            assert!(
+                unit_line.starts_with("Normalise the axis: |a| = "),
+                "{unit_line}"
+            );
+        }
         let minus = check(ex, &[numbers(wxyz(-q))]);
         assert!(minus.correct, "{}: −q refused", ex.summary);
         assert!(
@@ -370,7 +395,23 @@ fn rotating_vectors_build_q() {
             let raw = vec![c, axis.x * s, axis.y * s, axis.z * s];
             refused(ex, &[numbers(raw)], "normalise the axis first");
         }
+        // cos and sin swapped, where that is no other answer (at ±90° they are equal).
+        let (s, c) = (theta / 2.0).to_radians().sin_cos();
+        let u = axis.normalize();
+        let swapped = DQuat::from_xyzw(u.x * c, u.y * c, u.z * c, s);
+        let others = [q, full, q.conjugate(), radians];
+        if others
+            .iter()
+            .all(|o| !o.abs_diff_eq(swapped, 0.01) && !o.abs_diff_eq(-swapped, 0.01))
+        {
+            refused(ex, &[numbers(wxyz(swapped))], "cos and sin are swapped");
+        }
     });
+    assert!(
+        signs.iter().all(|&n| n > 20),
+        "later angles by sign: {signs:?}"
+    );
+    assert!(long_axes > 10, "{long_axes} axes of length 2");
 }
 
 #[test]
