@@ -406,6 +406,21 @@ fn rotating_vectors_build_q() {
         {
             refused(ex, &[numbers(wxyz(swapped))], "cos and sin are swapped");
         }
+        // No slip: 3q is no rotation quaternion; a turn 20° further is 20° away.
+        refused(
+            ex,
+            &[numbers(wxyz(q * 3.0))],
+            "not a unit quaternion (|q| = 3.000)",
+        );
+        let further = DQuat::from_axis_angle(u, (theta + 20.0).to_radians());
+        // (Unless it is a slip's q too, within the check's 0.005 per entry.)
+        let near = |a: DQuat, b: DQuat| a.abs_diff_eq(b, 0.005) || a.abs_diff_eq(-b, 0.005);
+        if [full, q.conjugate(), radians, swapped]
+            .iter()
+            .all(|s| !near(further, *s))
+        {
+            refused(ex, &[numbers(wxyz(further))], "a rotation 20.0° away");
+        }
     });
     assert!(
         signs.iter().all(|&n| n > 20),
@@ -456,6 +471,7 @@ fn rotating_vectors_predict() {
 
 #[test]
 fn rotating_vectors_axis_and_angle() {
+    let (mut number, mut later) = (NUMBERS.start, std::collections::BTreeSet::new());
     each("rotating-vectors", "axis and angle of q", |ex, p| {
         let axis = vec3(&nums(&p["axis"])).normalize();
         let theta = num(p, "angle");
@@ -472,7 +488,29 @@ fn rotating_vectors_axis_and_angle() {
             assert!(v.message.contains("The same rotation"), "{}", v.message);
         }
         refused(ex, &[a(axis), deg(theta / 2.0)], "That is θ/2");
+        // An axis of another length is refused, right direction or not; q's vector part is
+        // told what to divide by: sin(θ/2), by hand.
+        refused(ex, &[a(2.0 * axis), deg(theta)], "must be a unit vector");
+        let half_sin = (theta / 2.0).to_radians().sin();
+        if half_sin.abs() < 0.99 {
+            let msg = check(ex, &[a(axis * half_sin), deg(theta)]).message;
+            let told = parse_shown(between(&msg, "divide by sin(θ/2) = ", " to get"));
+            assert!((told - half_sin).abs() < 1e-3, "{}: {msg}", ex.summary);
+        }
+        let shown = parse_shown(between(&ex.solution[1], "sin(θ/2) = ", ";"));
+        assert!((shown - half_sin).abs() < 1e-3, "{:?}", ex.solution);
+        number += 1;
+        if number > rotlab::practice::NICE_FIRST {
+            // Later angles: any multiple of 10° from 60° to 300°.
+            assert!(
+                theta % 10.0 == 0.0 && (60.0..=300.0).contains(&theta),
+                "{}",
+                ex.summary
+            );
+            later.insert(theta as i64);
+        }
     });
+    assert!(later.len() > 15, "later angles: {later:?}");
 }
 
 /// A matrix typed row by row, as three answers.
