@@ -491,6 +491,36 @@ fn rotating_vectors_axis_and_angle() {
         // An axis of another length is refused, right direction or not; q's vector part is
         // told what to divide by: sin(θ/2), by hand.
         refused(ex, &[a(2.0 * axis), deg(theta)], "must be a unit vector");
+        if theta != 180.0 {
+            // At 240° that is half the angle too, and both are named.
+            for other_way in [[a(-axis), deg(theta)], [a(axis), deg(-theta)]] {
+                refused_as(
+                    ex,
+                    &other_way,
+                    "That turns the other way",
+                    "the other way round",
+                );
+            }
+        }
+        // The figure shows q, and the turn typed once both parts are there (none for a zero
+        // axis).
+        let ghost = ex.ghost.as_ref().expect("a figure");
+        let q = DQuat::from_axis_angle(axis, theta.to_radians());
+        let (shown, yours) = ghost(&[a(axis), deg(theta - 40.0)]);
+        assert!(
+            close_quat(DQuat::from(shown), q),
+            "{}: the figure's q",
+            ex.summary
+        );
+        let typed = DQuat::from_axis_angle(axis, (theta - 40.0).to_radians());
+        assert!(
+            close_quat(DQuat::from(yours.expect("yours")), typed),
+            "{}",
+            ex.summary
+        );
+        assert!(ghost(&[a(DVec3::ZERO), deg(theta)]).1.is_none());
+        assert!(ghost(&[a(axis), numbers(vec![])]).1.is_none());
+        assert!(ghost(&[numbers(vec![1.0, 0.0]), deg(theta)]).1.is_none());
         let half_sin = (theta / 2.0).to_radians().sin();
         if half_sin.abs() < 0.99 {
             let msg = check(ex, &[a(axis * half_sin), deg(theta)]).message;

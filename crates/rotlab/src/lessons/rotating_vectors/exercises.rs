@@ -475,25 +475,38 @@ fn axis_angle(rng: &mut Rng) -> Exercise {
                     axis_text(u)
                 ));
             }
-            if same(gu, 2.0 * gt) {
-                return Verdict::wrong(format!(
-                    "That is θ/2 = acos(w) = {}°: q holds half the angle, so θ = 2 acos(w) = \
-                     {theta}°.",
-                    theta / 2.0
-                ));
-            }
-            if same(gu, gt.to_degrees()) {
-                return Verdict::wrong(format!(
-                    "That angle is in radians ({} rad = {}°); the answer is in degrees.",
-                    list(&[gt]),
-                    list(&[gt.to_degrees()])
-                ));
-            }
-            if same(gu.map(|x| -x), gt) {
-                return Verdict::wrong(
-                    "That turns the other way: reverse the axis or the angle's sign (one, not \
-                     both).",
-                );
+            // Each slip is how the typed axis and angle were meant; where two explain the
+            // answer (at 240°, half the angle is the reversed axis too) both are named.
+            let mistakes = [
+                Mistake {
+                    name: "half the angle",
+                    answer: [gu[0], gu[1], gu[2], 2.0 * gt].to_vec(),
+                    message: format!(
+                        "That is θ/2 = acos(w) = {}°: q holds half the angle, so θ = 2 acos(w) \
+                         = {theta}°.",
+                        theta / 2.0
+                    ),
+                },
+                Mistake {
+                    name: "radians",
+                    answer: [gu[0], gu[1], gu[2], gt.to_degrees()].to_vec(),
+                    message: format!(
+                        "That angle is in radians ({} rad = {}°); the answer is in degrees.",
+                        list(&[gt]),
+                        list(&[gt.to_degrees()])
+                    ),
+                },
+                Mistake {
+                    name: "the other way round",
+                    answer: [-gu[0], -gu[1], -gu[2], gt].to_vec(),
+                    message: "That turns the other way: reverse the axis or the angle's sign \
+                              (one, not both)."
+                        .to_owned(),
+                },
+            ];
+            let meant = |_: &[f64], m: &[f64]| same([m[0], m[1], m[2]], m[3]);
+            if let Some(v) = mistake_made(&[], &mistakes, meant, &format!("θ = {theta}°")) {
+                return v;
             }
             Verdict::wrong(format!(
                 "Your axis and angle give a rotation {:.1}° away from q's.",
