@@ -543,6 +543,40 @@ fn rotating_vectors_axis_and_angle() {
     assert!(later.len() > 15, "later angles: {later:?}");
 }
 
+#[test]
+fn rotating_vectors_later_turns_go_both_ways() {
+    // After the nice first ones, the turns of these kinds are multiples of 10° from 20° up to
+    // 170° or 180° in size, either way round, many different ones.
+    for (name, keys, most) in [
+        ("q₁ then q₂", &["angle1", "angle2"][..], 180.0),
+        ("q ↔ matrix", &["angle"][..], 170.0),
+        ("axis–angle → matrix", &["angle"][..], 170.0),
+        ("q p, then (q p) q*", &["angle"][..], 180.0),
+    ] {
+        let (mut number, mut seen) = (NUMBERS.start, std::collections::BTreeSet::new());
+        each("rotating-vectors", name, |ex, p| {
+            number += 1;
+            if number <= rotlab::practice::NICE_FIRST {
+                return;
+            }
+            for key in keys {
+                let deg = num(p, key);
+                assert!(
+                    deg % 10.0 == 0.0 && (20.0..=most).contains(&deg.abs()),
+                    "{name}: {}",
+                    ex.summary
+                );
+                seen.insert(deg as i64);
+            }
+        });
+        let negative = seen.iter().filter(|d| **d < 0).count();
+        assert!(
+            negative > 8 && seen.len() - negative > 8,
+            "{name}: later turns {seen:?}"
+        );
+    }
+}
+
 /// A matrix typed row by row, as three answers.
 fn rows(m: glam::DMat3) -> Vec<Answer> {
     (0..3)
