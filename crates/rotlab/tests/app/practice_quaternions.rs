@@ -1017,10 +1017,26 @@ fn conclusion_many_turns() {
 
 #[test]
 fn slerp_midpoint() {
+    // Later: any multiple of 10° from 20° to 170° (never 180°, where both arcs are as short),
+    // and t in tenths.
+    let (mut number, mut later) = (NUMBERS.start, std::collections::BTreeSet::new());
     each("slerp", "the midpoint", |ex, p| {
         let axis = vec3(&nums(&p["axis"])).normalize();
         let theta = num(p, "angle");
-        let t = p.get("t").map_or(0.5, |t| t.parse().unwrap());
+        let t: f64 = p.get("t").map_or(0.5, |t| t.parse().unwrap());
+        number += 1;
+        if number > rotlab::practice::NICE_FIRST {
+            let tenths = t * 10.0;
+            assert!(
+                theta % 10.0 == 0.0
+                    && (20.0..=170.0).contains(&theta)
+                    && (tenths - tenths.round()).abs() < 1e-9
+                    && (0.0..1.0).contains(&t),
+                "{}",
+                ex.summary
+            );
+            later.insert(theta as i64);
+        }
         let qb = DQuat::from_axis_angle(axis, theta.to_radians());
         let mid = DQuat::IDENTITY.slerp(qb, t);
         let (_, angle) = mid.to_axis_angle();
@@ -1045,6 +1061,7 @@ fn slerp_midpoint() {
         );
         refused(ex, &[numbers(vec![angle])], "in degrees");
     });
+    assert_eq!(later.len(), 16, "later angles: {later:?}");
 }
 
 #[test]
