@@ -1126,7 +1126,19 @@ fn slerp_which_method() {
 
 #[test]
 fn slerp_short_or_long() {
+    // A quarter of the later exercises are the edges: at right angles, or q_b a multiple of
+    // q_a (of either sign).
+    let (mut number, mut edges, mut multiples) = (NUMBERS.start, 0, [0, 0]);
+    let int_text = |v: f64| {
+        let v = v + 0.0; // −0 is written 0
+        if v < 0.0 {
+            format!("−{}", -v)
+        } else {
+            format!("{v}")
+        }
+    };
     each("slerp", "short or long", |ex, p| {
+        number += 1;
         // What is shown, not the summary: a q_b shown as q_b* would change the sign.
         let (qa, qb) = (
             shown_quat(ex, "q_a").normalize(),
@@ -1143,6 +1155,62 @@ fn slerp_short_or_long() {
         // The edges, worked by glam: at right angles, or the same rotation (|cos φ| = 1).
         let at_right_angles = qa.dot(qb).abs() < 1e-12;
         let parallel = (qa.dot(qb).abs() - 1.0).abs() < 1e-12;
+        if number > rotlab::practice::NICE_FIRST && (at_right_angles || parallel) {
+            edges += 1;
+            if parallel {
+                multiples[usize::from(negative)] += 1;
+            }
+        }
+        // The solution's dot product, by hand from the whole numbers shown: a negative part
+        // in brackets.
+        let (a, b) = (wxyz(summary.0), wxyz(summary.1));
+        let bracket = |v: f64| {
+            if v < 0.0 {
+                format!("({})", int_text(v))
+            } else {
+                int_text(v)
+            }
+        };
+        let terms: Vec<String> = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| format!("{}·{}", bracket(*x), bracket(*y)))
+            .collect();
+        let dot: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+        assert_eq!(
+            ex.solution[0],
+            format!("q_a·q_b = {} = {}.", terms.join(" + "), int_text(dot))
+        );
+        // The turn each arc makes, 2φ with cos φ = q_a·q_b, by glam: the direct one, and for a
+        // negative dot the short one through −q_b.
+        let turn = 2.0 * qa.dot(qb).clamp(-1.0, 1.0).acos().to_degrees();
+        let why = &ex.solution[2];
+        if !(at_right_angles || parallel) {
+            assert!(why.contains(&format!("a turn of {turn:.1}°")), "{why}");
+            if negative {
+                assert!(
+                    why.contains(&format!("the short way, {:.1}°", 360.0 - turn)),
+                    "{why}"
+                );
+            }
+            // A wrong pick is told the sign; "it divides by zero" is told φ.
+            let sign = if negative { "negative" } else { "positive" };
+            let wrong = match (p["ask"].as_str(), negative) {
+                ("0", true) | ("1", false) => 1,
+                _ => 0,
+            };
+            refused(
+                ex,
+                &[Answer::Choice(wrong)],
+                &format!("Look at the sign: it is {sign}"),
+            );
+            if p["ask"] == "1" {
+                let phi = qa.dot(qb).clamp(-1.0, 1.0).acos().to_degrees();
+                let msg = check(ex, &[choice(ex, "it divides by zero")]).message;
+                let said = parse_shown(between(&msg, "so φ = ", "°"));
+                assert!((said - phi).abs() < 1e-3, "{}: {msg}", ex.summary);
+            }
+        }
         match p["ask"].as_str() {
             "0" if at_right_angles => {
                 accepted(
@@ -1155,6 +1223,7 @@ fn slerp_short_or_long() {
             "1" if parallel => {
                 accepted(ex, &[choice(ex, "it divides by zero")]);
                 refused(ex, &[choice(ex, "the short way (≤ 180°)")], "a multiple");
+                refused(ex, &[choice(ex, "the long way (> 180°)")], "a multiple");
             }
             "0" => {
                 let (right, wrong) = if negative {
@@ -1184,6 +1253,15 @@ fn slerp_short_or_long() {
             other => panic!("unknown ask {other}"),
         }
     });
+    let later = NUMBERS.end - rotlab::practice::NICE_FIRST;
+    assert!(
+        (later / 8..later / 2).contains(&edges),
+        "{edges} edges in {later}"
+    );
+    assert!(
+        multiples.iter().all(|&n| n > 2),
+        "multiples by sign: {multiples:?}"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
