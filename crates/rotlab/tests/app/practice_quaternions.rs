@@ -1310,6 +1310,10 @@ fn usability_arcball_angle() {
                 if 2.0 * arc != 180.0 - arc {
                     refused(ex, &[numbers(vec![2.0 * arc])], "twice the arc");
                 }
+                // Doubling the turn for the arc: the slip the other way round.
+                if (4.0 * arc - (180.0 - arc)).abs() > 0.5 {
+                    refused(ex, &[numbers(vec![4.0 * arc])], "not half");
+                }
             }
             other => panic!("unknown ask {other}"),
         }
