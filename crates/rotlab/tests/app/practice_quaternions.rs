@@ -1346,6 +1346,19 @@ fn usability_quaternion_slider() {
                 "normalizing all four",
             );
         }
+        // The ratio of the squares for its root.
+        let squared = q[asked] * (1.0 - value * value) / rest;
+        if (want - squared).abs() > 0.01 {
+            refused(ex, &[numbers(vec![squared])], "ratio of the squares");
+        }
+        // An answer no slip gives is told how far off it is.
+        let off = want + 0.1;
+        if [q[asked], normalized, squared]
+            .iter()
+            .all(|s| (off - s).abs() > 0.01)
+        {
+            refused(ex, &[numbers(vec![off])], "is 0.100 off");
+        }
     });
 }
 
