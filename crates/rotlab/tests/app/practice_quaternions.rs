@@ -1322,8 +1322,19 @@ fn usability_arcball_angle() {
 
 #[test]
 fn usability_quaternion_slider() {
+    let mut negative_parts = 0;
     each("usability", "quaternion slider", |ex, p| {
         let q = nums(&p["q"]);
+        // A unit q (to the three places shown) with two parts or more not 0, so the other
+        // three always have a length to scale.
+        let len = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        assert!((len - 1.0).abs() < 0.002, "{}: |q| = {len}", ex.summary);
+        assert!(
+            q.iter().filter(|x| **x != 0.0).count() >= 2,
+            "{}",
+            ex.summary
+        );
+        negative_parts += q.iter().filter(|x| **x < 0.0).count();
         let (moved, asked) = (num(p, "moved") as usize, num(p, "asked") as usize);
         let value = num(p, "value");
         // By hand: the other three keep their proportions and share 1 − v².
@@ -1360,6 +1371,7 @@ fn usability_quaternion_slider() {
             refused(ex, &[numbers(vec![off])], "is 0.100 off");
         }
     });
+    assert!(negative_parts > 100, "{negative_parts} negative parts");
 }
 
 #[test]
