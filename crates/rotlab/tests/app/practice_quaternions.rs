@@ -1322,7 +1322,7 @@ fn usability_arcball_angle() {
 
 #[test]
 fn usability_quaternion_slider() {
-    let mut negative_parts = 0;
+    let (mut negative_parts, mut values) = (0, [0, 0]);
     each("usability", "quaternion slider", |ex, p| {
         let q = nums(&p["q"]);
         // A unit q (to the three places shown) with two parts or more not 0, so the other
@@ -1341,6 +1341,27 @@ fn usability_quaternion_slider() {
         let rest: f64 = (0..4).filter(|&k| k != moved).map(|k| q[k] * q[k]).sum();
         let want = q[asked] * ((1.0 - value * value) / rest).sqrt();
         accepted(ex, &[numbers(vec![want])]);
+        values[usize::from(value < 0.0)] += 1;
+        // The solution's factor, by hand.
+        let scale = ((1.0 - value * value) / rest).sqrt();
+        let said = ex.solution[1]
+            .strip_prefix("Each is scaled by √(")
+            .and_then(|s| s.strip_suffix('.'))
+            .expect("Each is scaled by √(a / b) = s.");
+        let (ratio, factor) = said.split_once(") = ").expect("√(a / b) = s");
+        let (share, old) = ratio.split_once(" / ").expect("a / b");
+        for (text, want) in [(share, 1.0 - value * value), (old, rest)] {
+            assert!(
+                (parse_shown(text) - want).abs() < 1e-3,
+                "{}: {said}",
+                ex.summary
+            );
+        }
+        assert!(
+            (parse_shown(factor) - scale).abs() < 1e-3,
+            "{}: {said}",
+            ex.summary
+        );
         if (want - q[asked]).abs() > 0.01 {
             refused(ex, &[numbers(vec![q[asked]])], "cannot stay as it was");
         }
@@ -1372,13 +1393,30 @@ fn usability_quaternion_slider() {
         }
     });
     assert!(negative_parts > 100, "{negative_parts} negative parts");
+    assert!(
+        values.iter().all(|&n| n > 30),
+        "new values ≥ 0, < 0: {values:?}"
+    );
 }
 
 #[test]
 fn usability_one_euler_slider() {
     let mut seen = [0, 0];
+    // Later angles: multiples of 10°, yaw and roll up to 170° in size, the pitch (its slider's
+    // range) up to 90°, each either way.
+    let (mut number, mut signs) = (NUMBERS.start, [[0, 0]; 3]);
     each("usability", "one Euler slider?", |ex, p| {
         let deg = nums(&p["angles"]);
+        number += 1;
+        if number > rotlab::practice::NICE_FIRST {
+            for (k, d) in deg.iter().enumerate() {
+                let most = if k == 1 { 90.0 } else { 170.0 };
+                assert!(d % 10.0 == 0.0 && d.abs() <= most, "{}", ex.summary);
+                if *d != 0.0 {
+                    signs[k][usize::from(*d < 0.0)] += 1;
+                }
+            }
+        }
         let g = glam::DQuat::from_euler(
             EulerRot::ZYX,
             deg[0].to_radians(),
@@ -1400,4 +1438,8 @@ fn usability_one_euler_slider() {
         accepted(ex, &[choice(ex, right)]);
     });
     assert!(seen[0] > 0 && seen[1] > 0, "{seen:?}");
+    assert!(
+        signs.iter().flatten().all(|&n| n > 10),
+        "yaw, pitch, roll by sign: {signs:?}"
+    );
 }
