@@ -3,11 +3,11 @@
 //! written out by hand — is accepted, and a known mistake is refused with its own reason.
 //! Each exercise's parameters are read back from its `summary`.
 
-use std::collections::HashMap;
+use std::collections::{BTreeSet, HashMap};
 
 use crate::common::{between, choice, kinds, parse_shown, quat_from_text, shown_quat};
 use glam::{DQuat, DVec3, EulerRot};
-use rotlab::practice::{Answer, Exercise, Input, Kind, Verdict};
+use rotlab::practice::{Answer, Exercise, Input, Kind, Verdict, NICE_FIRST};
 
 /// The first exercises (nice parameters) and many later ones (finer grids).
 const NUMBERS: std::ops::Range<u64> = 0..200;
@@ -94,13 +94,22 @@ fn refused_as(ex: &Exercise, answers: &[Answer], phrase: &str, name: &str) {
     );
 }
 
-/// Every exercise of a kind for the numbers 0..20.
+/// Every exercise of a kind for the numbers in [`NUMBERS`].
 fn each(lesson: &str, name: &str, mut f: impl FnMut(&Exercise, &HashMap<String, String>)) {
+    each_numbered(lesson, name, |_, ex, p| f(ex, p));
+}
+
+/// [`each`], with each exercise's number: the first [`NICE_FIRST`] draw nice parameters.
+fn each_numbered(
+    lesson: &str,
+    name: &str,
+    mut f: impl FnMut(u64, &Exercise, &HashMap<String, String>),
+) {
     let (index, k) = kind(lesson, name);
     for number in NUMBERS {
         let ex = k.exercise(lesson, index, number);
         assert!(!ex.hint.is_empty() && !ex.solution.is_empty() && !ex.tolerance.is_empty());
-        f(&ex, &params(&ex));
+        f(number, &ex, &params(&ex));
     }
 }
 
@@ -341,12 +350,11 @@ fn quaternions_conjugate_norm_inverse() {
 fn rotating_vectors_build_q() {
     // Later angles: multiples of 10° from 30° to 180° in size, either way round; some axes
     // are a coordinate axis of length 2, to be normalised.
-    let (mut signs, mut long_axes, mut number) = ([0, 0], 0, NUMBERS.start);
-    each("rotating-vectors", "build q", |ex, p| {
+    let (mut signs, mut long_axes) = ([0, 0], 0);
+    each_numbered("rotating-vectors", "build q", |number, ex, p| {
         let axis = vec3(&nums(&p["axis"]));
         let theta = num(p, "angle");
-        number += 1;
-        if number > rotlab::practice::NICE_FIRST {
+        if number >= NICE_FIRST {
             assert!(
                 theta % 10.0 == 0.0 && (30.0..=180.0).contains(&theta.abs()),
                 "{}",
@@ -471,75 +479,78 @@ fn rotating_vectors_predict() {
 
 #[test]
 fn rotating_vectors_axis_and_angle() {
-    let (mut number, mut later) = (NUMBERS.start, std::collections::BTreeSet::new());
-    each("rotating-vectors", "axis and angle of q", |ex, p| {
-        let axis = vec3(&nums(&p["axis"])).normalize();
-        let theta = num(p, "angle");
-        let a = |v: DVec3| numbers(v.to_array().to_vec());
-        let deg = |d: f64| numbers(vec![d]);
-        accepted(ex, &[a(axis), deg(theta)]);
-        for (other, d) in [
-            (-axis, -theta),
-            (-axis, 360.0 - theta),
-            (axis, theta - 360.0),
-        ] {
-            let v = check(ex, &[a(other), deg(d)]);
-            assert!(v.correct, "{}: ({other}, {d}) refused", ex.summary);
-            assert!(v.message.contains("The same rotation"), "{}", v.message);
-        }
-        refused(ex, &[a(axis), deg(theta / 2.0)], "That is θ/2");
-        // An axis of another length is refused, right direction or not; q's vector part is
-        // told what to divide by: sin(θ/2), by hand.
-        refused(ex, &[a(2.0 * axis), deg(theta)], "must be a unit vector");
-        if theta != 180.0 {
-            // At 240° that is half the angle too, and both are named.
-            for other_way in [[a(-axis), deg(theta)], [a(axis), deg(-theta)]] {
-                refused_as(
-                    ex,
-                    &other_way,
-                    "That turns the other way",
-                    "the other way round",
-                );
+    let mut later = BTreeSet::new();
+    each_numbered(
+        "rotating-vectors",
+        "axis and angle of q",
+        |number, ex, p| {
+            let axis = vec3(&nums(&p["axis"])).normalize();
+            let theta = num(p, "angle");
+            let a = |v: DVec3| numbers(v.to_array().to_vec());
+            let deg = |d: f64| numbers(vec![d]);
+            accepted(ex, &[a(axis), deg(theta)]);
+            for (other, d) in [
+                (-axis, -theta),
+                (-axis, 360.0 - theta),
+                (axis, theta - 360.0),
+            ] {
+                let v = check(ex, &[a(other), deg(d)]);
+                assert!(v.correct, "{}: ({other}, {d}) refused", ex.summary);
+                assert!(v.message.contains("The same rotation"), "{}", v.message);
             }
-        }
-        // The figure shows q, and the turn typed once both parts are there (none for a zero
-        // axis).
-        let ghost = ex.ghost.as_ref().expect("a figure");
-        let q = DQuat::from_axis_angle(axis, theta.to_radians());
-        let (shown, yours) = ghost(&[a(axis), deg(theta - 40.0)]);
-        assert!(
-            close_quat(DQuat::from(shown), q),
-            "{}: the figure's q",
-            ex.summary
-        );
-        let typed = DQuat::from_axis_angle(axis, (theta - 40.0).to_radians());
-        assert!(
-            close_quat(DQuat::from(yours.expect("yours")), typed),
-            "{}",
-            ex.summary
-        );
-        assert!(ghost(&[a(DVec3::ZERO), deg(theta)]).1.is_none());
-        assert!(ghost(&[a(axis), numbers(vec![])]).1.is_none());
-        assert!(ghost(&[numbers(vec![1.0, 0.0]), deg(theta)]).1.is_none());
-        let half_sin = (theta / 2.0).to_radians().sin();
-        if half_sin.abs() < 0.99 {
-            let msg = check(ex, &[a(axis * half_sin), deg(theta)]).message;
-            let told = parse_shown(between(&msg, "divide by sin(θ/2) = ", " to get"));
-            assert!((told - half_sin).abs() < 1e-3, "{}: {msg}", ex.summary);
-        }
-        let shown = parse_shown(between(&ex.solution[1], "sin(θ/2) = ", ";"));
-        assert!((shown - half_sin).abs() < 1e-3, "{:?}", ex.solution);
-        number += 1;
-        if number > rotlab::practice::NICE_FIRST {
-            // Later angles: any multiple of 10° from 60° to 300°.
+            refused(ex, &[a(axis), deg(theta / 2.0)], "That is θ/2");
+            // An axis of another length is refused, right direction or not; q's vector part is
+            // told what to divide by: sin(θ/2), by hand.
+            refused(ex, &[a(2.0 * axis), deg(theta)], "must be a unit vector");
+            if theta != 180.0 {
+                // At 240° that is half the angle too, and both are named.
+                for other_way in [[a(-axis), deg(theta)], [a(axis), deg(-theta)]] {
+                    refused_as(
+                        ex,
+                        &other_way,
+                        "That turns the other way",
+                        "the other way round",
+                    );
+                }
+            }
+            // The figure shows q, and the turn typed once both parts are there (none for a zero
+            // axis).
+            let ghost = ex.ghost.as_ref().expect("a figure");
+            let q = DQuat::from_axis_angle(axis, theta.to_radians());
+            let (shown, yours) = ghost(&[a(axis), deg(theta - 40.0)]);
             assert!(
-                theta % 10.0 == 0.0 && (60.0..=300.0).contains(&theta),
+                close_quat(DQuat::from(shown), q),
+                "{}: the figure's q",
+                ex.summary
+            );
+            let typed = DQuat::from_axis_angle(axis, (theta - 40.0).to_radians());
+            assert!(
+                close_quat(DQuat::from(yours.expect("yours")), typed),
                 "{}",
                 ex.summary
             );
-            later.insert(theta as i64);
-        }
-    });
+            assert!(ghost(&[a(DVec3::ZERO), deg(theta)]).1.is_none());
+            assert!(ghost(&[a(axis), numbers(vec![])]).1.is_none());
+            assert!(ghost(&[numbers(vec![1.0, 0.0]), deg(theta)]).1.is_none());
+            let half_sin = (theta / 2.0).to_radians().sin();
+            if half_sin.abs() < 0.99 {
+                let msg = check(ex, &[a(axis * half_sin), deg(theta)]).message;
+                let told = parse_shown(between(&msg, "divide by sin(θ/2) = ", " to get"));
+                assert!((told - half_sin).abs() < 1e-3, "{}: {msg}", ex.summary);
+            }
+            let shown = parse_shown(between(&ex.solution[1], "sin(θ/2) = ", ";"));
+            assert!((shown - half_sin).abs() < 1e-3, "{:?}", ex.solution);
+            if number >= NICE_FIRST {
+                // Later angles: any multiple of 10° from 60° to 300°.
+                assert!(
+                    theta % 10.0 == 0.0 && (60.0..=300.0).contains(&theta),
+                    "{}",
+                    ex.summary
+                );
+                later.insert(theta as i64);
+            }
+        },
+    );
     assert!(later.len() > 15, "later angles: {later:?}");
 }
 
@@ -553,10 +564,9 @@ fn rotating_vectors_later_turns_go_both_ways() {
         ("axis–angle → matrix", &["angle"][..], 170.0),
         ("q p, then (q p) q*", &["angle"][..], 180.0),
     ] {
-        let (mut number, mut seen) = (NUMBERS.start, std::collections::BTreeSet::new());
-        each("rotating-vectors", name, |ex, p| {
-            number += 1;
-            if number <= rotlab::practice::NICE_FIRST {
+        let mut seen = BTreeSet::new();
+        each_numbered("rotating-vectors", name, |number, ex, p| {
+            if number < NICE_FIRST {
                 return;
             }
             for key in keys {
@@ -739,7 +749,7 @@ pub(crate) fn one(n: u64) -> Answer {
 
 #[test]
 fn cost_count_per_point() {
-    let mut chains = std::collections::BTreeSet::new();
+    let mut chains = BTreeSet::new();
     each("cost", "count per point", |ex, p| {
         if let Some(chain) = p.get("chain") {
             // k rotations in turn, or composed (k − 1 products) and applied once.
@@ -1019,13 +1029,12 @@ fn conclusion_many_turns() {
 fn slerp_midpoint() {
     // Later: any multiple of 10° from 20° to 170° (never 180°, where both arcs are as short),
     // and t in tenths.
-    let (mut number, mut later) = (NUMBERS.start, std::collections::BTreeSet::new());
-    each("slerp", "the midpoint", |ex, p| {
+    let mut later = BTreeSet::new();
+    each_numbered("slerp", "the midpoint", |number, ex, p| {
         let axis = vec3(&nums(&p["axis"])).normalize();
         let theta = num(p, "angle");
         let t: f64 = p.get("t").map_or(0.5, |t| t.parse().unwrap());
-        number += 1;
-        if number > rotlab::practice::NICE_FIRST {
+        if number >= NICE_FIRST {
             let tenths = t * 10.0;
             assert!(
                 theta % 10.0 == 0.0
@@ -1066,7 +1075,7 @@ fn slerp_midpoint() {
 
 #[test]
 fn slerp_which_method() {
-    let mut gave = std::collections::BTreeSet::new();
+    let mut gave = BTreeSet::new();
     each("slerp", "which method", |ex, p| {
         if let Some(method) = p.get("method") {
             // Which method gave the q(t) shown: each method worked out by glam, from no turn to
@@ -1128,7 +1137,7 @@ fn slerp_which_method() {
 fn slerp_short_or_long() {
     // A quarter of the later exercises are the edges: at right angles, or q_b a multiple of
     // q_a (of either sign).
-    let (mut number, mut edges, mut multiples) = (NUMBERS.start, 0, [0, 0]);
+    let (mut edges, mut multiples) = (0, [0, 0]);
     let int_text = |v: f64| {
         let v = v + 0.0; // −0 is written 0
         if v < 0.0 {
@@ -1137,8 +1146,7 @@ fn slerp_short_or_long() {
             format!("{v}")
         }
     };
-    each("slerp", "short or long", |ex, p| {
-        number += 1;
+    each_numbered("slerp", "short or long", |number, ex, p| {
         // What is shown, not the summary: a q_b shown as q_b* would change the sign.
         let (qa, qb) = (
             shown_quat(ex, "q_a").normalize(),
@@ -1155,7 +1163,7 @@ fn slerp_short_or_long() {
         // The edges, worked by glam: at right angles, or the same rotation (|cos φ| = 1).
         let at_right_angles = qa.dot(qb).abs() < 1e-12;
         let parallel = (qa.dot(qb).abs() - 1.0).abs() < 1e-12;
-        if number > rotlab::practice::NICE_FIRST && (at_right_angles || parallel) {
+        if number >= NICE_FIRST && (at_right_angles || parallel) {
             edges += 1;
             if parallel {
                 multiples[usize::from(negative)] += 1;
@@ -1253,7 +1261,7 @@ fn slerp_short_or_long() {
             other => panic!("unknown ask {other}"),
         }
     });
-    let later = NUMBERS.end - rotlab::practice::NICE_FIRST;
+    let later = NUMBERS.end - NICE_FIRST;
     assert!(
         (later / 8..later / 2).contains(&edges),
         "{edges} edges in {later}"
@@ -1273,7 +1281,7 @@ fn the_same_lesson_kind_and_number_give_the_same_exercise() {
         let ks = kinds(lesson);
         assert!(ks.len() >= 3, "{lesson} has {} kinds", ks.len());
         for (index, k) in ks.iter().enumerate() {
-            let mut summaries = std::collections::BTreeSet::new();
+            let mut summaries = BTreeSet::new();
             for number in NUMBERS {
                 let a = k.exercise(lesson, index, number);
                 let b = k.exercise(lesson, index, number);
@@ -1404,11 +1412,10 @@ fn usability_one_euler_slider() {
     let mut seen = [0, 0];
     // Later angles: multiples of 10°, yaw and roll up to 170° in size, the pitch (its slider's
     // range) up to 90°, each either way.
-    let (mut number, mut signs) = (NUMBERS.start, [[0, 0]; 3]);
-    each("usability", "one Euler slider?", |ex, p| {
+    let mut signs = [[0, 0]; 3];
+    each_numbered("usability", "one Euler slider?", |number, ex, p| {
         let deg = nums(&p["angles"]);
-        number += 1;
-        if number > rotlab::practice::NICE_FIRST {
+        if number >= NICE_FIRST {
             for (k, d) in deg.iter().enumerate() {
                 let most = if k == 1 { 90.0 } else { 170.0 };
                 assert!(d % 10.0 == 0.0 && d.abs() <= most, "{}", ex.summary);
