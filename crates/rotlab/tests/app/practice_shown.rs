@@ -499,7 +499,9 @@ fn quaternions_mark_what_they_show() {
                 } else if (*row, *col) == (b, a) || (a == b && row == col) {
                     "…"
                 } else {
-                    cell
+                    // Shown: its value is Hamilton's product, checked above.
+                    assert!(!["?", "…"].contains(&cell), "{}: {row}·{col}", ex.summary);
+                    continue;
                 };
                 assert_eq!(cell, want, "{}: cell {row}·{col}", ex.summary);
             }
