@@ -187,6 +187,18 @@ fn quaternions_fill_the_table() {
                     &format!("leaves out the {minuses} minus sign{plural}"),
                 );
             }
+            // Any other pick is told to work it left to right, and no slip is named.
+            let other = ["1", "−1", "i", "−i", "j", "−j", "k", "−k"]
+                .into_iter()
+                .find(|c| ![&right, &backwards, &signless].contains(&&c.to_string()))
+                .expect("a pick no slip gives");
+            let v = check(ex, &[choice(ex, other)]);
+            assert!(
+                !v.correct && v.message.contains("work it left to right"),
+                "{}: {other}: {}",
+                ex.summary,
+                v.message
+            );
             return;
         }
         let (r, c) = (p["row"].as_str(), p["col"].as_str());
