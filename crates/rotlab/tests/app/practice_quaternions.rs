@@ -1242,8 +1242,16 @@ fn slerp_short_or_long() {
             }
             "1" if parallel => {
                 accepted(ex, &[choice(ex, "it divides by zero")]);
-                refused(ex, &[choice(ex, "the short way (≤ 180°)")], "a multiple");
-                refused(ex, &[choice(ex, "the long way (> 180°)")], "a multiple");
+                refused(
+                    ex,
+                    &[choice(ex, "the short way (≤ 180°)")],
+                    "Look at q_a and q_b: one is a multiple",
+                );
+                refused(
+                    ex,
+                    &[choice(ex, "the long way (> 180°)")],
+                    "Look at q_a and q_b: one is a multiple",
+                );
             }
             "0" => {
                 let (right, wrong) = if negative {
