@@ -206,6 +206,7 @@ fn a_mirror_in_the_line_at_phi_is_that_mirror() {
     let k = kinds("rotation-2d");
     let mut seen = [0; 4];
     let mut shears = std::collections::BTreeSet::new();
+    let mut drag_mirrors = std::collections::BTreeSet::new();
     for (kind, n) in [1, 3]
         .into_iter()
         .flat_map(|kind| (0..200).map(move |n| (kind, n)))
@@ -248,10 +249,17 @@ fn a_mirror_in_the_line_at_phi_is_that_mirror() {
             ex.summary
         );
         seen[kind] += 1;
+        if kind == 1 {
+            drag_mirrors.insert(phi as i64);
+        }
     }
     assert!(
         seen[1] >= 10 && seen[3] >= 10,
         "mirrors in a line: {seen:?}"
+    );
+    assert!(
+        drag_mirrors.len() >= 5,
+        "the drag kind's mirrors: {drag_mirrors:?}"
     );
     assert!(
         shears.iter().any(|s| s.starts_with("x by"))
@@ -498,6 +506,21 @@ fn rotation_2d_exercises_accept_glams_answer_and_name_the_known_mistakes() {
         let wrong = m.y_axis + glam::DVec2::new(0.5, 0.5);
         let v = (ex.check)(&[col(m.x_axis), col(wrong)]);
         assert!(!v.correct, "{}: half a matrix accepted", ex.summary);
+        // Both images swapped is named; one image in the other's place is not a swap.
+        let v = (ex.check)(&[col(m.y_axis), col(m.x_axis)]);
+        assert!(
+            v.message.contains("swapped"),
+            "{}: {}",
+            ex.summary,
+            v.message
+        );
+        let v = (ex.check)(&[col(m.y_axis), col(wrong)]);
+        assert!(
+            !v.message.contains("swapped"),
+            "{}: {}",
+            ex.summary,
+            v.message
+        );
         let t = m.transpose();
         if (m.x_axis - t.x_axis).length() > 0.01 {
             let rows = (ex.check)(&[col(t.x_axis), col(t.y_axis)]);
