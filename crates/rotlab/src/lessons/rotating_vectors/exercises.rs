@@ -475,8 +475,10 @@ fn axis_angle(rng: &mut Rng) -> Exercise {
                     axis_text(u)
                 ));
             }
-            // Each slip is how the typed axis and angle were meant; where two explain the
-            // answer (at 240°, half the angle is the reversed axis too) both are named.
+            // As the Euler slips do, each `answer` here is the typed axis and angle read as
+            // that slip would have meant them, and `meant` asks whether that reading is q.
+            // Where two explain the answer (at 240°, half the angle is the reversed axis
+            // too), both are named.
             let mistakes = [
                 Mistake {
                     name: "half the angle",
