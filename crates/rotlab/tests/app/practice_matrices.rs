@@ -1,5 +1,5 @@
 //! The practice kinds of §2.2 (basis-3d), §2.3 (euler-angles) and §2.4 (gimbal-lock), checked
-//! against glam: for every kind and exercises 0..20, the answer worked out here with glam alone
+//! against glam: for every kind and exercises 0..200, the answer worked out here with glam alone
 //! (from the parameters in the exercise's summary, or from the matrix it shows) is counted
 //! right, a known mistake is refused with its own reason, and the same exercise comes out the
 //! same every time.

@@ -1,5 +1,5 @@
 //! The practice exercises of §3.1–3.7 (quaternions, rotating vectors, cost, slerp): for every
-//! kind and exercises 0..20, the answer computed independently — with glam, or from counts
+//! kind and exercises 0..200, the answer computed independently — with glam, or from counts
 //! written out by hand — is accepted, and a known mistake is refused with its own reason.
 //! Each exercise's parameters are read back from its `summary`.
 
