@@ -86,6 +86,17 @@ pub fn list(values: &[f64]) -> String {
         .join(", ")
 }
 
+/// Numbers as a question gives them, trailing zeros trimmed, joined with ", ": `−1, 0.5, 2`
+/// (with the minus sign, as everywhere on the page; `{}` would write `-1`).
+#[must_use]
+pub fn trimmed_list(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| widgets::fmt(*v))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// A known mistake: its short name, the answer it gives, and what to tell a learner who made
 /// it. A kind lists its mistakes and [`mistake_made`] names the one an answer shows.
 pub struct Mistake {

@@ -27,8 +27,8 @@ mod tips;
 pub use answer::{parse_exact, parse_numbers, read_answers};
 pub use checking::{
     close, degrees, euler_ghost, euler_quat, euler_slip_made, euler_triples, list, matrix_inputs,
-    mistake_made, off_deg, row_major, typed_matrix, wrap_deg, wrong_angles, wrong_cells,
-    wrong_entries, EulerSlip, Mistake, T1_T2_T3,
+    mistake_made, off_deg, row_major, trimmed_list, typed_matrix, wrap_deg, wrong_angles,
+    wrong_cells, wrong_entries, EulerSlip, Mistake, T1_T2_T3,
 };
 pub use exact::{exact, exact_list, plain, quat_text, small_quat};
 pub use exercise::{Answer, Check, Exercise, Ghost, Given, Input, Kind, Verdict, PICK_ONE};

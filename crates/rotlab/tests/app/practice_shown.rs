@@ -94,7 +94,36 @@ fn each(lesson: &str, name: &str, mut work: impl FnMut(&Exercise, &str) -> Vec<A
              marked wrong: {}",
             ex.summary, v.message
         );
+        // A negative number is written with the minus sign, as everywhere on the page.
+        let texts = [
+            &shown_text(&ex),
+            &ex.hint,
+            &ex.solution.join("\n"),
+            &v.message,
+        ];
+        for text in texts {
+            assert!(
+                hyphen_for_minus(text).is_none(),
+                "{lesson} {name} {n}: -{} in {text:?}",
+                hyphen_for_minus(text).unwrap_or_default()
+            );
+        }
     }
+}
+
+/// The digits after the first hyphen written for a minus sign (`-30`, not `x-2` or `3-4`).
+fn hyphen_for_minus(text: &str) -> Option<String> {
+    let chars: Vec<char> = text.chars().collect();
+    (0..chars.len()).find_map(|i| {
+        let starts_number = chars[i] == '-' && chars.get(i + 1).is_some_and(char::is_ascii_digit);
+        let after_word = i > 0 && chars[i - 1].is_alphanumeric();
+        (starts_number && !after_word).then(|| {
+            chars[i + 1..]
+                .iter()
+                .take_while(|c| c.is_ascii_digit() || **c == '.')
+                .collect()
+        })
+    })
 }
 
 // ---------------------------------------------------------------------------------------------

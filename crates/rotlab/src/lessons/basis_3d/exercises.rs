@@ -221,21 +221,21 @@ fn send_vector(rng: &mut Rng) -> Exercise {
         })
         .collect();
     let mut solution = vec![format!(
-        "M v takes each row of M dotted with v = ({}, {}, {}).",
-        v[0], v[1], v[2]
+        "M v takes each row of M dotted with v = ({}).",
+        trimmed_list(&v)
     )];
     solution.extend(dots);
     solution.push(format!(
         "Or by columns: M v = {}·(column 1) + {}·(column 2) + {}·(column 3) = ({}).",
-        v[0],
-        v[1],
-        v[2],
+        fmt(v[0]),
+        fmt(v[1]),
+        fmt(v[2]),
         list(&want)
     ));
     Exercise {
         question: format!(
-            "M = R_{a}({th}°) is below. Where does it send v = ({}, {}, {})? Type M v.",
-            v[0], v[1], v[2]
+            "M = R_{a}({th}°) is below. Where does it send v = ({})? Type M v.",
+            trimmed_list(&v)
         ),
         given: vec![Given::Matrix3(m)],
         inputs: vec![Input::Numbers {

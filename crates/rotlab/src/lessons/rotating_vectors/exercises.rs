@@ -4,6 +4,7 @@
 //! axis and an angle (Rodrigues), and work q p q* in two checked steps.
 
 use crate::practice::*;
+use crate::widgets::fmt;
 use rotmath::{Quat, Vec3};
 
 pub const KINDS: &[Kind] = &[
@@ -99,6 +100,8 @@ fn build_q(rng: &mut Rng) -> Exercise {
     } else {
         rng.pick(&[-1, 1]) * rng.int(3, 18) * 10
     } as f64;
+    // As the page writes it: −90, not -90.
+    let theta_text = fmt(theta);
     let u = unit(axis);
     let len = length(axis);
     let want = quat_of(u, theta).to_array();
@@ -134,7 +137,7 @@ fn build_q(rng: &mut Rng) -> Exercise {
     };
     Exercise {
         question: format!(
-            "Build the unit quaternion q of a turn by θ = {theta}° about the axis a = {} (any \
+            "Build the unit quaternion q of a turn by θ = {theta_text}° about the axis a = {} (any \
              length: normalise it). Type q's w, x, y, z.",
             axis_text(axis)
         ),
@@ -149,7 +152,7 @@ fn build_q(rng: &mut Rng) -> Exercise {
             unit_line,
             format!(
                 "θ/2 = {}°: cos(θ/2) = {}, sin(θ/2) = {}.",
-                theta / 2.0,
+                fmt(theta / 2.0),
                 exact(half.cos()),
                 exact(half.sin())
             ),
@@ -164,7 +167,7 @@ fn build_q(rng: &mut Rng) -> Exercise {
             match plus_or_minus(g, &want, tol) {
                 Some(false) => {
                     return Verdict::right(format!(
-                        "q = {} turns by {theta}° about û = {}.",
+                        "q = {} turns by {theta_text}° about û = {}.",
                         quat_text(want),
                         axis_text(u)
                     ))
@@ -186,7 +189,7 @@ fn build_q(rng: &mut Rng) -> Exercise {
                     message: format!(
                         "You used the full angle θ: your q turns by 2θ = {}°. q = cos(θ/2) + \
                          û sin(θ/2) takes the half angle.",
-                        2.0 * theta
+                        fmt(2.0 * theta)
                     ),
                 },
                 Mistake {
@@ -195,12 +198,12 @@ fn build_q(rng: &mut Rng) -> Exercise {
                     message: format!(
                         "Your q turns by −θ = {}°: the sign of û sin(θ/2) is flipped (that is q*, \
                          the turn back). q = cos(θ/2) + û sin(θ/2).",
-                        -theta
+                        fmt(-theta)
                     ),
                 },
             ];
             let same = |a: &[f64], b: &[f64]| plus_or_minus(a, b, tol).is_some();
-            if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {theta}°")) {
+            if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {theta_text}°")) {
                 return v;
             }
             if (len - 1.0).abs() > 1e-9 && plus_or_minus(g, &raw, tol).is_some() {
@@ -213,9 +216,9 @@ fn build_q(rng: &mut Rng) -> Exercise {
             }
             if plus_or_minus(g, &radians, tol).is_some() {
                 return Verdict::wrong(format!(
-                    "You took θ = {theta} as radians: turn degrees into radians first \
+                    "You took θ = {theta_text} as radians: turn degrees into radians first \
                      (θ/2 = {}° = {} rad).",
-                    theta / 2.0,
+                    fmt(theta / 2.0),
                     list(&[half])
                 ));
             }
@@ -546,11 +549,7 @@ fn coordinate_turn(rng: &mut Rng) -> ([f64; 3], f64) {
 
 /// "a turn by 90° about (0, 0, 1)".
 fn turn_text((axis, deg): ([f64; 3], f64)) -> String {
-    format!(
-        "a turn by {}° about ({})",
-        crate::widgets::fmt(deg),
-        plain(&axis).replace(',', ", ")
-    )
+    format!("a turn by {}° about ({})", fmt(deg), trimmed_list(&axis))
 }
 
 fn q1_then_q2(rng: &mut Rng) -> Exercise {
@@ -634,6 +633,7 @@ fn hand_turn(rng: &mut Rng) -> ([f64; 3], f64) {
 fn quat_and_matrix(rng: &mut Rng) -> Exercise {
     let to_matrix = rng.below(2) == 0;
     let (axis, deg) = hand_turn(rng);
+    let deg_text = fmt(deg);
     let q = quat_of(unit(axis), deg).canonical();
     let m = q.to_mat3();
     let [a, b, c, d] = q.to_array();
@@ -660,7 +660,7 @@ fn quat_and_matrix(rng: &mut Rng) -> Exercise {
                 message: format!(
                     "That turns by 2θ = {}°: q already holds the half angle, and the formula uses \
                      q's components as they are.",
-                    2.0 * deg
+                    fmt(2.0 * deg)
                 ),
             },
         ];
@@ -690,7 +690,7 @@ fn quat_and_matrix(rng: &mut Rng) -> Exercise {
                     );
                 }
                 let same = |g: &[f64], m: &[f64]| close(g, m, 0.005);
-                if let Some(v) = mistake_made(&g, &mistakes, same, &format!("θ = {deg}°")) {
+                if let Some(v) = mistake_made(&g, &mistakes, same, &format!("θ = {deg_text}°")) {
                     return v;
                 }
                 Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, 0.005)))
@@ -770,6 +770,7 @@ fn rodrigues_rows(u: [f64; 3], deg: f64) -> Vec<f64> {
 
 fn rodrigues(rng: &mut Rng) -> Exercise {
     let (axis, deg) = hand_turn(rng);
+    let deg_text = fmt(deg);
     let u = unit(axis);
     let want = rodrigues_rows(u, deg);
     let mistakes = vec![
@@ -786,17 +787,17 @@ fn rodrigues(rng: &mut Rng) -> Exercise {
             message: format!(
                 "That turns by θ/2 = {}°: the half angle belongs to the quaternion; the matrix \
                  uses θ itself.",
-                deg / 2.0
+                fmt(deg / 2.0)
             ),
         },
     ];
     let (s, c) = deg.to_radians().sin_cos();
     Exercise {
         question: format!(
-            "Build the matrix of the turn by θ = {deg}° about û = {} (the unit vector along ({})), \
+            "Build the matrix of the turn by θ = {deg_text}° about û = {} (the unit vector along ({})), \
              with Rodrigues' formula. Type it row by row.",
             axis_text(u),
-            plain(&axis).replace(',', ", ")
+            trimmed_list(&axis)
         ),
         given: vec![Given::Math(
             "R = cos θ I + sin θ [û]× + (1 − cos θ) û û^T,  [û]× = [[0, −u_z, u_y], [u_z, 0, −u_x], \
@@ -832,7 +833,7 @@ fn rodrigues(rng: &mut Rng) -> Exercise {
                 );
             }
             let same = |g: &[f64], m: &[f64]| close(g, m, 0.005);
-            if let Some(v) = mistake_made(&g, &mistakes, same, &format!("θ = {deg}°")) {
+            if let Some(v) = mistake_made(&g, &mistakes, same, &format!("θ = {deg_text}°")) {
                 return v;
             }
             Verdict::wrong(format!("Wrong: {}.", wrong_cells(&g, &want, 0.005)))
@@ -864,7 +865,7 @@ fn two_steps(rng: &mut Rng) -> Exercise {
         question: format!(
             "Rotate v = ({}) by q = {} ({}) in two steps: first the Hamilton product q p with \
              p = 0 + v, then (q p) q*. Type both, as w, x, y, z.",
-            plain(&v).replace(',', ", "),
+            trimmed_list(&v),
             quat_text(q.to_array()),
             turn_text((axis, deg))
         ),

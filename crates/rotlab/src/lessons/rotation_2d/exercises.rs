@@ -3,6 +3,7 @@
 //! vectors go, say what kind of map a matrix is, and rotate a vector by hand.
 
 use crate::practice::*;
+use crate::widgets::fmt;
 use rotmath::{Mat2, Quat, Vec2, Vec3};
 
 pub const KINDS: &[Kind] = &[
@@ -52,6 +53,7 @@ fn about_z(deg: f64) -> Quat<f64> {
 /// column, one inverse function of one entry (each gives two angles, and picks one), and
 /// radians. `typed`, `cos` and `sin` are as the verdict prints them.
 fn read_angle_mistakes(theta: f64, typed: &str, cos: &str, sin: &str) -> Vec<Mistake> {
+    let theta_text = fmt(theta);
     let t = theta.to_radians();
     let mut mistakes = vec![
         Mistake {
@@ -81,7 +83,7 @@ fn read_angle_mistakes(theta: f64, typed: &str, cos: &str, sin: &str) -> Vec<Mis
         Mistake {
             name: "radians",
             answer: vec![t],
-            message: format!("{typed} is θ in radians ({theta}°); the answer is in degrees."),
+            message: format!("{typed} is θ in radians ({theta_text}°); the answer is in degrees."),
         },
     ];
     // atan(sin θ / cos θ) has no value where cos θ = 0.
@@ -102,6 +104,7 @@ fn read_angle_mistakes(theta: f64, typed: &str, cos: &str, sin: &str) -> Vec<Mis
 
 fn read_angle(rng: &mut Rng) -> Exercise {
     let theta = rng.angle(&ANGLES, 1) as f64;
+    let theta_text = fmt(theta);
     let m = Mat2::from_angle(theta.to_radians());
     Exercise {
         question: "This matrix turns the plane about the origin. By what angle θ (in degrees, \
@@ -122,7 +125,7 @@ fn read_angle(rng: &mut Rng) -> Exercise {
                 list(&[m.get(1, 0)])
             ),
             format!(
-                "cos θ = {} and sin θ = {} together give θ = atan2(sin θ, cos θ) = {theta}°.",
+                "cos θ = {} and sin θ = {} together give θ = atan2(sin θ, cos θ) = {theta_text}°.",
                 list(&[m.get(0, 0)]),
                 list(&[m.get(1, 0)])
             ),
@@ -133,12 +136,13 @@ fn read_angle(rng: &mut Rng) -> Exercise {
             let typed = crate::widgets::fmt(given);
             let off = wrap_deg(given - theta);
             if off.abs() <= 0.5 {
-                return Verdict::right(format!("R turns by {theta}°."));
+                return Verdict::right(format!("R turns by {theta_text}°."));
             }
             let (c, s) = (list(&[m.get(0, 0)]), list(&[m.get(1, 0)]));
             let mistakes = read_angle_mistakes(theta, &typed, &c, &s);
             let same = |g: &[f64], m: &[f64]| wrap_deg(g[0] - m[0]).abs() <= 0.5;
-            if let Some(v) = mistake_made(&[given], &mistakes, same, &format!("θ = {theta}°")) {
+            if let Some(v) = mistake_made(&[given], &mistakes, same, &format!("θ = {theta_text}°"))
+            {
                 return v;
             }
             Verdict::wrong(format!(
@@ -167,7 +171,7 @@ fn drag_to_matrix(rng: &mut Rng) -> Exercise {
             let k = rng.pick(&[-1.0, -0.5, 0.5, 1.0]);
             (
                 Mat2::from_rows([[1.0, k], [0.0, 1.0]]),
-                format!("a shear along x by {k}"),
+                format!("a shear along x by {}", fmt(k)),
             )
         }
         0 => {
@@ -175,12 +179,12 @@ fn drag_to_matrix(rng: &mut Rng) -> Exercise {
             if rng.below(2) == 0 {
                 (
                     Mat2::from_rows([[1.0, k], [0.0, 1.0]]),
-                    format!("a shear along x by {k}"),
+                    format!("a shear along x by {}", fmt(k)),
                 )
             } else {
                 (
                     Mat2::from_rows([[1.0, 0.0], [k, 1.0]]),
-                    format!("a shear along y by {k}"),
+                    format!("a shear along y by {}", fmt(k)),
                 )
             }
         }
@@ -197,7 +201,10 @@ fn drag_to_matrix(rng: &mut Rng) -> Exercise {
         }
         _ => {
             let theta = rng.angle(&ANGLES, 3) as f64;
-            (Mat2::from_angle(theta.to_radians()), format!("R({theta}°)"))
+            (
+                Mat2::from_angle(theta.to_radians()),
+                format!("R({}°)", fmt(theta)),
+            )
         }
     };
     let (x, y) = ([m.get(0, 0), m.get(1, 0)], [m.get(0, 1), m.get(1, 1)]);
@@ -245,11 +252,12 @@ fn drag_to_matrix(rng: &mut Rng) -> Exercise {
 
 fn build_matrix(rng: &mut Rng) -> Exercise {
     let theta = rng.angle(&ANGLES, 1) as f64;
+    let theta_text = fmt(theta);
     let m = Mat2::from_angle(theta.to_radians());
     let (x, y) = ([m.get(0, 0), m.get(1, 0)], [m.get(0, 1), m.get(1, 1)]);
     Exercise {
         question: format!(
-            "Build R({theta}°) from where the basis vectors go: type the image of (1, 0) and the \
+            "Build R({theta_text}°) from where the basis vectors go: type the image of (1, 0) and the \
              image of (0, 1). (In the lesson's Figure 3 these are the two ringed tips.)"
         ),
         given: vec![],
@@ -314,7 +322,7 @@ fn classify(rng: &mut Rng) -> Exercise {
             let theta = rng.angle(&ANGLES, 1) as f64;
             (
                 Mat2::from_angle(theta.to_radians()),
-                format!("R({theta}°): orthonormal columns and det = +1."),
+                format!("R({}°): orthonormal columns and det = +1.", fmt(theta)),
             )
         }
         1 => {
@@ -346,8 +354,9 @@ fn classify(rng: &mut Rng) -> Exercise {
             (
                 m,
                 format!(
-                    "a shear along {along} by {k}: det = +1 but the columns are not perpendicular \
-                     unit vectors."
+                    "a shear along {along} by {}: det = +1 but the columns are not perpendicular \
+                     unit vectors.",
+                    fmt(k)
                 ),
             )
         }
@@ -400,8 +409,18 @@ fn classify(rng: &mut Rng) -> Exercise {
     }
 }
 
+/// A factor in a written product, a negative one in brackets: `(−1)·0.5`, not `−1·0.5`.
+fn factor(text: String) -> String {
+    if text.starts_with('−') {
+        format!("({text})")
+    } else {
+        text
+    }
+}
+
 fn rotate_vector(rng: &mut Rng) -> Exercise {
     let theta = rng.pick(&[90i64, -90, 180, 60, 30, 45, -45, 120, -60]) as f64;
+    let theta_text = fmt(theta);
     let v = loop {
         let v = [rng.int(-3, 3) as f64, rng.int(-3, 3) as f64];
         if v != [0.0, 0.0] {
@@ -414,8 +433,8 @@ fn rotate_vector(rng: &mut Rng) -> Exercise {
     let back = m.transpose().mul_vec2(Vec2::new(v[0], v[1]));
     Exercise {
         question: format!(
-            "Turn v = ({}, {}) anticlockwise by {theta}° about the origin. Where does it land?",
-            v[0], v[1]
+            "Turn v = ({}) anticlockwise by {theta_text}° about the origin. Where does it land?",
+            trimmed_list(&v)
         ),
         given: vec![],
         inputs: vec![Input::Numbers {
@@ -432,10 +451,10 @@ fn rotate_vector(rng: &mut Rng) -> Exercise {
             ),
             format!(
                 "R v = ({0}·{2} − {1}·{3}, {0}·{3} + {1}·{2}) = ({4}).",
-                v[0],
-                v[1],
-                list(&[m.get(0, 0)]),
-                list(&[m.get(1, 0)]),
+                factor(fmt(v[0])),
+                factor(fmt(v[1])),
+                factor(list(&[m.get(0, 0)])),
+                factor(list(&[m.get(1, 0)])),
                 list(&want)
             ),
         ],
@@ -461,6 +480,7 @@ fn rotate_vector(rng: &mut Rng) -> Exercise {
 /// coordinates are R^T w = R(−θ) w.
 fn turned_axes(rng: &mut Rng) -> Exercise {
     let theta = rng.angle(&ANGLES, 5) as f64;
+    let theta_text = fmt(theta);
     let w = loop {
         let w = [rng.int(-3, 3) as f64, rng.int(-3, 3) as f64];
         if w != [0.0, 0.0] {
@@ -478,7 +498,7 @@ fn turned_axes(rng: &mut Rng) -> Exercise {
             answer: vec![turned.x, turned.y],
             message: format!(
                 "That is R w, the vector turned by θ: the active reading. Here the vector stays \
-                 and the axes turn by {theta}°, so the arrow looks turned by −θ in them: R^T w."
+                 and the axes turn by {theta_text}°, so the arrow looks turned by −θ in them: R^T w."
             ),
         },
         Mistake {
@@ -491,9 +511,9 @@ fn turned_axes(rng: &mut Rng) -> Exercise {
     let (c, s) = (m.get(0, 0), m.get(1, 0));
     Exercise {
         question: format!(
-            "The axes turn anticlockwise by {theta}° about the origin; the arrow w = ({}, {}) \
+            "The axes turn anticlockwise by {theta_text}° about the origin; the arrow w = ({}) \
              stays where it is. What are its coordinates (x′, y′) in the turned axes?",
-            w[0], w[1]
+            trimmed_list(&w)
         ),
         given: vec![],
         inputs: vec![Input::Numbers {
@@ -526,7 +546,7 @@ fn turned_axes(rng: &mut Rng) -> Exercise {
                 return Verdict::right(format!("(x′, y′) = ({}) = R^T w.", list(&want)));
             }
             let same = |g: &[f64], m: &[f64]| close(g, m, 0.005);
-            if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {theta}°")) {
+            if let Some(v) = mistake_made(g, &mistakes, same, &format!("θ = {theta_text}°")) {
                 return v;
             }
             Verdict::wrong(format!("Wrong {}.", wrong_entries(g, &want, 0.005)))
