@@ -47,6 +47,17 @@ pub fn exact_list(values: &[f64]) -> String {
         .join(", ")
 }
 
+/// A number as a factor in a written product: a negative one in brackets, `(−1)·0.5` and
+/// `(−2)²`, not `−1·0.5` or `−2²`. `text` is the number already written (`exact`, `fmt`, `list`).
+#[must_use]
+pub fn factor(text: String) -> String {
+    if text.starts_with('−') {
+        format!("({text})")
+    } else {
+        text
+    }
+}
+
 /// `w + xi + yj + zk` with [`exact`] numbers, zero parts left out: `1 + 2i − k`,
 /// `√2/2 + (√2/2)k`.
 #[must_use]

@@ -30,7 +30,7 @@ pub use checking::{
     mistake_made, off_deg, row_major, trimmed_list, typed_matrix, wrap_deg, wrong_angles,
     wrong_cells, wrong_entries, EulerSlip, Mistake, T1_T2_T3,
 };
-pub use exact::{exact, exact_list, plain, quat_text, small_quat};
+pub use exact::{exact, exact_list, factor, plain, quat_text, small_quat};
 pub use exercise::{Answer, Check, Exercise, Ghost, Given, Input, Kind, Verdict, PICK_ONE};
 pub use part::{overview, Picked, Practice, Practised, Shown};
 pub use progress::{

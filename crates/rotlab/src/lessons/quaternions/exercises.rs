@@ -393,13 +393,7 @@ fn conjugate_norm_inverse(rng: &mut Rng) -> Exercise {
     };
     let squares = q
         .iter()
-        .map(|v| {
-            if *v < 0.0 {
-                format!("({})²", exact(*v))
-            } else {
-                format!("{}²", exact(*v))
-            }
-        })
+        .map(|v| format!("{}²", factor(exact(*v))))
         .collect::<Vec<_>>()
         .join(" + ");
     let norm_line = format!("|q|² = q q* = {squares} = {n2}.");

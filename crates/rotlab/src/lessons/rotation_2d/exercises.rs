@@ -409,15 +409,6 @@ fn classify(rng: &mut Rng) -> Exercise {
     }
 }
 
-/// A factor in a written product, a negative one in brackets: `(−1)·0.5`, not `−1·0.5`.
-fn factor(text: String) -> String {
-    if text.starts_with('−') {
-        format!("({text})")
-    } else {
-        text
-    }
-}
-
 fn rotate_vector(rng: &mut Rng) -> Exercise {
     let theta = rng.pick(&[90i64, -90, 180, 60, 30, 45, -45, 120, -60]) as f64;
     let theta_text = fmt(theta);

@@ -383,7 +383,7 @@ fn short_or_long(rng: &mut Rng) -> Exercise {
     let sum = qa
         .iter()
         .zip(&qb)
-        .map(|(x, y)| format!("{}·{}", paren(*x), paren(*y)))
+        .map(|(x, y)| format!("{}·{}", factor(exact(*x)), factor(exact(*y))))
         .collect::<Vec<_>>()
         .join(" + ");
     let sign = if negative { "negative" } else { "positive" };
@@ -505,14 +505,5 @@ fn short_or_long(rng: &mut Rng) -> Exercise {
         }),
         ghost: None,
         summary: format!("ask={ask} qa={} qb={}", plain(&qa), plain(&qb)),
-    }
-}
-
-/// A component in a product: `(−2)` for a negative one.
-fn paren(v: f64) -> String {
-    if v < 0.0 {
-        format!("({})", exact(v))
-    } else {
-        exact(v)
     }
 }
